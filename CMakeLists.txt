@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.25)
+project(kouxing VERSION 0.1.0 LANGUAGES CXX)
+
+# kouxing: Mandarin text → a speaking 3D head. Module graph (one way):
+#   frontend → visemes → coart → muscle (Controls schema) → render → kouxing (cli)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(KOUXING_WERROR "Treat warnings as errors" OFF)
+option(KOUXING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KOUXING_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(KOUXING_BUILD_TESTS "Build the test suite" ON)
+option(KOUXING_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(ICU 72 REQUIRED COMPONENTS uc i18n)
+find_package(yaml-cpp REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+
+add_library(kouxing_warnings INTERFACE)
+target_compile_options(kouxing_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${KOUXING_WERROR}>:-Werror>)
+if(KOUXING_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(KOUXING_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(frontend)
+add_subdirectory(visemes)
+add_subdirectory(coart)
+add_subdirectory(muscle)
+add_subdirectory(render)
+add_subdirectory(tools)
+add_subdirectory(cli)
+
+# Data next to the executable: build/assets/ holds the tables and the generated lexicon.
+set(KOUXING_DATA_DIR ${CMAKE_BINARY_DIR}/assets)
+set(UNIHAN_DIR /usr/share/unicode CACHE PATH "Where unicode-data keeps Unihan")
+set(RIME_DIR /usr/share/rime-data CACHE PATH "Where rime-data-luna-pinyin and rime-essay live")
+foreach(part Readings Variants)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/data/Unihan_${part}.txt
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/data
+    COMMAND sh -c "bzcat \"$1\" > \"$2\"" unpack ${UNIHAN_DIR}/Unihan_${part}.txt.bz2 ${CMAKE_BINARY_DIR}/data/Unihan_${part}.txt
+    DEPENDS ${UNIHAN_DIR}/Unihan_${part}.txt.bz2
+    COMMENT "Unpacking Unihan_${part}"
+    VERBATIM)
+endforeach()
+add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/lexicon.bin
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${KOUXING_DATA_DIR}
+  COMMAND lexgen ${CMAKE_BINARY_DIR}/data/Unihan_Readings.txt ${CMAKE_BINARY_DIR}/data/Unihan_Variants.txt
+          ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/essay.txt
+          ${CMAKE_SOURCE_DIR}/assets/lexicon.yaml ${KOUXING_DATA_DIR}/lexicon.bin
+  DEPENDS lexgen ${CMAKE_BINARY_DIR}/data/Unihan_Readings.txt ${CMAKE_BINARY_DIR}/data/Unihan_Variants.txt
+          ${CMAKE_SOURCE_DIR}/assets/lexicon.yaml ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/essay.txt
+  COMMENT "Building the pronunciation lexicon"
+  VERBATIM)
+file(GLOB KOUXING_ASSET_TABLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/*.yaml)
+set(copied_tables)
+foreach(table ${KOUXING_ASSET_TABLES})
+  get_filename_component(name ${table} NAME)
+  add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${table} ${KOUXING_DATA_DIR}/${name}
+    DEPENDS ${table})
+  list(APPEND copied_tables ${KOUXING_DATA_DIR}/${name})
+endforeach()
+add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${copied_tables})
+
+if(KOUXING_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(KOUXING_BUILD_BENCH AND NOT KOUXING_SANITIZE AND NOT KOUXING_FUZZ)
+  add_subdirectory(bench)
+endif()
+if(KOUXING_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,309 @@
+// kouxing: the command-line tool. The only place that opens files by path: it reads the
+// input and the tables, calls the pure stages, and writes outputs whole or not at all.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "frontend/errors.h"
+#include "frontend/track_io.h"
+#include "frontend/utterance.h"
+
+namespace fs = std::filesystem;
+using namespace kouxing;
+using namespace kouxing::frontend;
+
+namespace {
+
+constexpr const char* kVersion = "kouxing 0.1.0";
+constexpr std::size_t kMaxInputBytes = 16 * 1024 * 1024;
+
+// Bad input: exit 2 with "kouxing: PLACE: message".
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* kMainHelp =
+    "usage: kouxing COMMAND [OPTIONS]\n"
+    "\n"
+    "Mandarin text to a speaking head. Commands:\n"
+    "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
+    "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
+    "\n"
+    "  kouxing COMMAND --help   options of one command\n"
+    "  kouxing --version\n";
+
+const char* kPhonesHelp =
+    "usage: kouxing phones TEXT|- [--rate S] [--format tsv|json|textgrid|syllables]\n"
+    "       kouxing phones --syllables FILE|- [--format …]\n"
+    "       kouxing phones --textgrid FILE|- [--format …]\n"
+    "\n"
+    "Timed phones. TEXT is Han characters, pinyin (tone numbers or marks) or a mix; '-' reads\n"
+    "standard input. Instead of text, --syllables reads a syllable table (pinyin duration_ms\n"
+    "[pause_after_ms] per line) and --textgrid a Praat TextGrid with a phones tier (e.g. from\n"
+    "the Montreal Forced Aligner), so that a recording's timing drives the face.\n"
+    "\n"
+    "  --rate S          speech rate in syllables per second (default 4.5; 2 is careful reading)\n"
+    "  --format F        tsv (default): start_ms end_ms phone initial final syllable tone\n"
+    "                    json, textgrid (Praat), syllables (a syllable table)\n"
+    "  --durations FILE  duration table instead of the default assets/durations.yaml\n"
+    "  -o FILE           write to FILE (whole or not at all) instead of standard output\n";
+
+const char* kPinyinHelp =
+    "usage: kouxing pinyin TEXT|- [--tones written|citation|surface]\n"
+    "\n"
+    "Tone-numbered pinyin (neutral tone 5, ü as v), one line per input line.\n"
+    "  --tones written   (default) as dictionaries write it: the 一 and 不 changes, no 3-3 sandhi\n"
+    "  --tones citation  every syllable in its dictionary tone\n"
+    "  --tones surface   as spoken: also third-tone sandhi\n"
+    "  -o FILE           write to FILE instead of standard output\n";
+
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+  bool help = false;
+};
+
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued) {
+  Args a;
+  for (int i = first; i < argc; ++i) {
+    std::string s = argv[i];
+    if (s == "--help" || s == "-h") {
+      a.help = true;
+    } else if (s.size() > 1 && s[0] == '-' && s != "-") {
+      std::string key = s, value;
+      if (auto eq = s.find('='); eq != std::string::npos) key = s.substr(0, eq), value = s.substr(eq + 1);
+      if (std::find(valued.begin(), valued.end(), key) == valued.end())
+        throw UsageError("unknown option '" + key + "'");
+      if (value.empty()) {
+        if (i + 1 >= argc) throw UsageError("option '" + key + "' needs a value");
+        value = argv[++i];
+      }
+      a.options[key] = value;
+    } else {
+      a.positional.push_back(s);
+    }
+  }
+  return a;
+}
+
+std::string readAll(std::istream& in, const std::string& name) {
+  std::string data;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    data.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (data.size() > kMaxInputBytes) throw BadInput(name + ": input larger than 16 MiB");
+  }
+  return data;
+}
+
+std::string readPath(const std::string& path) {
+  if (path == "-") return readAll(std::cin, "<stdin>");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput(path + ": cannot open");
+  return readAll(in, path);
+}
+
+// Where the data lives: $KOUXING_DATA, else assets/ beside the executable.
+fs::path dataDir() {
+  if (const char* env = std::getenv("KOUXING_DATA"); env && *env) return env;
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return exe.parent_path() / "assets";
+}
+
+std::string readData(const std::string& name) {
+  fs::path p = dataDir() / name;
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + p.string() + " (run scripts/setup, or set KOUXING_DATA)");
+  return readAll(in, p.string());
+}
+
+// Writes the output whole: to a temporary name beside the target, then renamed.
+void emit(const std::optional<std::string>& path, const std::string& text) {
+  if (!path || *path == "-") {
+    std::cout << text << std::flush;
+    return;
+  }
+  fs::path target(*path);
+  fs::path tmp = target;
+  tmp += ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw BadInput(*path + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw BadInput(*path + ": cannot write");
+  }
+}
+
+std::optional<std::string> option(const Args& a, const std::string& key) {
+  auto it = a.options.find(key);
+  if (it == a.options.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string inputText(const Args& a, std::string& name) {
+  if (a.positional.empty()) throw UsageError("no text given (pass TEXT, or - to read standard input)");
+  if (a.positional.size() > 1) throw UsageError("give the text as one argument (quote it)");
+  if (a.positional[0] == "-") {
+    name = "<stdin>";
+    return readAll(std::cin, name);
+  }
+  name = "<text>";
+  return a.positional[0];
+}
+
+void printWarnings(const std::string& name, const Utterance& u) {
+  for (const auto& w : u.warnings)
+    std::cerr << "kouxing: " << name << ":" << w.line << ":" << w.column << ": warning: " << w.message << "\n";
+}
+
+Frontend makeFrontend() { return Frontend(Lexicon::fromBytes(readData("lexicon.bin"))); }
+
+DurationModel loadDurations(const Args& a) {
+  auto path = option(a, "--durations");
+  std::string name = path ? *path : (dataDir() / "durations.yaml").string();
+  std::string text = path ? readPath(*path) : readData("durations.yaml");
+  try {
+    return parseDurationModel(text);
+  } catch (const InputError& e) {
+    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
+  }
+}
+
+int cmdPhones(const Args& a) {
+  if (a.help) return std::cout << kPhonesHelp, 0;
+  const std::string format = option(a, "--format").value_or("tsv");
+  if (format != "tsv" && format != "json" && format != "textgrid" && format != "syllables")
+    throw UsageError("--format must be tsv, json, textgrid or syllables");
+  double rate = 4.5;
+  if (auto r = option(a, "--rate")) {
+    char* end = nullptr;
+    rate = std::strtod(r->c_str(), &end);
+    if (end != r->c_str() + r->size() || !(rate >= kMinRate && rate <= kMaxRate))
+      throw UsageError("--rate must be a number from 0.5 to 20 (syllables per second)");
+  }
+  const DurationModel model = loadDurations(a);
+  PhoneTrack track;
+  std::string name;
+  try {
+    if (auto table = option(a, "--syllables")) {
+      name = *table == "-" ? "<stdin>" : *table;
+      track = timeGivenSyllables(readSyllableTable(readPath(*table)), model);
+    } else if (auto grid = option(a, "--textgrid")) {
+      name = *grid == "-" ? "<stdin>" : *grid;
+      track = readTextGrid(readPath(*grid), model);
+    } else {
+      std::string text = inputText(a, name);
+      Frontend fe = makeFrontend();
+      Utterance u = fe.analyse(text);
+      printWarnings(name, u);
+      if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");
+      track = timePhones(u, model, rate);
+    }
+  } catch (const InputError& e) {
+    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
+  }
+  std::ostringstream out;
+  if (format == "tsv")
+    writeTsv(out, track);
+  else if (format == "json")
+    writeJson(out, track);
+  else if (format == "textgrid")
+    writeTextGrid(out, track);
+  else
+    writeSyllableTable(out, track);
+  emit(option(a, "-o"), out.str());
+  return 0;
+}
+
+int cmdPinyin(const Args& a) {
+  if (a.help) return std::cout << kPinyinHelp, 0;
+  const std::string tones = option(a, "--tones").value_or("written");
+  ToneKind kind;
+  if (tones == "written")
+    kind = ToneKind::Written;
+  else if (tones == "citation")
+    kind = ToneKind::Citation;
+  else if (tones == "surface")
+    kind = ToneKind::Surface;
+  else
+    throw UsageError("--tones must be written, citation or surface");
+  std::string name;
+  std::string text = inputText(a, name);
+  Frontend fe = makeFrontend();
+  std::string out;
+  std::size_t pos = 0;
+  int line = 0;
+  while (pos <= text.size()) {
+    std::size_t nl = text.find('\n', pos);
+    const bool last = nl == std::string::npos;
+    if (last) nl = text.size();
+    ++line;
+    std::string_view row(text.data() + pos, nl - pos);
+    if (last && row.empty() && line > 1) break;
+    try {
+      Utterance u = fe.analyse(row);
+      for (auto& w : u.warnings) w.line = line;
+      printWarnings(name, u);
+      out += formatPinyin(u.syllables, kind);
+      out += '\n';
+    } catch (const InputError& e) {
+      throw BadInput(name + ":" + std::to_string(line) + ":" + std::to_string(e.column()) + ": " + e.what());
+    }
+    if (last) break;
+    pos = nl + 1;
+  }
+  emit(option(a, "-o"), out);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::ios::sync_with_stdio(false);
+  try {
+    if (argc < 2) {
+      std::cerr << kMainHelp;
+      return 2;
+    }
+    const std::string cmd = argv[1];
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") return std::cout << kMainHelp, 0;
+    if (cmd == "--version") return std::cout << kVersion << "\n", 0;
+    if (cmd == "phones")
+      return cmdPhones(
+          parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
+    if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
+    throw UsageError("unknown command '" + cmd + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "kouxing: " << e.what() << "\n(kouxing --help lists the commands)\n";
+    return 2;
+  } catch (const BadInput& e) {
+    std::cerr << "kouxing: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "kouxing: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

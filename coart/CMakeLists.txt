@@ -1,0 +1,2 @@
+add_library(kouxing_coart STATIC sampling.cpp)
+target_link_libraries(kouxing_coart PUBLIC kouxing_visemes PRIVATE kouxing_warnings)

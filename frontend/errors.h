@@ -1,0 +1,21 @@
+// Errors about bad input carry the place (1-based line and column, in characters) so the CLI
+// can print "INPUT:LINE:COLUMN: message" and exit 2.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace kouxing {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(int line, int column, const std::string& message)
+      : std::runtime_error(message), line_(line), column_(column) {}
+  int line() const { return line_; }
+  int column() const { return column_; }
+
+ private:
+  int line_, column_;
+};
+
+}  // namespace kouxing

@@ -1,0 +1,56 @@
+// A read-only pronunciation lexicon: words (simplified Han) → readings (syllables with citation
+// tones), with a frequency for segmentation. Built at set-up by tools/lexgen from Debian's
+// dictionary data (Unihan readings, Rime's luna_pinyin and essay) and assets/lexicon.yaml.
+// The binary layout is in docs/formats.md; it is validated on load and never trusted.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frontend/syllable.h"
+
+namespace kouxing::frontend {
+
+// One syllable of a reading, packed: base index (inventory) << 4 | tone << 1 | erhua.
+using PackedReading = std::uint16_t;
+PackedReading packReading(const Syllable& syllable);
+std::optional<Syllable> unpackReading(PackedReading packed);
+
+struct LexiconEntry {
+  std::string_view word;
+  std::span<const PackedReading> readings;  // one per syllable
+  std::uint32_t frequency = 0;
+};
+
+class Lexicon {
+ public:
+  Lexicon() = default;
+  // Takes the bytes of a lexicon file. Throws std::runtime_error naming what is wrong.
+  static Lexicon fromBytes(std::string bytes);
+  // Serialises entries (any order; words must be unique) and the traditional-only code points.
+  static std::string toBytes(std::vector<std::pair<std::string, std::vector<PackedReading>>> words,
+                             const std::vector<std::uint32_t>& frequencies, std::vector<char32_t> traditionalOnly);
+
+  std::optional<LexiconEntry> find(std::string_view utf8Word) const;
+  // True when the code point is a traditional form that simplification changes.
+  bool isTraditionalOnly(char32_t cp) const;
+  std::size_t size() const { return entryCount_; }
+  int maxWordChars() const { return maxWordChars_; }
+  double totalFrequency() const { return totalFrequency_; }
+  bool empty() const { return entryCount_ == 0; }
+
+ private:
+  struct RawEntry;
+  const RawEntry* entries() const;
+  std::string bytes_;
+  std::size_t entryCount_ = 0;
+  std::size_t readingsOffset_ = 0, stringsOffset_ = 0, tradOffset_ = 0, tradCount_ = 0;
+  int maxWordChars_ = 1;
+  double totalFrequency_ = 1;
+};
+
+}  // namespace kouxing::frontend

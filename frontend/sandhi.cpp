@@ -1,0 +1,91 @@
+// Tone sandhi of Standard Mandarin (Chao 1968; Duanmu 2007, ch. 11):
+//  - 一 yī: yí before a fourth tone, yì before tones 1–3; unchanged at the end of a phrase, in
+//    ordinals and digit strings (第一, 一〇〇八, 十一), neutral between reduplicated verbs (看一看).
+//  - 不 bù: bú before a fourth tone; neutral in A-not-A questions (是不是).
+//  - 3 + 3 → 2 + 3 within a prosodic group; a run of third tones becomes 2 … 2 3. Groups follow
+//    the foot formation of Chen (2000, ch. 9) in simplified form: lexical words, with
+//    monosyllabic words paired into feet.
+#include <string_view>
+
+#include "frontend/utterance.h"
+
+namespace kouxing::frontend {
+namespace {
+
+bool isNumeralChar(std::string_view t) {
+  static constexpr std::string_view kNumerals[] = {"〇", "零", "一", "二", "三", "四", "五",
+                                                   "六", "七", "八", "九", "十", "两"};
+  for (auto n : kNumerals)
+    if (t == n) return true;
+  return false;
+}
+bool isNumeralUnit(std::string_view t) { return t == "百" || t == "千" || t == "万" || t == "亿"; }
+
+}  // namespace
+
+void applyToneSandhi(std::vector<Spoken>& s) {
+  const std::size_t n = s.size();
+  for (auto& x : s) x.writtenTone = x.syllable.tone;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool hasNext = i + 1 < n && s[i].pauseAfter == Pause::None;
+    const bool hasPrev = i > 0 && s[i - 1].pauseAfter == Pause::None;
+    if (s[i].text == "一" && s[i].syllable.tone == 1) {
+      if (!hasNext) continue;
+      const Spoken& next = s[i + 1];
+      if (hasPrev && (s[i - 1].text == "第" || (isNumeralChar(s[i - 1].text) && !isNumeralUnit(next.text)))) continue;
+      if (isNumeralChar(next.text) && !isNumeralUnit(next.text)) continue;
+      if (s[i].numeral && !isNumeralUnit(next.text)) continue;
+      if (hasPrev && s[i - 1].text == next.text && s[i - 1].syllable.tone != 5) {
+        s[i].writtenTone = 5;  // 看一看
+        continue;
+      }
+      s[i].writtenTone = next.syllable.tone == 4 ? 2 : (next.syllable.tone == 5 ? 2 : 4);
+    } else if (s[i].text == "不" && s[i].syllable.tone == 4 && hasNext) {
+      if (hasPrev && s[i - 1].text == s[i + 1].text)
+        s[i].writtenTone = 5;  // 是不是
+      else if (s[i + 1].syllable.tone == 4)
+        s[i].writtenTone = 2;
+    }
+  }
+  for (auto& x : s) x.surfaceTone = x.writtenTone;
+  // Third-tone sandhi inside prosodic groups: a run of third tones becomes 2 … 2 3.
+  // Groups: each lexical word; adjacent monosyllabic words pair into feet left to right
+  // (我想|买五), and a monosyllable left over joins the word after it (把|雨伞 → 把雨伞).
+  std::vector<int> group(n, 0);
+  int current = -1;
+  bool openSingle = false;  // the current group is one monosyllable waiting for a partner
+  for (std::size_t i = 0; i < n;) {
+    std::size_t end = i + 1;
+    while (end < n && s[end].word == s[i].word && s[end - 1].pauseAfter == Pause::None) ++end;
+    const bool single = end - i == 1;
+    const bool joinsPrevious = openSingle && i > 0 && s[i - 1].pauseAfter == Pause::None;
+    if (!joinsPrevious) ++current;
+    for (std::size_t k = i; k < end; ++k) group[k] = current;
+    openSingle = single && !joinsPrevious;
+    i = end;
+  }
+  // A monosyllable left alone at the end of a phrase joins the group before it (展览|馆).
+  for (std::size_t i = 1; i < n; ++i) {
+    const bool alone = group[i] != group[i - 1] && (i + 1 == n || group[i + 1] != group[i]);
+    const bool phraseEnd = i + 1 == n || s[i].pauseAfter != Pause::None;
+    if (alone && phraseEnd && s[i - 1].pauseAfter == Pause::None) group[i] = group[i - 1];
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (s[i].surfaceTone != 3) continue;
+    std::size_t j = i;
+    while (j + 1 < n && group[j + 1] == group[i] && s[j + 1].surfaceTone == 3) ++j;
+    for (std::size_t k = i; k < j; ++k) s[k].surfaceTone = 2;
+    i = j;
+  }
+}
+
+std::uint8_t toneOf(const Spoken& s, ToneKind kind) {
+  switch (kind) {
+    case ToneKind::Citation: return s.syllable.tone;
+    case ToneKind::Written: return s.writtenTone;
+    case ToneKind::Surface: return s.surfaceTone;
+  }
+  return s.syllable.tone;
+}
+
+}  // namespace kouxing::frontend

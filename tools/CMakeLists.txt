@@ -1,0 +1,2 @@
+add_executable(lexgen lexgen.cpp)
+target_link_libraries(lexgen PRIVATE kouxing_frontend yaml-cpp ICU::i18n ICU::uc kouxing_warnings)

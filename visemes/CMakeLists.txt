@@ -1,0 +1,2 @@
+add_library(kouxing_visemes STATIC viseme_class.cpp)
+target_link_libraries(kouxing_visemes PUBLIC kouxing_frontend kouxing_controls PRIVATE kouxing_warnings)
