@@ -104,8 +104,9 @@ std::string asciiOf(const std::basic_string<detail::PinyinLetter>& l, std::size_
   return s;
 }
 
-// Splits letters into syllables: fewest syllables, a non-first syllable never starts with
-// a, o or e (those need an apostrophe: xi'an vs xian), an erhua r only at the end.
+// Splits letters into syllables: fewest syllables; a non-first syllable starts with a, o or e
+// only if nothing else fits (the orthography asks for an apostrophe there: xi'an vs xian);
+// an erhua r only at the end.
 // Returns the end index of each syllable and whether it is r-coloured; empty if impossible.
 std::vector<std::pair<std::size_t, bool>> segmentLetters(const std::basic_string<detail::PinyinLetter>& l) {
   const std::size_t n = l.size();
@@ -113,28 +114,31 @@ std::vector<std::pair<std::size_t, bool>> segmentLetters(const std::basic_string
   std::vector<int> best(n + 1, kInf);
   std::vector<std::pair<std::size_t, bool>> from(n + 1, {0, false});
   best[0] = 0;
-  auto legal = [&](std::size_t i, std::size_t j, bool whole) {
+  // Cost of a syllable: 1, or kVowelStart for a non-first one that starts with a, o or e
+  // (legal only with an apostrophe; kept as a last resort for "tiananmen"); 0 when illegal.
+  constexpr int kVowelStart = 16;
+  auto cost = [&](std::size_t i, std::size_t j, bool whole) {
     std::string s = asciiOf(l, i, j);
     auto b = lookupSpelling(s);
-    if (!b) return false;
+    if (!b) return 0;
     const bool nasal = b->final == Final::M || b->final == Final::N || b->final == Final::NG;
-    if (nasal && !whole) return false;
-    if (i > 0 && (s[0] == 'a' || s[0] == 'o' || s[0] == 'e')) return false;
-    return true;
+    if (nasal && !whole) return 0;
+    if (i > 0 && (s[0] == 'a' || s[0] == 'o' || s[0] == 'e')) return kVowelStart;
+    return 1;
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (best[i] >= kInf) continue;
     for (std::size_t len = std::min<std::size_t>(7, n - i); len >= 1; --len) {
       const std::size_t j = i + len;
       const bool whole = i == 0 && j == n;
-      bool ok = legal(i, j, whole);
+      int c = cost(i, j, whole);
       bool erhua = false;
-      if (!ok && j == n && len >= 2 && l[j - 1].letter == 'r' && legal(i, j - 1, false) &&
-          asciiOf(l, i, j - 1) != "er") {
-        ok = erhua = true;
+      if (!c && j == n && len >= 2 && l[j - 1].letter == 'r' && asciiOf(l, i, j - 1) != "er") {
+        c = cost(i, j - 1, false);
+        erhua = c != 0;
       }
-      if (ok && best[i] + 1 < best[j]) {
-        best[j] = best[i] + 1;
+      if (c && best[i] + c < best[j]) {
+        best[j] = best[i] + c;
         from[j] = {i, erhua};
       }
     }

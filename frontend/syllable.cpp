@@ -285,7 +285,7 @@ namespace {
 std::size_t toneMarkPosition(const std::string& s) {
   std::size_t a = s.find('a');
   if (a != std::string::npos) return a;
-  std::size_t e = s.find('e');
+  std::size_t e = s.find_first_of("eE");
   if (e != std::string::npos) return e;
   std::size_t ou = s.find("ou");
   if (ou != std::string::npos) return ou;
@@ -304,6 +304,8 @@ std::string toNumbered(const Syllable& syl, bool uAsV) {
   if (syl.erhua) s += 'r';
   return s;
 }
+
+std::ostream& operator<<(std::ostream& out, const Syllable& syl) { return out << toNumbered(syl); }
 
 std::string toMarked(const Syllable& syl) {
   std::string ascii = spell(syl.initial, syl.final, true);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <ostream>
 #include <span>
 #include <string>
 #include <string_view>
@@ -99,6 +100,7 @@ struct Syllable {
   bool erhua = false;     // r-coloured final (儿化): huār
   friend bool operator==(const Syllable&, const Syllable&) = default;
 };
+std::ostream& operator<<(std::ostream& out, const Syllable& syllable);  // "zhong1"
 
 // True when initial + final is a syllable of Standard Mandarin.
 bool isLegal(Initial initial, Final final);

@@ -253,7 +253,8 @@ std::vector<Token> tokenize(const std::vector<Char>& chars) {
       out.push_back(std::move(t));
     } else if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) {
       // a label such as "xmin =" or "intervals: size ="
-      while (i < chars.size() && chars[i].cp != '=' && chars[i].cp != '\n' && chars[i].cp != '"') ++i;
+      while (i < chars.size() && chars[i].cp != '=' && chars[i].cp != '\n' && chars[i].cp != '"' && chars[i].cp != '<')
+        ++i;
       if (i < chars.size() && chars[i].cp == '=') ++i;
     } else {
       ++i;
@@ -524,6 +525,11 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
       }
       clock = iv.endMs;
     }
+    const int end = phones->intervals.empty() ? clock : phones->intervals.back().endMs;
+    if (end > clock) {
+      track.phones.push_back({clock, end, Phone::Silence, PhoneRole::Pause, -1});
+      track.syllables.back().pauseAfterMs = end - clock;
+    }
     return track;
   }
 
@@ -538,6 +544,17 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
   };
   std::vector<std::vector<Unit>> runs(1);  // speech runs between silences
   std::vector<std::pair<int, int>> silences;
+  // The tier is pinyin-style when some label is a pinyin initial or final but no IPA phone
+  // ("zh", "ao3"); then "n" and "i3" are read as pinyin too.
+  auto isIpaLabel = [](const std::string& l) { return mfaLabels().count(l) > 0 || phoneFromIpa(l) != Phone::Count; };
+  bool pinyinStyle = false;
+  for (const auto& iv : phones->intervals) {
+    std::string label = iv.label;
+    stripTone(label);
+    if (isIpaLabel(label)) continue;
+    for (int k = 1; k < kInitialCount; ++k) pinyinStyle |= initialName(static_cast<Initial>(k)) == label;
+    pinyinStyle |= decomposeSpelling(label).has_value();
+  }
   for (const auto& iv : phones->intervals) {
     std::string label = iv.label;
     const int tone = stripTone(label);
@@ -549,10 +566,13 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
       continue;
     }
     std::vector<Phone> seq;
-    if (mfa != mfaLabels().end())
+    if (pinyinStyle) {
+      // read below as an initial or a final
+    } else if (mfa != mfaLabels().end()) {
       seq = mfa->second;
-    else if (Phone p = phoneFromIpa(label); p != Phone::Count)
+    } else if (Phone p = phoneFromIpa(label); p != Phone::Count) {
       seq = {p};
+    }
     if (seq.empty()) {
       // pinyin-style: an initial, or a final with its tone
       std::string withV = label;

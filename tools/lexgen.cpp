@@ -240,7 +240,9 @@ int main(int argc, char** argv) {
       }
       std::vector<PackedReading> reading;
       for (std::size_t i = 0; i < cps.size(); ++i) {
-        auto base = lookupSpelling(syllables[i]);
+        std::string spelling = syllables[i];
+        if (auto u = spelling.find("ü"); u != std::string::npos) spelling.replace(u, std::string("ü").size(), "v");
+        auto base = lookupSpelling(spelling);
         if (!base) break;
         bool particle = curated.particles.count(std::u32string(1, cps[i])) > 0 && cps.size() == 1;
         auto r = toneFor(chars, cps[i], baseIndex(base->initial, base->final), particle);
@@ -282,6 +284,61 @@ int main(int argc, char** argv) {
     frequency[key] = std::max(frequency[key], 1.0);
   }
 
+  // Essay words that luna lacks (桌子, 女儿, 慢慢): read by segmenting them over the words we
+  // have, so that a compound inherits its parts' readings (在银行 from 银行) rather than the
+  // per-character defaults. Curated words take part with their own readings.
+  std::size_t essayWords = 0;
+  {
+    std::unordered_map<std::u32string, std::pair<std::vector<PackedReading>, double>> known;
+    for (auto& [word, options] : readings) {
+      auto best = std::max_element(options.begin(), options.end(),
+                                   [](const auto& a, const auto& b) { return a.second < b.second; });
+      known[toU32(word)] = {best->first, std::max(frequency[word], 1.0)};
+    }
+    for (const auto& [word, r] : curated.words) known[toU32(word)] = {r, 2000.0};
+    double total = 0;
+    for (const auto& [w, rf] : known) total += rf.second;
+    std::map<std::string, double> essaySimplified;
+    for (const auto& [trad, freq] : essay) {
+      std::u32string cps = toU32(trad);
+      if (cps.size() < 2 || cps.size() > 8 || !std::all_of(cps.begin(), cps.end(), isHan)) continue;
+      icu::UnicodeString u = icu::UnicodeString::fromUTF8(trad);
+      toSimplified->transliterate(u);
+      std::string simp;
+      u.toUTF8String(simp);
+      essaySimplified[simp] += freq;
+    }
+    for (const auto& [simp, freq] : essaySimplified) {
+      if (readings.count(simp) || curated.words.count(simp)) continue;
+      std::u32string cps = toU32(simp);
+      const std::size_t n = cps.size();
+      std::vector<double> best(n + 1, -1e300);
+      std::vector<std::size_t> from(n + 1, 0);
+      best[0] = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t len = 1; len <= n - i && len < n; ++len) {
+          auto it = known.find(cps.substr(i, len));
+          if (it == known.end() || it->second.first.size() != len) continue;
+          double score = best[i] + std::log(it->second.second / total);
+          if (score > best[i + len]) best[i + len] = score, from[i + len] = i;
+        }
+      if (best[n] <= -1e299) continue;
+      std::vector<PackedReading> r;
+      for (std::size_t j = n; j > 0; j = from[j]) {
+        const auto& part = known[cps.substr(from[j], j - from[j])].first;
+        r.insert(r.begin(), part.begin(), part.end());
+      }
+      // These are phrases: a final 得 / 着 / 地 is the particle (跑得, 看着, 慢慢地).
+      if (cps.back() == U'得' || cps.back() == U'地')
+        r.back() = packReading(Syllable{Initial::D, Final::E, 5, false});
+      else if (cps.back() == U'着')
+        r.back() = packReading(Syllable{Initial::ZH, Final::E, 5, false});
+      readings[simp][r] = freq;
+      frequency[simp] = freq;
+      ++essayWords;
+    }
+  }
+
   std::vector<std::pair<std::string, std::vector<PackedReading>>> words;
   std::vector<std::uint32_t> freqs;
   auto push = [&](const std::string& w, std::vector<PackedReading> r, double f) {
@@ -305,6 +362,10 @@ int main(int argc, char** argv) {
       for (std::size_t at = cps.find(inner); at != std::u32string::npos; at = cps.find(inner, at + 1))
         std::copy(innerReading.begin(), innerReading.end(), r.begin() + static_cast<std::ptrdiff_t>(at));
     }
+    // Reduplicated adverbs: 慢慢地, 高高兴兴地 end in the particle de5.
+    if (cps.size() >= 3 && cps.back() == U'地' && cps[0] == cps[1]) {
+      r.back() = packReading(Syllable{Initial::D, Final::E, 5, false});
+    }
     if (cps.size() > 1 && curated.neutralSuffixes.count(std::u32string(1, cps.back())) &&
         !curated.neutralSuffixExceptions.count(word)) {
       r.back() = static_cast<PackedReading>((r.back() & ~0xE) | (5 << 1));
@@ -326,6 +387,6 @@ int main(int argc, char** argv) {
   }
   if (std::rename(tmp.c_str(), argv[6]) != 0) die(std::string("cannot rename to ") + argv[6]);
   std::cerr << "lexgen: " << freqs.size() << " entries (" << lunaEntries << " luna lines, " << skipped << " skipped, "
-            << curated.words.size() << " curated, " << neutralised << " neutral suffixes, " << traditional.size()
-            << " traditional-only characters)\n";
+            << essayWords << " from essay, " << curated.words.size() << " curated, " << neutralised
+            << " neutral suffixes, " << traditional.size() << " traditional-only characters)\n";
 }

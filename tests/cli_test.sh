@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# End-to-end runs of the kouxing executable: outputs, exit codes, messages, whole-or-nothing files.
+# usage: cli_test.sh PATH/TO/kouxing SOURCE/tests
+set -u
+kx=$1
+here=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+check() {  # check NAME CONDITION-RESULT
+  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
+}
+expect_exit() {  # expect_exit NAME CODE STDERR-PATTERN -- command…
+  local name=$1 code=$2 pattern=$3
+  shift 4
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  if [ "$rc" != "$code" ]; then echo "FAIL: $name: exit $rc, wanted $code"; cat "$tmp/err"; fail=$((fail + 1)); return; fi
+  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
+    echo "FAIL: $name: stderr lacks '$pattern':"; cat "$tmp/err"; fail=$((fail + 1)); return
+  fi
+  pass=$((pass + 1))
+}
+
+# The main job's golden output.
+"$kx" phones 中国科大 >"$tmp/zgkd.tsv"
+diff -u "$here/golden/zhongguokeda.tsv" "$tmp/zgkd.tsv"
+check "phones 中国科大 matches tests/golden/zhongguokeda.tsv" $?
+cut -f4,5 "$tmp/zgkd.tsv" | tail -n +2 | uniq | tr '\t\n' '  ' | grep -q "zh ong g uo k e d a"
+check "initials and finals zh ong g uo k e d a" $?
+
+# Same input, same bytes.
+"$kx" phones --format json 我们在银行门口等了一会儿 >"$tmp/a.json"
+"$kx" phones --format json 我们在银行门口等了一会儿 >"$tmp/b.json"
+cmp -s "$tmp/a.json" "$tmp/b.json"
+check "deterministic json" $?
+
+# stdin, pinyin, tones
+[ "$(printf '你好\n中国\n' | "$kx" pinyin -)" = "$(printf 'ni3 hao3\nzhong1 guo2')" ]
+check "pinyin from stdin, one line per line" $?
+[ "$(printf '你好\n\n中国\n' | "$kx" pinyin -)" = "$(printf 'ni3 hao3\n\nzhong1 guo2')" ]
+check "empty lines stay" $?
+[ "$("$kx" pinyin --tones surface 你好)" = "ni2 hao3" ]
+check "--tones surface" $?
+[ "$("$kx" pinyin --tones citation 一个)" = "yi1 ge4" ]
+check "--tones citation" $?
+
+# Formats round-trip through the CLI.
+"$kx" phones --format textgrid 银行行长 -o "$tmp/x.TextGrid"
+"$kx" phones --textgrid "$tmp/x.TextGrid" >"$tmp/from-grid.tsv"
+"$kx" phones 银行行长 >"$tmp/direct.tsv"
+cmp -s "$tmp/from-grid.tsv" "$tmp/direct.tsv"
+check "textgrid round trip" $?
+"$kx" phones --format syllables 银行行长 | "$kx" phones --syllables - >"$tmp/from-table.tsv"
+cmp -s "$tmp/from-table.tsv" "$tmp/direct.tsv"
+check "syllable table round trip" $?
+"$kx" phones --rate 2 中国科大 | tail -1 | awk -F'\t' '{exit !($2 > 1900 && $2 < 2100)}'
+check "--rate 2 gives about 2 s for four syllables" $?
+
+# Help and version for every subcommand.
+for sub in phones pinyin; do "$kx" "$sub" --help | grep -q "usage: kouxing $sub"; check "$sub --help" $?; done
+"$kx" --version | grep -q '^kouxing '; check "--version" $?
+
+# Bad input: exit 2, a message with the place, and no output file left behind.
+expect_exit "invalid UTF-8" 2 "<text>:1:3: invalid UTF-8" -- "$kx" phones "$(printf 'ab\xff')"
+expect_exit "illegal syllable" 2 "<text>:1:8: unknown syllable 'ja'" -- "$kx" phones "zhong1 ja3"
+expect_exit "empty input" 2 "nothing to say" -- "$kx" phones ""
+printf '' >"$tmp/empty"
+expect_exit "empty stdin" 2 "nothing to say" -- sh -c "\"$kx\" phones - < \"$tmp/empty\""
+expect_exit "only symbols" 2 "nothing to say" -- "$kx" phones "★★"
+expect_exit "unknown option" 2 "unknown option" -- "$kx" phones --speed 3 中国
+expect_exit "bad rate" 2 "--rate" -- "$kx" phones --rate fast 中国
+expect_exit "bad format" 2 "--format" -- "$kx" phones --format xml 中国
+expect_exit "unknown command" 2 "unknown command" -- "$kx" frobnicate
+printf 'zhong1 200 0\nguo2 abc 0\n' >"$tmp/bad.tsv"
+expect_exit "bad syllable table" 2 "bad.tsv:2:6:" -- "$kx" phones --syllables "$tmp/bad.tsv" -o "$tmp/never.tsv"
+[ ! -e "$tmp/never.tsv" ] && [ -z "$(ls "$tmp" | grep -F never)" ]
+check "no half-written output" $?
+printf 'File type = "ooTextFile"\nObject class = "TextGrid"\n0\n1\n<exists>\n1\n"IntervalTier"\n"phones"\n0\n1\n1\n0\n1\n"qqq"\n' >"$tmp/bad.TextGrid"
+expect_exit "bad TextGrid label" 2 "bad.TextGrid:12:1: unknown phone label 'qqq'" -- "$kx" phones --textgrid "$tmp/bad.TextGrid"
+head -c 3000 /dev/urandom >"$tmp/noise.TextGrid"
+expect_exit "noise as TextGrid" 2 "noise.TextGrid" -- "$kx" phones --textgrid "$tmp/noise.TextGrid"
+expect_exit "missing file" 2 "cannot open" -- "$kx" phones --syllables "$tmp/nope"
+printf 'source: x\n' >"$tmp/d.yaml"
+expect_exit "bad duration table" 2 "d.yaml:" -- "$kx" phones --durations "$tmp/d.yaml" 中国
+expect_exit "emoji warns" 0 "warning: skipped '😀'" -- "$kx" phones "😀中国"
+
+# A megabyte of text: no crash, a full track.
+yes '我们在银行门口等了一会儿，然后一起去长城。' | head -c 1000000 >"$tmp/big.txt"
+"$kx" phones - <"$tmp/big.txt" >"$tmp/big.tsv" 2>"$tmp/big.err"
+rc=$?
+[ $rc = 0 ] && [ "$(wc -l <"$tmp/big.tsv")" -gt 500000 ]
+check "1 MB of text" $?
+
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]

@@ -1,0 +1,149 @@
+// Han → pinyin: polyphones in context, neutral tones, erhua, normalisation, numbers, sandhi.
+#include <gtest/gtest.h>
+
+#include "frontend/errors.h"
+#include "test_data.h"
+
+using kouxing::frontend::ToneKind;
+using kouxing::test::frontend;
+using kouxing::test::pinyin;
+
+TEST(Han, TheMustShowSentence) { EXPECT_EQ(pinyin("中国科大"), "zhong1 guo2 ke1 da4"); }
+
+// The polyphones the issue names, each in context (written tones).
+TEST(Han, PolyphonesInContext) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"银行", "yin2 hang2"},
+      {"行走", "xing2 zou3"},
+      {"行长", "hang2 zhang3"},
+      {"银行行长在行走", "yin2 hang2 hang2 zhang3 zai4 xing2 zou3"},
+      {"重庆", "chong2 qing4"},
+      {"重要", "zhong4 yao4"},
+      {"音乐", "yin1 yue4"},
+      {"快乐", "kuai4 le4"},
+      {"还书", "huan2 shu1"},
+      {"还是", "hai2 shi4"},
+      {"我去图书馆还书", "wo3 qu4 tu2 shu1 guan3 huan2 shu1"},
+      {"睡觉", "shui4 jiao4"},
+      {"觉得", "jue2 de5"},
+      {"长大", "zhang3 da4"},
+      {"长城", "chang2 cheng2"},
+      {"一会儿", "yi2 hui4r"},
+      {"地方", "di4 fang5"},
+      {"的确", "di2 que4"},
+      {"目的", "mu4 di4"},
+      {"为了", "wei4 le5"},
+      {"因为", "yin1 wei4"},
+      {"和平", "he2 ping2"},
+      {"暖和", "nuan3 huo5"},
+      {"便宜", "pian2 yi5"},
+      {"方便", "fang1 bian4"},
+      {"朝阳", "zhao1 yang2"},
+      {"朝代", "chao2 dai4"},
+      {"了解", "liao3 jie3"},
+      {"好了", "hao3 le5"},
+      {"参差", "cen1 ci1"},
+      {"什么", "shen2 me5"},
+      {"这个地方的确是目的地", "zhe4 ge4 di4 fang5 di2 que4 shi4 mu4 di4 di4"},
+      {"他长大了想去长城", "ta1 zhang3 da4 le5 xiang3 qu4 chang2 cheng2"},
+  };
+  for (auto [text, expected] : cases) EXPECT_EQ(pinyin(text), expected) << text;
+}
+
+TEST(Han, NeutralTonesAndParticles) {
+  EXPECT_EQ(pinyin("朋友"), "peng2 you5");
+  EXPECT_EQ(pinyin("东西"), "dong1 xi5");
+  EXPECT_EQ(pinyin("时候"), "shi2 hou5");
+  EXPECT_EQ(pinyin("我们的桌子"), "wo3 men5 de5 zhuo1 zi5");
+  EXPECT_EQ(pinyin("电子"), "dian4 zi3");  // not a suffix: listed exception
+  EXPECT_EQ(pinyin("他跑得很快"), "ta1 pao3 de5 hen3 kuai4");
+  EXPECT_EQ(pinyin("慢慢地走"), "man4 man4 de5 zou3");
+  EXPECT_EQ(pinyin("看着我"), "kan4 zhe5 wo3");
+}
+
+TEST(Han, Erhua) {
+  EXPECT_EQ(pinyin("玩儿"), "wan2r");
+  EXPECT_EQ(pinyin("一点儿"), "yi4 dian3r");
+  EXPECT_EQ(pinyin("女儿"), "nv3 er2");  // a real syllable, not erhua
+  auto u = frontend().analyse("哪儿");
+  ASSERT_EQ(u.syllables.size(), 1u);
+  EXPECT_TRUE(u.syllables[0].syllable.erhua);
+  EXPECT_EQ(u.syllables[0].text, "哪儿");
+}
+
+TEST(Han, TraditionalAndFullWidthAreNormalised) {
+  EXPECT_EQ(pinyin("銀行"), "yin2 hang2");
+  EXPECT_EQ(pinyin("中國科學技術大學"), "zhong1 guo2 ke1 xue2 ji4 shu4 da4 xue2");
+  EXPECT_EQ(pinyin("ｚｈｏｎｇ１ｇｕｏ２"), "zhong1 guo2");
+  EXPECT_EQ(pinyin("你好，世界！"), "ni3 hao3, shi4 jie4.");
+}
+
+TEST(Han, NumbersThroughIcuSpellOut) {
+  EXPECT_EQ(pinyin("2008年"), "er4 ling2 ling2 ba1 nian2");
+  EXPECT_EQ(pinyin("2008"), "liang3 qian1 ling2 ba1");
+  EXPECT_EQ(pinyin("3.14"), "san1 dian3 yi1 si4");
+  EXPECT_EQ(pinyin("50%"), "bai3 fen1 zhi1 wu3 shi2");
+  EXPECT_EQ(pinyin("第2名"), "di4 er4 ming2");
+  EXPECT_EQ(pinyin("2个"), "liang3 ge4");
+  EXPECT_EQ(pinyin("110"), "yi4 bai3 yi1 shi2");
+  EXPECT_EQ(pinyin("1,000"), "yi4 qian1");
+}
+
+TEST(Han, SandhiOfYiAndBu) {
+  EXPECT_EQ(pinyin("一个"), "yi2 ge4");
+  EXPECT_EQ(pinyin("一天"), "yi4 tian1");
+  EXPECT_EQ(pinyin("一年"), "yi4 nian2");
+  EXPECT_EQ(pinyin("一起"), "yi4 qi3");
+  EXPECT_EQ(pinyin("第一"), "di4 yi1");
+  EXPECT_EQ(pinyin("十一"), "shi2 yi1");
+  EXPECT_EQ(pinyin("一"), "yi1");
+  EXPECT_EQ(pinyin("看一看"), "kan4 yi5 kan4");
+  EXPECT_EQ(pinyin("不是"), "bu2 shi4");
+  EXPECT_EQ(pinyin("不好"), "bu4 hao3");
+  EXPECT_EQ(pinyin("是不是"), "shi4 bu5 shi4");
+  EXPECT_EQ(pinyin("一个", ToneKind::Citation), "yi1 ge4");
+  EXPECT_EQ(pinyin("不是", ToneKind::Citation), "bu4 shi4");
+}
+
+TEST(Han, ThirdToneSandhiOnTheSurface) {
+  EXPECT_EQ(pinyin("你好", ToneKind::Surface), "ni2 hao3");
+  EXPECT_EQ(pinyin("你好", ToneKind::Written), "ni3 hao3");
+  EXPECT_EQ(pinyin("很好", ToneKind::Surface), "hen2 hao3");
+  EXPECT_EQ(pinyin("展览馆", ToneKind::Surface), "zhan2 lan2 guan3");
+  EXPECT_EQ(pinyin("我想买五把雨伞", ToneKind::Surface), "wo2 xiang3 mai2 wu3 ba2 yu2 san3");
+  EXPECT_EQ(pinyin("ni3 hao3", ToneKind::Surface), "ni2 hao3");
+  // a pause blocks sandhi
+  EXPECT_EQ(pinyin("好，好", ToneKind::Surface), "hao3, hao3");
+  // each syllable keeps its citation tone too
+  auto u = frontend().analyse("你好");
+  EXPECT_EQ(u.syllables[0].syllable.tone, 3);
+  EXPECT_EQ(u.syllables[0].surfaceTone, 2);
+}
+
+TEST(Han, SymbolsAndEmojiAreSkippedWithWarnings) {
+  auto u = frontend().analyse("你😀好★");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, ToneKind::Written), "ni3 hao3");
+  ASSERT_EQ(u.warnings.size(), 2u);
+  EXPECT_EQ(u.warnings[0].column, 2);
+  EXPECT_EQ(u.warnings[1].column, 4);
+}
+
+TEST(Han, InvalidUtf8IsAnErrorWithItsColumn) {
+  try {
+    frontend().analyse("你好\xff世界");
+    FAIL();
+  } catch (const kouxing::InputError& e) {
+    EXPECT_EQ(e.column(), 3);
+  }
+  EXPECT_THROW(frontend().analyse("\xe4\xbd"), kouxing::InputError);      // cut short
+  EXPECT_THROW(frontend().analyse("\xc0\xaf"), kouxing::InputError);      // overlong
+  EXPECT_THROW(frontend().analyse("\xed\xa0\x80"), kouxing::InputError);  // surrogate
+}
+
+TEST(Han, EmptyAndLargeInput) {
+  EXPECT_TRUE(frontend().analyse("").syllables.empty());
+  std::string big;
+  while (big.size() < 1'000'000) big += "我们在银行门口等了一会儿，";
+  auto u = frontend().analyse(big);
+  EXPECT_GT(u.syllables.size(), 250'000u);
+}

@@ -1,0 +1,33 @@
+#include "test_data.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace kouxing::test {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const frontend::Frontend& frontend() {
+  static const frontend::Frontend fe(
+      frontend::Lexicon::fromBytes(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/lexicon.bin")));
+  return fe;
+}
+
+const frontend::DurationModel& durations() {
+  static const frontend::DurationModel m =
+      frontend::parseDurationModel(readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/durations.yaml"));
+  return m;
+}
+
+std::string pinyin(const std::string& text, frontend::ToneKind kind) {
+  return frontend::formatPinyin(frontend().analyse(text).syllables, kind);
+}
+
+}  // namespace kouxing::test
