@@ -106,7 +106,7 @@ words:
   发现: fa1 xian4
   头发: tou2 fa5
   理发: li3 fa4
-  干净: gan1 jing4
+  干净: gan1 jing5
   干部: gan4 bu4
   中国: zhong1 guo2
   中奖: zhong4 jiang3
@@ -145,7 +145,6 @@ words:
   眼睛: yan3 jing5
   耳朵: er3 duo5
   月亮: yue4 liang5
-  太阳: tai4 yang5
   脑袋: nao3 dai5
   窗户: chuang1 hu5
   豆腐: dou4 fu5

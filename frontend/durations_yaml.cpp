@@ -33,13 +33,23 @@ const YAML::Node require(const YAML::Node& map, const char* key) {
 
 }  // namespace
 
+namespace {
+DurationModel parseChecked(std::string_view text);
+}
+
 DurationModel parseDurationModel(std::string_view text) {
-  YAML::Node root;
+  // Any conversion yaml-cpp refuses (a map where a string belongs, a complex key) becomes an
+  // error at its place, like the checks of our own below.
   try {
-    root = YAML::Load(std::string(text));
+    return parseChecked(text);
   } catch (const YAML::Exception& e) {
     throw InputError(e.mark.line + 1, e.mark.column + 1, e.msg);
   }
+}
+
+namespace {
+DurationModel parseChecked(std::string_view text) {
+  YAML::Node root = YAML::Load(std::string(text));
   if (!root.IsMap()) fail(root.Mark(), "a duration table is a map (see docs/formats.md)");
   static const std::set<std::string> kKnown = {
       "source",   "reference_rate",        "phone_ms", "tone_factor", "phrase_final_factor",
@@ -97,5 +107,7 @@ DurationModel parseDurationModel(std::string_view text) {
   }
   return m;
 }
+
+}  // namespace
 
 }  // namespace kouxing::frontend

@@ -155,7 +155,8 @@ Curated readCurated(const std::string& path) {
   return c;
 }
 
-// The best toned reading of `cp` whose toneless base is `base`; neutral readings only for particles.
+// The best toned reading of `cp` whose toneless base is `base`. Particles (allowNeutral) prefer
+// their neutral reading; other characters take a neutral one only when nothing else fits.
 std::optional<PackedReading> toneFor(const std::unordered_map<char32_t, CharReadings>& chars, char32_t cp, int base,
                                      bool allowNeutral) {
   auto it = chars.find(cp);
@@ -166,6 +167,7 @@ std::optional<PackedReading> toneFor(const std::unordered_map<char32_t, CharRead
     if ((r >> 4) != base) continue;
     int tone = (r >> 1) & 7;
     if (tone == 5 && !allowNeutral) continue;
+    if (tone == 5 && allowNeutral) score += 1e12;  // a particle takes its neutral reading when it has one
     if (score > bestScore) best = r, bestScore = score;
   }
   if (!best && !allowNeutral) return toneFor(chars, cp, base, true);
@@ -267,6 +269,17 @@ int main(int argc, char** argv) {
       readings[simp][reading] += std::max(share, 1e-4) * freq;
       if (counted.insert(trad).second) frequency[simp] += freq;
     }
+  }
+
+  // Particles (listed in simplified form; luna's keys are traditional) read neutral.
+  for (const auto& particle : curated.particles) {
+    auto it = chars.find(particle[0]);
+    if (it == chars.end()) continue;
+    for (auto [r, score] : it->second.score)
+      if (((r >> 1) & 7) == 5) {
+        readings[toUtf8(particle[0])] = {{{r}, 1.0}};
+        break;
+      }
   }
 
   // Every character with a Unihan reading gets an entry, so the per-character fallback is complete.

@@ -1,0 +1,7 @@
+# libFuzzer targets, one per parser (KOUXING_FUZZ=ON with clang). Seeds: fuzz/corpus/<target>/.
+foreach(target fuzz_syllable fuzz_analyse fuzz_textgrid fuzz_syllable_table fuzz_durations fuzz_lexicon)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE kouxing_frontend kouxing_warnings)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(${target} kouxing_data)
+endforeach()

@@ -1,0 +1,13 @@
+// Fuzz target: the syllable-table reader.
+#include <cstdint>
+
+#include "frontend/errors.h"
+#include "frontend/track_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    kouxing::frontend::readSyllableTable(std::string_view(reinterpret_cast<const char*>(data), size));
+  } catch (const kouxing::InputError&) {
+  }
+  return 0;
+}
