@@ -26,6 +26,10 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 add_library(kouxing_warnings INTERFACE)
 target_compile_options(kouxing_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${KOUXING_WERROR}>:-Werror>)
+# GCC 12 reports -Wrestrict false positives inside std::string at -O2 and above (GCC PR 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(kouxing_warnings INTERFACE -Wno-restrict)
+endif()
 if(KOUXING_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

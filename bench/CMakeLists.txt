@@ -1,1 +1,6 @@
-
+find_package(benchmark REQUIRED)
+add_executable(frontend_bench frontend_bench.cpp)
+target_link_libraries(frontend_bench PRIVATE kouxing_frontend benchmark::benchmark kouxing_warnings)
+target_compile_definitions(frontend_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}"
+                           KOUXING_EXE="$<TARGET_FILE:kouxing>")
+add_dependencies(frontend_bench kouxing kouxing_data)

@@ -171,17 +171,22 @@ std::string illegalReason(Initial initial, Final final) {
 std::string spell(Initial initial, Final final, bool uAsV) {
   std::string f(kFinalAscii[static_cast<int>(final)]);
   std::string out;
+  // Appending to a std::string built from the prefix (rather than "y" + f) also keeps
+  // GCC 12's -Wrestrict false positive (PR 105329) away.
+  auto prefixed = [&f](std::string_view prefix, std::size_t drop) {
+    std::string s(prefix);
+    s.append(std::string_view(f).substr(drop));
+    return s;
+  };
   if (initial == Initial::None) {
     if (final == Final::EH) return "ê";
     if (isIRow(final)) {
-      if (final == Final::I || final == Final::IN || final == Final::ING)
-        out = "y" + f;
-      else
-        out = "y" + f.substr(1);
+      const bool keepI = final == Final::I || final == Final::IN || final == Final::ING;
+      out = prefixed("y", keepI ? 0 : 1);
     } else if (isURow(final)) {
-      out = final == Final::U ? "wu" : "w" + f.substr(1);
+      out = final == Final::U ? std::string("wu") : prefixed("w", 1);
     } else if (isVRow(final)) {
-      out = "yu" + f.substr(1);
+      out = prefixed("yu", 1);
     } else {
       out = f;
     }
@@ -196,7 +201,8 @@ std::string spell(Initial initial, Final final, bool uAsV) {
   if (isVRow(final) && (initial == Initial::J || initial == Initial::Q || initial == Initial::X)) {
     f[0] = 'u';
   }
-  out = std::string(initialName(initial)) + f;
+  out = initialName(initial);
+  out += f;
   if (!uAsV) {
     std::size_t v = out.find('v');
     if (v != std::string::npos) out.replace(v, 1, "ü");
