@@ -76,10 +76,17 @@ bool isURow(Final f) { return inRow(f, Final::U, Final::UENG); }
 bool isVRow(Final f) { return inRow(f, Final::V, Final::VN); }
 bool isSyllabicNasal(Final f) { return inRow(f, Final::M, Final::NG); }
 
+struct StringHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+
 struct Tables {
   std::vector<SyllableBase> inventory;
   std::array<std::array<std::int16_t, kFinalCount>, kInitialCount> index{};
-  std::unordered_map<std::string, SyllableBase> bySpelling;
+  // Every accepted spelling, alternatives included, so that a lookup is one hash probe
+  // (run-together pinyin probes many substrings that are no syllable at all).
+  std::unordered_map<std::string, SyllableBase, StringHash, std::equal_to<>> bySpelling;
 };
 
 const Tables& tables() {
@@ -103,7 +110,17 @@ const Tables& tables() {
       }
     }
     for (const auto& b : t.inventory) {
-      t.bySpelling.emplace(spell(b.initial, b.final, true), b);
+      const std::string canonical = spell(b.initial, b.final, true);
+      t.bySpelling.emplace(canonical, b);
+      // Alternatives that decomposeSpelling accepts: jv for ju, yv for yu, lue for lüe.
+      std::string alt = canonical;
+      if (const auto u = alt.find('u');
+          u == 1 && (alt[0] == 'j' || alt[0] == 'q' || alt[0] == 'x' || alt[0] == 'y') && isVRow(b.final)) {
+        alt[1] = 'v';
+        t.bySpelling.emplace(alt, b);
+      }
+      if ((b.initial == Initial::L || b.initial == Initial::N) && b.final == Final::VE)
+        t.bySpelling.emplace(std::string(1, alt[0]) + "ue", b);
     }
     return t;
   }();
@@ -277,11 +294,9 @@ std::optional<SyllableBase> decomposeSpelling(std::string_view s) {
 
 std::optional<SyllableBase> lookupSpelling(std::string_view ascii) {
   const auto& t = tables();
-  auto it = t.bySpelling.find(std::string(ascii));
+  auto it = t.bySpelling.find(ascii);
   if (it != t.bySpelling.end()) return it->second;
-  // Accepted alternative spellings: ju/jv, lue/lve, ê as eh/E.
-  auto b = decomposeSpelling(ascii);
-  if (b && isLegal(b->initial, b->final)) return b;
+  if (ascii == "eh" || ascii == "E") return SyllableBase{Initial::None, Final::EH};
   return std::nullopt;
 }
 
