@@ -68,6 +68,15 @@ add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/lexicon.bin
           ${CMAKE_SOURCE_DIR}/assets/lexicon.yaml ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/essay.txt
   COMMENT "Building the pronunciation lexicon"
   VERBATIM)
+# The default head (tools/headprep.cpp) from Debian's assimp-testmodels, converted by assimp.
+set(HUMAN_ZAE /usr/share/assimp/models/Collada/human.zae CACHE FILEPATH "The MakeHuman test model")
+add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.glb
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/data ${KOUXING_DATA_DIR}
+  COMMAND assimp export ${HUMAN_ZAE} ${CMAKE_BINARY_DIR}/data/human.glb -fglb2
+  COMMAND headprep ${CMAKE_BINARY_DIR}/data/human.glb ${KOUXING_DATA_DIR}/head.glb
+  DEPENDS headprep ${HUMAN_ZAE}
+  COMMENT "Preparing the default head"
+  VERBATIM)
 file(GLOB KOUXING_ASSET_TABLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/assets/*.yaml)
 set(copied_tables)
 foreach(table ${KOUXING_ASSET_TABLES})
@@ -77,7 +86,7 @@ foreach(table ${KOUXING_ASSET_TABLES})
     DEPENDS ${table})
   list(APPEND copied_tables ${KOUXING_DATA_DIR}/${name})
 endforeach()
-add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${copied_tables})
+add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb ${copied_tables})
 
 if(KOUXING_BUILD_TESTS)
   enable_testing()

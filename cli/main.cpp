@@ -16,6 +16,11 @@
 #include "frontend/errors.h"
 #include "frontend/track_io.h"
 #include "frontend/utterance.h"
+#include "muscle/controls.h"
+#include "render/gl_context.h"
+#include "render/gltf_io.h"
+#include "render/png.h"
+#include "render/renderer.h"
 
 namespace fs = std::filesystem;
 using namespace kouxing;
@@ -40,6 +45,7 @@ const char* kMainHelp =
     "Mandarin text to a speaking head. Commands:\n"
     "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
+    "  pose [C=V …]    render the head in one pose to a PNG\n"
     "\n"
     "  kouxing COMMAND --help   options of one command\n"
     "  kouxing --version\n";
@@ -68,6 +74,17 @@ const char* kPinyinHelp =
     "  --tones citation  every syllable in its dictionary tone\n"
     "  --tones surface   as spoken: also third-tone sandhi\n"
     "  -o FILE           write to FILE instead of standard output\n";
+
+const char* kPoseHelp =
+    "usage: kouxing pose [CONTROL=VALUE …] -o FILE.png [--view front|side|both|three-quarter]\n"
+    "                    [--size WxH] [--head HEAD.glb]\n"
+    "\n"
+    "Renders the head headless (EGL; Mesa's llvmpipe without a GPU) to a PNG. CONTROL names\n"
+    "come from the Controls schema (jaw_open, lip_close, …); for now only the rest pose can be\n"
+    "drawn: the muscle core that moves the face is the next issue.\n"
+    "  --view V    front (default), side, three-quarter, or both (front and side side by side)\n"
+    "  --size WxH  image size of one view (default 640x480)\n"
+    "  --head F    a head in glTF binary instead of the default assets/head.glb\n";
 
 struct Args {
   std::vector<std::string> positional;
@@ -279,6 +296,59 @@ int cmdPinyin(const Args& a) {
   return 0;
 }
 
+int cmdPose(const Args& a) {
+  if (a.help) return std::cout << kPoseHelp, 0;
+  auto out = option(a, "-o");
+  if (!out) throw UsageError("pose needs -o FILE.png");
+  render::RenderOptions options;
+  if (auto size = option(a, "--size")) {
+    auto parsed = render::parseImageSize(*size);
+    if (!parsed) throw UsageError("--size must be WxH with both between 16 and 8192, e.g. 640x480");
+    options.size = *parsed;
+  }
+  const std::string view = option(a, "--view").value_or("front");
+  if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
+    throw UsageError("--view must be front, side, both or three-quarter");
+  muscle::Controls controls{};
+  for (const auto& assignment : a.positional) {
+    const auto eq = assignment.find('=');
+    const auto control = muscle::controlFromName(assignment.substr(0, eq));
+    if (eq == std::string::npos || !control)
+      throw UsageError("'" + assignment + "' is not CONTROL=VALUE with a control of the schema (e.g. jaw_open=0.4)");
+    char* end = nullptr;
+    const std::string value = assignment.substr(eq + 1);
+    const float v = std::strtof(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size())
+      throw UsageError("'" + assignment + "': the value must be a number");
+    controls[static_cast<int>(*control)] = v;
+  }
+  if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
+  for (float v : controls)
+    if (v != 0.0f) throw BadInput("pose: only the rest pose can be drawn until the muscle core exists (issue 4)");
+  const std::string headPath = option(a, "--head").value_or((dataDir() / "head.glb").string());
+  muscle::Head head;
+  try {
+    head = render::readHeadGlb(readPath(headPath));
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const BadInput*>(&e)) throw;
+    throw BadInput(headPath + ": " + e.what());
+  }
+  render::EglHeadlessContext context;
+  render::Renderer renderer(head);
+  render::Image image;
+  if (view == "both") {
+    options.view = render::View::Front;
+    render::Image front = renderer.draw(options);
+    options.view = render::View::Side;
+    image = render::sideBySide(front, renderer.draw(options));
+  } else {
+    options.view = render::viewFromName(view);
+    image = renderer.draw(options);
+  }
+  emit(out, render::encodePng(image));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -295,6 +365,7 @@ int main(int argc, char** argv) {
       return cmdPhones(
           parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
     if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
+    if (cmd == "pose") return cmdPose(parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head"}));
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
     std::cerr << "kouxing: " << e.what() << "\n(kouxing --help lists the commands)\n";

@@ -1,0 +1,34 @@
+// Triangle meshes of the head, as plain values. Positions in metres (glTF space: +Y up, the
+// face toward +Z); indices are triangles, three per face.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+namespace kouxing::muscle {
+
+struct Mesh {
+  std::string name;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  // one per position; may be empty until computed
+  std::vector<std::uint32_t> indices;
+  std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+// The parts of a head. Skin is required; the others may be empty.
+struct Head {
+  Mesh skin, eyes, upperTeeth, lowerTeeth, tongue;
+};
+
+// Area-weighted vertex normals.
+void computeNormals(Mesh& mesh);
+
+// Edges used by exactly one triangle, as vertex pairs; a closed mesh has none.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> boundaryEdges(const Mesh& mesh);
+
+// Joins vertices that share a position exactly (glTF exporters split them at UV seams).
+Mesh weldByPosition(const Mesh& mesh);
+
+}  // namespace kouxing::muscle

@@ -1,0 +1,15 @@
+// PNG encoding and decoding (libpng), in memory.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "render/renderer.h"
+
+namespace kouxing::render {
+
+std::string encodePng(const Image& image);
+// Throws std::runtime_error for data that is not a PNG.
+Image decodePng(std::string_view bytes);
+
+}  // namespace kouxing::render

@@ -1,0 +1,98 @@
+// headprep: makes kouxing's default head from the MakeHuman export that Debian ships.
+//
+//   headprep HUMAN.glb HEAD.glb
+//
+// HUMAN.glb is /usr/share/assimp/models/Collada/human.zae (package assimp-testmodels; MakeHuman
+// releases its output under CC0, Debian lists the test models under BSD-3) converted by
+// `assimp export … -fglb2`. The body is cut above the neck (y > 1.444 m keeps the head and a
+// short neck: ../shared/design/FACTS.md), its UV-seam duplicates welded, and head and eyes are
+// moved so that the origin is the centre of the head's bounding box (metres, +Y up, face +Z).
+#include <algorithm>
+#include <fstream>
+#include <glm/common.hpp>
+#include <iostream>
+#include <sstream>
+
+#include "muscle/mesh.h"
+#include "render/gltf_io.h"
+
+using kouxing::muscle::Head;
+using kouxing::muscle::Mesh;
+
+namespace {
+
+constexpr float kNeckCutY = 1.444f;
+
+[[noreturn]] void die(const std::string& msg) {
+  std::cerr << "headprep: " << msg << "\n";
+  std::exit(2);
+}
+
+// Keeps the triangles whose three corners satisfy `keep`, and only the vertices they use.
+template <typename Keep>
+Mesh cropTriangles(const Mesh& in, Keep keep) {
+  Mesh out;
+  out.name = in.name;
+  std::vector<std::int64_t> remap(in.positions.size(), -1);
+  for (std::size_t t = 0; t + 2 < in.indices.size(); t += 3) {
+    const auto a = in.indices[t], b = in.indices[t + 1], c = in.indices[t + 2];
+    if (!keep(in.positions[a]) || !keep(in.positions[b]) || !keep(in.positions[c])) continue;
+    for (auto v : {a, b, c}) {
+      if (remap[v] < 0) {
+        remap[v] = static_cast<std::int64_t>(out.positions.size());
+        out.positions.push_back(in.positions[v]);
+      }
+      out.indices.push_back(static_cast<std::uint32_t>(remap[v]));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) die("usage: headprep HUMAN.glb HEAD.glb");
+  std::ifstream in(argv[1], std::ios::binary);
+  if (!in) die(std::string("cannot read ") + argv[1]);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  std::vector<Mesh> meshes;
+  try {
+    meshes = kouxing::render::readGlbMeshes(bytes.str());
+  } catch (const std::exception& e) {
+    die(std::string(argv[1]) + ": " + e.what());
+  }
+  const Mesh* body = nullptr;
+  const Mesh* eyes = nullptr;
+  for (const auto& m : meshes) {
+    if (m.name.find("eye") != std::string::npos)
+      eyes = &m;
+    else if (!body)
+      body = &m;
+  }
+  if (!body) die("no body mesh in the file");
+
+  Head head;
+  head.skin = cropTriangles(kouxing::muscle::weldByPosition(*body), [](const glm::vec3& p) { return p.y > kNeckCutY; });
+  head.skin.name = "skin";
+  if (eyes) {
+    head.eyes = kouxing::muscle::weldByPosition(*eyes);
+    head.eyes.name = "eyes";
+  }
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const auto& p : head.skin.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  glm::vec3 centre = (lo + hi) * 0.5f;
+  centre.x = 0;  // the model is built symmetric about x = 0
+  for (Mesh* m : {&head.skin, &head.eyes})
+    for (auto& p : m->positions) p -= centre;
+  kouxing::muscle::computeNormals(head.skin);
+  if (!head.eyes.positions.empty()) kouxing::muscle::computeNormals(head.eyes);
+
+  const std::string out = kouxing::render::writeHeadGlb(head);
+  const std::string tmp = std::string(argv[2]) + ".tmp";
+  std::ofstream(tmp, std::ios::binary) << out;
+  if (std::rename(tmp.c_str(), argv[2]) != 0) die(std::string("cannot write ") + argv[2]);
+  std::cerr << "headprep: skin " << head.skin.positions.size() << " vertices, " << head.skin.triangleCount()
+            << " triangles; eyes " << head.eyes.positions.size() << " vertices; "
+            << kouxing::muscle::boundaryEdges(head.skin).size() << " boundary edges (the neck cut)\n";
+}
