@@ -4,3 +4,8 @@ target_link_libraries(frontend_bench PRIVATE kouxing_frontend benchmark::benchma
 target_compile_definitions(frontend_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}"
                            KOUXING_EXE="$<TARGET_FILE:kouxing>")
 add_dependencies(frontend_bench kouxing kouxing_data)
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE kouxing_render benchmark::benchmark kouxing_warnings)
+target_compile_definitions(render_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}")
+add_dependencies(render_bench kouxing_data)

@@ -37,7 +37,9 @@ EglHeadlessContext::~EglHeadlessContext() {
   if (state_->display != EGL_NO_DISPLAY) {
     eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (state_->context != EGL_NO_CONTEXT) eglDestroyContext(state_->display, state_->context);
-    eglTerminate(state_->display);
+    // No eglTerminate: the display is shared by the whole process (EGL returns the same one
+    // to the next context), and terminating it unloads Mesa's driver, whose leftover
+    // allocations LeakSanitizer would then report as leaks it cannot even name.
   }
 }
 

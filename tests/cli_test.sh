@@ -86,6 +86,23 @@ printf 'source: x\n' >"$tmp/d.yaml"
 expect_exit "bad duration table" 2 "d.yaml:" -- "$kx" phones --durations "$tmp/d.yaml" 中国
 expect_exit "emoji warns" 0 "warning: skipped '😀'" -- "$kx" phones "😀中国"
 
+# Rendering the rest pose headless.
+"$kx" pose -o "$tmp/rest.png" --size 160x120
+[ "$(head -c 4 "$tmp/rest.png" | od -An -c | tr -d ' ')" = "211PNG" ]
+check "pose writes a PNG" $?
+"$kx" pose --view both --size 100x100 -o "$tmp/both.png"
+check "pose --view both" $?
+"$kx" pose --help | grep -q "usage: kouxing pose"; check "pose --help" $?
+expect_exit "pose without -o" 2 "needs -o" -- "$kx" pose
+expect_exit "pose unknown control" 2 "not CONTROL=VALUE" -- "$kx" pose jaw_opne=1 -o "$tmp/x.png"
+expect_exit "pose bad size" 2 "--size" -- "$kx" pose --size 5x5 -o "$tmp/x.png"
+expect_exit "pose bad view" 2 "--view" -- "$kx" pose --view top -o "$tmp/x.png"
+expect_exit "pose moves nothing yet" 2 "rest pose" -- "$kx" pose jaw_open=0.4 -o "$tmp/x.png"
+printf 'glTF-not-really' >"$tmp/bad.glb"
+expect_exit "pose with a broken head" 2 "bad.glb: readGlbMeshes" -- "$kx" pose --head "$tmp/bad.glb" -o "$tmp/x.png"
+[ ! -e "$tmp/x.png" ]
+check "no image written on failure" $?
+
 # A megabyte of text: no crash, a full track.
 yes '我们在银行门口等了一会儿，然后一起去长城。' | head -c 1000000 >"$tmp/big.txt"
 "$kx" phones - <"$tmp/big.txt" >"$tmp/big.tsv" 2>"$tmp/big.err"
