@@ -5,9 +5,11 @@
 #include <cmath>
 #include <fstream>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <map>
 #include <set>
 
+#include "muscle/landmarks.h"
 #include "muscle/mesh.h"
 #include "render/gl_context.h"
 #include "render/gltf_io.h"
@@ -120,4 +122,65 @@ TEST(RenderLlvmpipe, FaceFillsTheFrameAndDiffersFromBackground) {
   for (std::size_t i = 0; i < image.rgba.size(); i += 4) face += image.rgba[i] > 120;  // skin is bright red-ish
   EXPECT_GT(face, 200u * 150u / 6);
   EXPECT_LT(face, 200u * 150u * 3 / 4);
+}
+
+// ---- mouth landmarks found from the geometry ---------------------------------------------
+
+namespace {
+const muscle::MouthLandmarks& landmarks() {
+  static const muscle::MouthLandmarks m = muscle::findMouthLandmarks(head().skin);
+  return m;
+}
+glm::vec3 at(std::uint32_t v) { return head().skin.positions[v]; }
+}  // namespace
+
+TEST(MouthLandmarks, CornersMirrorWithinOneMillimetre) {
+  const glm::vec3 left = at(landmarks().p0LeftCorner), right = at(landmarks().p4RightCorner);
+  EXPECT_GT(left.x, 0.0f);  // P0 is the face's own left, toward +x
+  EXPECT_NEAR(left.x, -right.x, 0.001f);
+  EXPECT_NEAR(left.y, right.y, 0.001f);
+  EXPECT_NEAR(left.z, right.z, 0.001f);
+  EXPECT_NEAR(at(landmarks().p1UpperLipTop).x, 0.0f, 0.001f);
+  EXPECT_NEAR(at(landmarks().p2LowerLipBottom).x, 0.0f, 0.001f);
+  EXPECT_NEAR(landmarks().p3Centre.x, 0.0f, 0.001f);
+}
+
+TEST(MouthLandmarks, ExpectedOrder) {
+  const auto& m = landmarks();
+  const float width = glm::distance(at(m.p0LeftCorner), at(m.p4RightCorner));
+  const float height = glm::distance(at(m.p1UpperLipTop), at(m.p2LowerLipBottom));
+  EXPECT_GT(width, height);  // corners wider than the lip heights
+  EXPECT_GT(width, 0.035f);  // an adult mouth: 4–6 cm
+  EXPECT_LT(width, 0.065f);
+  EXPECT_GT(at(m.p1UpperLipTop).y, m.p3Centre.y);     // P1 above P3 …
+  EXPECT_GT(m.p3Centre.y, at(m.p2LowerLipBottom).y);  // … above P2
+  EXPECT_GT(m.p3Centre.y, at(m.p2LowerLipBottom).y + 0.004f);
+}
+
+// The lips are separate: the upper and lower inner contours share only the corners.
+TEST(MouthLandmarks, InnerContoursDistinctExceptAtTheCorners) {
+  const auto& m = landmarks();
+  std::set<std::uint32_t> upper(m.upperInner.begin() + 1, m.upperInner.end() - 1);
+  for (std::size_t i = 1; i + 1 < m.lowerInner.size(); ++i) EXPECT_EQ(upper.count(m.lowerInner[i]), 0u);
+  EXPECT_EQ(m.upperInner.front(), m.lowerInner.front());
+  EXPECT_EQ(m.upperInner.back(), m.lowerInner.back());
+  EXPECT_GE(m.upperInner.size(), 8u);
+  EXPECT_GE(m.lowerInner.size(), 8u);
+  // Over the skin the lips are far apart although close in space (MakeHuman's mouth is
+  // closed): the slit is a real opening into the cavity.
+  for (const auto* contour : {&m.upperInner, &m.lowerInner})
+    for (std::size_t i = 1; i < contour->size(); ++i)
+      EXPECT_LT(glm::distance(at((*contour)[i - 1]), at((*contour)[i])), 0.012f);
+}
+
+TEST(MouthLandmarks, MeshWithoutMouthIsRefused) {
+  // a closed box where a head should be: no opening below its front-most point
+  muscle::Mesh box;
+  for (int i = 0; i < 8; ++i)
+    box.positions.emplace_back(i & 1 ? 0.08f : -0.08f, i & 2 ? 0.1f : -0.1f, i & 4 ? 0.1f : -0.1f);
+  box.positions[5].z += 0.001f;  // a front-most vertex
+  box.indices = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
+                 2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
+  EXPECT_THROW(muscle::findMouthLandmarks(box), muscle::NoMouthFound);
+  EXPECT_THROW(muscle::findMouthLandmarks(muscle::Mesh{}), muscle::NoMouthFound);
 }

@@ -1,0 +1,32 @@
+// Finding the mouth on a head mesh: the paper's feature points (Zhou & Wang 2008, §3, after
+// Moubaraki & Ohya: P0 left corner, P1 top of the upper lip, P2 bottom of the lower lip, P3 the
+// lip centre, P4 the right corner; MODELS.md §2.2) and the inner lip contours, from geometry.
+#pragma once
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "muscle/mesh.h"
+
+namespace kouxing::muscle {
+
+struct MouthLandmarks {
+  // Vertex indices into the skin; P3 is a point (the slit's midline centre), not a vertex.
+  std::uint32_t p0LeftCorner = 0, p1UpperLipTop = 0, p2LowerLipBottom = 0, p4RightCorner = 0;
+  glm::vec3 p3Centre{0};
+  // The mouth slit's rim, each contour ordered from the left corner to the right.
+  std::vector<std::uint32_t> upperInner, lowerInner;
+};
+
+struct NoMouthFound : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The mesh must look down +Z with +Y up, in metres, and have a mouth cavity behind the lips
+// (the opening is found as the rim between surface seen from the front and surface hidden
+// behind the lips). Throws NoMouthFound saying what is missing.
+MouthLandmarks findMouthLandmarks(const Mesh& skin);
+
+}  // namespace kouxing::muscle
