@@ -1,6 +1,7 @@
 #include "muscle/mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
 #include <tuple>
@@ -35,6 +36,35 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> boundaryEdges(const Mesh& m
     if (n == 1) out.push_back(edge);
   return out;
 }
+
+namespace {
+// Möller–Trumbore ray/triangle intersections in front of p; stops after `limit` hits.
+int rayCrossings(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d, int limit) {
+  int crossings = 0;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                    c = mesh.positions[mesh.indices[t + 2]];
+    const glm::vec3 e1 = b - a, e2 = c - a, h = glm::cross(d, e2);
+    const float det = glm::dot(e1, h);
+    if (std::fabs(det) < 1e-12f) continue;
+    const float inv = 1.0f / det;
+    const glm::vec3 s = p - a;
+    const float u = inv * glm::dot(s, h);
+    if (u < 0 || u > 1) continue;
+    const glm::vec3 q = glm::cross(s, e1);
+    const float v = inv * glm::dot(d, q);
+    if (v < 0 || u + v > 1) continue;
+    if (inv * glm::dot(e2, q) > 0 && ++crossings >= limit) break;
+  }
+  return crossings;
+}
+}  // namespace
+
+bool insideMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d) {
+  return rayCrossings(mesh, p, d, 1 << 30) % 2 == 1;
+}
+
+bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d) { return rayCrossings(mesh, p, d, 1) > 0; }
 
 Mesh weldByPosition(const Mesh& mesh) {
   Mesh out;

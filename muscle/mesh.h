@@ -17,10 +17,30 @@ struct Mesh {
   std::size_t triangleCount() const { return indices.size() / 3; }
 };
 
-// The parts of a head. Skin is required; the others may be empty.
+// The parts of a head. Skin is required; the others may be empty. The lower teeth, lower
+// gums and tongue ride on the jaw.
 struct Head {
-  Mesh skin, eyes, upperTeeth, lowerTeeth, tongue;
+  Mesh skin, eyes, upperTeeth, lowerTeeth, upperGums, lowerGums, tongue;
 };
+
+// The parts in a fixed order with their glTF mesh names, for code that walks all of them.
+struct HeadPart {
+  const char* name;
+  Mesh Head::*member;
+};
+inline constexpr HeadPart kHeadParts[] = {{"skin", &Head::skin},
+                                          {"eyes", &Head::eyes},
+                                          {"upper_teeth", &Head::upperTeeth},
+                                          {"lower_teeth", &Head::lowerTeeth},
+                                          {"upper_gums", &Head::upperGums},
+                                          {"lower_gums", &Head::lowerGums},
+                                          {"tongue", &Head::tongue}};
+
+// Whether `p` lies inside a closed (or nearly closed) mesh: the parity of the crossings of a
+// ray from `p` along `direction`. Choose a direction that leaves through the closed part.
+bool insideMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
+// Whether a ray from `p` along `direction` meets the mesh.
+bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
 
 // Area-weighted vertex normals.
 void computeNormals(Mesh& mesh);

@@ -144,18 +144,13 @@ muscle::Head readHeadGlb(std::string_view bytes) {
   muscle::Head head;
   bool named = false;
   auto meshes = readGlbMeshes(bytes);
-  for (auto& m : meshes) {
-    muscle::Mesh* slot = m.name == "skin"          ? &head.skin
-                         : m.name == "eyes"        ? &head.eyes
-                         : m.name == "upper_teeth" ? &head.upperTeeth
-                         : m.name == "lower_teeth" ? &head.lowerTeeth
-                         : m.name == "tongue"      ? &head.tongue
-                                                   : nullptr;
-    if (slot) {
-      *slot = std::move(m);
-      named = true;
-    }
-  }
+  for (auto& m : meshes)
+    for (const auto& part : muscle::kHeadParts)
+      if (m.name == part.name) {
+        head.*part.member = std::move(m);
+        named = true;
+        break;
+      }
   if (!named) head.skin = std::move(meshes.front());
   return head;
 }
@@ -193,12 +188,9 @@ std::string writeHeadGlb(const muscle::Head& head) {
     return static_cast<int>(model.accessors.size() - 1);
   };
   tinygltf::Scene scene;
-  const std::pair<const char*, const muscle::Mesh*> parts[] = {{"skin", &head.skin},
-                                                               {"eyes", &head.eyes},
-                                                               {"upper_teeth", &head.upperTeeth},
-                                                               {"lower_teeth", &head.lowerTeeth},
-                                                               {"tongue", &head.tongue}};
-  for (auto [name, mesh] : parts) {
+  for (const auto& part : muscle::kHeadParts) {
+    const char* name = part.name;
+    const muscle::Mesh* mesh = &(head.*part.member);
     if (mesh->positions.empty()) continue;
     muscle::Mesh m = *mesh;
     if (m.normals.size() != m.positions.size()) muscle::computeNormals(m);

@@ -167,9 +167,11 @@ Renderer::Renderer(const muscle::Head& head) : state_(std::make_unique<State>())
   s.centre = (lo + hi) * 0.5f;
   s.radius = glm::length(hi - lo) * 0.5f;
 
-  const std::pair<const muscle::Mesh*, int> parts[] = {
-      {&head.skin, 0}, {&head.eyes, 1}, {&head.upperTeeth, 2}, {&head.lowerTeeth, 2}, {&head.tongue, 4}};
-  for (auto [mesh, material] : parts) {
+  // Material of each part, in kHeadParts order: skin, eyes, teeth, teeth, gums, gums, tongue.
+  constexpr int kMaterial[] = {0, 1, 2, 2, 3, 3, 4};
+  for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {
+    const muscle::Mesh* mesh = &(head.*muscle::kHeadParts[k].member);
+    const int material = kMaterial[k];
     GpuMesh g;
     g.material = material;
     glGenVertexArrays(1, &g.vao);
@@ -215,9 +217,8 @@ Renderer::~Renderer() {
 }
 
 void Renderer::update(const muscle::Head& head) {
-  const muscle::Mesh* parts[] = {&head.skin, &head.eyes, &head.upperTeeth, &head.lowerTeeth, &head.tongue};
   for (std::size_t k = 0; k < state_->meshes.size(); ++k) {
-    const muscle::Mesh& m = *parts[k];
+    const muscle::Mesh& m = head.*muscle::kHeadParts[k].member;
     const GpuMesh& g = state_->meshes[k];
     std::vector<glm::vec3> normals = m.normals;
     if (normals.size() != m.positions.size()) {

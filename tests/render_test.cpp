@@ -6,6 +6,7 @@
 #include <fstream>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <map>
 #include <set>
 
@@ -183,4 +184,48 @@ TEST(MouthLandmarks, MeshWithoutMouthIsRefused) {
                  2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
   EXPECT_THROW(muscle::findMouthLandmarks(box), muscle::NoMouthFound);
   EXPECT_THROW(muscle::findMouthLandmarks(muscle::Mesh{}), muscle::NoMouthFound);
+}
+
+// Teeth, gums and tongue lie in the mouth cavity: behind the lips' inner rim, and enclosed
+// by the skin, so no vertex of theirs is outside the head in the rest pose. Enclosed: rays
+// from the vertex meet the skin backward, sideways, up and down. Forward, the cavity opens
+// through the slit between the lips (MakeHuman's lips touch only at the corners), so of six
+// forward rays tilted 10°–30° up and down, at least four must meet the lips: a ray can slip
+// out along the slit, a point in front of the face meets nothing.
+TEST(DefaultHead, TeethAndTongueInsideTheCavity) {
+  const auto& h = head();
+  const glm::vec3 around[] = {
+      {0.011f, 0.017f, -1}, {1, 0.013f, 0.021f}, {-1, 0.017f, 0.011f}, {0.021f, 1, 0.013f}, {0.013f, -1, 0.021f}};
+  const muscle::Mesh* parts[] = {&h.upperTeeth, &h.lowerTeeth, &h.upperGums, &h.lowerGums, &h.tongue};
+  for (const auto* part : parts) {
+    ASSERT_FALSE(part->positions.empty());
+    for (const auto& p : part->positions) {
+      EXPECT_LT(p.z, landmarks().p3Centre.z) << part->name;  // behind the lips
+      for (const auto& d : around)
+        EXPECT_TRUE(muscle::rayHitsMesh(h.skin, p, glm::normalize(d)))
+            << part->name << " " << p.x << "," << p.y << "," << p.z;
+      int forward = 0;
+      for (float degrees : {-30.0f, -20.0f, -10.0f, 10.0f, 20.0f, 30.0f}) {
+        const float t = std::tan(glm::radians(degrees));
+        forward += muscle::rayHitsMesh(h.skin, p, glm::normalize(glm::vec3(0.013f, t, 1)));
+      }
+      EXPECT_GE(forward, 4) << part->name << " " << p.x << "," << p.y << "," << p.z;
+    }
+  }
+  // the criterion can fail: a point 2 cm in front of the lips meets nothing ahead
+  EXPECT_FALSE(muscle::rayHitsMesh(h.skin, landmarks().p3Centre + glm::vec3(0, 0, 0.02f), glm::vec3(0, 0, 1)));
+}
+
+TEST(DefaultHead, TeethAreSizedFromTheMouth) {
+  const auto& h = head();
+  glm::vec3 lo(1e9f), hi(-1e9f);
+  for (const auto& p : h.upperTeeth.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const float mouthWidth = glm::distance(at(landmarks().p0LeftCorner), at(landmarks().p4RightCorner));
+  // the dental arch is about as wide as the mouth and narrower than the face
+  EXPECT_GT(hi.x - lo.x, 0.9f * mouthWidth);
+  EXPECT_LT(hi.x - lo.x, 1.4f * mouthWidth);
+  EXPECT_NEAR(lo.x + hi.x, 0.0f, 0.0005f);  // symmetric
+  // upper crowns above the slit, lower below
+  for (const auto& p : h.upperTeeth.positions) EXPECT_GT(p.y, landmarks().p3Centre.y);
+  for (const auto& p : h.lowerTeeth.positions) EXPECT_LT(p.y, landmarks().p3Centre.y);
 }

@@ -7,13 +7,16 @@
 // `assimp export … -fglb2`. The body is cut above the neck (y > 1.444 m keeps the head and a
 // short neck: ../shared/design/FACTS.md), its UV-seam duplicates welded, and head and eyes are
 // moved so that the origin is the centre of the head's bounding box (metres, +Y up, face +Z).
+// The mouth landmarks are found from the geometry, and teeth, gums and tongue built to fit.
 #include <algorithm>
 #include <fstream>
 #include <glm/common.hpp>
 #include <iostream>
 #include <sstream>
 
+#include "muscle/landmarks.h"
 #include "muscle/mesh.h"
+#include "muscle/mouth_parts.h"
 #include "render/gltf_io.h"
 
 using kouxing::muscle::Head;
@@ -87,6 +90,18 @@ int main(int argc, char** argv) {
     for (auto& p : m->positions) p -= centre;
   kouxing::muscle::computeNormals(head.skin);
   if (!head.eyes.positions.empty()) kouxing::muscle::computeNormals(head.eyes);
+  // Teeth, gums and tongue, sized and placed from the mouth the geometry shows.
+  try {
+    const auto landmarks = kouxing::muscle::findMouthLandmarks(head.skin);
+    auto parts = kouxing::muscle::buildMouthParts(head.skin, landmarks);
+    head.upperTeeth = std::move(parts.upperTeeth);
+    head.lowerTeeth = std::move(parts.lowerTeeth);
+    head.upperGums = std::move(parts.upperGums);
+    head.lowerGums = std::move(parts.lowerGums);
+    head.tongue = std::move(parts.tongue);
+  } catch (const kouxing::muscle::NoMouthFound& e) {
+    die(e.what());
+  }
 
   const std::string out = kouxing::render::writeHeadGlb(head);
   const std::string tmp = std::string(argv[2]) + ".tmp";

@@ -1,0 +1,200 @@
+// Teeth, gums and tongue. Tooth sizes: mean mesiodistal crown widths of permanent teeth
+// (central incisor to second molar; Wheeler's Dental Anatomy, tables of average crown
+// dimensions), upper 8.5 6.5 7.5 7.0 6.5 10.0 9.0 mm, lower 5.0 5.5 7.0 7.0 7.0 11.0 10.5 mm,
+// with crown heights 10.5 … 7 mm. Everything is scaled by the mouth width relative to an adult
+// mean of 50 mm. The arch is a parabola whose half-length equals the row's width; its front
+// sits a few millimetres behind the lips' inner rim.
+#include "muscle/mouth_parts.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <numeric>
+
+namespace kouxing::muscle {
+namespace {
+
+struct ToothSize {
+  float width, height, thickness;  // mm, before scaling
+};
+constexpr std::array<ToothSize, 7> kUpper = {{{8.5f, 10.5f, 7.0f},
+                                              {6.5f, 9.0f, 6.0f},
+                                              {7.5f, 10.0f, 8.0f},
+                                              {7.0f, 8.5f, 9.0f},
+                                              {6.5f, 8.0f, 9.0f},
+                                              {10.0f, 7.5f, 11.0f},
+                                              {9.0f, 7.0f, 11.0f}}};
+constexpr std::array<ToothSize, 7> kLower = {{{5.0f, 9.0f, 6.0f},
+                                              {5.5f, 9.5f, 6.0f},
+                                              {7.0f, 11.0f, 7.5f},
+                                              {7.0f, 8.5f, 8.0f},
+                                              {7.0f, 8.0f, 8.5f},
+                                              {11.0f, 7.5f, 10.5f},
+                                              {10.5f, 7.0f, 10.0f}}};
+constexpr float kMeanMouthWidthMm = 50.0f;
+
+// A parabolic arch x = s·halfWidth, z = front − depth·s², sampled by arc length.
+struct Arch {
+  float halfWidth, depth, front;
+  glm::vec2 at(float s) const { return {s * halfWidth, front - depth * s * s}; }
+  float length() const {
+    float total = 0;
+    glm::vec2 prev = at(0);
+    for (int i = 1; i <= 200; ++i) {
+      glm::vec2 p = at(static_cast<float>(i) / 200);
+      total += glm::distance(prev, p);
+      prev = p;
+    }
+    return total;
+  }
+  // The parameter s ≥ 0 at arc length `l` from the midline.
+  float paramAt(float l) const {
+    float acc = 0;
+    glm::vec2 prev = at(0);
+    for (int i = 1; i <= 2000; ++i) {
+      const float s = static_cast<float>(i) / 2000 * 1.5f;
+      glm::vec2 p = at(s);
+      acc += glm::distance(prev, p);
+      if (acc >= l) return s;
+      prev = p;
+    }
+    return 1.5f;
+  }
+};
+
+// A box: centre, axes (unit) and half extents; 24 vertices so that its faces shade flat.
+void addBox(Mesh& m, glm::vec3 c, glm::vec3 ax, glm::vec3 ay, glm::vec3 az, glm::vec3 half) {
+  const glm::vec3 axes[3] = {ax * half.x, ay * half.y, az * half.z};
+  for (int face = 0; face < 6; ++face) {
+    const int n = face / 2;
+    const float sign = face % 2 ? -1.0f : 1.0f;
+    const glm::vec3 normal = axes[n] * sign, u = axes[(n + 1) % 3], v = axes[(n + 2) % 3];
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    const glm::vec3 corners[4] = {c + normal - u - v, c + normal + u - v, c + normal + u + v, c + normal - u + v};
+    for (const auto& p : corners) m.positions.push_back(p);
+    if (sign > 0)
+      m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    else
+      m.indices.insert(m.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+  }
+}
+
+// Point and outward unit normal (toward the lips and cheeks) of the arch at signed parameter
+// s: s ≥ 0 is the face's left side (+x), s < 0 its mirror image.
+struct ArchFrame {
+  glm::vec3 point, outward, tangent;
+};
+ArchFrame frameAt(const Arch& arch, float s) {
+  const float side = s < 0 ? -1.0f : 1.0f, u = std::fabs(s);
+  const glm::vec2 p = arch.at(u);
+  const glm::vec2 t = glm::normalize(glm::vec2(arch.halfWidth, -2 * arch.depth * u));
+  return {glm::vec3(side * p.x, 0, p.y), glm::normalize(glm::vec3(side * -t.y, 0, t.x)), glm::vec3(side * t.x, 0, t.y)};
+}
+
+// One row of teeth (both sides) and its gum band. `up` is +1 for the upper row: the crowns
+// rise from their edges at `edgeY`, the gums sit beyond the crowns. The arch line is the
+// crowns' labial (outer) face.
+void buildRow(const std::array<ToothSize, 7>& sizes, float scale, const Arch& arch, float edgeY, float up, Mesh& teeth,
+              Mesh& gums) {
+  constexpr float kGapM = 0.0003f;  // between neighbouring crowns
+  float along = 0;
+  float maxHeight = 0, maxThickness = 0;
+  for (const auto& t : sizes) {
+    const float w = t.width * scale / 1000, h = t.height * scale / 1000, th = t.thickness * scale / 1000;
+    maxHeight = std::max(maxHeight, h);
+    maxThickness = std::max(maxThickness, th);
+    const float s = arch.paramAt(along + w / 2);
+    along += w;
+    for (float side : {1.0f, -1.0f}) {
+      const ArchFrame f = frameAt(arch, side * s);
+      const glm::vec3 centre = f.point - f.outward * (th / 2) + glm::vec3(0, edgeY + up * h / 2, 0);
+      addBox(teeth, centre, f.tangent, glm::vec3(0, 1, 0), f.outward, {w / 2 - kGapM / 2, h / 2, th / 2});
+    }
+  }
+  // Gum band over the crowns' necks: a closed strip of quads, 3.5 mm tall, 1 mm thicker than
+  // the thickest crown, following the arch from one end to the other.
+  const float sMax = arch.paramAt(along);
+  const float yNear = edgeY + up * (maxHeight - 0.0015f * scale), yFar = yNear + up * 0.0035f * scale;
+  const float outerOffset = 0.0005f, innerOffset = -(maxThickness + 0.0005f);
+  constexpr int kSamples = 48;
+  const std::array<std::pair<float, float>, 4> rings = {
+      {{outerOffset, yNear}, {outerOffset, yFar}, {innerOffset, yFar}, {innerOffset, yNear}}};
+  for (int i = -kSamples; i <= kSamples; ++i) {
+    const ArchFrame f = frameAt(arch, sMax * static_cast<float>(i) / kSamples);
+    for (const auto& [offset, y] : rings) gums.positions.push_back(f.point + f.outward * offset + glm::vec3(0, y, 0));
+  }
+  const bool flip = up < 0;
+  for (std::uint32_t i = 0; i < 2 * kSamples; ++i)
+    for (std::uint32_t r = 0; r < 4; ++r) {
+      const std::uint32_t a = 4 * i + r, b = 4 * i + (r + 1) % 4, c = a + 4, d = b + 4;
+      if (flip)
+        gums.indices.insert(gums.indices.end(), {a, b, c, b, d, c});
+      else
+        gums.indices.insert(gums.indices.end(), {a, c, b, b, c, d});
+    }
+}
+
+}  // namespace
+
+MouthParts buildMouthParts(const Mesh& skin, const MouthLandmarks& lm) {
+  const glm::vec3 left = skin.positions[lm.p0LeftCorner], right = skin.positions[lm.p4RightCorner];
+  const float mouthWidth = glm::distance(left, right);
+  const float scale = mouthWidth * 1000 / kMeanMouthWidthMm;
+  const glm::vec3 centre = lm.p3Centre;
+  MouthParts parts;
+  // Upper incisors sit just behind the lips' inner rim; the lower row closes behind them
+  // (overjet), both half a millimetre off the occlusal plane at the slit's height.
+  const float rowWidth =
+      std::accumulate(kUpper.begin(), kUpper.end(), 0.0f, [](float a, const ToothSize& t) { return a + t.width; }) *
+      scale / 1000;
+  Arch upper{0.55f * mouthWidth, 0, centre.z - 0.0065f * scale};
+  // choose the arch depth so that the arch is as long as the row of teeth
+  float lo = 0, hi = 0.1f;
+  for (int i = 0; i < 40; ++i) {
+    upper.depth = (lo + hi) / 2;
+    (upper.length() < rowWidth ? lo : hi) = upper.depth;
+  }
+  Arch lower = upper;
+  lower.front -= 0.0022f * scale;
+  lower.halfWidth *= 0.93f;
+  buildRow(kUpper, scale, upper, centre.y + 0.0005f, +1, parts.upperTeeth, parts.upperGums);
+  buildRow(kLower, scale, lower, centre.y - 0.0005f, -1, parts.lowerTeeth, parts.lowerGums);
+
+  // Tongue: a flattened ellipsoid on the floor of the mouth, its tip behind the lower incisors,
+  // narrowing toward the tip.
+  // The tip stays 1 mm behind the lower incisors' lingual face; the top 2 mm below the
+  // occlusal plane.
+  const glm::vec3 radius(0.38f * mouthWidth, 0.0065f * scale, 0.5f * upper.depth);
+  const float tipZ = lower.front - (kLower[0].thickness + 1.0f) * scale / 1000;
+  const glm::vec3 tc(0, centre.y - 0.002f * scale - radius.y * 0.8f, tipZ - radius.z);
+  constexpr int kRings = 14, kSegments = 24;
+  for (int r = 0; r <= kRings; ++r) {
+    const float theta = static_cast<float>(M_PI) * r / kRings;  // 0 top … π bottom
+    for (int k = 0; k < kSegments; ++k) {
+      const float phi = 2 * static_cast<float>(M_PI) * k / kSegments;
+      glm::vec3 d(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+      const float taper = 0.75f + 0.25f * (1 - d.z);  // narrower at the front (+z)
+      glm::vec3 p = tc + glm::vec3(d.x * radius.x * taper, d.y * radius.y * (d.y > 0 ? 0.8f : 1.0f), d.z * radius.z);
+      parts.tongue.positions.push_back(p);
+    }
+  }
+  for (int r = 0; r < kRings; ++r)
+    for (int k = 0; k < kSegments; ++k) {
+      const auto a = static_cast<std::uint32_t>(r * kSegments + k),
+                 b = static_cast<std::uint32_t>(r * kSegments + (k + 1) % kSegments);
+      const auto c = a + kSegments, d = b + kSegments;
+      parts.tongue.indices.insert(parts.tongue.indices.end(), {a, b, c, b, d, c});
+    }
+  for (Mesh* m : {&parts.upperTeeth, &parts.lowerTeeth, &parts.upperGums, &parts.lowerGums, &parts.tongue})
+    computeNormals(*m);
+  parts.upperTeeth.name = "upper_teeth";
+  parts.lowerTeeth.name = "lower_teeth";
+  parts.upperGums.name = "upper_gums";
+  parts.lowerGums.name = "lower_gums";
+  parts.tongue.name = "tongue";
+  return parts;
+}
+
+}  // namespace kouxing::muscle
