@@ -70,10 +70,10 @@ add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/lexicon.bin
   VERBATIM)
 # The default head (tools/headprep.cpp) from Debian's assimp-testmodels, converted by assimp.
 set(HUMAN_ZAE /usr/share/assimp/models/Collada/human.zae CACHE FILEPATH "The MakeHuman test model")
-add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.glb
+add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.rig.yaml
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/data ${KOUXING_DATA_DIR}
   COMMAND assimp export ${HUMAN_ZAE} ${CMAKE_BINARY_DIR}/data/human.glb -fglb2
-  COMMAND headprep ${CMAKE_BINARY_DIR}/data/human.glb ${KOUXING_DATA_DIR}/head.glb
+  COMMAND headprep ${CMAKE_BINARY_DIR}/data/human.glb ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.rig.yaml
   DEPENDS headprep ${HUMAN_ZAE}
   COMMENT "Preparing the default head"
   VERBATIM)
@@ -86,7 +86,8 @@ foreach(table ${KOUXING_ASSET_TABLES})
     DEPENDS ${table})
   list(APPEND copied_tables ${KOUXING_DATA_DIR}/${name})
 endforeach()
-add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb ${copied_tables})
+add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb
+  ${KOUXING_DATA_DIR}/head.rig.yaml ${copied_tables})
 
 if(KOUXING_BUILD_TESTS)
   enable_testing()

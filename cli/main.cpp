@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,8 @@
 #include "frontend/track_io.h"
 #include "frontend/utterance.h"
 #include "muscle/controls.h"
+#include "muscle/landmarks.h"
+#include "muscle/rig.h"
 #include "render/gl_context.h"
 #include "render/gltf_io.h"
 #include "render/png.h"
@@ -46,6 +49,7 @@ const char* kMainHelp =
     "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
     "  pose [C=V …]    render the head in one pose to a PNG\n"
+    "  rig HEAD.glb    make the rig file of a head (landmarks, lip contours, muscles)\n"
     "\n"
     "  kouxing COMMAND --help   options of one command\n"
     "  kouxing --version\n";
@@ -85,6 +89,15 @@ const char* kPoseHelp =
     "  --view V    front (default), side, three-quarter, or both (front and side side by side)\n"
     "  --size WxH  image size of one view (default 640x480)\n"
     "  --head F    a head in glTF binary instead of the default assets/head.glb\n";
+
+const char* kRigHelp =
+    "usage: kouxing rig HEAD.glb [--landmarks POINTS.yaml] -o RIG.yaml\n"
+    "\n"
+    "Rigs a head in glTF binary: finds the mouth (or starts from the points you marked, as the\n"
+    "paper does: p0_left_corner, p1_upper_lip_top, p2_lower_lip_bottom, each [x, y, z] in\n"
+    "metres or a vertex index), then derives the lip contours and tags, the jaw joints,\n"
+    "Waters' muscles for each side, the sphincter and the weight regions. The head must look\n"
+    "down +Z with +Y up, in metres, with a mouth opening into a cavity.\n";
 
 struct Args {
   std::vector<std::string> positional;
@@ -349,6 +362,41 @@ int cmdPose(const Args& a) {
   return 0;
 }
 
+int cmdRig(const Args& a) {
+  if (a.help) return std::cout << kRigHelp, 0;
+  auto out = option(a, "-o");
+  if (!out) throw UsageError("rig needs -o RIG.yaml");
+  if (a.positional.size() != 1) throw UsageError("rig takes one head file (HEAD.glb)");
+  const std::string headPath = a.positional[0];
+  muscle::Head head;
+  try {
+    head = render::readHeadGlb(readPath(headPath));
+  } catch (const BadInput&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw BadInput(headPath + ": " + e.what());
+  }
+  muscle::MouthLandmarks mouth;
+  try {
+    if (auto points = option(a, "--landmarks")) {
+      try {
+        mouth = muscle::findMouthLandmarks(head.skin, muscle::parseMarkedPoints(readPath(*points), head.skin));
+      } catch (const muscle::RigError& e) {
+        // "rig: 1:17: message" → "POINTS.yaml:1:17: message"
+        const std::string what = std::string(e.what()).substr(5);
+        throw BadInput(*points + (!what.empty() && std::isdigit(static_cast<unsigned char>(what[0])) ? ":" : ": ") +
+                       what);
+      }
+    } else {
+      mouth = muscle::findMouthLandmarks(head.skin);
+    }
+    emit(out, muscle::writeRigYaml(muscle::deriveRig(head.skin, mouth)));
+  } catch (const muscle::NoMouthFound& e) {
+    throw BadInput(headPath + ": " + e.what());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -366,6 +414,7 @@ int main(int argc, char** argv) {
           parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
     if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
     if (cmd == "pose") return cmdPose(parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head"}));
+    if (cmd == "rig") return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks"}));
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
     std::cerr << "kouxing: " << e.what() << "\n(kouxing --help lists the commands)\n";

@@ -38,6 +38,9 @@ struct DepthBuffer {
 };
 
 DepthBuffer rasterise(const Mesh& m, glm::vec3 lo, glm::vec3 hi) {
+  // Cells on a fixed grid (multiples of kCell), so that any box sees the same depths.
+  lo.x = std::floor(lo.x / kCell) * kCell;
+  lo.y = std::floor(lo.y / kCell) * kCell;
   DepthBuffer d{
       lo.x, lo.y, static_cast<int>((hi.x - lo.x) / kCell) + 1, static_cast<int>((hi.y - lo.y) / kCell) + 1, {}};
   d.z.assign(static_cast<std::size_t>(d.w) * d.h, -std::numeric_limits<float>::infinity());
@@ -99,31 +102,43 @@ std::vector<float> surfaceDistances(const Mesh& m, std::uint32_t source, const s
 
 }  // namespace
 
-MouthLandmarks findMouthLandmarks(const Mesh& skin) {
-  if (skin.positions.empty() || skin.indices.size() < 3) throw NoMouthFound("findMouthLandmarks: the mesh is empty");
-  std::size_t nose = 0;
-  for (std::size_t i = 0; i < skin.positions.size(); ++i)
-    if (skin.positions[i].z > skin.positions[nose].z) nose = i;
-  const glm::vec3 tip = skin.positions[nose];
-  // The mouth box: 1.2–7 cm below the nose tip, 4 cm either side, 4 cm deep.
-  const glm::vec3 lo(tip.x - 0.04f, tip.y - 0.07f, tip.z - 0.04f), hi(tip.x + 0.04f, tip.y - 0.012f, tip.z + 0.01f);
-  auto inBox = [&](const glm::vec3& p) {
+namespace {
+
+struct Search {
+  float midX;
+  glm::vec3 lo, hi;
+  bool inBox(const glm::vec3& p) const {
     return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
-  };
-  const DepthBuffer depth = rasterise(skin, lo, hi);
+  }
+};
+
+std::uint32_t nearestVertex(const Mesh& m, const glm::vec3& p) {
+  std::uint32_t best = 0;
+  float bestDistance = std::numeric_limits<float>::infinity();
+  for (std::uint32_t i = 0; i < m.positions.size(); ++i)
+    if (float d = glm::distance(m.positions[i], p); d < bestDistance) bestDistance = d, best = i;
+  return best;
+}
+
+// Steps 2–4 of the file comment inside the search box; `marked` overrides what it gives.
+MouthLandmarks findIn(const Mesh& skin, const Search& box, const MarkedMouthPoints* marked) {
+  auto inBox = [&](const glm::vec3& p) { return box.inBox(p); };
+  const DepthBuffer depth = rasterise(skin, box.lo, box.hi);
   constexpr float kHiddenBy = 0.001f;  // hidden: another surface lies 1 mm or more in front
   std::vector<char> hidden(skin.positions.size(), 0);
   for (std::size_t i = 0; i < skin.positions.size(); ++i) {
     const auto& p = skin.positions[i];
     if (inBox(p)) hidden[i] = depth.at(p.x, p.y) > p.z + kHiddenBy;
   }
+  const float halfWidth = (box.hi.x - box.lo.x) / 2 - 0.005f;
   // Rim: visible vertices next to a hidden one, in the middle of the box (not its sides).
   std::set<std::uint32_t> rim;
   for (std::size_t t = 0; t + 2 < skin.indices.size(); t += 3)
     for (int k = 0; k < 3; ++k) {
       const auto a = skin.indices[t + k], b = skin.indices[t + (k + 1) % 3];
       for (auto [v, u] : {std::pair{a, b}, std::pair{b, a}})
-        if (inBox(skin.positions[v]) && !hidden[v] && hidden[u] && std::fabs(skin.positions[v].x - tip.x) < 0.035f)
+        if (inBox(skin.positions[v]) && !hidden[v] && hidden[u] &&
+            std::fabs(skin.positions[v].x - box.midX) < halfWidth)
           rim.insert(v);
     }
   // Keep the rim that runs across the midline: the mouth slit (nostrils and folds are elsewhere).
@@ -132,9 +147,8 @@ MouthLandmarks findMouthLandmarks(const Mesh& skin) {
   {
     std::vector<std::uint32_t> midline;
     for (auto v : rim)
-      if (std::fabs(skin.positions[v].x - tip.x) < 0.004f) midline.push_back(v);
-    if (midline.size() < 2)
-      throw NoMouthFound("findMouthLandmarks: no mouth opening crosses the midline below the nose");
+      if (std::fabs(skin.positions[v].x - box.midX) < 0.004f) midline.push_back(v);
+    if (midline.size() < 2) throw NoMouthFound("findMouthLandmarks: no mouth opening crosses the midline");
     // the slit is the frontmost pair of rim vertices on the midline
     std::sort(midline.begin(), midline.end(),
               [&](auto a, auto b) { return skin.positions[a].z > skin.positions[b].z; });
@@ -149,7 +163,7 @@ MouthLandmarks findMouthLandmarks(const Mesh& skin) {
     std::vector<std::uint32_t> profile;
     for (std::uint32_t i = 0; i < skin.positions.size(); ++i) {
       const auto& p = skin.positions[i];
-      if (std::fabs(p.x - tip.x) < 0.0015f && inBox(p) && !hidden[i] && (above ? p.y > slitY : p.y < slitY))
+      if (std::fabs(p.x - box.midX) < 0.0015f && inBox(p) && !hidden[i] && (above ? p.y > slitY : p.y < slitY))
         profile.push_back(i);
     }
     std::sort(profile.begin(), profile.end(), [&](auto a, auto b) {
@@ -168,12 +182,29 @@ MouthLandmarks findMouthLandmarks(const Mesh& skin) {
     return chosen;
   };
   MouthLandmarks m;
-  m.p1UpperLipTop = midlineVertex(true);
-  m.p2LowerLipBottom = midlineVertex(false);
   auto byX = [&](auto a, auto b) { return skin.positions[a].x > skin.positions[b].x; };  // left (+x) first
   std::sort(slit.begin(), slit.end(), byX);
-  m.p0LeftCorner = slit.front();
-  m.p4RightCorner = slit.back();
+  if (marked) {
+    // The marked points win; the right corner mirrors the left across the midline.
+    m.p0LeftCorner = nearestVertex(skin, marked->p0LeftCorner);
+    m.p1UpperLipTop = nearestVertex(skin, marked->p1UpperLipTop);
+    m.p2LowerLipBottom = nearestVertex(skin, marked->p2LowerLipBottom);
+    glm::vec3 mirrored = skin.positions[m.p0LeftCorner];
+    mirrored.x = 2 * box.midX - mirrored.x;
+    m.p4RightCorner = nearestVertex(skin, mirrored);
+    // the slit between the corners only
+    const float left = skin.positions[m.p0LeftCorner].x, right = skin.positions[m.p4RightCorner].x;
+    std::erase_if(slit, [&](auto v) {
+      return v == m.p0LeftCorner || v == m.p4RightCorner || skin.positions[v].x > left || skin.positions[v].x < right;
+    });
+    slit.insert(slit.begin(), m.p0LeftCorner);
+    slit.push_back(m.p4RightCorner);
+  } else {
+    m.p1UpperLipTop = midlineVertex(true);
+    m.p2LowerLipBottom = midlineVertex(false);
+    m.p0LeftCorner = slit.front();
+    m.p4RightCorner = slit.back();
+  }
   // The lips touch only at the corners, so over the visible surface a rim vertex is nearer
   // (along the skin) to the lip it belongs to: upper if nearer to P1 than to P2.
   const auto fromUpper = surfaceDistances(skin, m.p1UpperLipTop, hidden, inBox);
@@ -191,11 +222,36 @@ MouthLandmarks findMouthLandmarks(const Mesh& skin) {
   // P3: the centre of the slit on the midline, between the inner contours' midline vertices.
   auto nearestToMidline = [&](const std::vector<std::uint32_t>& contour) {
     return *std::min_element(contour.begin() + 1, contour.end() - 1, [&](auto a, auto b) {
-      return std::fabs(skin.positions[a].x - tip.x) < std::fabs(skin.positions[b].x - tip.x);
+      return std::fabs(skin.positions[a].x - box.midX) < std::fabs(skin.positions[b].x - box.midX);
     });
   };
   m.p3Centre = (skin.positions[nearestToMidline(m.upperInner)] + skin.positions[nearestToMidline(m.lowerInner)]) * 0.5f;
   return m;
+}
+
+}  // namespace
+
+MouthLandmarks findMouthLandmarks(const Mesh& skin) {
+  if (skin.positions.empty() || skin.indices.size() < 3) throw NoMouthFound("findMouthLandmarks: the mesh is empty");
+  std::size_t nose = 0;
+  for (std::size_t i = 0; i < skin.positions.size(); ++i)
+    if (skin.positions[i].z > skin.positions[nose].z) nose = i;
+  const glm::vec3 tip = skin.positions[nose];
+  // The mouth box: 1.2–7 cm below the nose tip, 4 cm either side, 4 cm deep.
+  const Search box{tip.x, glm::vec3(tip.x - 0.04f, tip.y - 0.07f, tip.z - 0.04f),
+                   glm::vec3(tip.x + 0.04f, tip.y - 0.012f, tip.z + 0.01f)};
+  return findIn(skin, box, nullptr);
+}
+
+MouthLandmarks findMouthLandmarks(const Mesh& skin, const MarkedMouthPoints& marked) {
+  if (skin.positions.empty() || skin.indices.size() < 3) throw NoMouthFound("findMouthLandmarks: the mesh is empty");
+  const float midX = (marked.p1UpperLipTop.x + marked.p2LowerLipBottom.x) / 2;
+  // A box as roomy as the automatic one: the lips' surface paths around the corners must fit.
+  const float half = std::fabs(marked.p0LeftCorner.x - midX) + 0.018f;
+  const float front = std::max(marked.p1UpperLipTop.z, marked.p2LowerLipBottom.z);
+  const Search box{midX, glm::vec3(midX - half, marked.p2LowerLipBottom.y - 0.02f, front - 0.05f),
+                   glm::vec3(midX + half, marked.p1UpperLipTop.y + 0.008f, front + 0.01f)};
+  return findIn(skin, box, &marked);
 }
 
 }  // namespace kouxing::muscle

@@ -18,6 +18,7 @@ struct MouthLandmarks {
   glm::vec3 p3Centre{0};
   // The mouth slit's rim, each contour ordered from the left corner to the right.
   std::vector<std::uint32_t> upperInner, lowerInner;
+  friend bool operator==(const MouthLandmarks&, const MouthLandmarks&) = default;
 };
 
 struct NoMouthFound : std::runtime_error {
@@ -28,5 +29,13 @@ struct NoMouthFound : std::runtime_error {
 // (the opening is found as the rim between surface seen from the front and surface hidden
 // behind the lips). Throws NoMouthFound saying what is missing.
 MouthLandmarks findMouthLandmarks(const Mesh& skin);
+
+// Points a user marked on their own head (metres, the same space as the mesh), as the paper
+// does: the left corner, the top of the upper lip and the bottom of the lower lip. The right
+// corner comes by symmetry, the centre and the contours from the geometry around them.
+struct MarkedMouthPoints {
+  glm::vec3 p0LeftCorner, p1UpperLipTop, p2LowerLipBottom;
+};
+MouthLandmarks findMouthLandmarks(const Mesh& skin, const MarkedMouthPoints& marked);
 
 }  // namespace kouxing::muscle

@@ -103,6 +103,27 @@ expect_exit "pose with a broken head" 2 "bad.glb: readGlbMeshes" -- "$kx" pose -
 [ ! -e "$tmp/x.png" ]
 check "no image written on failure" $?
 
+# Rigging a head.
+assets=$(dirname "$kx")/assets
+"$kx" rig "$assets/head.glb" -o "$tmp/rig.yaml"
+cmp -s "$tmp/rig.yaml" "$assets/head.rig.yaml"
+check "rig of the default head equals the prepared rig" $?
+landmark() { sed -n "s/^  $1: \([0-9]*\)$/\1/p" "$assets/head.rig.yaml"; }
+printf 'p0_left_corner: %s\np1_upper_lip_top: %s\np2_lower_lip_bottom: %s\n' \
+  "$(landmark p0_left_corner)" "$(landmark p1_upper_lip_top)" "$(landmark p2_lower_lip_bottom)" >"$tmp/points.yaml"
+"$kx" rig "$assets/head.glb" --landmarks "$tmp/points.yaml" -o "$tmp/rig2.yaml"
+cmp -s "$tmp/rig2.yaml" "$assets/head.rig.yaml"
+check "rig from marked points" $?
+"$kx" rig --help | grep -q "usage: kouxing rig"; check "rig --help" $?
+printf 'p0_left_corner: [0.02, -0.066, 0.3]\np1_upper_lip_top: [0, -0.05, 0.094]\np2_lower_lip_bottom: [0, -0.079, 0.089]\n' >"$tmp/off.yaml"
+expect_exit "rig: landmarks off the mesh" 2 "off.yaml:1:17: p0_left_corner is" -- "$kx" rig "$assets/head.glb" --landmarks "$tmp/off.yaml" -o "$tmp/never.yaml"
+expect_exit "rig: not a glTF" 2 "not a binary glTF" -- "$kx" rig "$tmp/points.yaml" -o "$tmp/never.yaml"
+printf 'v -0.1 -0.1 -0.1\nv 0.1 -0.1 -0.1\nv 0.1 0.1 -0.1\nv -0.1 0.1 -0.1\nv -0.1 -0.1 0.1\nv 0.1 -0.1 0.1\nv 0.1 0.1 0.1\nv -0.1 0.1 0.1\nf 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n' >"$tmp/cube.obj"
+assimp export "$tmp/cube.obj" "$tmp/cube.glb" -fglb2 >/dev/null 2>&1
+expect_exit "rig: a mesh with no mouth" 2 "cube.glb: findMouthLandmarks" -- "$kx" rig "$tmp/cube.glb" -o "$tmp/never.yaml"
+[ ! -e "$tmp/never.yaml" ]
+check "no rig written on failure" $?
+
 # A megabyte of text: no crash, a full track.
 yes '我们在银行门口等了一会儿，然后一起去长城。' | head -c 1000000 >"$tmp/big.txt"
 "$kx" phones - <"$tmp/big.txt" >"$tmp/big.tsv" 2>"$tmp/big.err"

@@ -1,6 +1,6 @@
 // headprep: makes kouxing's default head from the MakeHuman export that Debian ships.
 //
-//   headprep HUMAN.glb HEAD.glb
+//   headprep HUMAN.glb HEAD.glb RIG.yaml
 //
 // HUMAN.glb is /usr/share/assimp/models/Collada/human.zae (package assimp-testmodels; MakeHuman
 // releases its output under CC0, Debian lists the test models under BSD-3) converted by
@@ -17,6 +17,7 @@
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
 #include "muscle/mouth_parts.h"
+#include "muscle/rig.h"
 #include "render/gltf_io.h"
 
 using kouxing::muscle::Head;
@@ -54,7 +55,7 @@ Mesh cropTriangles(const Mesh& in, Keep keep) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) die("usage: headprep HUMAN.glb HEAD.glb");
+  if (argc != 4) die("usage: headprep HUMAN.glb HEAD.glb RIG.yaml");
   std::ifstream in(argv[1], std::ios::binary);
   if (!in) die(std::string("cannot read ") + argv[1]);
   std::ostringstream bytes;
@@ -90,9 +91,11 @@ int main(int argc, char** argv) {
     for (auto& p : m->positions) p -= centre;
   kouxing::muscle::computeNormals(head.skin);
   if (!head.eyes.positions.empty()) kouxing::muscle::computeNormals(head.eyes);
-  // Teeth, gums and tongue, sized and placed from the mouth the geometry shows.
+  // Teeth, gums and tongue, sized and placed from the mouth the geometry shows; the rig.
+  std::string rigYaml;
   try {
     const auto landmarks = kouxing::muscle::findMouthLandmarks(head.skin);
+    rigYaml = kouxing::muscle::writeRigYaml(kouxing::muscle::deriveRig(head.skin, landmarks));
     auto parts = kouxing::muscle::buildMouthParts(head.skin, landmarks);
     head.upperTeeth = std::move(parts.upperTeeth);
     head.lowerTeeth = std::move(parts.lowerTeeth);
@@ -103,10 +106,13 @@ int main(int argc, char** argv) {
     die(e.what());
   }
 
-  const std::string out = kouxing::render::writeHeadGlb(head);
-  const std::string tmp = std::string(argv[2]) + ".tmp";
-  std::ofstream(tmp, std::ios::binary) << out;
-  if (std::rename(tmp.c_str(), argv[2]) != 0) die(std::string("cannot write ") + argv[2]);
+  auto writeWhole = [](const char* path, const std::string& content) {
+    const std::string tmp = std::string(path) + ".tmp";
+    std::ofstream(tmp, std::ios::binary) << content;
+    if (std::rename(tmp.c_str(), path) != 0) die(std::string("cannot write ") + path);
+  };
+  writeWhole(argv[2], kouxing::render::writeHeadGlb(head));
+  writeWhole(argv[3], rigYaml);
   std::cerr << "headprep: skin " << head.skin.positions.size() << " vertices, " << head.skin.triangleCount()
             << " triangles; eyes " << head.eyes.positions.size() << " vertices; "
             << kouxing::muscle::boundaryEdges(head.skin).size() << " boundary edges (the neck cut)\n";

@@ -1,0 +1,184 @@
+// Deriving a FaceRig from the mouth landmarks.
+//
+// Muscles: Waters' (1987) standard muscle table (MODELS.md §1.4) gives the zygomatic major and
+// the depressor anguli oris relative to the mouth corner in units where the mouth is 3.14 wide;
+// we scale those offsets by this head's mouth width and mirror them for the other side (Waters'
+// face has its left at −x, ours at +x). The muscles the table lacks for speech (risorius,
+// buccinator, levator labii superioris on the upper lip, depressor labii inferioris, mentalis)
+// are placed by the anatomy they are named for, with the same proportions [proposal]; zone
+// angles and fall-off radii follow the table's (zygomatic 45°, fe 1.5 × mouth width; depressor
+// 65°, fe 1.4 ×). The sphincter ellipse is 1.6 × the lip ellipse so that the corners move
+// (MODELS.md §1.5). The jaw pivots sit in front of the ears, about 2 cm inside the skin: the
+// temporomandibular joints [proposal: an anatomical approximation, to be tuned on the mesh].
+#include "muscle/rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace kouxing::muscle {
+namespace {
+
+constexpr float kWatersMouthWidth = 3.14f;  // corners at x = ±1.57 in Waters' face units
+
+std::uint32_t nearest(const Mesh& m, const glm::vec3& p) {
+  std::uint32_t best = 0;
+  float d = 1e30f;
+  for (std::uint32_t i = 0; i < m.positions.size(); ++i)
+    if (float e = glm::distance(m.positions[i], p); e < d) d = e, best = i;
+  return best;
+}
+
+// The vermilion border above (or below) the inner contour at x: the first front-facing vertex,
+// moving away from the slit, that lies 2.5 mm behind the lip's most protruding point so far.
+std::uint32_t outerPointAt(const Mesh& skin, float x, float slitY, float frontZ, bool above, std::uint32_t fallback,
+                           float band = 0.0015f) {
+  std::vector<std::uint32_t> column;
+  for (std::uint32_t i = 0; i < skin.positions.size(); ++i) {
+    const auto& p = skin.positions[i];
+    if (std::fabs(p.x - x) > band || p.z < frontZ - 0.025f || std::fabs(p.y - slitY) > 0.03f) continue;
+    if (i < skin.normals.size() && skin.normals[i].z < 0.2f) continue;  // inner (mucosal) surfaces
+    if (above ? p.y > slitY : p.y < slitY) column.push_back(i);
+  }
+  std::sort(column.begin(), column.end(), [&](auto a, auto b) {
+    return above ? skin.positions[a].y < skin.positions[b].y : skin.positions[a].y > skin.positions[b].y;
+  });
+  float front = -1e30f;
+  for (auto v : column) {
+    front = std::max(front, skin.positions[v].z);
+    if (skin.positions[v].z < front - 0.0025f) return v;
+  }
+  // A sparse column (coarse mesh): look wider before giving up.
+  if (band < 0.005f) return outerPointAt(skin, x, slitY, frontZ, above, fallback, band * 2);
+  return column.empty() ? fallback : column.back();
+}
+
+// Piecewise-linear y of a contour (ordered by decreasing x) at x.
+float contourY(const Mesh& skin, const std::vector<std::uint32_t>& contour, float x) {
+  for (std::size_t i = 1; i < contour.size(); ++i) {
+    const glm::vec3 a = skin.positions[contour[i - 1]], b = skin.positions[contour[i]];
+    if ((x <= a.x && x >= b.x) || (x >= a.x && x <= b.x)) {
+      const float t = a.x == b.x ? 0.5f : (x - a.x) / (b.x - a.x);
+      return a.y + t * (b.y - a.y);
+    }
+  }
+  return skin.positions[contour.front()].y;
+}
+
+}  // namespace
+
+FaceRig deriveRig(const Mesh& skin, const MouthLandmarks& mouth) {
+  FaceRig rig;
+  rig.source =
+      "kouxing deriveRig: landmarks from the geometry (muscle/landmarks.cpp); muscles from Waters (1987) "
+      "scaled to the mouth width, with the speech muscles Waters lacks placed by anatomy (muscle/rig.cpp)";
+  rig.vertexCount = skin.positions.size();
+  rig.mouth = mouth;
+  const glm::vec3 p0 = skin.positions[mouth.p0LeftCorner], p4 = skin.positions[mouth.p4RightCorner];
+  const glm::vec3 p1 = skin.positions[mouth.p1UpperLipTop], p2 = skin.positions[mouth.p2LowerLipBottom];
+  const glm::vec3 p3 = mouth.p3Centre;
+  const float width = glm::distance(p0, p4);
+  rig.mouthWidth = width;
+  const float unit = width / kWatersMouthWidth;  // one Waters unit in metres
+  const float midX = p3.x;
+
+  // Outer contours at eleven positions across the mouth, corners included.
+  constexpr int kColumns = 11;
+  rig.upperOuter.push_back(mouth.p0LeftCorner);
+  rig.lowerOuter.push_back(mouth.p0LeftCorner);
+  for (int k = 1; k < kColumns - 1; ++k) {
+    const float x = p0.x + (p4.x - p0.x) * static_cast<float>(k) / (kColumns - 1);
+    const bool middle = k == kColumns / 2;
+    const float slitY = contourY(skin, mouth.upperInner, x);
+    rig.upperOuter.push_back(middle ? mouth.p1UpperLipTop
+                                    : outerPointAt(skin, x, slitY, p3.z, true, mouth.p1UpperLipTop));
+    rig.lowerOuter.push_back(
+        middle ? mouth.p2LowerLipBottom
+               : outerPointAt(skin, x, contourY(skin, mouth.lowerInner, x), p3.z, false, mouth.p2LowerLipBottom));
+  }
+  rig.upperOuter.push_back(mouth.p4RightCorner);
+  rig.lowerOuter.push_back(mouth.p4RightCorner);
+
+  // Lip tags: between the outer contours, in front of a plane 12 mm behind the slit, split by
+  // the inner contours into upper and lower.
+  for (std::uint32_t i = 0; i < skin.positions.size(); ++i) {
+    const auto& p = skin.positions[i];
+    if (p.x > p0.x + 0.001f || p.x < p4.x - 0.001f || p.z < p3.z - 0.012f) continue;
+    const float top = contourY(skin, rig.upperOuter, p.x), bottom = contourY(skin, rig.lowerOuter, p.x);
+    if (p.y > top + 0.0005f || p.y < bottom - 0.0005f) continue;
+    const float slit = (contourY(skin, mouth.upperInner, p.x) + contourY(skin, mouth.lowerInner, p.x)) / 2;
+    (p.y >= slit ? rig.upperLip : rig.lowerLip).push_back(i);
+  }
+
+  // Jaw pivots: in front of the ears. The ears are the skin's lateral extremes between the
+  // mouth's height and 8 cm above it, behind the face.
+  float earX = 0, earY = 0, earFrontZ = -1e30f;
+  int earCount = 0;
+  float maxX = 0;
+  for (const auto& p : skin.positions)
+    if (p.y > p3.y - 0.01f && p.y < p3.y + 0.08f && p.z < p3.z - 0.05f) maxX = std::max(maxX, p.x - midX);
+  for (const auto& p : skin.positions)
+    if (p.x - midX > 0.85f * maxX && p.y > p3.y - 0.01f && p.y < p3.y + 0.08f && p.z < p3.z - 0.05f) {
+      earX += p.x - midX, earY += p.y, ++earCount;
+      earFrontZ = std::max(earFrontZ, p.z);
+    }
+  if (earCount == 0) throw NoMouthFound("deriveRig: no ears found to place the jaw joints");
+  earX /= earCount;
+  earY /= earCount;
+  rig.jawPivotLeft = glm::vec3(midX + earX - 0.02f, earY - 0.005f, earFrontZ + 0.01f);
+  rig.jawPivotRight = glm::vec3(midX - earX + 0.02f, earY - 0.005f, earFrontZ + 0.01f);
+
+  // Muscles: offsets in Waters units from a reference point, for the face's left side.
+  const float upperLipY = (p1.y + p3.y) / 2, lowerLipY = (p2.y + p3.y) / 2;
+  const glm::vec3 upperLipPoint(midX + 0.3f * (p0.x - midX), upperLipY, p3.z);
+  const glm::vec3 lowerLipPoint(midX + 0.3f * (p0.x - midX), lowerLipY, p3.z);
+  auto place = [&](const std::string& name, glm::vec3 reference, glm::vec3 headOffset, glm::vec3 tailOffset, float zone,
+                   float fs, float fe, float side) {
+    LinearMuscle m;
+    m.name = name;
+    auto toHead = [&](glm::vec3 o) { return glm::vec3(o.x * side, o.y, o.z) * unit; };
+    glm::vec3 ref = reference;
+    if (side < 0) ref.x = 2 * midX - ref.x;
+    m.headVertex = nearest(skin, ref + toHead(headOffset));
+    m.head = skin.positions[m.headVertex];
+    m.tail = ref + toHead(tailOffset);
+    m.zoneDegrees = zone;
+    m.falloffStart = fs * unit;
+    m.falloffEnd = fe * unit;
+    rig.muscles.push_back(m);
+  };
+  for (float side : {1.0f, -1.0f}) {
+    const std::string s = side > 0 ? "_l" : "_r";
+    // Waters' table, relative to its mouth corner (−1.57, −2.221, 7.82), x mirrored.
+    place("zygomatic_major" + s, p0, {0, 0, 0}, {2.235f, 3.089f, -1.22f}, 45, 0.1f, 4.8f, side);
+    place("depressor_anguli" + s, p0, {0, 0, 0.205f}, {0.989f, -2.056f, -2.674f}, 65, 0.3f, 4.5f, side);
+    // Speech muscles by anatomy [proposal]: risorius pulls the corner sideways and a little
+    // back; buccinator straight back against the teeth; levator labii superioris raises the
+    // upper lip from below the eye; depressor labii inferioris lowers the lower lip toward the
+    // chin.
+    place("risorius" + s, p0, {0, 0, 0}, {2.6f, 0.15f, -1.9f}, 30, 0.1f, 3.8f, side);
+    place("buccinator" + s, p0, {0, 0, 0}, {1.4f, 0.0f, -3.2f}, 35, 0.1f, 4.0f, side);
+    place("levator_labii" + s, upperLipPoint, {0, 0, 0}, {0.36f, 1.87f, -0.8f}, 35, 0.1f, 3.0f, side);
+    place("depressor_labii" + s, lowerLipPoint, {0, 0, 0}, {0.35f, -1.5f, -0.5f}, 40, 0.1f, 2.6f, side);
+  }
+  // Mentalis (one, on the midline): from the chin skin up and back to the mandible below the
+  // incisors; it raises the chin and pushes the lower lip out.
+  place("mentalis", glm::vec3(midX, p2.y, p2.z), {0, -0.35f, 0}, {0, 0.25f, -0.9f}, 40, 0.1f, 2.2f, 1.0f);
+
+  rig.orbicularis = Sphincter{p3 - glm::vec3(0, 0, 0.005f), 0.8f * width, 0.8f * (p1.y - p2.y), 0.3f * width};
+
+  const float lipHalfHeight = (p1.y - p2.y) / 2;
+  rig.regions.push_back(
+      {"lips", p3, glm::vec3(width / 2, lipHalfHeight, 0.012f), glm::vec3(0.75f * width, 1.5f * lipHalfHeight, 0.02f)});
+  rig.regions.push_back({"jaw", glm::vec3(midX, p2.y - 0.35f * width, p3.z - 0.6f * width),
+                         glm::vec3(1.2f * width, 0.45f * width, 1.2f * width),
+                         glm::vec3(1.6f * width, 0.75f * width, 1.6f * width)});
+  for (float side : {1.0f, -1.0f}) {
+    const glm::vec3 c(midX + side * (p0.x - midX + 0.3f * width), p0.y + 0.3f * width, p0.z - 0.3f * width);
+    rig.regions.push_back({side > 0 ? "cheek_l" : "cheek_r", c, glm::vec3(0.3f * width), glm::vec3(0.6f * width)});
+  }
+  return rig;
+}
+
+}  // namespace kouxing::muscle

@@ -1,0 +1,254 @@
+// FaceRig ⇄ YAML. The only file of muscle/ that sees YAML (ARCHITECTURE.md). Format:
+// docs/formats.md. Numbers are written in the shortest form that reads back exactly.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <set>
+#include <sstream>
+
+#include "muscle/controls.h"
+#include "muscle/rig.h"
+
+namespace kouxing::muscle {
+namespace {
+
+std::string num(float v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+std::string vec(const glm::vec3& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
+std::string list(const std::vector<std::uint32_t>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "]";
+}
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\\\"") : c == '\\' ? std::string("\\\\") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string writeRigYaml(const FaceRig& r) {
+  std::ostringstream o;
+  o << "# kouxing face rig (docs/formats.md). Positions in metres, glTF space.\n";
+  o << "kouxing_rig: 1\n";
+  o << "source: " << quoted(r.source) << "\n";
+  o << "skin_vertices: " << r.vertexCount << "\n";
+  o << "mouth_width_m: " << num(r.mouthWidth) << "\n";
+  o << "landmarks:\n";
+  o << "  p0_left_corner: " << r.mouth.p0LeftCorner << "\n";
+  o << "  p1_upper_lip_top: " << r.mouth.p1UpperLipTop << "\n";
+  o << "  p2_lower_lip_bottom: " << r.mouth.p2LowerLipBottom << "\n";
+  o << "  p3_centre: " << vec(r.mouth.p3Centre) << "\n";
+  o << "  p4_right_corner: " << r.mouth.p4RightCorner << "\n";
+  o << "contours:\n";
+  o << "  upper_inner: " << list(r.mouth.upperInner) << "\n";
+  o << "  lower_inner: " << list(r.mouth.lowerInner) << "\n";
+  o << "  upper_outer: " << list(r.upperOuter) << "\n";
+  o << "  lower_outer: " << list(r.lowerOuter) << "\n";
+  o << "lip_tags:\n";
+  o << "  upper: " << list(r.upperLip) << "\n";
+  o << "  lower: " << list(r.lowerLip) << "\n";
+  o << "jaw:\n  left_pivot: " << vec(r.jawPivotLeft) << "\n  right_pivot: " << vec(r.jawPivotRight) << "\n";
+  o << "muscles:\n";
+  for (const auto& m : r.muscles)
+    o << "  - {name: " << m.name << ", head_vertex: " << m.headVertex << ", head: " << vec(m.head)
+      << ", tail: " << vec(m.tail) << ", zone_deg: " << num(m.zoneDegrees)
+      << ", falloff_start_m: " << num(m.falloffStart) << ", falloff_end_m: " << num(m.falloffEnd) << "}\n";
+  o << "sphincter: {centre: " << vec(r.orbicularis.centre) << ", semi_axis_x_m: " << num(r.orbicularis.semiAxisX)
+    << ", semi_axis_y_m: " << num(r.orbicularis.semiAxisY) << ", depth_m: " << num(r.orbicularis.depth) << "}\n";
+  o << "regions:\n";
+  for (const auto& g : r.regions)
+    o << "  - {name: " << g.name << ", centre: " << vec(g.centre) << ", inner_radii: " << vec(g.innerRadii)
+      << ", outer_radii: " << vec(g.outerRadii) << "}\n";
+  return o.str();
+}
+
+namespace {
+
+[[noreturn]] void fail(const YAML::Node& n, const std::string& what) {
+  const auto m = n.Mark();
+  throw RigError("rig: " + (m.line >= 0 ? std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " : "") +
+                 what);
+}
+
+YAML::Node need(const YAML::Node& map, const char* key, const std::string& part) {
+  if (!map.IsMap()) fail(map, part + " must be a map");
+  YAML::Node n = map[key];
+  if (!n) fail(map, part + " lacks '" + key + "'");
+  return n;
+}
+
+std::uint32_t vertex(const YAML::Node& n, std::size_t count, const std::string& part) {
+  const auto v = n.as<long long>();
+  if (v < 0 || static_cast<std::size_t>(v) >= count)
+    fail(n, part + ": vertex " + std::to_string(v) + " is not on the mesh (it has " + std::to_string(count) + ")");
+  return static_cast<std::uint32_t>(v);
+}
+
+std::vector<std::uint32_t> vertices(const YAML::Node& n, std::size_t count, const std::string& part) {
+  if (!n.IsSequence()) fail(n, part + " must be a list of vertex indices");
+  std::vector<std::uint32_t> out;
+  for (const auto& e : n) out.push_back(vertex(e, count, part));
+  return out;
+}
+
+glm::vec3 point(const YAML::Node& n, const std::string& part) {
+  if (!n.IsSequence() || n.size() != 3) fail(n, part + " must be [x, y, z]");
+  glm::vec3 p(n[0].as<float>(), n[1].as<float>(), n[2].as<float>());
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || glm::length(p) > 100.0f)
+    fail(n, part + " is not a point near the head");
+  return p;
+}
+
+float positive(const YAML::Node& n, const std::string& part) {
+  const float v = n.as<float>();
+  if (!(v > 0 && v < 10)) fail(n, part + " must be a positive length in metres");
+  return v;
+}
+
+FaceRig parseChecked(std::string_view text, const Mesh& skin) {
+  const YAML::Node root = YAML::Load(std::string(text));
+  if (!root.IsMap() || !root["kouxing_rig"]) fail(root, "not a kouxing rig (no 'kouxing_rig: 1')");
+  FaceRig r;
+  const std::size_t n = skin.positions.size();
+  r.source = need(root, "source", "the rig").as<std::string>();
+  r.vertexCount = need(root, "skin_vertices", "the rig").as<std::size_t>();
+  if (r.vertexCount != n)
+    fail(root["skin_vertices"],
+         "the rig is for a skin of " + std::to_string(r.vertexCount) + " vertices, this one has " + std::to_string(n));
+  const YAML::Node lm = need(root, "landmarks", "the rig");
+  r.mouth.p0LeftCorner = vertex(need(lm, "p0_left_corner", "landmarks"), n, "landmark P0");
+  r.mouth.p1UpperLipTop = vertex(need(lm, "p1_upper_lip_top", "landmarks"), n, "landmark P1");
+  r.mouth.p2LowerLipBottom = vertex(need(lm, "p2_lower_lip_bottom", "landmarks"), n, "landmark P2");
+  r.mouth.p3Centre = point(need(lm, "p3_centre", "landmarks"), "landmark P3");
+  r.mouth.p4RightCorner = vertex(need(lm, "p4_right_corner", "landmarks"), n, "landmark P4");
+  const auto P = [&](std::uint32_t v) { return skin.positions[v]; };
+  // The order the paper's axes need: corners wider than the lips are tall, P1 above P3 above P2,
+  // P0 on the face's left (+x) of P4.
+  if (!(P(r.mouth.p0LeftCorner).x > P(r.mouth.p4RightCorner).x))
+    fail(lm, "landmarks: P0 (left corner) must lie at larger x than P4");
+  if (!(P(r.mouth.p1UpperLipTop).y > r.mouth.p3Centre.y && r.mouth.p3Centre.y > P(r.mouth.p2LowerLipBottom).y))
+    fail(lm, "landmarks: P1 must lie above P3, and P3 above P2");
+  r.mouthWidth = glm::distance(P(r.mouth.p0LeftCorner), P(r.mouth.p4RightCorner));
+  if (!(r.mouthWidth > glm::distance(P(r.mouth.p1UpperLipTop), P(r.mouth.p2LowerLipBottom))))
+    fail(lm, "landmarks: the corners must be farther apart than the lip heights");
+  const YAML::Node c = need(root, "contours", "the rig");
+  r.mouth.upperInner = vertices(need(c, "upper_inner", "contours"), n, "contour upper_inner");
+  r.mouth.lowerInner = vertices(need(c, "lower_inner", "contours"), n, "contour lower_inner");
+  r.upperOuter = vertices(need(c, "upper_outer", "contours"), n, "contour upper_outer");
+  r.lowerOuter = vertices(need(c, "lower_outer", "contours"), n, "contour lower_outer");
+  for (const auto* contour : {&r.mouth.upperInner, &r.mouth.lowerInner, &r.upperOuter, &r.lowerOuter})
+    if (contour->size() < 3 || contour->front() != r.mouth.p0LeftCorner || contour->back() != r.mouth.p4RightCorner)
+      fail(c, "contours: each runs from P0 to P4 with at least one vertex between");
+  const YAML::Node tags = need(root, "lip_tags", "the rig");
+  r.upperLip = vertices(need(tags, "upper", "lip_tags"), n, "lip_tags upper");
+  r.lowerLip = vertices(need(tags, "lower", "lip_tags"), n, "lip_tags lower");
+  const std::set<std::uint32_t> upper(r.upperLip.begin(), r.upperLip.end());
+  for (auto v : r.lowerLip)
+    if (upper.count(v)) fail(tags, "lip_tags: vertex " + std::to_string(v) + " is tagged both upper and lower");
+  const YAML::Node jaw = need(root, "jaw", "the rig");
+  r.jawPivotLeft = point(need(jaw, "left_pivot", "jaw"), "jaw left_pivot");
+  r.jawPivotRight = point(need(jaw, "right_pivot", "jaw"), "jaw right_pivot");
+  if (glm::distance(r.jawPivotLeft, r.jawPivotRight) < 0.5f * r.mouthWidth)
+    fail(jaw, "jaw: the pivots are too close together");
+  const YAML::Node muscles = need(root, "muscles", "the rig");
+  if (!muscles.IsSequence()) fail(muscles, "muscles must be a list");
+  std::set<std::string> names;
+  for (const auto& m : muscles) {
+    LinearMuscle lm2;
+    lm2.name = need(m, "name", "a muscle").as<std::string>();
+    const std::string part = "muscle " + lm2.name;
+    if (!controlFromName(lm2.name)) fail(m["name"], part + ": no control of that name in the schema");
+    if (!names.insert(lm2.name).second) fail(m["name"], part + " appears twice");
+    lm2.headVertex = vertex(need(m, "head_vertex", part), n, part);
+    lm2.head = point(need(m, "head", part), part + " head");
+    lm2.tail = point(need(m, "tail", part), part + " tail");
+    if (glm::distance(lm2.head, skin.positions[lm2.headVertex]) > 0.003f)
+      fail(m["head"], part + ": the head point is off the mesh (more than 3 mm from its vertex)");
+    lm2.zoneDegrees = need(m, "zone_deg", part).as<float>();
+    if (!(lm2.zoneDegrees > 0 && lm2.zoneDegrees < 90))
+      fail(m["zone_deg"], part + ": zone_deg must be between 0 and 90");
+    lm2.falloffStart = need(m, "falloff_start_m", part).as<float>();
+    lm2.falloffEnd = positive(need(m, "falloff_end_m", part), part + " falloff_end_m");
+    if (!(lm2.falloffStart >= 0 && lm2.falloffStart < lm2.falloffEnd))
+      fail(m["falloff_start_m"], part + ": falloff_start_m must be at least 0 and below falloff_end_m");
+    if (glm::distance(lm2.head, lm2.tail) < 1e-4f) fail(m, part + ": head and tail coincide");
+    r.muscles.push_back(lm2);
+  }
+  const YAML::Node s = need(root, "sphincter", "the rig");
+  r.orbicularis.centre = point(need(s, "centre", "sphincter"), "sphincter centre");
+  r.orbicularis.semiAxisX = positive(need(s, "semi_axis_x_m", "sphincter"), "sphincter semi_axis_x_m");
+  r.orbicularis.semiAxisY = positive(need(s, "semi_axis_y_m", "sphincter"), "sphincter semi_axis_y_m");
+  r.orbicularis.depth = positive(need(s, "depth_m", "sphincter"), "sphincter depth_m");
+  const YAML::Node regions = need(root, "regions", "the rig");
+  if (!regions.IsSequence()) fail(regions, "regions must be a list");
+  for (const auto& g : regions) {
+    WeightRegion w;
+    w.name = need(g, "name", "a region").as<std::string>();
+    const std::string part = "region " + w.name;
+    w.centre = point(need(g, "centre", part), part + " centre");
+    w.innerRadii = point(need(g, "inner_radii", part), part + " inner_radii");
+    w.outerRadii = point(need(g, "outer_radii", part), part + " outer_radii");
+    for (int k = 0; k < 3; ++k)
+      if (!(w.innerRadii[k] >= 0 && w.outerRadii[k] > w.innerRadii[k]))
+        fail(g, part + ": each outer radius must exceed the inner");
+    r.regions.push_back(w);
+  }
+  if (std::none_of(r.regions.begin(), r.regions.end(), [](const auto& g) { return g.name == "jaw"; }))
+    fail(regions, "regions lack 'jaw'");
+  return r;
+}
+
+MarkedMouthPoints parseMarkedChecked(std::string_view text, const Mesh& skin) {
+  const YAML::Node root = YAML::Load(std::string(text));
+  if (!root.IsMap())
+    fail(root, "a landmarks file maps p0_left_corner, p1_upper_lip_top, p2_lower_lip_bottom to points");
+  static const std::set<std::string> kKnown = {"p0_left_corner", "p1_upper_lip_top", "p2_lower_lip_bottom", "source"};
+  for (const auto& kv : root)
+    if (!kKnown.count(kv.first.as<std::string>()))
+      fail(kv.first, "unknown landmark '" + kv.first.as<std::string>() + "'");
+  auto get = [&](const char* key) {
+    const YAML::Node n = need(root, key, "the landmarks");
+    glm::vec3 p = n.IsScalar() ? skin.positions[vertex(n, skin.positions.size(), key)] : point(n, key);
+    float nearest = 1e30f;
+    for (const auto& v : skin.positions) nearest = std::min(nearest, glm::distance(v, p));
+    if (nearest > 0.003f)
+      fail(n, std::string(key) + " is " + num(nearest * 1000) + " mm off the mesh (at most 3 mm allowed)");
+    return p;
+  };
+  MarkedMouthPoints m{get("p0_left_corner"), get("p1_upper_lip_top"), get("p2_lower_lip_bottom")};
+  if (!(m.p1UpperLipTop.y > m.p0LeftCorner.y && m.p0LeftCorner.y > m.p2LowerLipBottom.y))
+    fail(root, "landmarks out of order: p1_upper_lip_top must lie above the corner, p2_lower_lip_bottom below it");
+  if (!(m.p0LeftCorner.x > (m.p1UpperLipTop.x + m.p2LowerLipBottom.x) / 2 + 0.005f))
+    fail(root,
+         "landmarks out of order: p0_left_corner is the face's own left corner, at larger x than the lips' midline");
+  return m;
+}
+
+}  // namespace
+
+MarkedMouthPoints parseMarkedPoints(std::string_view text, const Mesh& skin) {
+  if (skin.positions.empty()) throw RigError("rig: the mesh has no vertices");
+  try {
+    return parseMarkedChecked(text, skin);
+  } catch (const YAML::Exception& e) {
+    throw RigError("rig: " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+FaceRig parseRigYaml(std::string_view text, const Mesh& skin) {
+  try {
+    return parseChecked(text, skin);
+  } catch (const YAML::Exception& e) {
+    throw RigError("rig: " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+}  // namespace kouxing::muscle

@@ -1,0 +1,136 @@
+// The rig file: derived from the default head, written and read back, and refused when a part
+// is missing or inconsistent.
+#include "muscle/rig.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <set>
+
+#include "render/gltf_io.h"
+#include "test_data.h"
+
+using namespace kouxing;
+
+namespace {
+const muscle::Head& head() {
+  static const muscle::Head h = render::readHeadGlb(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+  return h;
+}
+const std::string& rigText() {
+  static const std::string t = test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.rig.yaml");
+  return t;
+}
+const muscle::FaceRig& rig() {
+  static const muscle::FaceRig r = muscle::parseRigYaml(rigText(), head().skin);
+  return r;
+}
+std::string refusal(std::string text) {
+  try {
+    muscle::parseRigYaml(text, head().skin);
+  } catch (const muscle::RigError& e) {
+    return e.what();
+  }
+  return "";
+}
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+}  // namespace
+
+TEST(Rig, DefaultRigIsTheDerivedOneAndRoundTrips) {
+  const auto derived = muscle::deriveRig(head().skin, muscle::findMouthLandmarks(head().skin));
+  EXPECT_EQ(muscle::writeRigYaml(derived), rigText());
+  EXPECT_EQ(rig(), derived);  // shortest round-trip numbers read back exactly
+}
+
+TEST(Rig, MarkedPointsGiveTheSameRig) {
+  const auto& p = head().skin.positions;
+  const muscle::MarkedMouthPoints marked{p[rig().mouth.p0LeftCorner], p[rig().mouth.p1UpperLipTop],
+                                         p[rig().mouth.p2LowerLipBottom]};
+  EXPECT_EQ(muscle::findMouthLandmarks(head().skin, marked), rig().mouth);
+}
+
+TEST(Rig, MusclesMirrorLeftAndRight) {
+  int pairs = 0;
+  for (const auto& left : rig().muscles) {
+    if (left.name.size() < 2 || left.name.substr(left.name.size() - 2) != "_l") continue;
+    const std::string rightName = left.name.substr(0, left.name.size() - 2) + "_r";
+    const auto right =
+        std::find_if(rig().muscles.begin(), rig().muscles.end(), [&](const auto& m) { return m.name == rightName; });
+    ASSERT_NE(right, rig().muscles.end()) << rightName;
+    EXPECT_LT(glm::distance(left.head, right->head * glm::vec3(-1, 1, 1)), 0.001f) << left.name;
+    EXPECT_LT(glm::distance(left.tail, right->tail * glm::vec3(-1, 1, 1)), 0.001f) << left.name;
+    EXPECT_EQ(left.zoneDegrees, right->zoneDegrees);
+    ++pairs;
+  }
+  EXPECT_GE(pairs, 6);  // zygomatic, depressor anguli, risorius, buccinator, levator, depressor labii
+}
+
+TEST(Rig, LipTagsAndContours) {
+  const auto& r = rig();
+  const auto& p = head().skin.positions;
+  std::set<std::uint32_t> upper(r.upperLip.begin(), r.upperLip.end());
+  for (auto v : r.lowerLip) EXPECT_EQ(upper.count(v), 0u);
+  EXPECT_GT(r.upperLip.size(), 30u);
+  EXPECT_GT(r.lowerLip.size(), 30u);
+  double upperY = 0, lowerY = 0;
+  for (auto v : r.upperLip) upperY += p[v].y;
+  for (auto v : r.lowerLip) lowerY += p[v].y;
+  EXPECT_GT(upperY / r.upperLip.size(), lowerY / r.lowerLip.size());
+  // outer contours lie outside the inner ones on the midline
+  EXPECT_GT(p[r.upperOuter[r.upperOuter.size() / 2]].y, r.mouth.p3Centre.y);
+  EXPECT_LT(p[r.lowerOuter[r.lowerOuter.size() / 2]].y, r.mouth.p3Centre.y);
+  // jaw pivots: symmetric, wider than the mouth, behind it
+  EXPECT_NEAR(r.jawPivotLeft.x, -r.jawPivotRight.x, 0.001f);
+  EXPECT_GT(r.jawPivotLeft.x - r.jawPivotRight.x, 1.5f * r.mouthWidth);
+  EXPECT_LT(r.jawPivotLeft.z, r.mouth.p3Centre.z - 0.05f);
+}
+
+TEST(Rig, RefusesMissingOrInconsistentParts) {
+  const std::string& t = rigText();
+  EXPECT_NE(refusal(replaced(t, "jaw:\n", "jawbone:\n")).find("lacks 'jaw'"), std::string::npos);
+  EXPECT_NE(refusal(replaced(t, "name: mentalis, head_vertex: ", "name: mentalis, head_vertex: 99999"))
+                .find("muscle mentalis"),
+            std::string::npos);
+  EXPECT_NE(refusal(replaced(t, "name: mentalis,", "name: mentalys,")).find("no control of that name"),
+            std::string::npos);
+  const std::string p1 = "p1_upper_lip_top: " + std::to_string(rig().mouth.p1UpperLipTop);
+  const std::string p2 = "p2_lower_lip_bottom: " + std::to_string(rig().mouth.p2LowerLipBottom);
+  std::string swapped = replaced(replaced(t, p1, "P1X"), p2, "P2X");
+  swapped = replaced(replaced(swapped, "P1X", "p1_upper_lip_top: " + std::to_string(rig().mouth.p2LowerLipBottom)),
+                     "P2X", "p2_lower_lip_bottom: " + std::to_string(rig().mouth.p1UpperLipTop));
+  EXPECT_NE(refusal(swapped).find("P1 must lie above P3"), std::string::npos);
+  EXPECT_NE(refusal(replaced(t, "skin_vertices: 4160", "skin_vertices: 4000")).find("4000 vertices"),
+            std::string::npos);
+  EXPECT_NE(refusal("kouxing_rig: 1\n").find("lacks 'source'"), std::string::npos);
+  EXPECT_NE(refusal("[1, 2").find("rig: "), std::string::npos);  // broken YAML, with its place
+  // a muscle head moved off the mesh
+  const auto& m = rig().muscles.front();
+  const std::string headText = "head_vertex: " + std::to_string(m.headVertex) + ", head: [";
+  EXPECT_NE(refusal(replaced(t, headText, headText + "1")).find("off the mesh"), std::string::npos);
+}
+
+TEST(Rig, MarkedPointsOffTheMeshOrOutOfOrderAreRefused) {
+  auto refuse = [](const std::string& text) {
+    try {
+      muscle::parseMarkedPoints(text, head().skin);
+    } catch (const muscle::RigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refuse("p0_left_corner: [0.02, -0.066, 0.3]\np1_upper_lip_top: 402\np2_lower_lip_bottom: 1041\n")
+                .find("mm off the mesh"),
+            std::string::npos);
+  EXPECT_NE(refuse("p0_left_corner: 2557\np1_upper_lip_top: 1041\np2_lower_lip_bottom: 402\n").find("out of order"),
+            std::string::npos);
+  EXPECT_NE(refuse("p0_left_corner: 2557\np1_upper_lip_top: 402\n").find("p2_lower_lip_bottom"), std::string::npos);
+  EXPECT_NE(refuse("p0_left_corner: 99999\np1_upper_lip_top: 402\np2_lower_lip_bottom: 1041\n").find("not on the mesh"),
+            std::string::npos);
+  EXPECT_NE(refuse("p9: 1\n").find("unknown landmark"), std::string::npos);
+}
