@@ -35,7 +35,7 @@ if(KOUXING_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(KOUXING_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -88,6 +88,7 @@ const char* kPoseHelp =
     "drawn: the muscle core that moves the face is the next issue.\n"
     "  --view V    front (default), side, three-quarter, or both (front and side side by side)\n"
     "  --size WxH  image size of one view (default 640x480)\n"
+    "  --background RRGGBB  background colour in hex (default 292b30)\n"
     "  --head F    a head in glTF binary instead of the default assets/head.glb\n";
 
 const char* kRigHelp =
@@ -319,6 +320,14 @@ int cmdPose(const Args& a) {
     if (!parsed) throw UsageError("--size must be WxH with both between 16 and 8192, e.g. 640x480");
     options.size = *parsed;
   }
+  if (auto bg = option(a, "--background")) {
+    std::string hex = *bg;
+    if (!hex.empty() && hex[0] == '#') hex.erase(0, 1);
+    if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+      throw UsageError("--background must be a hex colour such as 292b30 or #ffffff");
+    const unsigned long rgb = std::stoul(hex, nullptr, 16);
+    options.background = {((rgb >> 16) & 255) / 255.0f, ((rgb >> 8) & 255) / 255.0f, (rgb & 255) / 255.0f};
+  }
   const std::string view = option(a, "--view").value_or("front");
   if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
     throw UsageError("--view must be front, side, both or three-quarter");
@@ -413,7 +422,7 @@ int main(int argc, char** argv) {
       return cmdPhones(
           parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
     if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
-    if (cmd == "pose") return cmdPose(parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head"}));
+    if (cmd == "pose") return cmdPose(parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head", "--background"}));
     if (cmd == "rig") return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks"}));
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {

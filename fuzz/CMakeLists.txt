@@ -5,3 +5,10 @@ foreach(target fuzz_syllable fuzz_analyse fuzz_textgrid fuzz_syllable_table fuzz
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(${target} kouxing_data)
 endforeach()
+
+foreach(target fuzz_gltf fuzz_rig)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE kouxing_render kouxing_muscle kouxing_warnings)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(${target} kouxing_data)
+endforeach()

@@ -3,6 +3,7 @@
 
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -10,6 +11,7 @@
 #include <glm/mat4x4.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace kouxing::render {
 namespace {
@@ -45,7 +47,13 @@ std::vector<Out> readAccessor(const tinygltf::Model& m, int index, int component
         case TINYGLTF_COMPONENT_TYPE_FLOAT: {
           float f;
           std::memcpy(&f, q, 4);
-          out.push_back(static_cast<Out>(f));
+          if constexpr (std::is_integral_v<Out>) {
+            fail("accessor " + std::to_string(index) + ": indices must be integers");
+          } else {
+            if (!std::isfinite(f) || std::fabs(f) > 1e6f)
+              fail("accessor " + std::to_string(index) + " holds a value that is not a finite coordinate");
+            out.push_back(f);
+          }
           break;
         }
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {

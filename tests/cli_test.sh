@@ -97,6 +97,9 @@ expect_exit "pose without -o" 2 "needs -o" -- "$kx" pose
 expect_exit "pose unknown control" 2 "not CONTROL=VALUE" -- "$kx" pose jaw_opne=1 -o "$tmp/x.png"
 expect_exit "pose bad size" 2 "--size" -- "$kx" pose --size 5x5 -o "$tmp/x.png"
 expect_exit "pose bad view" 2 "--view" -- "$kx" pose --view top -o "$tmp/x.png"
+expect_exit "pose bad background" 2 "--background" -- "$kx" pose --background red -o "$tmp/x.png"
+"$kx" pose --background '#ffffff' --size 64x64 -o "$tmp/white.png"
+check "pose --background" $?
 expect_exit "pose moves nothing yet" 2 "rest pose" -- "$kx" pose jaw_open=0.4 -o "$tmp/x.png"
 printf 'glTF-not-really' >"$tmp/bad.glb"
 expect_exit "pose with a broken head" 2 "bad.glb: readGlbMeshes" -- "$kx" pose --head "$tmp/bad.glb" -o "$tmp/x.png"

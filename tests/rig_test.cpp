@@ -105,8 +105,10 @@ TEST(Rig, RefusesMissingOrInconsistentParts) {
   swapped = replaced(replaced(swapped, "P1X", "p1_upper_lip_top: " + std::to_string(rig().mouth.p2LowerLipBottom)),
                      "P2X", "p2_lower_lip_bottom: " + std::to_string(rig().mouth.p1UpperLipTop));
   EXPECT_NE(refusal(swapped).find("P1 must lie above P3"), std::string::npos);
-  EXPECT_NE(refusal(replaced(t, "skin_vertices: 4160", "skin_vertices: 4000")).find("4000 vertices"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal(replaced(t, "skin_vertices: " + std::to_string(head().skin.positions.size()), "skin_vertices: 4000"))
+          .find("4000 vertices"),
+      std::string::npos);
   EXPECT_NE(refusal("kouxing_rig: 1\n").find("lacks 'source'"), std::string::npos);
   EXPECT_NE(refusal("[1, 2").find("rig: "), std::string::npos);  // broken YAML, with its place
   // a muscle head moved off the mesh

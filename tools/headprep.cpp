@@ -12,6 +12,7 @@
 #include <fstream>
 #include <glm/common.hpp>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "muscle/landmarks.h"
@@ -32,21 +33,48 @@ constexpr float kNeckCutY = 1.444f;
   std::exit(2);
 }
 
-// Keeps the triangles whose three corners satisfy `keep`, and only the vertices they use.
-template <typename Keep>
-Mesh cropTriangles(const Mesh& in, Keep keep) {
+// Cuts the mesh with the plane y = cutY and keeps what lies above, splitting the triangles
+// that cross the plane so that the neck ends in a clean, flat rim. Edge crossings are shared
+// by the triangles on both sides of an edge, so the surface stays connected.
+Mesh clipAbove(const Mesh& in, float cutY) {
   Mesh out;
   out.name = in.name;
-  std::vector<std::int64_t> remap(in.positions.size(), -1);
+  std::vector<std::int64_t> kept(in.positions.size(), -1);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> crossing;
+  auto keepVertex = [&](std::uint32_t v) {
+    if (kept[v] < 0) {
+      kept[v] = static_cast<std::int64_t>(out.positions.size());
+      out.positions.push_back(in.positions[v]);
+    }
+    return static_cast<std::uint32_t>(kept[v]);
+  };
+  auto cut = [&](std::uint32_t a, std::uint32_t b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    if (auto it = crossing.find(key); it != crossing.end()) return it->second;
+    const glm::vec3 pa = in.positions[key.first], pb = in.positions[key.second];
+    const float t = (cutY - pa.y) / (pb.y - pa.y);
+    out.positions.push_back(pa + (pb - pa) * t);
+    return crossing[key] = static_cast<std::uint32_t>(out.positions.size() - 1);
+  };
   for (std::size_t t = 0; t + 2 < in.indices.size(); t += 3) {
-    const auto a = in.indices[t], b = in.indices[t + 1], c = in.indices[t + 2];
-    if (!keep(in.positions[a]) || !keep(in.positions[b]) || !keep(in.positions[c])) continue;
-    for (auto v : {a, b, c}) {
-      if (remap[v] < 0) {
-        remap[v] = static_cast<std::int64_t>(out.positions.size());
-        out.positions.push_back(in.positions[v]);
-      }
-      out.indices.push_back(static_cast<std::uint32_t>(remap[v]));
+    const std::uint32_t v[3] = {in.indices[t], in.indices[t + 1], in.indices[t + 2]};
+    const bool above[3] = {in.positions[v[0]].y > cutY, in.positions[v[1]].y > cutY, in.positions[v[2]].y > cutY};
+    const int count = above[0] + above[1] + above[2];
+    if (count == 0) continue;
+    if (count == 3) {
+      for (auto x : v) out.indices.push_back(keepVertex(x));
+      continue;
+    }
+    // Rotate so that v[0] is the odd one out (alone above when count is 1, alone below when 2),
+    // keeping the winding.
+    int k = 0;
+    while (above[k] != (count == 1)) ++k;
+    const std::uint32_t a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
+    if (count == 1) {
+      out.indices.insert(out.indices.end(), {keepVertex(a), cut(a, b), cut(a, c)});
+    } else {
+      const std::uint32_t ab = cut(a, b), ac = cut(a, c);
+      out.indices.insert(out.indices.end(), {ab, keepVertex(b), keepVertex(c), ab, keepVertex(c), ac});
     }
   }
   return out;
@@ -77,7 +105,7 @@ int main(int argc, char** argv) {
   if (!body) die("no body mesh in the file");
 
   Head head;
-  head.skin = cropTriangles(kouxing::muscle::weldByPosition(*body), [](const glm::vec3& p) { return p.y > kNeckCutY; });
+  head.skin = clipAbove(kouxing::muscle::weldByPosition(*body), kNeckCutY);
   head.skin.name = "skin";
   if (eyes) {
     head.eyes = kouxing::muscle::weldByPosition(*eyes);
