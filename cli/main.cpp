@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +19,9 @@
 #include "frontend/track_io.h"
 #include "frontend/utterance.h"
 #include "muscle/controls.h"
+#include "muscle/face_model.h"
 #include "muscle/landmarks.h"
+#include "muscle/measure.h"
 #include "muscle/rig.h"
 #include "render/gl_context.h"
 #include "render/gltf_io.h"
@@ -50,6 +53,8 @@ const char* kMainHelp =
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
     "  pose [C=V …]    render the head in one pose to a PNG\n"
     "  rig HEAD.glb    make the rig file of a head (landmarks, lip contours, muscles)\n"
+    "  measure [C=V …] lip geometry of a pose in mm (CSV)\n"
+    "  controls        the Controls schema: names and ranges\n"
     "\n"
     "  kouxing COMMAND --help   options of one command\n"
     "  kouxing --version\n";
@@ -83,13 +88,14 @@ const char* kPoseHelp =
     "usage: kouxing pose [CONTROL=VALUE …] -o FILE.png [--view front|side|both|three-quarter]\n"
     "                    [--size WxH] [--head HEAD.glb]\n"
     "\n"
-    "Renders the head headless (EGL; Mesa's llvmpipe without a GPU) to a PNG. CONTROL names\n"
-    "come from the Controls schema (jaw_open, lip_close, …); for now only the rest pose can be\n"
-    "drawn: the muscle core that moves the face is the next issue.\n"
+    "Renders the head headless (EGL; Mesa's llvmpipe without a GPU) to a PNG, posed by the\n"
+    "muscle core. CONTROL names come from the Controls schema (kouxing controls lists them);\n"
+    "values are 0…1 (−1…1 for lip_tilt and tongue_out), clamped with a warning.\n"
     "  --view V    front (default), side, three-quarter, or both (front and side side by side)\n"
     "  --size WxH  image size of one view (default 640x480)\n"
     "  --background RRGGBB  background colour in hex (default 292b30)\n"
-    "  --head F    a head in glTF binary instead of the default assets/head.glb\n";
+    "  --head F    a head in glTF binary instead of the default assets/head.glb\n"
+    "  --rig F     its rig (kouxing rig makes one; found from the geometry when left out)\n";
 
 const char* kRigHelp =
     "usage: kouxing rig HEAD.glb [--landmarks POINTS.yaml] -o RIG.yaml\n"
@@ -310,6 +316,50 @@ int cmdPinyin(const Args& a) {
   return 0;
 }
 
+// The head and its rig: --head/--rig, or the default head built at set-up.
+muscle::FaceModel loadFaceModel(const Args& a) {
+  const std::string headPath = option(a, "--head").value_or((dataDir() / "head.glb").string());
+  const std::string rigPath =
+      option(a, "--rig").value_or(option(a, "--head") ? "" : (dataDir() / "head.rig.yaml").string());
+  muscle::Head head;
+  try {
+    head = render::readHeadGlb(readPath(headPath));
+  } catch (const BadInput&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw BadInput(headPath + ": " + e.what());
+  }
+  muscle::FaceRig rig;
+  try {
+    rig = rigPath.empty() ? muscle::deriveRig(head.skin, muscle::findMouthLandmarks(head.skin))
+                          : muscle::parseRigYaml(readPath(rigPath), head.skin);
+  } catch (const muscle::RigError& e) {
+    const std::string what = std::string(e.what()).substr(5);
+    throw BadInput(rigPath + (!what.empty() && std::isdigit(static_cast<unsigned char>(what[0])) ? ":" : ": ") + what);
+  } catch (const muscle::NoMouthFound& e) {
+    throw BadInput(headPath + ": " + e.what());
+  }
+  return muscle::FaceModel(std::move(head), std::move(rig));
+}
+
+// CONTROL=VALUE arguments into a control vector.
+muscle::Controls parseControls(const std::vector<std::string>& assignments) {
+  muscle::Controls controls{};
+  for (const auto& assignment : assignments) {
+    const auto eq = assignment.find('=');
+    const auto control = muscle::controlFromName(assignment.substr(0, eq));
+    if (eq == std::string::npos || !control)
+      throw UsageError("'" + assignment + "' is not CONTROL=VALUE with a control of the schema (e.g. jaw_open=0.4)");
+    char* end = nullptr;
+    const std::string value = assignment.substr(eq + 1);
+    const float v = std::strtof(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v))
+      throw UsageError("'" + assignment + "': the value must be a number");
+    controls[static_cast<int>(*control)] = v;
+  }
+  return controls;
+}
+
 int cmdPose(const Args& a) {
   if (a.help) return std::cout << kPoseHelp, 0;
   auto out = option(a, "-o");
@@ -331,30 +381,10 @@ int cmdPose(const Args& a) {
   const std::string view = option(a, "--view").value_or("front");
   if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
     throw UsageError("--view must be front, side, both or three-quarter");
-  muscle::Controls controls{};
-  for (const auto& assignment : a.positional) {
-    const auto eq = assignment.find('=');
-    const auto control = muscle::controlFromName(assignment.substr(0, eq));
-    if (eq == std::string::npos || !control)
-      throw UsageError("'" + assignment + "' is not CONTROL=VALUE with a control of the schema (e.g. jaw_open=0.4)");
-    char* end = nullptr;
-    const std::string value = assignment.substr(eq + 1);
-    const float v = std::strtof(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size())
-      throw UsageError("'" + assignment + "': the value must be a number");
-    controls[static_cast<int>(*control)] = v;
-  }
+  muscle::Controls controls = parseControls(a.positional);
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
-  for (float v : controls)
-    if (v != 0.0f) throw BadInput("pose: only the rest pose can be drawn until the muscle core exists (issue 4)");
-  const std::string headPath = option(a, "--head").value_or((dataDir() / "head.glb").string());
-  muscle::Head head;
-  try {
-    head = render::readHeadGlb(readPath(headPath));
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const BadInput*>(&e)) throw;
-    throw BadInput(headPath + ": " + e.what());
-  }
+  const muscle::FaceModel model = loadFaceModel(a);
+  const muscle::Head head = model.deform(controls);
   render::EglHeadlessContext context;
   render::Renderer renderer(head);
   render::Image image;
@@ -368,6 +398,35 @@ int cmdPose(const Args& a) {
     image = renderer.draw(options);
   }
   emit(out, render::encodePng(image));
+  return 0;
+}
+
+const char* kMeasureHelp =
+    "usage: kouxing measure [CONTROL=VALUE …] [-o FILE.csv] [--head HEAD.glb] [--rig RIG.yaml]\n"
+    "\n"
+    "Lip geometry of one pose, measured on the posed mesh, as CSV:\n"
+    "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n"
+    "(aperture: inner lips at the midline, negative when pressed; width: corner to corner;\n"
+    "protrusion: along +Z from rest; jaw: opening at the incisors).\n";
+
+std::string fixed3(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(v));
+  std::string s = buf;
+  return s == "-0.000" ? "0.000" : s;
+}
+
+int cmdMeasure(const Args& a) {
+  if (a.help) return std::cout << kMeasureHelp, 0;
+  muscle::Controls controls = parseControls(a.positional);
+  if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
+  const muscle::FaceModel model = loadFaceModel(a);
+  const muscle::LipMeter meter(model);
+  const auto m = meter.measure(model.deform(controls));
+  std::string out = "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n";
+  out += "0," + fixed3(m.apertureMm) + "," + fixed3(m.widthMm) + "," + fixed3(m.protrusionUpperMm) + "," +
+         fixed3(m.protrusionLowerMm) + "," + fixed3(m.jawMm) + "\n";
+  emit(option(a, "-o"), out);
   return 0;
 }
 
@@ -422,7 +481,16 @@ int main(int argc, char** argv) {
       return cmdPhones(
           parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
     if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
-    if (cmd == "pose") return cmdPose(parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head", "--background"}));
+    if (cmd == "pose")
+      return cmdPose(parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head", "--rig", "--background"}));
+    if (cmd == "measure") return cmdMeasure(parseArgs(argc, argv, 2, {"-o", "--head", "--rig"}));
+    if (cmd == "controls") {
+      for (int i = 0; i < muscle::kControlCount; ++i) {
+        const auto c = static_cast<muscle::Control>(i);
+        std::cout << muscle::controlName(c) << (muscle::controlMinimum(c) < 0 ? "\t-1..1\n" : "\t0..1\n");
+      }
+      return 0;
+    }
     if (cmd == "rig") return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks"}));
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {

@@ -16,6 +16,8 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
+#include <map>
 
 namespace kouxing::muscle {
 namespace {
@@ -100,15 +102,68 @@ FaceRig deriveRig(const Mesh& skin, const MouthLandmarks& mouth) {
   rig.upperOuter.push_back(mouth.p4RightCorner);
   rig.lowerOuter.push_back(mouth.p4RightCorner);
 
-  // Lip tags: between the outer contours, in front of a plane 12 mm behind the slit, split by
-  // the inner contours into upper and lower.
-  for (std::uint32_t i = 0; i < skin.positions.size(); ++i) {
-    const auto& p = skin.positions[i];
-    if (p.x > p0.x + 0.001f || p.x < p4.x - 0.001f || p.z < p3.z - 0.012f) continue;
-    const float top = contourY(skin, rig.upperOuter, p.x), bottom = contourY(skin, rig.lowerOuter, p.x);
-    if (p.y > top + 0.0005f || p.y < bottom - 0.0005f) continue;
-    const float slit = (contourY(skin, mouth.upperInner, p.x) + contourY(skin, mouth.lowerInner, p.x)) / 2;
-    (p.y >= slit ? rig.upperLip : rig.lowerLip).push_back(i);
+  // Lip tags: the vertices inside the lip ellipse of MODELS.md §2.2 (two half-ellipses through
+  // the corners and P1 or P2, grown by 15 % to take in the rims) and in front of a plane 12 mm
+  // behind the slit. Each belongs to the lip whose contours (inner and outer, corners left
+  // out) are nearer along the skin: the slit keeps the lips apart on the surface, and inside
+  // the mouth each lip's lining is reached from its own rim. (Heights alone cannot split them:
+  // MakeHuman's inner contours cross in y.)
+  {
+    const glm::vec3 ex = glm::normalize(p0 - p4);
+    const glm::vec3 ey = glm::normalize((p1 - p2) - glm::dot(p1 - p2, ex) * ex);
+    const float a = width / 2, bU = glm::dot(p1 - p3, ey), bL = glm::dot(p3 - p2, ey);
+    constexpr float kGrow = 1.15f;
+    const std::size_t n = skin.positions.size();
+    std::vector<char> region(n, 0);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const auto& p = skin.positions[i];
+      if (p.z < p3.z - 0.012f) continue;
+      const float u = glm::dot(p - p3, ex), v = glm::dot(p - p3, ey);
+      const float b = std::max(v >= 0 ? bU : bL, 1e-4f);
+      region[i] = (u / a) * (u / a) + (v / b) * (v / b) <= kGrow * kGrow;
+    }
+    std::vector<std::vector<std::uint32_t>> next(n);
+    for (std::size_t t = 0; t + 2 < skin.indices.size(); t += 3)
+      for (int k = 0; k < 3; ++k) {
+        const auto x = skin.indices[t + k], y = skin.indices[t + (k + 1) % 3];
+        if (region[x] && region[y]) next[x].push_back(y), next[y].push_back(x);
+      }
+    std::vector<float> dist(n, std::numeric_limits<float>::infinity());
+    std::vector<char> label(n, 0);  // 1 upper, 2 lower
+    std::multimap<float, std::uint32_t> queue;
+    auto seed = [&](const std::vector<std::uint32_t>& contour, char l) {
+      for (std::size_t i = 1; i + 1 < contour.size(); ++i) {
+        const auto v = contour[i];
+        if (!region[v] || v == mouth.p0LeftCorner || v == mouth.p4RightCorner) continue;
+        dist[v] = 0;
+        label[v] = l;
+        queue.emplace(0.0f, v);
+      }
+    };
+    seed(mouth.upperInner, 1);
+    seed(rig.upperOuter, 1);
+    seed(mouth.lowerInner, 2);
+    seed(rig.lowerOuter, 2);
+    while (!queue.empty()) {
+      auto [d, v] = *queue.begin();
+      queue.erase(queue.begin());
+      if (d > dist[v]) continue;
+      for (auto u : next[v]) {
+        const float nd = d + glm::distance(skin.positions[v], skin.positions[u]);
+        if (nd < dist[u]) {
+          dist[u] = nd;
+          label[u] = label[v];
+          queue.emplace(nd, u);
+        }
+      }
+    }
+    // the corners belong to both lips: neither tag (the jaw moves them by half)
+    label[mouth.p0LeftCorner] = label[mouth.p4RightCorner] = 0;
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (label[i] == 1)
+        rig.upperLip.push_back(i);
+      else if (label[i] == 2)
+        rig.lowerLip.push_back(i);
   }
 
   // Jaw pivots: in front of the ears. The ears are the skin's lateral extremes between the

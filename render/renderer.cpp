@@ -196,6 +196,25 @@ Renderer::Renderer(const muscle::Head& head) : state_(std::make_unique<State>())
     s.meshes.push_back(g);
   }
   glBindVertexArray(0);
+  // Occlusion belongs to the rest pose and moves with the vertices: the cavity stays dark when
+  // the mouth opens. Teeth, gums and tongue darken with depth behind the front incisors.
+  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
+    const muscle::Mesh& m = head.*muscle::kHeadParts[k].member;
+    std::vector<float> occlusion(m.positions.size(), 0.0f);
+    if (k == 0) {
+      muscle::Mesh withNormals = m;
+      if (withNormals.normals.size() != withNormals.positions.size()) muscle::computeNormals(withNormals);
+      occlusion = cavityOcclusion(withNormals);
+    } else if (k >= 2) {
+      float front = -1e30f;
+      for (const auto& p : m.positions) front = std::max(front, p.z);
+      for (std::size_t i = 0; i < m.positions.size(); ++i)
+        occlusion[i] = 0.85f * std::clamp((front - m.positions[i].z - 0.004f) / 0.03f, 0.0f, 1.0f);
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, s.meshes[k].occlusion);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(occlusion.size() * sizeof(float)), occlusion.data(),
+                 GL_STATIC_DRAW);
+  }
   update(head);
 }
 
@@ -226,20 +245,11 @@ void Renderer::update(const muscle::Head& head) {
       muscle::computeNormals(copy);
       normals = copy.normals;
     }
-    muscle::Mesh withNormals;
-    if (k == 0) {
-      withNormals.positions = m.positions;
-      withNormals.normals = normals;
-    }
-    std::vector<float> occlusion = k == 0 ? cavityOcclusion(withNormals) : std::vector<float>(m.positions.size(), 0.0f);
     glBindBuffer(GL_ARRAY_BUFFER, g.positions);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.positions.size() * sizeof(glm::vec3)), m.positions.data(),
                  GL_DYNAMIC_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, g.normals);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(normals.size() * sizeof(glm::vec3)), normals.data(),
-                 GL_DYNAMIC_DRAW);
-    glBindBuffer(GL_ARRAY_BUFFER, g.occlusion);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(occlusion.size() * sizeof(float)), occlusion.data(),
                  GL_DYNAMIC_DRAW);
   }
 }

@@ -100,11 +100,26 @@ expect_exit "pose bad view" 2 "--view" -- "$kx" pose --view top -o "$tmp/x.png"
 expect_exit "pose bad background" 2 "--background" -- "$kx" pose --background red -o "$tmp/x.png"
 "$kx" pose --background '#ffffff' --size 64x64 -o "$tmp/white.png"
 check "pose --background" $?
-expect_exit "pose moves nothing yet" 2 "rest pose" -- "$kx" pose jaw_open=0.4 -o "$tmp/x.png"
+"$kx" pose jaw_open=0.4 lip_protrude=1 --size 64x64 -o "$tmp/posed.png"
+check "pose with controls" $?
+"$kx" pose jaw_open=1.5 --size 32x32 -o "$tmp/clamped.png" 2>"$tmp/err"
+grep -q "clamped" "$tmp/err"
+check "out-of-range controls are clamped with a warning" $?
+expect_exit "pose bad value" 2 "must be a number" -- "$kx" pose jaw_open=wide -o "$tmp/x.png"
 printf 'glTF-not-really' >"$tmp/bad.glb"
 expect_exit "pose with a broken head" 2 "bad.glb: readGlbMeshes" -- "$kx" pose --head "$tmp/bad.glb" -o "$tmp/x.png"
 [ ! -e "$tmp/x.png" ]
 check "no image written on failure" $?
+
+# Measuring lip geometry.
+"$kx" measure >"$tmp/rest.csv"
+[ "$(head -1 "$tmp/rest.csv")" = "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm" ]
+check "measure header" $?
+"$kx" measure lip_close=1 jaw_open=1 | tail -1 | awk -F, '{exit !($2 <= 0)}'
+check "closure closes with the jaw open" $?
+"$kx" measure jaw_open=1 | tail -1 | awk -F, '{exit !($2 > 5 && $6 > 10)}'
+check "the jaw opens the mouth" $?
+"$kx" controls | grep -q "^lip_close"; check "controls lists the schema" $?
 
 # Rigging a head.
 assets=$(dirname "$kx")/assets
