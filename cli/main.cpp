@@ -94,6 +94,7 @@ const char* kPoseHelp =
     "  --view V    front (default), side, three-quarter, or both (front and side side by side)\n"
     "  --size WxH  image size of one view (default 640x480)\n"
     "  --background RRGGBB  background colour in hex (default 292b30)\n"
+    "  --frame F   head (default) or mouth: a close-up of the lips\n"
     "  --head F    a head in glTF binary instead of the default assets/head.glb\n"
     "  --rig F     its rig (kouxing rig makes one; found from the geometry when left out)\n";
 
@@ -378,6 +379,8 @@ int cmdPose(const Args& a) {
     const unsigned long rgb = std::stoul(hex, nullptr, 16);
     options.background = {((rgb >> 16) & 255) / 255.0f, ((rgb >> 8) & 255) / 255.0f, (rgb & 255) / 255.0f};
   }
+  const std::string frame = option(a, "--frame").value_or("head");
+  if (frame != "head" && frame != "mouth") throw UsageError("--frame must be head or mouth");
   const std::string view = option(a, "--view").value_or("front");
   if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
     throw UsageError("--view must be front, side, both or three-quarter");
@@ -385,6 +388,11 @@ int cmdPose(const Args& a) {
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
   const muscle::FaceModel model = loadFaceModel(a);
   const muscle::Head head = model.deform(controls);
+  if (frame == "mouth") {
+    options.framed = true;
+    options.frameCentre = model.rig().mouth.p3Centre;
+    options.frameRadius = model.rig().mouthWidth * 0.95f;
+  }
   render::EglHeadlessContext context;
   render::Renderer renderer(head);
   render::Image image;
@@ -482,7 +490,8 @@ int main(int argc, char** argv) {
           parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
     if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
     if (cmd == "pose")
-      return cmdPose(parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head", "--rig", "--background"}));
+      return cmdPose(
+          parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame"}));
     if (cmd == "measure") return cmdMeasure(parseArgs(argc, argv, 2, {"-o", "--head", "--rig"}));
     if (cmd == "controls") {
       for (int i = 0; i < muscle::kControlCount; ++i) {

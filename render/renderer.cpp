@@ -294,10 +294,14 @@ Image Renderer::draw(const RenderOptions& o) {
                                                : glm::normalize(glm::vec3(0.6f, 0.05f, 0.8f));
   const float fov = glm::radians(22.0f);
   const float aspect = static_cast<float>(w) / static_cast<float>(h);
-  const float distance = s.radius / std::sin(fov * 0.5f) * (aspect < 1 ? 1.0f / aspect : 1.0f) * 0.92f;
-  const glm::vec3 eye = s.centre + direction * distance;
-  const glm::mat4 viewProjection =
-      glm::perspective(fov, aspect, distance * 0.2f, distance * 3.0f) * glm::lookAt(eye, s.centre, glm::vec3(0, 1, 0));
+  const glm::vec3 target = o.framed ? o.frameCentre : s.centre;
+  const float radius = o.framed ? o.frameRadius : s.radius;
+  const float distance = radius / std::sin(fov * 0.5f) * (aspect < 1 ? 1.0f / aspect : 1.0f) * 0.92f;
+  const glm::vec3 eye = target + direction * distance;
+  // near and far planes around the whole head, wherever the camera looks
+  const float farthest = glm::distance(eye, s.centre) + s.radius;
+  const glm::mat4 viewProjection = glm::perspective(fov, aspect, std::max(0.005f, distance * 0.2f), farthest * 1.5f) *
+                                   glm::lookAt(eye, target, glm::vec3(0, 1, 0));
 
   glBindFramebuffer(GL_FRAMEBUFFER, s.msFbo);
   glViewport(0, 0, w, h);

@@ -28,6 +28,11 @@ struct RenderOptions {
   View view = View::Front;
   glm::vec3 background{0.16f, 0.17f, 0.19f};
   int samples = 4;  // MSAA
+  // What to frame: the whole head by default, or a sphere (centre, radius in metres) such as
+  // the mouth for close-ups.
+  bool framed = false;
+  glm::vec3 frameCentre{0};
+  float frameRadius = 0.05f;
 };
 
 class Renderer {

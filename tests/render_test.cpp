@@ -10,8 +10,10 @@
 #include <map>
 #include <set>
 
+#include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
+#include "muscle/rig.h"
 #include "render/gl_context.h"
 #include "render/gltf_io.h"
 #include "render/png.h"
@@ -84,29 +86,37 @@ TEST(DefaultHead, BrokenGlbIsRefused) {
 // shading and MSAA coverage differently at silhouettes; so a pixel may differ by up to 16/255
 // in any channel, at most 1 % of pixels may differ by more, and the mean difference stays
 // under 1/255. A change of framing, shading or geometry exceeds all three.
+// Mean per-pixel difference (max over channels) and the count above 16/255.
+std::pair<double, std::size_t> difference(const render::Image& a, const render::Image& b) {
+  std::size_t far = 0;
+  double sum = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a.rgba[i + c] - b.rgba[i + c]));
+    far += worst > 16;
+    sum += worst;
+  }
+  return {sum / (a.rgba.size() / 4.0), far};
+}
+
+void compareImageWithGolden(const render::Image& image, const char* name) {
+  const std::string goldenPath = std::string(KOUXING_SOURCE_DIR) + "/tests/golden/" + name;
+  if (std::getenv("KOUXING_UPDATE_GOLDENS")) std::ofstream(goldenPath, std::ios::binary) << render::encodePng(image);
+  const render::Image golden = render::decodePng(test::readFile(goldenPath));
+  ASSERT_EQ(golden.width, image.width);
+  ASSERT_EQ(golden.height, image.height);
+  const auto [mean, far] = difference(image, golden);
+  EXPECT_LE(far, image.rgba.size() / 4.0 * 0.01) << name;
+  EXPECT_LT(mean, 1.0) << name;
+}
+
 void compareWithGolden(render::View view, const char* name) {
   context();
   render::Renderer renderer(head());
   render::RenderOptions options;
   options.size = {320, 320};
   options.view = view;
-  const render::Image image = renderer.draw(options);
-  const std::string goldenPath = std::string(KOUXING_SOURCE_DIR) + "/tests/golden/" + name;
-  if (std::getenv("KOUXING_UPDATE_GOLDENS")) std::ofstream(goldenPath, std::ios::binary) << render::encodePng(image);
-  const render::Image golden = render::decodePng(test::readFile(goldenPath));
-  ASSERT_EQ(golden.width, image.width);
-  ASSERT_EQ(golden.height, image.height);
-  std::size_t far = 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(image.rgba[i + c] - golden.rgba[i + c]));
-    far += worst > 16;
-    sum += worst;
-  }
-  const double pixels = image.rgba.size() / 4.0;
-  EXPECT_LE(far, pixels * 0.01) << name;
-  EXPECT_LT(sum / pixels, 1.0) << name;
+  compareImageWithGolden(renderer.draw(options), name);
 }
 
 TEST(RenderLlvmpipe, FrontRestPoseMatchesGolden) { compareWithGolden(render::View::Front, "rest_front.png"); }
@@ -228,4 +238,38 @@ TEST(DefaultHead, TeethAreSizedFromTheMouth) {
   // upper crowns above the slit, lower below
   for (const auto& p : h.upperTeeth.positions) EXPECT_GT(p.y, landmarks().p3Centre.y);
   for (const auto& p : h.lowerTeeth.positions) EXPECT_LT(p.y, landmarks().p3Centre.y);
+}
+
+// Zhou & Wang (2008) figure 5: closure, adduction, protrusion and tilt at the paper's values
+// (control 1 = the section-4 maxima), front and side close-ups of the lips, against goldens
+// under the same tolerance as the rest pose; and each visibly differs from the rest.
+TEST(RenderLlvmpipe, PaperFigureFiveSubMovements) {
+  context();
+  static const muscle::FaceModel model(
+      head(), muscle::parseRigYaml(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.rig.yaml"), head().skin));
+  render::Renderer renderer(head());
+  render::RenderOptions options;
+  options.size = {240, 192};
+  options.framed = true;
+  options.frameCentre = model.rig().mouth.p3Centre;
+  options.frameRadius = model.rig().mouthWidth * 0.95f;
+  auto both = [&](const muscle::Head& posed) {
+    renderer.update(posed);
+    options.view = render::View::Front;
+    const auto front = renderer.draw(options);
+    options.view = render::View::Side;
+    return render::sideBySide(front, renderer.draw(options));
+  };
+  const auto rest = both(head());
+  const std::pair<muscle::Control, const char*> movements[] = {{muscle::Control::LipClose, "fig5_closure.png"},
+                                                               {muscle::Control::LipAdduct, "fig5_adduction.png"},
+                                                               {muscle::Control::LipProtrude, "fig5_protrusion.png"},
+                                                               {muscle::Control::LipTilt, "fig5_tilt.png"}};
+  for (auto [control, name] : movements) {
+    muscle::Controls c{};
+    c[static_cast<int>(control)] = 1;
+    const auto image = both(model.deform(c));
+    compareImageWithGolden(image, name);
+    EXPECT_GT(difference(image, rest).second, 100u) << name << " looks like the rest pose";
+  }
 }
