@@ -175,3 +175,30 @@ TEST(Muscle, TeethAndTongueFollowTheJaw) {
     rise = std::max(rise, tip.tongue.positions[i].y - model().rest().tongue.positions[i].y);
   EXPECT_GT(rise, 0.005f);
 }
+
+// With the lips closed (closure at any jaw opening, adduction against the teeth), the teeth
+// stay behind the lips: looking forward from every tooth vertex, the skin is in front.
+TEST(Muscle, TeethNeverComeThroughTheLips) {
+  const std::vector<std::pair<const char*, muscle::Controls>> poses = [] {
+    std::vector<std::pair<const char*, muscle::Controls>> p;
+    for (float jaw : {0.0f, 0.5f, 1.0f}) {
+      auto c = one(Control::LipClose);
+      c[static_cast<int>(Control::JawOpen)] = jaw;
+      p.emplace_back("closure", c);
+    }
+    p.emplace_back("adduction", one(Control::LipAdduct));
+    auto both = one(Control::LipAdduct);
+    both[static_cast<int>(Control::LipClose)] = 1;
+    p.emplace_back("closure and adduction", both);
+    return p;
+  }();
+  for (const auto& [name, controls] : poses) {
+    const auto posed = model().deform(controls);
+    for (const auto* teeth : {&posed.upperTeeth, &posed.lowerTeeth})
+      for (const auto& p : teeth->positions) {
+        int covered = 0;
+        for (float up : {-0.18f, 0.0f, 0.18f}) covered += muscle::rayHitsMesh(posed.skin, p, glm::normalize(glm::vec3(0.01f, up, 1)));
+        EXPECT_GE(covered, 2) << name << ": a tooth vertex shows through at " << p.x << "," << p.y << "," << p.z;
+      }
+  }
+}
