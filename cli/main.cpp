@@ -317,26 +317,35 @@ int cmdPinyin(const Args& a) {
   return 0;
 }
 
+// A head in glTF binary; a file that is not one is bad input named by its path.
+muscle::Head loadHead(const std::string& path) {
+  try {
+    return render::readHeadGlb(readPath(path));
+  } catch (const BadInput&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw BadInput(path + ": " + e.what());
+  }
+}
+
+// "rig: 1:17: message" from the rig loaders → "FILE:1:17: message" (or "FILE: message").
+BadInput rigInputError(const std::string& path, const muscle::RigError& e) {
+  const std::string what = std::string(e.what()).substr(5);
+  return BadInput(path + (!what.empty() && std::isdigit(static_cast<unsigned char>(what[0])) ? ":" : ": ") + what);
+}
+
 // The head and its rig: --head/--rig, or the default head built at set-up.
 muscle::FaceModel loadFaceModel(const Args& a) {
   const std::string headPath = option(a, "--head").value_or((dataDir() / "head.glb").string());
   const std::string rigPath =
       option(a, "--rig").value_or(option(a, "--head") ? "" : (dataDir() / "head.rig.yaml").string());
-  muscle::Head head;
-  try {
-    head = render::readHeadGlb(readPath(headPath));
-  } catch (const BadInput&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw BadInput(headPath + ": " + e.what());
-  }
+  muscle::Head head = loadHead(headPath);
   muscle::FaceRig rig;
   try {
     rig = rigPath.empty() ? muscle::deriveRig(head.skin, muscle::findMouthLandmarks(head.skin))
                           : muscle::parseRigYaml(readPath(rigPath), head.skin);
   } catch (const muscle::RigError& e) {
-    const std::string what = std::string(e.what()).substr(5);
-    throw BadInput(rigPath + (!what.empty() && std::isdigit(static_cast<unsigned char>(what[0])) ? ":" : ": ") + what);
+    throw rigInputError(rigPath, e);
   } catch (const muscle::NoMouthFound& e) {
     throw BadInput(headPath + ": " + e.what());
   }
@@ -444,24 +453,14 @@ int cmdRig(const Args& a) {
   if (!out) throw UsageError("rig needs -o RIG.yaml");
   if (a.positional.size() != 1) throw UsageError("rig takes one head file (HEAD.glb)");
   const std::string headPath = a.positional[0];
-  muscle::Head head;
-  try {
-    head = render::readHeadGlb(readPath(headPath));
-  } catch (const BadInput&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw BadInput(headPath + ": " + e.what());
-  }
+  const muscle::Head head = loadHead(headPath);
   muscle::MouthLandmarks mouth;
   try {
     if (auto points = option(a, "--landmarks")) {
       try {
         mouth = muscle::findMouthLandmarks(head.skin, muscle::parseMarkedPoints(readPath(*points), head.skin));
       } catch (const muscle::RigError& e) {
-        // "rig: 1:17: message" → "POINTS.yaml:1:17: message"
-        const std::string what = std::string(e.what()).substr(5);
-        throw BadInput(*points + (!what.empty() && std::isdigit(static_cast<unsigned char>(what[0])) ? ":" : ": ") +
-                       what);
+        throw rigInputError(*points, e);
       }
     } else {
       mouth = muscle::findMouthLandmarks(head.skin);

@@ -60,10 +60,6 @@ int rayCrossings(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d, int l
 }
 }  // namespace
 
-bool insideMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d) {
-  return rayCrossings(mesh, p, d, 1 << 30) % 2 == 1;
-}
-
 bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d) { return rayCrossings(mesh, p, d, 1) > 0; }
 
 Mesh weldByPosition(const Mesh& mesh) {

@@ -36,9 +36,6 @@ inline constexpr HeadPart kHeadParts[] = {{"skin", &Head::skin},
                                           {"lower_gums", &Head::lowerGums},
                                           {"tongue", &Head::tongue}};
 
-// Whether `p` lies inside a closed (or nearly closed) mesh: the parity of the crossings of a
-// ray from `p` along `direction`. Choose a direction that leaves through the closed part.
-bool insideMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
 // Whether a ray from `p` along `direction` meets the mesh.
 bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
 

@@ -197,7 +197,8 @@ TEST(Muscle, TeethNeverComeThroughTheLips) {
     for (const auto* teeth : {&posed.upperTeeth, &posed.lowerTeeth})
       for (const auto& p : teeth->positions) {
         int covered = 0;
-        for (float up : {-0.18f, 0.0f, 0.18f}) covered += muscle::rayHitsMesh(posed.skin, p, glm::normalize(glm::vec3(0.01f, up, 1)));
+        for (float up : {-0.18f, 0.0f, 0.18f})
+          covered += muscle::rayHitsMesh(posed.skin, p, glm::normalize(glm::vec3(0.01f, up, 1)));
         EXPECT_GE(covered, 2) << name << ": a tooth vertex shows through at " << p.x << "," << p.y << "," << p.z;
       }
   }
