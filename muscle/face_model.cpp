@@ -39,8 +39,7 @@ float smoothstep(float edge0, float edge1, float x) {
 
 }  // namespace
 
-FaceModel::FaceModel(Head rest, FaceRig rig, Amplitudes amplitudes)
-    : rest_(std::move(rest)), rig_(std::move(rig)), amplitudes_(amplitudes) {
+FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std::move(rig)) {
   const Mesh& skin = rest_.skin;
   const auto& P = skin.positions;
   const std::size_t n = P.size();
@@ -53,7 +52,7 @@ FaceModel::FaceModel(Head rest, FaceRig rig, Amplitudes amplitudes)
   mouthZ_ = glm::cross(mouthX_, mouthY_);
   const float a = W / 2;
   const float bU = glm::dot(p1 - p3, mouthY_), bL = glm::dot(p3 - p2, mouthY_);
-  const Amplitudes& A = amplitudes_;
+  const Amplitudes& A = rig_.amplitudes;
 
   std::vector<char> upperTag(n, 0), lowerTag(n, 0);
   for (auto v : rig_.upperLip) upperTag[v] = 1;
@@ -250,7 +249,7 @@ void FaceModel::jawTransform(float angle, std::vector<glm::vec3>& positions, con
 
 void FaceModel::solveLipContact(float close, std::vector<glm::vec3>& positions) const {
   if (close <= 0 || marginPairs_.empty()) return;
-  const float press = amplitudes_.pressDepth * rig_.mouthWidth;
+  const float press = rig_.amplitudes.pressDepth * rig_.mouthWidth;
   std::vector<float> shift(marginPairs_.size());
   for (std::size_t k = 0; k < marginPairs_.size(); ++k) {
     const float gap = glm::dot(positions[marginPairs_[k].first] - positions[marginPairs_[k].second], mouthY_);
@@ -272,7 +271,7 @@ void FaceModel::deformSkin(const Controls& input, std::vector<glm::vec3>& out) c
     const Field& f = fields_[k];
     for (std::size_t i = 0; i < f.vertex.size(); ++i) out[f.vertex[i]] += value * f.displacement[i];
   }
-  jawTransform(c[static_cast<int>(Control::JawOpen)] * amplitudes_.jawRadians, out, jawWeight_);
+  jawTransform(c[static_cast<int>(Control::JawOpen)] * rig_.amplitudes.jawRadians, out, jawWeight_);
   solveLipContact(c[static_cast<int>(Control::LipClose)], out);
 }
 
@@ -281,7 +280,7 @@ Head FaceModel::deform(const Controls& input) const {
   clampControls(c);
   Head posed = rest_;
   deformSkin(c, posed.skin.positions);
-  const float jaw = c[static_cast<int>(Control::JawOpen)] * amplitudes_.jawRadians;
+  const float jaw = c[static_cast<int>(Control::JawOpen)] * rig_.amplitudes.jawRadians;
   for (int k = 0; k < kControlCount; ++k) {
     const Field& f = tongueFields_[k];
     for (std::size_t i = 0; i < f.vertex.size(); ++i) posed.tongue.positions[f.vertex[i]] += c[k] * f.displacement[i];

@@ -43,6 +43,30 @@ struct WeightRegion {
   friend bool operator==(const WeightRegion&, const WeightRegion&) = default;
 };
 
+// Maxima reached at control value 1. Distances as fractions of the mouth width W, so that
+// they scale with the head; the paper's section-4 values in its own units are converted with
+// W = 3.14 units (the paper's unit taken as Waters' face unit, MODELS.md §2.5).
+struct Amplitudes {
+  float jawRadians = 0.21f;                   // ≈12°: open /a/ (MODELS.md §1.7)
+  float closeUpperRadians = 0.15f;            // paper: closure, upper lip, inward
+  float closeUpperShift = 0.05f / 3.14f;      // paper: −0.05 unit, down
+  float closeLowerRadians = 0.15f;            // not in the paper: as the upper [MODELS.md §2.5]
+  float closeLowerShift = 0.05f / 3.14f;      // up
+  float adductLowerRadians = 0.25f;           // paper: adduction, lower lip, inward
+  float adductLowerShift = 0.06f / 3.14f;     // paper: +0.06 unit, up
+  float adductUpperRadians = 0.25f;           // not in the paper [MODELS.md §2.5]
+  float adductUpperShift = 0.06f / 3.14f;     // down
+  float protrudeRadians = 0.20f;              // paper: both lips, outward
+  float protrudeContraction = 0.17f / 3.14f;  // paper: a_p = 0.17 unit toward the centre
+  float protrudeShift = 0.10f / 3.14f;        // not in the paper: T_Ptr outward [MODELS.md §2.5]
+  float tiltRadians = 0.35f;                  // paper: both lips, outward
+  float radialContraction = 0.17f / 3.14f;    // the sphincter alone (lip_radial)
+  float muscleContraction = 0.14f;            // Waters K at 1, × W (≈ 6 mm on the default head)
+  float pressDepth = 0.012f;                  // closure presses the lips 0.5 mm past contact
+  float tongueTipRise = 0.22f, tongueBackRise = 0.18f, tongueForward = 0.25f;  // × W
+  friend bool operator==(const Amplitudes&, const Amplitudes&) = default;
+};
+
 struct FaceRig {
   std::string source;
   std::size_t vertexCount = 0;  // of the skin it was made for
@@ -53,7 +77,8 @@ struct FaceRig {
   std::vector<LinearMuscle> muscles;
   Sphincter orbicularis;
   std::vector<WeightRegion> regions;
-  float mouthWidth = 0;  // |P0 − P4|, metres
+  float mouthWidth = 0;   // |P0 − P4|, metres
+  Amplitudes amplitudes;  // the muscle core's maxima for this head
   friend bool operator==(const FaceRig&, const FaceRig&) = default;
 };
 

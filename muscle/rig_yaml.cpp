@@ -32,6 +32,33 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// The amplitudes' YAML names, in file order.
+struct AmplitudeField {
+  const char* name;
+  float Amplitudes::*member;
+};
+constexpr AmplitudeField kAmplitudeFields[] = {
+    {"jaw_rad", &Amplitudes::jawRadians},
+    {"close_upper_rad", &Amplitudes::closeUpperRadians},
+    {"close_upper_shift_w", &Amplitudes::closeUpperShift},
+    {"close_lower_rad", &Amplitudes::closeLowerRadians},
+    {"close_lower_shift_w", &Amplitudes::closeLowerShift},
+    {"adduct_lower_rad", &Amplitudes::adductLowerRadians},
+    {"adduct_lower_shift_w", &Amplitudes::adductLowerShift},
+    {"adduct_upper_rad", &Amplitudes::adductUpperRadians},
+    {"adduct_upper_shift_w", &Amplitudes::adductUpperShift},
+    {"protrude_rad", &Amplitudes::protrudeRadians},
+    {"protrude_contraction_w", &Amplitudes::protrudeContraction},
+    {"protrude_shift_w", &Amplitudes::protrudeShift},
+    {"tilt_rad", &Amplitudes::tiltRadians},
+    {"radial_contraction_w", &Amplitudes::radialContraction},
+    {"muscle_contraction_w", &Amplitudes::muscleContraction},
+    {"press_depth_w", &Amplitudes::pressDepth},
+    {"tongue_tip_rise_w", &Amplitudes::tongueTipRise},
+    {"tongue_back_rise_w", &Amplitudes::tongueBackRise},
+    {"tongue_forward_w", &Amplitudes::tongueForward},
+};
+
 }  // namespace
 
 std::string writeRigYaml(const FaceRig& r) {
@@ -63,6 +90,10 @@ std::string writeRigYaml(const FaceRig& r) {
       << ", falloff_start_m: " << num(m.falloffStart) << ", falloff_end_m: " << num(m.falloffEnd) << "}\n";
   o << "sphincter: {centre: " << vec(r.orbicularis.centre) << ", semi_axis_x_m: " << num(r.orbicularis.semiAxisX)
     << ", semi_axis_y_m: " << num(r.orbicularis.semiAxisY) << ", depth_m: " << num(r.orbicularis.depth) << "}\n";
+  o << "# maxima at control value 1: angles in radians, lengths as fractions of the mouth width;\n"
+       "# Zhou & Wang (2008) section 4 in its units converted with W = 3.14 units (muscle/rig.h)\n";
+  o << "amplitudes:\n";
+  for (const auto& f : kAmplitudeFields) o << "  " << f.name << ": " << num(r.amplitudes.*f.member) << "\n";
   o << "regions:\n";
   for (const auto& g : r.regions)
     o << "  - {name: " << g.name << ", centre: " << vec(g.centre) << ", inner_radii: " << vec(g.innerRadii)
@@ -187,6 +218,13 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
   r.orbicularis.semiAxisX = positive(need(s, "semi_axis_x_m", "sphincter"), "sphincter semi_axis_x_m");
   r.orbicularis.semiAxisY = positive(need(s, "semi_axis_y_m", "sphincter"), "sphincter semi_axis_y_m");
   r.orbicularis.depth = positive(need(s, "depth_m", "sphincter"), "sphincter depth_m");
+  const YAML::Node amplitudes = need(root, "amplitudes", "the rig");
+  for (const auto& f : kAmplitudeFields) {
+    const YAML::Node v = need(amplitudes, f.name, "amplitudes");
+    const float x = v.as<float>();
+    if (!(x >= 0 && x <= 2)) fail(v, std::string("amplitudes: ") + f.name + " must be between 0 and 2");
+    r.amplitudes.*f.member = x;
+  }
   const YAML::Node regions = need(root, "regions", "the rig");
   if (!regions.IsSequence()) fail(regions, "regions must be a list");
   for (const auto& g : regions) {

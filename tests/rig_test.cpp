@@ -136,3 +136,14 @@ TEST(Rig, MarkedPointsOffTheMeshOrOutOfOrderAreRefused) {
             std::string::npos);
   EXPECT_NE(refuse("p9: 1\n").find("unknown landmark"), std::string::npos);
 }
+
+// The muscle core's maxima live in the rig file: editing one changes the pose.
+TEST(Rig, AmplitudesAreReadFromTheRigFile) {
+  EXPECT_FLOAT_EQ(rig().amplitudes.closeUpperRadians, 0.15f);  // the paper's section-4 value
+  EXPECT_FLOAT_EQ(rig().amplitudes.tiltRadians, 0.35f);
+  const auto halved = muscle::parseRigYaml(replaced(rigText(), "  jaw_rad: 0.21\n", "  jaw_rad: 0.105\n"), head().skin);
+  EXPECT_FLOAT_EQ(halved.amplitudes.jawRadians, 0.105f);
+  EXPECT_NE(refusal(replaced(rigText(), "  tilt_rad: 0.35\n", "")).find("lacks 'tilt_rad'"), std::string::npos);
+  EXPECT_NE(refusal(replaced(rigText(), "  tilt_rad: 0.35\n", "  tilt_rad: 7\n")).find("between 0 and 2"),
+            std::string::npos);
+}
