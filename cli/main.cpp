@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "coart/blend.h"
+#include "coart/plot.h"
 #include "frontend/errors.h"
 #include "frontend/track_io.h"
 #include "frontend/utterance.h"
@@ -27,6 +30,9 @@
 #include "render/gltf_io.h"
 #include "render/png.h"
 #include "render/renderer.h"
+#include "visemes/assign.h"
+#include "visemes/standards.h"
+#include "visemes/table.h"
 
 namespace fs = std::filesystem;
 using namespace kouxing;
@@ -51,9 +57,11 @@ const char* kMainHelp =
     "Mandarin text to a speaking head. Commands:\n"
     "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
+    "  visemes TEXT|-  the viseme timeline (also as Oculus, Azure or ARKit visemes)\n"
+    "  curves TEXT|-   control curves per frame after coarticulation, and an SVG plot\n"
     "  pose [C=V …]    render the head in one pose to a PNG\n"
     "  rig HEAD.glb    make the rig file of a head (landmarks, lip contours, muscles)\n"
-    "  measure [C=V …] lip geometry of a pose in mm (CSV)\n"
+    "  measure [C=V …|TEXT] lip geometry of a pose, or of a sentence per frame, in mm (CSV)\n"
     "  controls        the Controls schema: names and ranges\n"
     "\n"
     "  kouxing COMMAND --help   options of one command\n"
@@ -230,11 +238,8 @@ DurationModel loadDurations(const Args& a) {
   }
 }
 
-int cmdPhones(const Args& a) {
-  if (a.help) return std::cout << kPhonesHelp, 0;
-  const std::string format = option(a, "--format").value_or("tsv");
-  if (format != "tsv" && format != "json" && format != "textgrid" && format != "syllables")
-    throw UsageError("--format must be tsv, json, textgrid or syllables");
+// The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
+PhoneTrack phoneTrack(const Args& a) {
   double rate = 4.5;
   if (auto r = option(a, "--rate")) {
     char* end = nullptr;
@@ -243,26 +248,33 @@ int cmdPhones(const Args& a) {
       throw UsageError("--rate must be a number from 0.5 to 20 (syllables per second)");
   }
   const DurationModel model = loadDurations(a);
-  PhoneTrack track;
   std::string name;
   try {
     if (auto table = option(a, "--syllables")) {
       name = *table == "-" ? "<stdin>" : *table;
-      track = timeGivenSyllables(readSyllableTable(readPath(*table)), model);
-    } else if (auto grid = option(a, "--textgrid")) {
-      name = *grid == "-" ? "<stdin>" : *grid;
-      track = readTextGrid(readPath(*grid), model);
-    } else {
-      std::string text = inputText(a, name);
-      Frontend fe = makeFrontend();
-      Utterance u = fe.analyse(text);
-      printWarnings(name, u);
-      if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");
-      track = timePhones(u, model, rate);
+      return timeGivenSyllables(readSyllableTable(readPath(*table)), model);
     }
+    if (auto grid = option(a, "--textgrid")) {
+      name = *grid == "-" ? "<stdin>" : *grid;
+      return readTextGrid(readPath(*grid), model);
+    }
+    std::string text = inputText(a, name);
+    Frontend fe = makeFrontend();
+    Utterance u = fe.analyse(text);
+    printWarnings(name, u);
+    if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");
+    return timePhones(u, model, rate);
   } catch (const InputError& e) {
     throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
   }
+}
+
+int cmdPhones(const Args& a) {
+  if (a.help) return std::cout << kPhonesHelp, 0;
+  const std::string format = option(a, "--format").value_or("tsv");
+  if (format != "tsv" && format != "json" && format != "textgrid" && format != "syllables")
+    throw UsageError("--format must be tsv, json, textgrid or syllables");
+  const PhoneTrack track = phoneTrack(a);
   std::ostringstream out;
   if (format == "tsv")
     writeTsv(out, track);
@@ -420,6 +432,7 @@ int cmdPose(const Args& a) {
 
 const char* kMeasureHelp =
     "usage: kouxing measure [CONTROL=VALUE …] [-o FILE.csv] [--head HEAD.glb] [--rig RIG.yaml]\n"
+    "       kouxing measure TEXT|- [options of curves]   (per frame of the spoken sentence)\n"
     "\n"
     "Lip geometry of one pose, measured on the posed mesh, as CSV:\n"
     "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n"
@@ -433,16 +446,174 @@ std::string fixed3(float v) {
   return s == "-0.000" ? "0.000" : s;
 }
 
+const char* kVisemesHelp =
+    "usage: kouxing visemes TEXT|- [--table F.yaml] [--format tsv|json|oculus|azure|arkit]\n"
+    "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
+    "\n"
+    "The viseme timeline: one segment per phone, its Mandarin viseme class (assets/visemes.yaml\n"
+    "or --table). tsv: start_ms end_ms viseme phone; oculus: start_ms end_ms and the OVRLipSync\n"
+    "viseme; azure: start_ms and the Azure/SAPI viseme id; arkit: start_ms,end_ms and the 52 ARKit\n"
+    "blend shape weights.\n";
+
+const char* kCurvesHelp =
+    "usage: kouxing curves TEXT|- [--coart cohen-massaro|linear] [--fps N] [--format csv|json]\n"
+    "                     [--table F.yaml] [--jaw A] [--lips A] [--plot F.svg] [-o FILE]\n"
+    "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
+    "\n"
+    "Control curves after coarticulation, one row per frame: time_ms and every control in schema\n"
+    "order. --jaw and --lips scale the jaw and lip parts (0 mumbles … 1.5 enunciates).\n";
+
+visemes::VisemeTable loadVisemeTable(const Args& a) {
+  auto path = option(a, "--table");
+  const std::string name = path ? *path : (dataDir() / "visemes.yaml").string();
+  const std::string text = path ? readPath(*path) : readData("visemes.yaml");
+  try {
+    return visemes::parseVisemeTable(text);
+  } catch (const InputError& e) {
+    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
+  }
+}
+
+std::string shortest(float v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+int cmdVisemes(const Args& a) {
+  if (a.help) return std::cout << kVisemesHelp, 0;
+  const std::string format = option(a, "--format").value_or("tsv");
+  if (format != "tsv" && format != "json" && format != "oculus" && format != "azure" && format != "arkit")
+    throw UsageError("--format must be tsv, json, oculus, azure or arkit");
+  const auto table = loadVisemeTable(a);
+  const auto track = visemes::assignVisemes(phoneTrack(a), table);
+  std::ostringstream o;
+  if (format == "tsv") {
+    o << "start_ms\tend_ms\tviseme\tphone\n";
+    for (const auto& s : track)
+      o << s.startMs << '\t' << s.endMs << '\t' << visemes::visemeClassName(s.viseme) << '\t' << frontend::ipa(s.phone)
+        << '\n';
+  } else if (format == "json") {
+    o << "{\n  \"visemes\": [";
+    for (std::size_t i = 0; i < track.size(); ++i)
+      o << (i ? "," : "") << "\n    {\"start_ms\": " << track[i].startMs << ", \"end_ms\": " << track[i].endMs
+        << ", \"viseme\": \"" << visemes::visemeClassName(track[i].viseme) << "\", \"phone\": \""
+        << frontend::ipa(track[i].phone) << "\", \"oculus\": \"" << visemes::oculusViseme(track[i].viseme)
+        << "\", \"azure\": " << visemes::azureVisemeId(track[i].viseme) << "}";
+    o << "\n  ]\n}\n";
+  } else if (format == "oculus") {
+    o << "start_ms\tend_ms\tviseme\n";
+    for (const auto& s : track) o << s.startMs << '\t' << s.endMs << '\t' << visemes::oculusViseme(s.viseme) << '\n';
+  } else if (format == "azure") {
+    o << "audio_offset_ms\tviseme_id\n";
+    for (const auto& s : track) o << s.startMs << '\t' << visemes::azureVisemeId(s.viseme) << '\n';
+  } else {
+    o << "start_ms,end_ms";
+    for (auto name : visemes::arkitShapeNames()) o << ',' << name;
+    o << '\n';
+    for (const auto& s : track) {
+      std::array<float, 52> w{};
+      for (auto [k, v] : visemes::arkitWeights(s.viseme)) w[static_cast<std::size_t>(k)] = v;
+      o << s.startMs << ',' << s.endMs;
+      for (float v : w) o << ',' << shortest(v);
+      o << '\n';
+    }
+  }
+  emit(option(a, "-o"), o.str());
+  return 0;
+}
+
+coart::Options coartOptions(const Args& a) {
+  coart::Options o;
+  try {
+    o.method = coart::methodFromName(option(a, "--coart").value_or("cohen-massaro"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (auto fps = option(a, "--fps")) {
+    char* end = nullptr;
+    const long v = std::strtol(fps->c_str(), &end, 10);
+    if (end != fps->c_str() + fps->size() || v < 1 || v > 1000)
+      throw UsageError("--fps must be a whole number from 1 to 1000");
+    o.fps = static_cast<int>(v);
+  }
+  auto strength = [&](const char* key, float& out) {
+    if (auto s = option(a, key)) {
+      char* end = nullptr;
+      out = std::strtof(s->c_str(), &end);
+      if (end != s->c_str() + s->size() || !(out >= 0 && out <= 1.5f))
+        throw UsageError(std::string(key) + " must be between 0 and 1.5");
+    }
+  };
+  strength("--jaw", o.jawStrength);
+  strength("--lips", o.lipStrength);
+  return o;
+}
+
+int cmdCurves(const Args& a) {
+  if (a.help) return std::cout << kCurvesHelp, 0;
+  const std::string format = option(a, "--format").value_or("csv");
+  if (format != "csv" && format != "json") throw UsageError("--format must be csv or json");
+  const auto options = coartOptions(a);
+  const auto table = loadVisemeTable(a);
+  const auto phones = phoneTrack(a);
+  const auto curves = coart::sampleCurves(visemes::assignVisemes(phones, table), table, options);
+  std::ostringstream o;
+  if (format == "csv") {
+    o << "time_ms";
+    for (int k = 0; k < muscle::kControlCount; ++k) o << ',' << muscle::controlName(static_cast<muscle::Control>(k));
+    o << '\n';
+    for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+      o << curves.timesMs[i];
+      for (float v : curves.frames[i]) o << ',' << shortest(v);
+      o << '\n';
+    }
+  } else {
+    o << "{\n  \"fps\": " << curves.fps << ",\n  \"controls\": [";
+    for (int k = 0; k < muscle::kControlCount; ++k)
+      o << (k ? ", " : "") << '"' << muscle::controlName(static_cast<muscle::Control>(k)) << '"';
+    o << "],\n  \"frames\": [";
+    for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+      o << (i ? "," : "") << "\n    {\"time_ms\": " << curves.timesMs[i] << ", \"values\": [";
+      for (int k = 0; k < muscle::kControlCount; ++k) o << (k ? ", " : "") << shortest(curves.frames[i][k]);
+      o << "]}";
+    }
+    o << "\n  ]\n}\n";
+  }
+  if (auto plot = option(a, "--plot")) {
+    std::string title = a.positional.empty() ? "kouxing curves" : a.positional[0];
+    emit(plot, coart::plotSvg(curves, phones,
+                              title + (options.method == coart::Method::Linear ? " (linear)" : " (Cohen-Massaro)")));
+  }
+  emit(option(a, "-o"), o.str());
+  return 0;
+}
+
 int cmdMeasure(const Args& a) {
   if (a.help) return std::cout << kMeasureHelp, 0;
-  muscle::Controls controls = parseControls(a.positional);
-  if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
+  // CONTROL=VALUE arguments measure one pose; anything else is a sentence, measured per frame.
+  const bool pose =
+      a.positional.empty() || std::all_of(a.positional.begin(), a.positional.end(), [](const std::string& s) {
+        return s.find('=') != std::string::npos && muscle::controlFromName(s.substr(0, s.find('=')));
+      });
   const muscle::FaceModel model = loadFaceModel(a);
   const muscle::LipMeter meter(model);
-  const auto m = meter.measure(model.deform(controls));
+  std::vector<std::pair<int, muscle::Controls>> frames;
+  if (pose && !option(a, "--syllables") && !option(a, "--textgrid")) {
+    muscle::Controls controls = parseControls(a.positional);
+    if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
+    frames.emplace_back(0, controls);
+  } else {
+    const auto table = loadVisemeTable(a);
+    const auto curves = coart::sampleCurves(visemes::assignVisemes(phoneTrack(a), table), table, coartOptions(a));
+    for (std::size_t i = 0; i < curves.frames.size(); ++i) frames.emplace_back(curves.timesMs[i], curves.frames[i]);
+  }
   std::string out = "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n";
-  out += "0," + fixed3(m.apertureMm) + "," + fixed3(m.widthMm) + "," + fixed3(m.protrusionUpperMm) + "," +
-         fixed3(m.protrusionLowerMm) + "," + fixed3(m.jawMm) + "\n";
+  for (const auto& [time, controls] : frames) {
+    const auto m = meter.measure(model.deform(controls));
+    out += std::to_string(time) + "," + fixed3(m.apertureMm) + "," + fixed3(m.widthMm) + "," +
+           fixed3(m.protrusionUpperMm) + "," + fixed3(m.protrusionLowerMm) + "," + fixed3(m.jawMm) + "\n";
+  }
   emit(option(a, "-o"), out);
   return 0;
 }
@@ -491,7 +662,17 @@ int main(int argc, char** argv) {
     if (cmd == "pose")
       return cmdPose(
           parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame"}));
-    if (cmd == "measure") return cmdMeasure(parseArgs(argc, argv, 2, {"-o", "--head", "--rig"}));
+    const std::vector<std::string> trackOptions = {"--rate",     "--durations", "--syllables",
+                                                   "--textgrid", "--table",     "-o"};
+    auto with = [&](std::vector<std::string> extra) {
+      extra.insert(extra.end(), trackOptions.begin(), trackOptions.end());
+      return extra;
+    };
+    if (cmd == "measure")
+      return cmdMeasure(parseArgs(argc, argv, 2, with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips"})));
+    if (cmd == "visemes") return cmdVisemes(parseArgs(argc, argv, 2, with({"--format"})));
+    if (cmd == "curves")
+      return cmdCurves(parseArgs(argc, argv, 2, with({"--format", "--coart", "--fps", "--jaw", "--lips", "--plot"})));
     if (cmd == "controls") {
       for (int i = 0; i < muscle::kControlCount; ++i) {
         const auto c = static_cast<muscle::Control>(i);

@@ -86,6 +86,30 @@ printf 'source: x\n' >"$tmp/d.yaml"
 expect_exit "bad duration table" 2 "d.yaml:" -- "$kx" phones --durations "$tmp/d.yaml" 中国
 expect_exit "emoji warns" 0 "warning: skipped '😀'" -- "$kx" phones "😀中国"
 
+# Visemes and curves.
+[ "$("$kx" visemes 八 | tail -n +2 | cut -f3 | tr '\n' ' ')" = "BPM A " ]
+check "visemes of 八" $?
+[ "$("$kx" visemes --format oculus 八 | tail -n +2 | cut -f3 | tr '\n' ' ')" = "PP aa " ]
+check "visemes as Oculus" $?
+[ "$("$kx" visemes --format azure 八 | tail -n +2 | cut -f2 | tr '\n' ' ')" = "21 2 " ]
+check "visemes as Azure ids" $?
+[ "$("$kx" visemes --format arkit 八 | head -1 | tr ',' '\n' | wc -l)" = 54 ]
+check "visemes as ARKit weights (52 shapes)" $?
+"$kx" curves 中国科大 --plot "$tmp/plot.svg" >"$tmp/curves.csv"
+head -1 "$tmp/curves.csv" | grep -q '^time_ms,jaw_open,lip_radial,lip_close' && grep -q '<svg' "$tmp/plot.svg" && grep -q 'zhong1' "$tmp/plot.svg"
+check "curves CSV and SVG plot" $?
+[ "$("$kx" curves --fps 60 中国科大 | sed -n 3p | cut -d, -f1)" = 16 ]
+check "curves --fps 60" $?
+"$kx" curves --coart linear --format json 中国科大 | grep -q '"fps": 30'
+check "curves --coart linear --format json" $?
+cmp -s <("$kx" curves 我们在银行门口等了一会儿) <("$kx" curves 我们在银行门口等了一会儿)
+check "curves are deterministic" $?
+expect_exit "curves bad method" 2 "--coart" -- "$kx" curves --coart spline 中国
+printf 'source: x\n' >"$tmp/t.yaml"
+expect_exit "broken viseme table" 2 "t.yaml:" -- "$kx" visemes --table "$tmp/t.yaml" 中国
+"$kx" measure 不怕 | awk -F, 'NR > 1 && $2 <= 0 {closed = 1} END {exit !closed}'
+check "measure a sentence: the lips close for b and p" $?
+
 # Rendering the rest pose headless.
 "$kx" pose -o "$tmp/rest.png" --size 160x120
 [ "$(head -c 4 "$tmp/rest.png" | od -An -c | tr -d ' ')" = "211PNG" ]

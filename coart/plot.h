@@ -1,0 +1,14 @@
+// An SVG plot of control curves for a linguist: each active control over time, one lane each,
+// with the phones and syllables drawn underneath at their times. Pure: returns the text.
+#pragma once
+
+#include <string>
+
+#include "coart/blend.h"
+#include "frontend/track.h"
+
+namespace kouxing::coart {
+
+std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& phones, const std::string& title);
+
+}  // namespace kouxing::coart

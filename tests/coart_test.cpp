@@ -1,0 +1,150 @@
+// Visemes and coarticulation: the table, and properties of the blended curves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coart/blend.h"
+#include "frontend/errors.h"
+#include "test_data.h"
+#include "visemes/assign.h"
+#include "visemes/table.h"
+
+using namespace kouxing;
+using muscle::Control;
+
+namespace {
+const visemes::VisemeTable& table() {
+  static const visemes::VisemeTable t =
+      visemes::parseVisemeTable(test::readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml"));
+  return t;
+}
+visemes::VisemeTrack track(const std::string& text, double rate = 4.5) {
+  return visemes::assignVisemes(frontend::timePhones(test::frontend().analyse(text), test::durations(), rate), table());
+}
+float at(const visemes::VisemeTrack& t, int ms, Control c, coart::Method m = coart::Method::CohenMassaro) {
+  coart::Options o;
+  o.method = m;
+  return coart::evaluate(t, table(), o, ms)[static_cast<int>(c)];
+}
+int lineOfError(const std::string& yaml) {
+  try {
+    visemes::parseVisemeTable(yaml);
+  } catch (const InputError& e) {
+    return e.line();
+  }
+  return 0;
+}
+}  // namespace
+
+TEST(VisemeTable, LoadsAndCoversEveryPhoneAndClass) {
+  EXPECT_EQ(table().classOfPhone[static_cast<int>(frontend::Phone::M)], visemes::VisemeClass::BPM);
+  EXPECT_EQ(table().classOfPhone[static_cast<int>(frontend::Phone::CodaN)], visemes::VisemeClass::DTN);
+  EXPECT_EQ(table().classOfPhone[static_cast<int>(frontend::Phone::ApicalR)], visemes::VisemeClass::API);
+  EXPECT_EQ(table().classes[static_cast<int>(visemes::VisemeClass::BPM)].target[static_cast<int>(Control::LipClose)],
+            1.0f);
+}
+
+TEST(VisemeTable, ErrorsNameTheLine) {
+  const std::string good = test::readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml");
+  auto edit = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  EXPECT_GT(lineOfError(edit("lip_close: 1, jaw_open: 0.05", "lip_closed: 1, jaw_open: 0.05")), 20);  // unknown control
+  EXPECT_GT(lineOfError(edit("{jaw_open: 0.75}", "{jaw_open: 7.5}")), 20);                            // out of range
+  EXPECT_GT(lineOfError(edit("  ʅ: API\n", "")), 1);                                                  // a phone missing
+  EXPECT_GT(lineOfError(edit("  ʅ: API\n", "  ʅ: APIX\n")), 20);                                      // unknown class
+  EXPECT_GT(lineOfError("source: x\nexponent: [1\n"), 0);                                             // broken YAML
+}
+
+// Blended values stay inside the range the targets span (the rules' controls aside).
+TEST(Coarticulation, BlendStaysInsideTheTargets) {
+  const auto t = track("我们在银行门口等了一会儿，然后一起去长城。");
+  for (int k = 0; k < muscle::kControlCount; ++k) {
+    if (k == static_cast<int>(Control::LipClose) || k == static_cast<int>(Control::LipAdduct)) continue;
+    float lo = 1e9f, hi = -1e9f;
+    for (const auto& s : t) {
+      const float v = table().classes[static_cast<int>(s.viseme)].target[k];
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    for (int ms = 0; ms <= t.back().endMs; ms += 7) {
+      const float v = at(t, ms, static_cast<Control>(k));
+      EXPECT_GE(v, lo - 1e-5f) << k << " at " << ms;
+      EXPECT_LE(v, hi + 1e-5f) << k << " at " << ms;
+    }
+  }
+}
+
+TEST(Coarticulation, CurvesAreContinuous) {
+  const auto t = track("八宝粥，不怕苦。");
+  for (auto method : {coart::Method::CohenMassaro, coart::Method::Linear})
+    for (int k = 0; k < muscle::kControlCount; ++k)
+      for (int ms = 0; ms < t.back().endMs; ++ms)
+        EXPECT_LT(
+            std::fabs(at(t, ms + 1, static_cast<Control>(k), method) - at(t, ms, static_cast<Control>(k), method)),
+            0.05f)
+            << muscle::controlName(static_cast<Control>(k)) << " jumps at " << ms;
+}
+
+TEST(Coarticulation, LongerSegmentNeverShortensItsPlateau) {
+  auto plateau = [](int vowelMs) {
+    visemes::VisemeTrack t = {{0, 400, visemes::VisemeClass::SIL, frontend::Phone::Silence, -1},
+                              {400, 400 + vowelMs, visemes::VisemeClass::A, frontend::Phone::A, 0},
+                              {400 + vowelMs, 800 + vowelMs, visemes::VisemeClass::SIL, frontend::Phone::Silence, -1}};
+    int above = 0;
+    for (int ms = 0; ms < 800 + vowelMs; ++ms) above += at(t, ms, Control::JawOpen) > 0.95f * 0.75f;
+    return above;
+  };
+  int previous = 0;
+  for (int ms : {80, 150, 250, 400, 700}) {
+    const int p = plateau(ms);
+    EXPECT_GE(p, previous) << ms;
+    previous = p;
+  }
+}
+
+TEST(Coarticulation, SilenceReturnsToRestAndMethodsAgreeOnLongVowels) {
+  visemes::VisemeTrack t = {{0, 600, visemes::VisemeClass::SIL, frontend::Phone::Silence, -1},
+                            {600, 1600, visemes::VisemeClass::U, frontend::Phone::U, 0},
+                            {1600, 2400, visemes::VisemeClass::SIL, frontend::Phone::Silence, -1}};
+  for (int k = 0; k < muscle::kControlCount; ++k) {
+    EXPECT_NEAR(at(t, 2000, static_cast<Control>(k)), 0.0f, 1e-3f) << k;  // rest in the long pause
+    const float target = table().classes[static_cast<int>(visemes::VisemeClass::U)].target[k];
+    EXPECT_NEAR(at(t, 1100, static_cast<Control>(k)), target, 1e-3f) << k;
+    EXPECT_NEAR(at(t, 1100, static_cast<Control>(k), coart::Method::Linear), target, 1e-3f) << k;
+  }
+}
+
+// b, p, m reach full closure on at least one frame, at any rate up to fast speech and any
+// common frame rate (the muscle core closes the lips when lip_close is 1).
+TEST(Coarticulation, BilabialsCloseOnAFrameAtAnyRate) {
+  for (double rate : {2.0, 4.5, 7.0, 9.0})
+    for (int fps : {24, 25, 30, 60}) {
+      const auto t = track("爸爸买面包不怕麻烦", rate);
+      coart::Options o;
+      o.fps = fps;
+      const auto curves = coart::sampleCurves(t, table(), o);
+      for (const auto& s : t) {
+        if (s.viseme != visemes::VisemeClass::BPM) continue;
+        float best = 0;
+        for (std::size_t i = 0; i < curves.frames.size(); ++i)
+          if (std::abs(curves.timesMs[i] - (s.startMs + s.endMs) / 2) <= 1000 / fps)
+            best = std::max(best, curves.frames[i][static_cast<int>(Control::LipClose)]);
+        EXPECT_GE(best, 0.999f) << "rate " << rate << " fps " << fps << " at " << s.startMs;
+      }
+    }
+}
+
+// Rounding anticipates across a consonant with little lip dominance: in 苦 (k + u) the lips
+// are already protruding during the k.
+TEST(Coarticulation, RoundingAnticipatesAcrossVelars) {
+  const auto t = track("ka1 ku1");
+  const auto& k2 = t[2];  // ka: k a; ku: k u
+  ASSERT_EQ(k2.viseme, visemes::VisemeClass::GKH);
+  const int mid = (k2.startMs + k2.endMs) / 2;
+  const float beforeU = at(t, mid, Control::LipProtrude);
+  EXPECT_GT(beforeU, 0.4f);
+  // the k before a is hardly rounded
+  EXPECT_LT(at(t, (t[0].startMs + t[0].endMs) / 2, Control::LipProtrude), beforeU / 3);
+}

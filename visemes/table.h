@@ -1,0 +1,50 @@
+// Viseme tables: the phone → viseme class mapping, each class's target controls and its
+// coarticulation dominance per articulator group (Cohen & Massaro 1993). Data, not code:
+// assets/visemes.yaml is the default; `--table FILE` swaps in another. Format: docs/formats.md.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "frontend/errors.h"
+#include "frontend/phones.h"
+#include "muscle/controls.h"
+#include "visemes/viseme_class.h"
+
+namespace kouxing::visemes {
+
+// Articulator groups that a segment dominates separately (lips, jaw, tongue).
+enum class Group : unsigned char { Lips, Jaw, Tongue, Count };
+inline constexpr int kGroupCount = static_cast<int>(Group::Count);
+Group groupOf(muscle::Control c);
+
+struct Dominance {
+  float alpha = 1;             // magnitude
+  float thetaBefore = 0.025f;  // per ms, anticipation (before the segment's centre)
+  float thetaAfter = 0.025f;   // per ms, carry-over
+  friend bool operator==(const Dominance&, const Dominance&) = default;
+};
+
+struct ClassEntry {
+  muscle::Controls target{};
+  std::array<Dominance, kGroupCount> dominance{};
+  friend bool operator==(const ClassEntry&, const ClassEntry&) = default;
+};
+
+struct VisemeTable {
+  std::string source;
+  float exponent = 1;  // c
+  int minimumHoldMs = 60;
+  int restPauseMs = 300;
+  std::array<VisemeClass, frontend::kPhoneCount> classOfPhone{};
+  std::array<ClassEntry, kVisemeClassCount> classes{};
+  friend bool operator==(const VisemeTable&, const VisemeTable&) = default;
+};
+
+// Throws InputError (line and column) for unknown names, missing fields and values out of
+// range; every phone and every class must be covered.
+VisemeTable parseVisemeTable(std::string_view yamlText);
+
+}  // namespace kouxing::visemes
