@@ -14,3 +14,8 @@ add_executable(muscle_bench muscle_bench.cpp)
 target_link_libraries(muscle_bench PRIVATE kouxing_render kouxing_muscle benchmark::benchmark kouxing_warnings)
 target_compile_definitions(muscle_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}")
 add_dependencies(muscle_bench kouxing_data)
+
+add_executable(coart_bench coart_bench.cpp)
+target_link_libraries(coart_bench PRIVATE kouxing_coart kouxing_visemes kouxing_frontend benchmark::benchmark kouxing_warnings)
+target_compile_definitions(coart_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}")
+add_dependencies(coart_bench kouxing_data)

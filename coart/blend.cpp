@@ -61,6 +61,13 @@ muscle::Controls evaluate(const visemes::VisemeTrack& track, const visemes::Vise
   } else {
     std::array<float, visemes::kGroupCount> weightSum{};
     muscle::Controls weighted{};
+    static const std::array<int, muscle::kControlCount> groupOfControl = [] {
+      std::array<int, muscle::kControlCount> g{};
+      for (int k = 0; k < muscle::kControlCount; ++k)
+        g[k] = static_cast<int>(visemes::groupOf(static_cast<Control>(k)));
+      return g;
+    }();
+    const bool linearExponent = table.exponent == 1.0f;
     // segments whose influence reaches t
     auto first =
         std::lower_bound(track.begin(), track.end(), t - kWindowMs, [](const auto& s, float x) { return s.endMs < x; });
@@ -71,18 +78,17 @@ muscle::Controls evaluate(const visemes::VisemeTrack& track, const visemes::Vise
       const float half = std::max(duration, static_cast<float>(table.minimumHoldMs)) / 2;
       const float tau = centre(*it) - t;  // > 0: t is before the segment (anticipation)
       const float d = std::max(0.0f, std::fabs(tau) - half);
+      const float dc = linearExponent ? d : std::pow(d, table.exponent);
+      std::array<float, visemes::kGroupCount> D;
       for (int g = 0; g < visemes::kGroupCount; ++g) {
         const auto& dom = entry.dominance[g];
-        const float alpha = restingPause ? 1.0f : dom.alpha;
-        const float theta = tau > 0 ? dom.thetaBefore : dom.thetaAfter;
-        const float D = alpha * std::exp(-theta * std::pow(d, table.exponent));
-        weightSum[g] += D;
-        for (int k = 0; k < muscle::kControlCount; ++k)
-          if (static_cast<int>(visemes::groupOf(static_cast<Control>(k))) == g) weighted[k] += D * entry.target[k];
+        D[g] = (restingPause ? 1.0f : dom.alpha) * std::exp(-(tau > 0 ? dom.thetaBefore : dom.thetaAfter) * dc);
+        weightSum[g] += D[g];
       }
+      for (int k = 0; k < muscle::kControlCount; ++k) weighted[k] += D[groupOfControl[k]] * entry.target[k];
     }
     for (int k = 0; k < muscle::kControlCount; ++k) {
-      const float w = weightSum[static_cast<int>(visemes::groupOf(static_cast<Control>(k)))];
+      const float w = weightSum[groupOfControl[k]];
       out[k] = w > 0 ? weighted[k] / w : 0.0f;
     }
   }
