@@ -110,12 +110,12 @@ muscle::Controls evaluate(const visemes::VisemeTrack& track, const visemes::Vise
       const float h = std::max((it->endMs - it->startMs) * 0.5f, frameHold);
       if (it->viseme == VisemeClass::BPM) {
         auto& close = out[static_cast<int>(Control::LipClose)];
-        close = std::max(close, envelope(t, centre(*it), h, 40));
+        close = std::max(close, envelope(t, centre(*it), h, 25));
       } else if (it->viseme == VisemeClass::F) {
         const float target =
             table.classes[static_cast<int>(VisemeClass::F)].target[static_cast<int>(Control::LipAdduct)];
         auto& adduct = out[static_cast<int>(Control::LipAdduct)];
-        adduct = std::max(adduct, target * envelope(t, centre(*it), h, 40));
+        adduct = std::max(adduct, target * envelope(t, centre(*it), h, 25));
       }
     }
   }
