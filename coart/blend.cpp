@@ -82,7 +82,8 @@ muscle::Controls evaluate(const visemes::VisemeTrack& track, const visemes::Vise
       std::array<float, visemes::kGroupCount> D;
       for (int g = 0; g < visemes::kGroupCount; ++g) {
         const auto& dom = entry.dominance[g];
-        D[g] = (restingPause ? 1.0f : dom.alpha) * std::exp(-(tau > 0 ? dom.thetaBefore : dom.thetaAfter) * dc);
+        // A long pause outweighs its neighbours (α = 3 > any class's α ≤ 1): the mouth returns to rest.
+        D[g] = (restingPause ? 3.0f : dom.alpha) * std::exp(-(tau > 0 ? dom.thetaBefore : dom.thetaAfter) * dc);
         weightSum[g] += D[g];
       }
       for (int k = 0; k < muscle::kControlCount; ++k) weighted[k] += D[groupOfControl[k]] * entry.target[k];

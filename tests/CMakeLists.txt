@@ -13,3 +13,7 @@ gtest_discover_tests(kouxing_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:kouxing>
          ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The scripted regression over the phoneme case corpus (every viseme class and rule).
+add_test(NAME check_regression COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}/cases/regression.yaml
+         --junit ${CMAKE_CURRENT_BINARY_DIR}/check-regression.xml)

@@ -110,6 +110,21 @@ expect_exit "broken viseme table" 2 "t.yaml:" -- "$kx" visemes --table "$tmp/t.y
 "$kx" measure 不怕 | awk -F, 'NR > 1 && $2 <= 0 {closed = 1} END {exit !closed}'
 check "measure a sentence: the lips close for b and p" $?
 
+# The check runner catches a deliberately broken viseme table: p mapped to a vowel (so it never
+# closes) and u that does not round.
+sed -e 's/^  p: BPM$/  p: A/' \
+    -e 's/target: {jaw_open: 0.12, lip_protrude: 1, lip_radial: 0.8}/target: {jaw_open: 0.12}/' \
+    "$(dirname "$kx")/assets/visemes.yaml" >"$tmp/broken.yaml"
+"$kx" check "$here/cases/regression.yaml" --table "$tmp/broken.yaml" --json "$tmp/report.json" --junit "$tmp/report.xml" >"$tmp/check.out"
+rc=$?
+[ $rc = 1 ] && grep -q "^FAIL  closure: 爸爸" "$tmp/check.out" && grep -q "^FAIL  rounding leads: 苦" "$tmp/check.out" \
+  && grep -q '"pass": false' "$tmp/report.json" && grep -q '<failure message=' "$tmp/report.xml"
+check "check catches a broken table (exit 1, reasons, JSON and JUnit reports)" $?
+"$kx" check "$here/cases/regression.yaml" >"$tmp/check-good.out"
+check "check passes with the real table" $?
+printf 'cases:\n  - name: x\n    text: 八\n    expect: [{bogus: 1}]\n' >"$tmp/badcases.yaml"
+expect_exit "check: unknown expectation" 2 "badcases.yaml:4:" -- "$kx" check "$tmp/badcases.yaml"
+
 # Rendering the rest pose headless.
 "$kx" pose -o "$tmp/rest.png" --size 160x120
 [ "$(head -c 4 "$tmp/rest.png" | od -An -c | tr -d ' ')" = "211PNG" ]
