@@ -59,7 +59,7 @@ muscle::Controls evaluate(const visemes::VisemeTrack& track, const visemes::Vise
   if (o.method == Method::Linear) {
     out = linear(track, table, t);
   } else {
-    std::array<float, visemes::kGroupCount> weightSum{};
+    muscle::Controls weightSum{};
     muscle::Controls weighted{};
     static const std::array<int, muscle::kControlCount> groupOfControl = [] {
       std::array<int, muscle::kControlCount> g{};
@@ -79,19 +79,26 @@ muscle::Controls evaluate(const visemes::VisemeTrack& track, const visemes::Vise
       const float tau = centre(*it) - t;  // > 0: t is before the segment (anticipation)
       const float d = std::max(0.0f, std::fabs(tau) - half);
       const float dc = linearExponent ? d : std::pow(d, table.exponent);
-      std::array<float, visemes::kGroupCount> D;
-      for (int g = 0; g < visemes::kGroupCount; ++g) {
-        const auto& dom = entry.dominance[g];
-        // A long pause outweighs its neighbours (α = 3 > any class's α ≤ 1): the mouth returns to rest.
-        D[g] = (restingPause ? 3.0f : dom.alpha) * std::exp(-(tau > 0 ? dom.thetaBefore : dom.thetaAfter) * dc);
-        weightSum[g] += D[g];
+      // A long pause outweighs its neighbours (α = 3 > any class's α ≤ 1): the mouth returns to rest.
+      auto dominance = [&](const visemes::Dominance& dom) {
+        return (restingPause ? 3.0f : dom.alpha) * std::exp(-(tau > 0 ? dom.thetaBefore : dom.thetaAfter) * dc);
+      };
+      if (!entry.perControl) {  // one exponential per articulator group
+        std::array<float, visemes::kGroupCount> D;
+        for (int g = 0; g < visemes::kGroupCount; ++g) D[g] = dominance(entry.dominance[g]);
+        for (int k = 0; k < muscle::kControlCount; ++k) {
+          weighted[k] += D[groupOfControl[k]] * entry.target[k];
+          weightSum[k] += D[groupOfControl[k]];
+        }
+      } else {
+        for (int k = 0; k < muscle::kControlCount; ++k) {
+          const float D = dominance(entry.controlDominance[k]);
+          weighted[k] += D * entry.target[k];
+          weightSum[k] += D;
+        }
       }
-      for (int k = 0; k < muscle::kControlCount; ++k) weighted[k] += D[groupOfControl[k]] * entry.target[k];
     }
-    for (int k = 0; k < muscle::kControlCount; ++k) {
-      const float w = weightSum[groupOfControl[k]];
-      out[k] = w > 0 ? weighted[k] / w : 0.0f;
-    }
+    for (int k = 0; k < muscle::kControlCount; ++k) out[k] = weightSum[k] > 0 ? weighted[k] / weightSum[k] : 0.0f;
   }
   // jaw and lip strengths
   for (int k = 0; k < muscle::kControlCount; ++k) {

@@ -148,3 +148,29 @@ TEST(Coarticulation, RoundingAnticipatesAcrossVelars) {
   // the k before a is hardly rounded
   EXPECT_LT(at(t, (t[0].startMs + t[0].endMs) / 2, Control::LipProtrude), beforeU / 3);
 }
+
+// A control named in a class's dominance overrides its group for that control only.
+TEST(Coarticulation, PerControlDominanceOverridesItsGroup) {
+  std::string text = test::readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml");
+  const std::string from =
+      "    dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025]}\n  UE:";
+  const auto at_ = text.find(from);
+  ASSERT_NE(at_, std::string::npos);
+  text.replace(at_, from.size(),
+               "    dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025], "
+               "lip_protrude: [1.0, 0.004, 0.02]}\n  UE:");
+  const auto wide = visemes::parseVisemeTable(text);
+  EXPECT_TRUE(wide.classes[static_cast<int>(visemes::VisemeClass::U)].perControl);
+  const auto t = visemes::assignVisemes(
+      frontend::timePhones(test::frontend().analyse("ta1 ta1 tu1"), test::durations(), 4.5), wide);
+  coart::Options o;
+  const int early = (t[1].startMs + t[1].endMs) / 2;  // the first a, well before u
+  const auto withOverride = coart::evaluate(t, wide, o, early);
+  const auto plain = coart::evaluate(
+      visemes::assignVisemes(frontend::timePhones(test::frontend().analyse("ta1 ta1 tu1"), test::durations(), 4.5),
+                             table()),
+      table(), o, early);
+  EXPECT_GT(withOverride[static_cast<int>(Control::LipProtrude)],
+            plain[static_cast<int>(Control::LipProtrude)] + 0.01f);
+  EXPECT_NEAR(withOverride[static_cast<int>(Control::LipRadial)], plain[static_cast<int>(Control::LipRadial)], 1e-6f);
+}

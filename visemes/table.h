@@ -29,7 +29,10 @@ struct Dominance {
 
 struct ClassEntry {
   muscle::Controls target{};
-  std::array<Dominance, kGroupCount> dominance{};
+  std::array<Dominance, kGroupCount> dominance{};  // per articulator group
+  // Per control: the group's dominance unless the table names the control itself.
+  std::array<Dominance, muscle::kControlCount> controlDominance{};
+  bool perControl = false;  // some control overrides its group
   friend bool operator==(const ClassEntry&, const ClassEntry&) = default;
 };
 

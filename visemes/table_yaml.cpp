@@ -83,6 +83,9 @@ VisemeTable parseChecked(std::string_view text) {
     const VisemeClass vc = classNamed(kv.first);
     const std::string where = "class " + kv.first.as<std::string>();
     ClassEntry& e = t.classes[static_cast<int>(vc)];
+    for (const auto& field : kv.second)
+      if (const auto key = field.first.as<std::string>(); key != "target" && key != "dominance" && key != "source")
+        fail(field.first, where + ": unknown field '" + key + "'");
     const YAML::Node target = need(kv.second, "target", where);
     if (!target.IsMap()) fail(target, where + ": target maps controls to values");
     for (const auto& c : target) {
@@ -93,12 +96,24 @@ VisemeTable parseChecked(std::string_view text) {
     }
     const YAML::Node dominance = need(kv.second, "dominance", where);
     static const char* kGroups[] = {"lips", "jaw", "tongue"};
-    for (int g = 0; g < kGroupCount; ++g) {
-      const YAML::Node d = need(dominance, kGroups[g], where + " dominance");
+    auto triple = [&](const YAML::Node& d, const std::string& name) -> Dominance {
       if (!d.IsSequence() || d.size() != 3)
-        fail(d, where + ": dominance." + kGroups[g] + " is [alpha, theta_before, theta_after]");
-      e.dominance[g] = {number(d[0], 0.001f, 1, where + ": alpha"), number(d[1], 0.0005f, 1, where + ": theta_before"),
-                        number(d[2], 0.0005f, 1, where + ": theta_after")};
+        fail(d, where + ": dominance." + name + " is [alpha, theta_before, theta_after]");
+      return {number(d[0], 0.001f, 1, where + ": alpha"), number(d[1], 0.0005f, 1, where + ": theta_before"),
+              number(d[2], 0.0005f, 1, where + ": theta_after")};
+    };
+    for (int g = 0; g < kGroupCount; ++g)
+      e.dominance[g] = triple(need(dominance, kGroups[g], where + " dominance"), kGroups[g]);
+    for (int k = 0; k < muscle::kControlCount; ++k)
+      e.controlDominance[k] = e.dominance[static_cast<int>(groupOf(static_cast<muscle::Control>(k)))];
+    // a control named in dominance overrides its group for that control
+    for (const auto& d : dominance) {
+      const std::string name = d.first.as<std::string>();
+      if (name == "lips" || name == "jaw" || name == "tongue") continue;
+      const auto control = muscle::controlFromName(name);
+      if (!control) fail(d.first, where + ": dominance names no group or control '" + name + "'");
+      e.controlDominance[static_cast<int>(*control)] = triple(d.second, name);
+      e.perControl = true;
     }
     have[static_cast<int>(vc)] = true;
   }
