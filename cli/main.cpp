@@ -639,23 +639,6 @@ struct CaseReport {
   std::vector<std::string> failures;
 };
 
-std::string xmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 std::string jsonText(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -914,15 +897,15 @@ int cmdCheck(const Args& a) {
     std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"kouxing check\" tests=\"" +
                     std::to_string(reports.size()) + "\" failures=\"" + std::to_string(failed) + "\">\n";
     for (const auto& r : reports) {
-      o += "  <testcase name=\"" + xmlEscape(r.name) + "\" classname=\"" +
-           xmlEscape(fs::path(casesPath).stem().string()) + "\"";
+      o += "  <testcase name=\"" + coart::escapeXml(r.name) + "\" classname=\"" +
+           coart::escapeXml(fs::path(casesPath).stem().string()) + "\"";
       if (r.failures.empty()) {
         o += "/>\n";
         continue;
       }
       std::string all;
       for (const auto& f : r.failures) all += f + "\n";
-      o += ">\n    <failure message=\"" + xmlEscape(r.failures.front()) + "\">" + xmlEscape(all) +
+      o += ">\n    <failure message=\"" + coart::escapeXml(r.failures.front()) + "\">" + coart::escapeXml(all) +
            "</failure>\n  </testcase>\n";
     }
     o += "</testsuite>\n";

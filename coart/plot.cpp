@@ -13,7 +13,9 @@ std::string fmt(double v) {
   return buf;
 }
 
-std::string escape(const std::string& s) {
+}  // namespace
+
+std::string escapeXml(const std::string& s) {
   std::string out;
   for (char c : s) {
     if (c == '<')
@@ -22,13 +24,13 @@ std::string escape(const std::string& s) {
       out += "&gt;";
     else if (c == '&')
       out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
     else
       out += c;
   }
   return out;
 }
-
-}  // namespace
 
 std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& phones, const std::string& title) {
   std::vector<int> active;
@@ -46,7 +48,7 @@ std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& pho
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << fmt(left) << "\" y=\"22\" font-size=\"15\">" << escape(title) << "</text>\n";
+  o << "<text x=\"" << fmt(left) << "\" y=\"22\" font-size=\"15\">" << escapeXml(title) << "</text>\n";
   // phone boundaries across all lanes
   for (const auto& p : phones.phones)
     o << "<line x1=\"" << fmt(x(p.startMs)) << "\" y1=\"" << fmt(top) << "\" x2=\"" << fmt(x(p.startMs)) << "\" y2=\""
@@ -70,14 +72,14 @@ std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& pho
   for (const auto& p : phones.phones)
     if (p.phone != frontend::Phone::Silence)
       o << "<text x=\"" << fmt((x(p.startMs) + x(p.endMs)) / 2) << "\" y=\"" << fmt(phoneY)
-        << "\" text-anchor=\"middle\">" << escape(std::string(frontend::ipa(p.phone))) << "</text>\n";
+        << "\" text-anchor=\"middle\">" << escapeXml(std::string(frontend::ipa(p.phone))) << "</text>\n";
   for (const auto& s : phones.syllables) {
     frontend::Syllable syl = s.spoken.syllable;
     syl.tone = s.spoken.surfaceTone;
     o << "<rect x=\"" << fmt(x(s.startMs)) << "\" y=\"" << fmt(syllableY - 14) << "\" width=\""
       << fmt(x(s.endMs) - x(s.startMs)) << "\" height=\"20\" fill=\"#eef3fa\" stroke=\"#9ab\"/>\n<text x=\""
       << fmt((x(s.startMs) + x(s.endMs)) / 2) << "\" y=\"" << fmt(syllableY) << "\" text-anchor=\"middle\">"
-      << escape(frontend::toNumbered(syl) + " " + s.spoken.text) << "</text>\n";
+      << escapeXml(frontend::toNumbered(syl) + " " + s.spoken.text) << "</text>\n";
   }
   o << "<text x=\"" << fmt(left) << "\" y=\"" << fmt(height - 6) << "\" fill=\"#666\">0 ms</text>\n";
   o << "<text x=\"" << fmt(left + plotWidth) << "\" y=\"" << fmt(height - 6) << "\" fill=\"#666\" text-anchor=\"end\">"

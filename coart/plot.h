@@ -11,4 +11,7 @@ namespace kouxing::coart {
 
 std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& phones, const std::string& title);
 
+// Text made safe inside XML (SVG, JUnit reports): & < > " escaped.
+std::string escapeXml(const std::string& text);
+
 }  // namespace kouxing::coart
