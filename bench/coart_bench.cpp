@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench_data.h"
 #include "coart/blend.h"
 #include "frontend/utterance.h"
 #include "visemes/assign.h"
@@ -14,18 +15,10 @@ namespace {
 
 using namespace kouxing;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void BM_Curves(benchmark::State& state) {
-  static const frontend::Frontend fe(
-      frontend::Lexicon::fromBytes(slurp(std::string(KOUXING_DATA_DIR) + "/lexicon.bin")));
-  static const auto durations = frontend::parseDurationModel(slurp(std::string(KOUXING_DATA_DIR) + "/durations.yaml"));
-  static const auto table = visemes::parseVisemeTable(slurp(std::string(KOUXING_DATA_DIR) + "/visemes.yaml"));
+  static const frontend::Frontend fe(frontend::Lexicon::fromBytes(bench::readData("lexicon.bin")));
+  static const auto durations = frontend::parseDurationModel(bench::readData("durations.yaml"));
+  static const auto table = visemes::parseVisemeTable(bench::readData("visemes.yaml"));
   std::string text;
   while (static_cast<int>(text.size()) < state.range(0) * 3) text += "我们在银行门口等了一会儿，然后一起去长城。";
   const auto track = visemes::assignVisemes(frontend::timePhones(fe.analyse(text), durations, 4.5), table);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench_data.h"
 #include "frontend/track.h"
 #include "frontend/utterance.h"
 
@@ -18,19 +19,12 @@ namespace {
 
 using namespace kouxing::frontend;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 const Frontend& frontend() {
-  static const Frontend fe(Lexicon::fromBytes(slurp(std::string(KOUXING_DATA_DIR) + "/lexicon.bin")));
+  static const Frontend fe(Lexicon::fromBytes(kouxing::bench::readData("lexicon.bin")));
   return fe;
 }
 const DurationModel& model() {
-  static const DurationModel m = parseDurationModel(slurp(std::string(KOUXING_DATA_DIR) + "/durations.yaml"));
+  static const DurationModel m = parseDurationModel(kouxing::bench::readData("durations.yaml"));
   return m;
 }
 

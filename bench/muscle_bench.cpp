@@ -11,19 +11,13 @@
 #include <random>
 #include <sstream>
 
+#include "bench_data.h"
 #include "muscle/face_model.h"
 #include "render/gltf_io.h"
 
 namespace {
 
 using namespace kouxing;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Midpoint subdivision: each triangle becomes four; edge midpoints are shared.
 muscle::Mesh subdivide(const muscle::Mesh& m) {
@@ -46,7 +40,7 @@ muscle::Mesh subdivide(const muscle::Mesh& m) {
 }
 
 const muscle::Head& defaultHead() {
-  static const muscle::Head h = render::readHeadGlb(slurp(std::string(KOUXING_DATA_DIR) + "/head.glb"));
+  static const muscle::Head h = render::readHeadGlb(bench::readData("head.glb"));
   return h;
 }
 

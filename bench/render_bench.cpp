@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench_data.h"
 #include "render/gl_context.h"
 #include "render/gltf_io.h"
 #include "render/renderer.h"
@@ -15,10 +16,7 @@ using namespace kouxing;
 
 void BM_RenderFrame(benchmark::State& state) {
   static render::EglHeadlessContext context;
-  std::ifstream in(std::string(KOUXING_DATA_DIR) + "/head.glb", std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  const muscle::Head head = render::readHeadGlb(bytes.str());
+  const muscle::Head head = render::readHeadGlb(bench::readData("head.glb"));
   render::Renderer renderer(head);
   render::RenderOptions options;
   options.size = {static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};

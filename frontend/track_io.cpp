@@ -693,9 +693,7 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
       std::vector<Phone> seq;
       for (std::size_t j = i; j < n && j < i + 6; ++j) {
         if (run[j].phone == Phone::Count) break;
-        seq.push_back(run[j].phone == Phone::CodaN    ? Phone::N
-                      : run[j].phone == Phone::CodaNg ? Phone::CodaNg
-                                                      : run[j].phone);
+        seq.push_back(run[j].phone == Phone::CodaN ? Phone::N : run[j].phone);  // "n" is one label either way
         auto it = bySequence.find(seq);
         if (it != bySequence.end() && best[i] + 1 < best[j + 1]) {
           best[j + 1] = best[i] + 1;
