@@ -30,6 +30,8 @@ void BM_Curves(benchmark::State& state) {
     frames += curves.frames.size();
   }
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  state.counters["values/s"] =
+      benchmark::Counter(static_cast<double>(frames) * muscle::kControlCount, benchmark::Counter::kIsRate);
   state.counters["frames"] = static_cast<double>(frames / state.iterations());
 }
 BENCHMARK(BM_Curves)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);

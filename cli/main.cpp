@@ -460,12 +460,14 @@ const char* kVisemesHelp =
     "blend shape weights.\n";
 
 const char* kCurvesHelp =
-    "usage: kouxing curves TEXT|- [--coart cohen-massaro|linear] [--fps N] [--format csv|json]\n"
-    "                     [--table F.yaml] [--jaw A] [--lips A] [--plot F.svg] [-o FILE]\n"
+    "usage: kouxing curves TEXT|- [--coart cohen-massaro|linear] [--fps N | --times MS,MS,...]\n"
+    "                     [--format csv|json] [--table F.yaml] [--jaw A] [--lips A] [--plot F.svg]\n"
+    "                     [-o FILE]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
     "Control curves after coarticulation, one row per frame: time_ms and every control in schema\n"
-    "order. --jaw and --lips scale the jaw and lip parts (0 mumbles … 1.5 enunciates).\n";
+    "order. --times samples at the given times (whole ms, ascending order in the output) instead\n"
+    "of frames. --jaw and --lips scale the jaw and lip parts (0 mumbles … 1.5 enunciates).\n";
 
 visemes::VisemeTable loadVisemeTable(const Args& a) {
   auto path = option(a, "--table");
@@ -554,6 +556,27 @@ coart::Options coartOptions(const Args& a) {
   return o;
 }
 
+// "0,125,250": whole milliseconds, sorted ascending.
+std::vector<int> parseTimes(const std::string& list) {
+  constexpr int kMaxTimes = 1'000'000;
+  std::vector<int> times;
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, comma - at);
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || end != item.c_str() + item.size() || v < 0 || v > 100'000'000)
+      throw UsageError("--times: '" + item.substr(0, 40) + "' at character " + std::to_string(at + 1) +
+                       " is not a time in whole ms from 0 to 100000000");
+    if (times.size() == kMaxTimes) throw UsageError("--times: more than 1000000 times");
+    times.push_back(static_cast<int>(v));
+    at = comma + 1;
+  }
+  std::sort(times.begin(), times.end());
+  return times;
+}
+
 int cmdCurves(const Args& a) {
   if (a.help) return std::cout << kCurvesHelp, 0;
   const std::string format = option(a, "--format").value_or("csv");
@@ -561,7 +584,16 @@ int cmdCurves(const Args& a) {
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
   const auto phones = phoneTrack(a);
-  const auto curves = coart::sampleCurves(visemes::assignVisemes(phones, table), table, options);
+  const coart::Sampler sampler(visemes::assignVisemes(phones, table), table, options);
+  coart::ControlCurves curves;
+  if (auto times = option(a, "--times")) {
+    if (option(a, "--fps")) throw UsageError("give --fps or --times, not both");
+    curves.fps = 0;
+    curves.timesMs = parseTimes(*times);
+    curves.frames = sampler.at(curves.timesMs);
+  } else {
+    curves = sampler.sample();
+  }
   std::ostringstream o;
   if (format == "csv") {
     o << "time_ms";
@@ -573,7 +605,7 @@ int cmdCurves(const Args& a) {
       o << '\n';
     }
   } else {
-    o << "{\n  \"fps\": " << curves.fps << ",\n  \"controls\": [";
+    o << "{\n  \"fps\": " << (curves.fps ? std::to_string(curves.fps) : "null") << ",\n  \"controls\": [";
     for (int k = 0; k < muscle::kControlCount; ++k)
       o << (k ? ", " : "") << '"' << muscle::controlName(static_cast<muscle::Control>(k)) << '"';
     o << "],\n  \"frames\": [";
@@ -715,10 +747,9 @@ int cmdCheck(const Args& a) {
         if (opts && opts[key]) coartArgs.options[std::string("--") + key] = opts[key].as<std::string>();
       const auto options = coartOptions(coartArgs);
       const auto segments = visemes::assignVisemes(phones, table);
-      const auto curves = coart::sampleCurves(segments, table, options);
-      auto valueAt = [&](int ms, muscle::Control control) {
-        return coart::evaluate(segments, table, options, ms)[static_cast<int>(control)];
-      };
+      const coart::Sampler sampler(segments, table, options);
+      const auto curves = sampler.sample();
+      auto valueAt = [&](int ms, muscle::Control control) { return sampler.at(ms)[static_cast<int>(control)]; };
       auto controlNamed = [&](const YAML::Node& n) {
         auto control = muscle::controlFromName(n.as<std::string>());
         if (!control) throw bad(n, "unknown control '" + n.as<std::string>() + "'");
@@ -802,7 +833,7 @@ int cmdCheck(const Args& a) {
             report.failures.push_back("wider: the input lacks '" + (oa.empty() ? at : than) + "'");
           } else {
             auto width = [&](const visemes::VisemeSegment* seg) {
-              return posed(coart::evaluate(segments, table, options, (seg->startMs + seg->endMs) / 2)).widthMm;
+              return posed(sampler.at((seg->startMs + seg->endMs) / 2)).widthMm;
             };
             const float wa = width(oa.front()), wb = width(ob.front());
             if (!(wa > wb))
@@ -815,7 +846,7 @@ int cmdCheck(const Args& a) {
           for (const auto& seg : segments) {
             if (seg.viseme != visemes::VisemeClass::SIL || seg.endMs - seg.startMs < table.restPauseMs) continue;
             any = true;
-            const auto values = coart::evaluate(segments, table, options, (seg.startMs + seg.endMs) / 2);
+            const auto values = sampler.at((seg.startMs + seg.endMs) / 2);
             for (int k = 0; k < muscle::kControlCount; ++k)
               if (std::fabs(values[k]) > tolerance)
                 report.failures.push_back(std::string(muscle::controlName(static_cast<muscle::Control>(k))) + " is " +
@@ -969,7 +1000,8 @@ int main(int argc, char** argv) {
     if (cmd == "visemes") return cmdVisemes(parseArgs(argc, argv, 2, with({"--format"})));
     if (cmd == "check") return cmdCheck(parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit"}));
     if (cmd == "curves")
-      return cmdCurves(parseArgs(argc, argv, 2, with({"--format", "--coart", "--fps", "--jaw", "--lips", "--plot"})));
+      return cmdCurves(
+          parseArgs(argc, argv, 2, with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot"})));
     if (cmd == "controls") {
       for (int i = 0; i < muscle::kControlCount; ++i) {
         const auto c = static_cast<muscle::Control>(i);

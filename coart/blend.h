@@ -9,6 +9,9 @@
 //    scale the two parts (JA and LI of JALI, Edwards et al. 2016).
 #pragma once
 
+#include <array>
+#include <cstddef>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -35,7 +38,83 @@ struct ControlCurves {
   std::vector<muscle::Controls> frames;
 };
 
-// Every control at time t (ms).
+// A track made ready for sampling: each segment's plateau and dominance parameters, and the
+// dominance functions tabulated at half-millisecond steps (segment edges fall on half
+// milliseconds, times on whole ones), so that a time costs no exp(). Sampling goes segment by
+// segment, adding each into the times it reaches: no search per time, and each segment's class
+// and side of its plateau stay fixed through its loop. A dominance stops counting where it
+// falls below 1e-6 of its peak, or 3 s from the plateau, whichever is nearer. Holds copies:
+// the track and the table may go away.
+class Sampler {
+ public:
+  // std::invalid_argument for a segment outside ±10^9 ms or ending before it starts.
+  Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, const Options& options);
+
+  // Every control at time t (ms).
+  muscle::Controls at(int timeMs) const;
+  // Every control at each of these times (ms, ascending, within ±10^9; std::invalid_argument otherwise).
+  std::vector<muscle::Controls> at(std::span<const int> timesMs) const;
+  // Frames at the options' fps from 0 to the end of the track (time = index × 1000 / fps).
+  ControlCurves sample() const;
+
+ private:
+  struct ClassDominance {
+    muscle::Controls target{};
+    // The target's nonzero controls: zeros add nothing to Σ D·T, and most classes move 1 to 5 controls.
+    struct Term {
+      int control = 0, group = 0;
+      float value = 0;
+    };
+    std::array<Term, muscle::kControlCount> terms{};
+    int termCount = 0;
+    std::array<float, visemes::kGroupCount> alpha{};
+    // Dominance functions by side (0 before the plateau, 1 after) and group: offsets into kernels_.
+    std::array<std::array<int, visemes::kGroupCount>, 2> kernel{};
+    bool perControl = false;
+    std::array<float, muscle::kControlCount> controlAlpha{};
+    std::array<std::array<int, muscle::kControlCount>, 2> controlKernel{};
+    int reachBefore2 = 0, reachAfter2 = 0;  // where the longest of its kernels ends, in half ms
+  };
+  struct Span {
+    int startMs = 0, endMs = 0;
+    int plateauStart2 = 0, plateauEnd2 = 0;  // the dominance plateau, in half milliseconds
+    int reachStart2 = 0, reachEnd2 = 0;      // its dominance is 0 at and outside these
+    float centreMs = 0;
+    int viseme = 0;
+    bool restingPause = false;
+    std::array<float, visemes::kGroupCount> alpha{};  // the class's, or the resting pause's
+  };
+  // A bilabial's closure or an f's lower lip: `value` on `control`, held `holdMs` either side of
+  // the centre, ramping out over kRuleRampMs.
+  struct Rule {
+    float centreMs = 0, holdMs = 0;
+    muscle::Control control{};
+    float value = 0;
+  };
+
+  int kernelIndex(float theta);
+  void blend(std::span<const int> timesMs, std::vector<muscle::Controls>& out) const;
+  void applyRules(std::span<const int> timesMs, std::vector<muscle::Controls>& out) const;
+  muscle::Controls linearAt(float timeMs) const;
+
+  Options options_;
+  std::vector<Span> spans_;
+  std::vector<Rule> rules_;  // by centre
+  float ruleReachMs_ = 0;    // the widest rule, from its centre
+  bool anyPerControl_ = false;
+  std::vector<ClassDominance> classes_;
+  // Dominance functions exp(−θ·(i/2)^c) for the distance i in half ms, one per distinct θ, each
+  // kernelSize_ long and 0 from where it falls below the threshold, the last value always 0.
+  std::vector<float> kernelThetas_;
+  std::vector<float> kernels_;
+  int kernelSize_ = 1;
+  // How far a span's dominance may reach past its end, and ahead of its start.
+  int reachBackMs_ = 0, reachAheadMs_ = 0;
+  muscle::Controls strength_{}, minimum_{};
+  std::array<int, muscle::kControlCount> groupOfControl_{};
+};
+
+// Every control at time t (ms). Prepares a Sampler for one time: to sample many, keep one.
 muscle::Controls evaluate(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, const Options& options,
                           int timeMs);
 

@@ -319,6 +319,8 @@ class TokenStream {
   Token last_{};
 };
 
+constexpr double kMaxTextGridSeconds = 24 * 3600;
+
 struct Interval {
   int startMs, endMs;
   std::string label;
@@ -367,6 +369,8 @@ std::vector<Tier> parseTiers(std::string_view raw) {
       const Token at = ts.last();
       const double b = points ? a : ts.number("an interval's xmax");
       std::string label = ts.string("an interval's text");
+      if (a > kMaxTextGridSeconds || b > kMaxTextGridSeconds)
+        throw InputError(at.line, at.column, "the TextGrid lasts more than 24 hours");
       const int am = static_cast<int>(std::lround(a * 1000)), bm = static_cast<int>(std::lround(b * 1000));
       if (!points && (bm < am || am < 0 || (prevEnd >= 0 && am < prevEnd)))
         throw InputError(at.line, at.column,

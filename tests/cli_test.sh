@@ -105,6 +105,12 @@ check "curves --coart linear --format json" $?
 cmp -s <("$kx" curves 我们在银行门口等了一会儿) <("$kx" curves 我们在银行门口等了一会儿)
 check "curves are deterministic" $?
 expect_exit "curves bad method" 2 "--coart" -- "$kx" curves --coart spline 中国
+# --times: rows at the given times, sorted; the same values as the frames at those times
+[ "$("$kx" curves 中国科大 --times 100,0,33 | cut -d, -f1 | tr '\n' ' ')" = "time_ms 0 33 100 " ] &&
+  [ "$("$kx" curves 中国科大 --times 33 | sed -n 2p)" = "$(sed -n 3p "$tmp/curves.csv")" ]
+check "curves --times" $?
+expect_exit "curves --times not a number" 2 "--times" -- "$kx" curves 中国 --times 5,x
+expect_exit "curves --times with --fps" 2 "--fps or --times" -- "$kx" curves 中国 --times 5 --fps 30
 printf 'source: x\n' >"$tmp/t.yaml"
 expect_exit "broken viseme table" 2 "t.yaml:" -- "$kx" visemes --table "$tmp/t.yaml" 中国
 "$kx" measure 不怕 | awk -F, 'NR > 1 && $2 <= 0 {closed = 1} END {exit !closed}'

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include "coart/blend.h"
 #include "frontend/errors.h"
@@ -78,13 +80,86 @@ TEST(Coarticulation, BlendStaysInsideTheTargets) {
 
 TEST(Coarticulation, CurvesAreContinuous) {
   const auto t = track("八宝粥，不怕苦。");
-  for (auto method : {coart::Method::CohenMassaro, coart::Method::Linear})
+  std::vector<int> everyMs(static_cast<std::size_t>(t.back().endMs) + 1);
+  for (std::size_t i = 0; i < everyMs.size(); ++i) everyMs[i] = static_cast<int>(i);
+  for (auto method : {coart::Method::CohenMassaro, coart::Method::Linear}) {
+    coart::Options o;
+    o.method = method;
+    const auto values = coart::Sampler(t, table(), o).at(everyMs);
     for (int k = 0; k < muscle::kControlCount; ++k)
-      for (int ms = 0; ms < t.back().endMs; ++ms)
-        EXPECT_LT(
-            std::fabs(at(t, ms + 1, static_cast<Control>(k), method) - at(t, ms, static_cast<Control>(k), method)),
-            0.05f)
+      for (std::size_t ms = 0; ms + 1 < values.size(); ++ms)
+        EXPECT_LT(std::fabs(values[ms + 1][k] - values[ms][k]), 0.05f)
             << muscle::controlName(static_cast<Control>(k)) << " jumps at " << ms;
+  }
+}
+
+namespace {
+// Cohen & Massaro's weighted average written out directly, in double, over every segment: what
+// the sampler's tabulated, windowed sum must reproduce.
+float directBlend(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, int timeMs, int k) {
+  double weighted = 0, weight = 0;
+  for (const auto& s : track) {
+    const auto& entry = table.classes[static_cast<int>(s.viseme)];
+    const double duration = s.endMs - s.startMs;
+    const double half = std::max(duration, static_cast<double>(table.minimumHoldMs)) / 2;
+    const double tau = (s.startMs + s.endMs) / 2.0 - timeMs;
+    const double d = std::max(0.0, std::fabs(tau) - half);
+    const auto& dominance = entry.controlDominance[k];
+    const bool resting = s.viseme == visemes::VisemeClass::SIL && duration >= table.restPauseMs;
+    const double D = (resting ? 3.0 : dominance.alpha) *
+                     std::exp(-(tau > 0 ? dominance.thetaBefore : dominance.thetaAfter) * std::pow(d, table.exponent));
+    weighted += D * entry.target[k];
+    weight += D;
+  }
+  return static_cast<float>(weight > 0 ? weighted / weight : 0);
+}
+std::string editedTable(const std::string& from, const std::string& to) {
+  std::string text = test::readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml");
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+}  // namespace
+
+// The sampler (tabulated dominance, only the segments within reach) agrees with the formula
+// summed over every segment, for the default table, a steeper exponent, and per-control dominance.
+TEST(Coarticulation, SamplerMatchesTheFormula) {
+  const std::vector<visemes::VisemeTable> tables = {
+      table(), visemes::parseVisemeTable(editedTable("exponent: 1 ", "exponent: 1.5 ")),
+      visemes::parseVisemeTable(editedTable("tongue: [0.6, 0.025, 0.025]}\n  UE:",
+                                            "tongue: [0.6, 0.025, 0.025], lip_protrude: [1.0, 0.005, 0.02]}\n  UE:"))};
+  ASSERT_TRUE(tables[2].classes[static_cast<int>(visemes::VisemeClass::U)].perControl);
+  for (const auto& tb : tables) {
+    const auto t = visemes::assignVisemes(
+        frontend::timePhones(test::frontend().analyse("八宝粥，不怕苦。我们去上海吧。"), test::durations(), 4.5), tb);
+    const auto curves = coart::sampleCurves(t, tb, coart::Options{});
+    for (std::size_t i = 0; i < curves.frames.size(); ++i)
+      for (int k = 0; k < muscle::kControlCount; ++k) {
+        if (k == static_cast<int>(Control::LipClose) || k == static_cast<int>(Control::LipAdduct)) continue;  // rules
+        ASSERT_NEAR(curves.frames[i][k], directBlend(t, tb, curves.timesMs[i], k), 2e-5f)
+            << muscle::controlName(static_cast<Control>(k)) << " at " << curves.timesMs[i] << " ms, exponent "
+            << tb.exponent;
+      }
+  }
+}
+
+// Sampling frames and asking for single times give the same bytes.
+TEST(Coarticulation, FramesAndSingleTimesAgree) {
+  const auto t = track("不怕麻烦，慢慢来。");
+  for (auto method : {coart::Method::CohenMassaro, coart::Method::Linear}) {
+    coart::Options o;
+    o.method = method;
+    o.fps = 25;
+    const coart::Sampler sampler(t, table(), o);
+    const auto curves = sampler.sample();
+    ASSERT_EQ(curves.timesMs.front(), 0);
+    ASSERT_GE(curves.timesMs.back(), t.back().endMs);
+    for (std::size_t i = 0; i < curves.frames.size(); ++i)
+      ASSERT_EQ(curves.frames[i], sampler.at(curves.timesMs[i])) << curves.timesMs[i];
+    const std::vector<int> some = {-50, 7, 333, 334, 1001, t.back().endMs + 5000};
+    const auto values = sampler.at(some);
+    for (std::size_t i = 0; i < some.size(); ++i) EXPECT_EQ(values[i], sampler.at(some[i])) << some[i];
+    EXPECT_THROW(sampler.at(std::vector<int>{5, 4}), std::invalid_argument);
+  }
 }
 
 TEST(Coarticulation, LongerSegmentNeverShortensItsPlateau) {
@@ -158,7 +233,7 @@ TEST(Coarticulation, PerControlDominanceOverridesItsGroup) {
   ASSERT_NE(at_, std::string::npos);
   text.replace(at_, from.size(),
                "    dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025], "
-               "lip_protrude: [1.0, 0.004, 0.02]}\n  UE:");
+               "lip_protrude: [1.0, 0.005, 0.02]}\n  UE:");
   const auto wide = visemes::parseVisemeTable(text);
   EXPECT_TRUE(wide.classes[static_cast<int>(visemes::VisemeClass::U)].perControl);
   const auto t = visemes::assignVisemes(

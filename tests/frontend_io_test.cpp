@@ -123,6 +123,9 @@ TEST(TrackIo, MalformedTextGridsGiveLineAndColumn) {
   EXPECT_EQ(lineOf("File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n1\n<exists>\n1\n\"IntervalTier\"\n"
                    "\"phones\"\n0\n1\n2\n0.5\n1\n\"a\"\n0.2\n0.4\n\"a\"\n"),
             15);  // out of order
+  EXPECT_EQ(lineOf("File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n1\n<exists>\n1\n\"IntervalTier\"\n"
+                   "\"phones\"\n0\n1\n1\n0\n9000000\n\"a\"\n"),
+            12);  // longer than a day: its times would not fit
   EXPECT_GT(lineOf("File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n1\n<exists>\n1\n\"IntervalTier\"\n"
                    "\"words\"\n0\n1\n0\n"),
             0);  // no phones tier

@@ -99,8 +99,8 @@ VisemeTable parseChecked(std::string_view text) {
     auto triple = [&](const YAML::Node& d, const std::string& name) -> Dominance {
       if (!d.IsSequence() || d.size() != 3)
         fail(d, where + ": dominance." + name + " is [alpha, theta_before, theta_after]");
-      return {number(d[0], 0.001f, 1, where + ": alpha"), number(d[1], 0.0005f, 1, where + ": theta_before"),
-              number(d[2], 0.0005f, 1, where + ": theta_after")};
+      return {number(d[0], 0.001f, 1, where + ": alpha"), number(d[1], 0.005f, 1, where + ": theta_before"),
+              number(d[2], 0.005f, 1, where + ": theta_after")};
     };
     for (int g = 0; g < kGroupCount; ++g)
       e.dominance[g] = triple(need(dominance, kGroups[g], where + " dominance"), kGroups[g]);
