@@ -79,10 +79,18 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
   for (std::size_t j = 0; j < kernelThetas_.size(); ++j) {
     float* values = kernels_.data() + j * static_cast<std::size_t>(kernelSize_);
     const double theta = kernelThetas_[j];
-    if (table.exponent == 1) {  // a geometric sequence: one multiplication per step, in double
-      const double step = std::exp(-theta * 0.5);
-      double v = 1;
-      for (int i = 0; i < sizes[j]; ++i) values[i] = static_cast<float>(v), v *= step;
+    if (table.exponent == 1) {
+      // A geometric sequence, in double: eight interleaved runs, each one multiplication per value
+      // (one run alone would wait on each multiplication in turn).
+      constexpr int kRuns = 8;
+      std::array<double, kRuns> run;
+      for (int r = 0; r < kRuns; ++r) run[r] = std::exp(-theta * 0.5 * r);
+      const double step = std::exp(-theta * 0.5 * kRuns);
+      for (int i = 0; i < sizes[j]; i += kRuns)
+        for (int r = 0; r < kRuns; ++r) {
+          if (i + r < sizes[j]) values[i + r] = static_cast<float>(run[r]);
+          run[r] *= step;
+        }
     } else {
       for (int i = 0; i < sizes[j]; ++i)
         values[i] = static_cast<float>(std::exp(-theta * std::pow(i * 0.5, double{table.exponent})));
