@@ -105,6 +105,10 @@ check "curves --coart linear --format json" $?
 cmp -s <("$kx" curves 我们在银行门口等了一会儿) <("$kx" curves 我们在银行门口等了一会儿)
 check "curves are deterministic" $?
 expect_exit "curves bad method" 2 "--coart" -- "$kx" curves --coart spline 中国
+# the figures in docs/ are what the plot draws now
+"$kx" curves 中国科大 --plot "$tmp/fig1.svg" >/dev/null && cmp -s "$tmp/fig1.svg" "$here/../docs/figures/zhongguokeda.svg" &&
+  "$kx" curves 不怕麻烦，慢慢来 --plot "$tmp/fig2.svg" >/dev/null && cmp -s "$tmp/fig2.svg" "$here/../docs/figures/bupamafan.svg"
+check "docs/figures match the plots" $?
 # --times: rows at the given times, sorted; the same values as the frames at those times
 [ "$("$kx" curves 中国科大 --times 100,0,33 | cut -d, -f1 | tr '\n' ' ')" = "time_ms 0 33 100 " ] &&
   [ "$("$kx" curves 中国科大 --times 33 | sed -n 2p)" = "$(sed -n 3p "$tmp/curves.csv")" ]
