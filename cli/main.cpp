@@ -462,15 +462,17 @@ const char* kVisemesHelp =
 const char* kCurvesHelp =
     "usage: kouxing curves TEXT|- [--coart cohen-massaro|linear] [--fps N | --times MS,MS,...]\n"
     "                     [--format csv|json] [--table F.yaml] [--jaw A] [--lips A] [--plot F.svg]\n"
-    "                     [-o FILE]\n"
+    "                     [--compare-table G.yaml] [--compare-coart METHOD] [-o FILE]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
     "Control curves after coarticulation, one row per frame: time_ms and every control in schema\n"
     "order. --times samples at the given times (whole ms, ascending order in the output) instead\n"
-    "of frames. --jaw and --lips scale the jaw and lip parts (0 mumbles … 1.5 enunciates).\n";
+    "of frames. --jaw and --lips scale the jaw and lip parts (0 mumbles … 1.5 enunciates).\n"
+    "--compare-table and --compare-coart run the same phones through another table or method:\n"
+    "each control's largest difference goes to stderr, and the plot draws the other curves dashed.\n";
 
-visemes::VisemeTable loadVisemeTable(const Args& a) {
-  auto path = option(a, "--table");
+// The viseme table at `path`, or the default one.
+visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path) {
   const std::string name = path ? *path : (dataDir() / "visemes.yaml").string();
   const std::string text = path ? readPath(*path) : readData("visemes.yaml");
   try {
@@ -479,6 +481,8 @@ visemes::VisemeTable loadVisemeTable(const Args& a) {
     throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
   }
 }
+
+visemes::VisemeTable loadVisemeTable(const Args& a) { return loadVisemeTableAt(option(a, "--table")); }
 
 std::string shortest(float v) {
   char buf[32];
@@ -529,10 +533,11 @@ int cmdVisemes(const Args& a) {
   return 0;
 }
 
-coart::Options coartOptions(const Args& a) {
+// The coarticulation options; `method` names the method instead of --coart.
+coart::Options coartOptions(const Args& a, const std::optional<std::string>& method = std::nullopt) {
   coart::Options o;
   try {
-    o.method = coart::methodFromName(option(a, "--coart").value_or("cohen-massaro"));
+    o.method = coart::methodFromName(method ? *method : option(a, "--coart").value_or("cohen-massaro"));
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -616,9 +621,44 @@ int cmdCurves(const Args& a) {
     }
     o << "\n  ]\n}\n";
   }
+  // The same phones through another table or method: what an edit changes.
+  auto describe = [](const std::optional<std::string>& tablePath, coart::Method method) {
+    return (tablePath ? *tablePath : std::string("default table")) +
+           (method == coart::Method::Linear ? ", linear" : ", Cohen-Massaro");
+  };
+  const auto compareTable = option(a, "--compare-table"), compareCoart = option(a, "--compare-coart");
+  coart::ControlCurves compared;
+  std::string comparedLabel;
+  if (compareTable || compareCoart) {
+    auto otherOptions = options;
+    if (compareCoart) otherOptions = coartOptions(a, *compareCoart);
+    const auto otherTable = compareTable ? loadVisemeTableAt(compareTable) : table;
+    compared = curves;
+    compared.frames =
+        coart::Sampler(visemes::assignVisemes(phones, otherTable), otherTable, otherOptions).at(curves.timesMs);
+    comparedLabel = describe(compareTable ? compareTable : option(a, "--table"), otherOptions.method);
+    int unchanged = 0;
+    for (int k = 0; k < muscle::kControlCount; ++k) {
+      float largest = 0;
+      int at = 0;
+      for (std::size_t i = 0; i < curves.frames.size(); ++i)
+        if (const float d = std::fabs(curves.frames[i][k] - compared.frames[i][k]); d > largest)
+          largest = d, at = curves.timesMs[i];
+      if (largest < 1e-6f) {
+        ++unchanged;
+        continue;
+      }
+      std::cerr << "kouxing: against " << comparedLabel << ": " << muscle::controlName(static_cast<muscle::Control>(k))
+                << " differs by up to " << fixed3(largest) << " (at " << at << " ms)\n";
+    }
+    std::cerr << "kouxing: against " << comparedLabel << ": " << unchanged << " of " << muscle::kControlCount
+              << " controls unchanged\n";
+  }
   if (auto plot = option(a, "--plot")) {
-    std::string title = a.positional.empty() ? "kouxing curves" : a.positional[0];
-    emit(plot, coart::plotSvg(curves, phones,
+    const std::string title = a.positional.empty() ? "kouxing curves" : a.positional[0];
+    std::vector<coart::PlotSeries> series = {{&curves, describe(option(a, "--table"), options.method)}};
+    if (!compared.frames.empty()) series.push_back({&compared, comparedLabel});
+    emit(plot, coart::plotSvg(series, phones,
                               title + (options.method == coart::Method::Linear ? " (linear)" : " (Cohen-Massaro)")));
   }
   emit(option(a, "-o"), o.str());
@@ -1000,8 +1040,9 @@ int main(int argc, char** argv) {
     if (cmd == "visemes") return cmdVisemes(parseArgs(argc, argv, 2, with({"--format"})));
     if (cmd == "check") return cmdCheck(parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit"}));
     if (cmd == "curves")
-      return cmdCurves(
-          parseArgs(argc, argv, 2, with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot"})));
+      return cmdCurves(parseArgs(argc, argv, 2,
+                                 with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot",
+                                       "--compare-table", "--compare-coart"})));
     if (cmd == "controls") {
       for (int i = 0; i < muscle::kControlCount; ++i) {
         const auto c = static_cast<muscle::Control>(i);

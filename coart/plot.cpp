@@ -32,40 +32,67 @@ std::string escapeXml(const std::string& s) {
   return out;
 }
 
-std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& phones, const std::string& title) {
+std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::PhoneTrack& phones,
+                    const std::string& title) {
+  static constexpr const char* kColour[] = {"#1f5fa8", "#d9730d"};
+  static constexpr const char* kDash[] = {"", " stroke-dasharray=\"5,3\""};
   std::vector<int> active;
+  int lastTime = 1;
   for (int k = 0; k < muscle::kControlCount; ++k)
-    if (std::any_of(curves.frames.begin(), curves.frames.end(), [&](const auto& f) { return f[k] != 0; }))
+    if (std::any_of(series.begin(), series.end(), [&](const PlotSeries& s) {
+          return std::any_of(s.curves->frames.begin(), s.curves->frames.end(),
+                             [&](const auto& f) { return f[k] != 0; });
+        }))
       active.push_back(k);
-  const int duration = std::max(phones.durationMs(), curves.timesMs.empty() ? 1 : curves.timesMs.back());
-  const double left = 130, right = 20, laneHeight = 46, top = 40;
+  for (const auto& s : series)
+    if (!s.curves->timesMs.empty()) lastTime = std::max(lastTime, s.curves->timesMs.back());
+  const int duration = std::max(phones.durationMs(), lastTime);
+  const double left = 130, right = 20, laneHeight = 46, top = series.size() > 1 ? 58 : 40;
   const double width = std::clamp(duration * 0.8, 600.0, 4000.0);
   const double plotWidth = width - left - right;
   const double lanesBottom = top + laneHeight * static_cast<double>(active.size());
-  const double height = lanesBottom + 80;
+  const double height = lanesBottom + 96;
   auto x = [&](double ms) { return left + plotWidth * ms / std::max(duration, 1); };
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   o << "<text x=\"" << fmt(left) << "\" y=\"22\" font-size=\"15\">" << escapeXml(title) << "</text>\n";
+  if (series.size() > 1)  // legend
+    for (std::size_t s = 0; s < series.size() && s < 2; ++s) {
+      const double lx = left + 260.0 * static_cast<double>(s);
+      o << "<line x1=\"" << fmt(lx) << "\" y1=\"38\" x2=\"" << fmt(lx + 30) << "\" y2=\"38\" stroke=\"" << kColour[s]
+        << "\" stroke-width=\"1.6\"" << kDash[s] << "/>\n<text x=\"" << fmt(lx + 36) << "\" y=\"42\">"
+        << escapeXml(series[s].label) << "</text>\n";
+    }
   // phone boundaries across all lanes
   for (const auto& p : phones.phones)
     o << "<line x1=\"" << fmt(x(p.startMs)) << "\" y1=\"" << fmt(top) << "\" x2=\"" << fmt(x(p.startMs)) << "\" y2=\""
       << fmt(lanesBottom + 50) << "\" stroke=\"#ddd\"/>\n";
   for (std::size_t lane = 0; lane < active.size(); ++lane) {
     const int k = active[lane];
-    const double y0 = top + laneHeight * lane, y1 = y0 + laneHeight - 8;
+    const double y0 = top + laneHeight * static_cast<double>(lane), y1 = y0 + laneHeight - 8;
     const double minimum = muscle::controlMinimum(static_cast<muscle::Control>(k));
-    o << "<text x=\"" << fmt(left - 8) << "\" y=\"" << fmt((y0 + y1) / 2 + 4) << "\" text-anchor=\"end\">"
+    o << "<text x=\"" << fmt(left - 22) << "\" y=\"" << fmt((y0 + y1) / 2 + 4) << "\" text-anchor=\"end\">"
       << muscle::controlName(static_cast<muscle::Control>(k)) << "</text>\n";
+    // the lane's range: its top is 1, its baseline the control's minimum
+    o << "<text x=\"" << fmt(left - 4) << "\" y=\"" << fmt(y0 + 8) << "\" text-anchor=\"end\" font-size=\"9\" "
+      << "fill=\"#888\">1</text>\n<text x=\"" << fmt(left - 4) << "\" y=\"" << fmt(y1) << "\" text-anchor=\"end\" "
+      << "font-size=\"9\" fill=\"#888\">" << (minimum < 0 ? "-1" : "0") << "</text>\n";
+    o << "<line x1=\"" << fmt(left) << "\" y1=\"" << fmt(y0) << "\" x2=\"" << fmt(left + plotWidth) << "\" y2=\""
+      << fmt(y0) << "\" stroke=\"#f0f0f0\"/>\n";
     o << "<line x1=\"" << fmt(left) << "\" y1=\"" << fmt(y1) << "\" x2=\"" << fmt(left + plotWidth) << "\" y2=\""
-      << fmt(y1) << "\" stroke=\"#999\"/>\n<polyline fill=\"none\" stroke=\"#1f5fa8\" stroke-width=\"1.6\" points=\"";
-    for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-      const double v = (curves.frames[i][k] - minimum) / (1 - minimum);
-      o << fmt(x(curves.timesMs[i])) << "," << fmt(y1 - v * (y1 - y0)) << " ";
+      << fmt(y1) << "\" stroke=\"#999\"/>\n";
+    for (std::size_t s = series.size(); s-- > 0;) {  // the first series on top
+      const ControlCurves& curves = *series[s].curves;
+      o << "<polyline fill=\"none\" stroke=\"" << kColour[std::min<std::size_t>(s, 1)] << "\" stroke-width=\"1.6\""
+        << kDash[std::min<std::size_t>(s, 1)] << " points=\"";
+      for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+        const double v = (curves.frames[i][k] - minimum) / (1 - minimum);
+        o << fmt(x(curves.timesMs[i])) << "," << fmt(y1 - v * (y1 - y0)) << " ";
+      }
+      o << "\"/>\n";
     }
-    o << "\"/>\n";
   }
   // phones and syllables underneath
   const double phoneY = lanesBottom + 20, syllableY = lanesBottom + 44;
@@ -81,9 +108,20 @@ std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& pho
       << fmt((x(s.startMs) + x(s.endMs)) / 2) << "\" y=\"" << fmt(syllableY) << "\" text-anchor=\"middle\">"
       << escapeXml(frontend::toNumbered(syl) + " " + s.spoken.text) << "</text>\n";
   }
-  o << "<text x=\"" << fmt(left) << "\" y=\"" << fmt(height - 6) << "\" fill=\"#666\">0 ms</text>\n";
-  o << "<text x=\"" << fmt(left + plotWidth) << "\" y=\"" << fmt(height - 6) << "\" fill=\"#666\" text-anchor=\"end\">"
-    << duration << " ms</text>\n</svg>\n";
+  // time axis: a tick every 100 ms (200, 500 or 1000 when the utterance is long), labelled
+  const double axisY = syllableY + 16;
+  const int step = duration <= 2000 ? 100 : duration <= 5000 ? 200 : duration <= 15000 ? 500 : 1000;
+  o << "<line x1=\"" << fmt(left) << "\" y1=\"" << fmt(axisY) << "\" x2=\"" << fmt(left + plotWidth) << "\" y2=\""
+    << fmt(axisY) << "\" stroke=\"#999\"/>\n";
+  for (int ms = 0; ms <= duration; ms += step) {
+    o << "<line x1=\"" << fmt(x(ms)) << "\" y1=\"" << fmt(axisY) << "\" x2=\"" << fmt(x(ms)) << "\" y2=\""
+      << fmt(axisY + 4) << "\" stroke=\"#999\"/>\n";
+    if (ms % (2 * step) == 0)
+      o << "<text x=\"" << fmt(x(ms)) << "\" y=\"" << fmt(axisY + 15) << "\" fill=\"#666\" font-size=\"10\" "
+        << "text-anchor=\"middle\">" << ms << "</text>\n";
+  }
+  o << "<text x=\"" << fmt(left + plotWidth) << "\" y=\"" << fmt(height - 4) << "\" fill=\"#666\" text-anchor=\"end\">"
+    << "ms (" << duration << ")</text>\n</svg>\n";
   return o.str();
 }
 

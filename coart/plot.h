@@ -1,15 +1,25 @@
-// An SVG plot of control curves for a linguist: each active control over time, one lane each,
-// with the phones and syllables drawn underneath at their times. Pure: returns the text.
+// An SVG plot of control curves for a linguist: each active control over time, one lane each
+// with its range marked, a time axis, and the phones and syllables drawn underneath at their
+// times. A second series (another table or method on the same phones) can be drawn over the
+// first, dashed, to show what an edit changes. Pure: returns the text.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "coart/blend.h"
 #include "frontend/track.h"
 
 namespace kouxing::coart {
 
-std::string plotSvg(const ControlCurves& curves, const frontend::PhoneTrack& phones, const std::string& title);
+struct PlotSeries {
+  const ControlCurves* curves = nullptr;
+  std::string label;  // shown in a legend when there is more than one series
+};
+
+// The first series is drawn solid, a second dashed; lanes are the controls that move in any series.
+std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::PhoneTrack& phones,
+                    const std::string& title);
 
 // Text made safe inside XML (SVG, JUnit reports): & < > " escaped.
 std::string escapeXml(const std::string& text);

@@ -105,6 +105,15 @@ check "curves --coart linear --format json" $?
 cmp -s <("$kx" curves 我们在银行门口等了一会儿) <("$kx" curves 我们在银行门口等了一会儿)
 check "curves are deterministic" $?
 expect_exit "curves bad method" 2 "--coart" -- "$kx" curves --coart spline 中国
+# what an edit changes: the same phones through another table, differences on stderr, both in the plot
+sed -e 's/target: {jaw_open: 0.12, lip_protrude: 1, lip_radial: 0.8}/target: {jaw_open: 0.12, lip_protrude: 0.5, lip_radial: 0.8}/' \
+    "$(dirname "$kx")/assets/visemes.yaml" >"$tmp/less-round.yaml"
+"$kx" curves 不怕 --compare-table "$tmp/less-round.yaml" --plot "$tmp/cmp.svg" >"$tmp/cmp.csv" 2>"$tmp/cmp.err" &&
+  grep -q "lip_protrude differs by up to" "$tmp/cmp.err" && grep -q "21 of 22 controls unchanged" "$tmp/cmp.err" &&
+  grep -q "stroke-dasharray" "$tmp/cmp.svg" && cmp -s "$tmp/cmp.csv" <("$kx" curves 不怕)
+check "curves --compare-table" $?
+"$kx" curves 不怕 --compare-coart linear 2>&1 >/dev/null | grep -q "against default table, linear: lip_close differs"
+check "curves --compare-coart" $?
 # the figures in docs/ are what the plot draws now
 "$kx" curves 中国科大 --plot "$tmp/fig1.svg" >/dev/null && cmp -s "$tmp/fig1.svg" "$here/../docs/figures/zhongguokeda.svg" &&
   "$kx" curves 不怕麻烦，慢慢来 --plot "$tmp/fig2.svg" >/dev/null && cmp -s "$tmp/fig2.svg" "$here/../docs/figures/bupamafan.svg"
@@ -117,6 +126,7 @@ expect_exit "curves --times not a number" 2 "--times" -- "$kx" curves 中国 --t
 expect_exit "curves --times with --fps" 2 "--fps or --times" -- "$kx" curves 中国 --times 5 --fps 30
 printf 'source: x\n' >"$tmp/t.yaml"
 expect_exit "broken viseme table" 2 "t.yaml:" -- "$kx" visemes --table "$tmp/t.yaml" 中国
+expect_exit "curves --compare-table broken" 2 "t.yaml:1:1" -- "$kx" curves 中国 --compare-table "$tmp/t.yaml"
 "$kx" measure 不怕 | awk -F, 'NR > 1 && $2 <= 0 {closed = 1} END {exit !closed}'
 check "measure a sentence: the lips close for b and p" $?
 

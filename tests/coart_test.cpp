@@ -1,11 +1,13 @@
 // Visemes and coarticulation: the table, and properties of the blended curves.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "coart/blend.h"
+#include "coart/plot.h"
 #include "frontend/errors.h"
 #include "test_data.h"
 #include "visemes/assign.h"
@@ -248,4 +250,32 @@ TEST(Coarticulation, PerControlDominanceOverridesItsGroup) {
   EXPECT_GT(withOverride[static_cast<int>(Control::LipProtrude)],
             plain[static_cast<int>(Control::LipProtrude)] + 0.01f);
   EXPECT_NEAR(withOverride[static_cast<int>(Control::LipRadial)], plain[static_cast<int>(Control::LipRadial)], 1e-6f);
+}
+
+// The plot: one lane per moving control, a time axis, and a second series dashed with a legend.
+TEST(Plot, LanesAxisAndComparison) {
+  const auto phones = frontend::timePhones(test::frontend().analyse("八宝粥"), test::durations(), 4.5);
+  const auto t = visemes::assignVisemes(phones, table());
+  coart::Options linear;
+  linear.method = coart::Method::Linear;
+  const auto blended = coart::sampleCurves(t, table(), coart::Options{});
+  const auto interpolated = coart::sampleCurves(t, table(), linear);
+  auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const std::string one = coart::plotSvg({{&blended, "a"}}, phones, "八宝粥 <1>");
+  int moving = 0;
+  for (int k = 0; k < muscle::kControlCount; ++k)
+    moving += std::any_of(blended.frames.begin(), blended.frames.end(), [&](const auto& f) { return f[k] != 0; });
+  EXPECT_EQ(count(one, "<polyline"), moving);
+  EXPECT_NE(one.find("八宝粥 &lt;1&gt;"), std::string::npos);
+  EXPECT_NE(one.find(">lip_close</text>"), std::string::npos);
+  EXPECT_NE(one.find(">200</text>"), std::string::npos);  // the time axis
+  EXPECT_EQ(one.find("stroke-dasharray"), std::string::npos);
+  const std::string two = coart::plotSvg({{&blended, "cohen-massaro"}, {&interpolated, "linear"}}, phones, "x");
+  EXPECT_EQ(count(two, "<polyline"), 2 * moving);
+  EXPECT_EQ(count(two, "stroke-dasharray"), moving + 1);  // each lane's second curve, and the legend
+  EXPECT_NE(two.find(">linear</text>"), std::string::npos);
 }
