@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <string_view>
 
 namespace kouxing::coart {
 namespace {
@@ -44,6 +45,26 @@ std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::Phone
                              [&](const auto& f) { return f[k] != 0; });
         }))
       active.push_back(k);
+  // A left/right pair that moves alike shares one lane ("risorius_l = _r").
+  std::vector<bool> paired(muscle::kControlCount, false);
+  auto sameAsLeft = [&](int k) {
+    const std::string_view name = muscle::controlName(static_cast<muscle::Control>(k));
+    if (k == 0 || !name.ends_with("_r")) return false;
+    const std::string_view left = muscle::controlName(static_cast<muscle::Control>(k - 1));
+    if (left.substr(0, left.size() - 2) != name.substr(0, name.size() - 2) || !left.ends_with("_l")) return false;
+    return std::all_of(series.begin(), series.end(), [&](const PlotSeries& s) {
+      return std::all_of(s.curves->frames.begin(), s.curves->frames.end(),
+                         [&](const auto& f) { return f[k] == f[k - 1]; });
+    });
+  };
+  std::vector<int> lanes;
+  for (const int k : active) {
+    if (!lanes.empty() && lanes.back() == k - 1 && sameAsLeft(k))
+      paired[k - 1] = true;
+    else
+      lanes.push_back(k);
+  }
+  active = std::move(lanes);
   for (const auto& s : series)
     if (!s.curves->timesMs.empty()) lastTime = std::max(lastTime, s.curves->timesMs.back());
   const int duration = std::max(phones.durationMs(), lastTime);
@@ -74,7 +95,7 @@ std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::Phone
     const double y0 = top + laneHeight * static_cast<double>(lane), y1 = y0 + laneHeight - 8;
     const double minimum = muscle::controlMinimum(static_cast<muscle::Control>(k));
     o << "<text x=\"" << fmt(left - 22) << "\" y=\"" << fmt((y0 + y1) / 2 + 4) << "\" text-anchor=\"end\">"
-      << muscle::controlName(static_cast<muscle::Control>(k)) << "</text>\n";
+      << muscle::controlName(static_cast<muscle::Control>(k)) << (paired[k] ? " = _r" : "") << "</text>\n";
     // the lane's range: its top is 1, its baseline the control's minimum
     o << "<text x=\"" << fmt(left - 4) << "\" y=\"" << fmt(y0 + 8) << "\" text-anchor=\"end\" font-size=\"9\" "
       << "fill=\"#888\">1</text>\n<text x=\"" << fmt(left - 4) << "\" y=\"" << fmt(y1) << "\" text-anchor=\"end\" "

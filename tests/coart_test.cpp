@@ -252,9 +252,10 @@ TEST(Coarticulation, PerControlDominanceOverridesItsGroup) {
   EXPECT_NEAR(withOverride[static_cast<int>(Control::LipRadial)], plain[static_cast<int>(Control::LipRadial)], 1e-6f);
 }
 
-// The plot: one lane per moving control, a time axis, and a second series dashed with a legend.
+// The plot: one lane per moving control (a left/right pair that moves alike shares one), a time
+// axis, and a second series dashed with a legend.
 TEST(Plot, LanesAxisAndComparison) {
-  const auto phones = frontend::timePhones(test::frontend().analyse("八宝粥"), test::durations(), 4.5);
+  const auto phones = frontend::timePhones(test::frontend().analyse("八宝粥，慢慢来"), test::durations(), 4.5);
   const auto t = visemes::assignVisemes(phones, table());
   coart::Options linear;
   linear.method = coart::Method::Linear;
@@ -266,16 +267,23 @@ TEST(Plot, LanesAxisAndComparison) {
     return n;
   };
   const std::string one = coart::plotSvg({{&blended, "a"}}, phones, "八宝粥 <1>");
-  int moving = 0;
-  for (int k = 0; k < muscle::kControlCount; ++k)
-    moving += std::any_of(blended.frames.begin(), blended.frames.end(), [&](const auto& f) { return f[k] != 0; });
-  EXPECT_EQ(count(one, "<polyline"), moving);
+  int lanes = 0;
+  for (int k = 0; k < muscle::kControlCount; ++k) {
+    const auto name = std::string(muscle::controlName(static_cast<Control>(k)));
+    const bool moves =
+        std::any_of(blended.frames.begin(), blended.frames.end(), [&](const auto& f) { return f[k] != 0; });
+    const bool likeItsLeft = name.ends_with("_r") && std::all_of(blended.frames.begin(), blended.frames.end(),
+                                                                 [&](const auto& f) { return f[k] == f[k - 1]; });
+    lanes += moves && !likeItsLeft;
+  }
+  EXPECT_EQ(count(one, "<polyline"), lanes);
+  EXPECT_NE(one.find(">risorius_l = _r</text>"), std::string::npos);
   EXPECT_NE(one.find("八宝粥 &lt;1&gt;"), std::string::npos);
   EXPECT_NE(one.find(">lip_close</text>"), std::string::npos);
   EXPECT_NE(one.find(">200</text>"), std::string::npos);  // the time axis
   EXPECT_EQ(one.find("stroke-dasharray"), std::string::npos);
   const std::string two = coart::plotSvg({{&blended, "cohen-massaro"}, {&interpolated, "linear"}}, phones, "x");
-  EXPECT_EQ(count(two, "<polyline"), 2 * moving);
-  EXPECT_EQ(count(two, "stroke-dasharray"), moving + 1);  // each lane's second curve, and the legend
+  EXPECT_EQ(count(two, "<polyline"), 2 * lanes);
+  EXPECT_EQ(count(two, "stroke-dasharray"), lanes + 1);  // each lane's second curve, and the legend
   EXPECT_NE(two.find(">linear</text>"), std::string::npos);
 }
