@@ -441,7 +441,8 @@ const char* kMeasureHelp =
     "Lip geometry of one pose, measured on the posed mesh, as CSV:\n"
     "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n"
     "(aperture: inner lips at the midline, negative when pressed; width: corner to corner;\n"
-    "protrusion: along +Z from rest; jaw: opening at the incisors).\n";
+    "protrusion: along +Z from rest; jaw: opening at the incisors). With --compare-table or\n"
+    "--compare-coart, each measure's largest difference from that run goes to stderr.\n";
 
 std::string fixed3(float v) {
   char buf[32];
@@ -561,6 +562,54 @@ coart::Options coartOptions(const Args& a, const std::optional<std::string>& met
   return o;
 }
 
+// "assets/visemes.yaml, Cohen-Massaro": which table and method a run used.
+std::string describeRun(const std::optional<std::string>& tablePath, coart::Method method) {
+  return (tablePath ? *tablePath : std::string("default table")) +
+         (method == coart::Method::Linear ? ", linear" : ", Cohen-Massaro");
+}
+
+// The same phones through the table of --compare-table and/or the method of --compare-coart, at
+// the same times: what an edit changes. Nothing when neither is given.
+struct Comparison {
+  coart::ControlCurves curves;
+  std::string label;
+};
+std::optional<Comparison> compareCurves(const Args& a, const frontend::PhoneTrack& phones,
+                                        const std::vector<int>& timesMs) {
+  const auto compareTable = option(a, "--compare-table"), compareCoart = option(a, "--compare-coart");
+  if (!compareTable && !compareCoart) return std::nullopt;
+  const auto options = compareCoart ? coartOptions(a, *compareCoart) : coartOptions(a);
+  const auto tablePath = compareTable ? compareTable : option(a, "--table");
+  const auto table = loadVisemeTableAt(tablePath);
+  Comparison c;
+  c.curves.timesMs = timesMs;
+  c.curves.frames = coart::Sampler(visemes::assignVisemes(phones, table), table, options).at(timesMs);
+  c.label = describeRun(tablePath, options.method);
+  return c;
+}
+
+// One stderr line per quantity whose values differ between two runs over the same times (its
+// largest difference and when), then how many did not.
+template <typename Row>
+void reportDifferences(const std::string& against, const std::vector<std::string>& names,
+                       const std::vector<int>& timesMs, const std::vector<Row>& rows, const std::vector<Row>& others,
+                       const std::string& unit) {
+  std::size_t unchanged = 0;
+  for (std::size_t q = 0; q < names.size(); ++q) {
+    float largest = 0;
+    int at = 0;
+    for (std::size_t i = 0; i < rows.size() && i < others.size(); ++i)
+      if (const float d = std::fabs(rows[i][q] - others[i][q]); d > largest) largest = d, at = timesMs[i];
+    if (largest < 1e-6f) {
+      ++unchanged;
+      continue;
+    }
+    std::cerr << "kouxing: against " << against << ": " << names[q] << " differs by up to " << fixed3(largest) << unit
+              << " (at " << at << " ms)\n";
+  }
+  std::cerr << "kouxing: against " << against << ": " << unchanged << " of " << names.size() << " unchanged\n";
+}
+
 // "0,125,250": whole milliseconds, sorted ascending.
 std::vector<int> parseTimes(const std::string& list) {
   constexpr int kMaxTimes = 1'000'000;
@@ -621,43 +670,17 @@ int cmdCurves(const Args& a) {
     }
     o << "\n  ]\n}\n";
   }
-  // The same phones through another table or method: what an edit changes.
-  auto describe = [](const std::optional<std::string>& tablePath, coart::Method method) {
-    return (tablePath ? *tablePath : std::string("default table")) +
-           (method == coart::Method::Linear ? ", linear" : ", Cohen-Massaro");
-  };
-  const auto compareTable = option(a, "--compare-table"), compareCoart = option(a, "--compare-coart");
-  coart::ControlCurves compared;
-  std::string comparedLabel;
-  if (compareTable || compareCoart) {
-    auto otherOptions = options;
-    if (compareCoart) otherOptions = coartOptions(a, *compareCoart);
-    const auto otherTable = compareTable ? loadVisemeTableAt(compareTable) : table;
-    compared = curves;
-    compared.frames =
-        coart::Sampler(visemes::assignVisemes(phones, otherTable), otherTable, otherOptions).at(curves.timesMs);
-    comparedLabel = describe(compareTable ? compareTable : option(a, "--table"), otherOptions.method);
-    int unchanged = 0;
-    for (int k = 0; k < muscle::kControlCount; ++k) {
-      float largest = 0;
-      int at = 0;
-      for (std::size_t i = 0; i < curves.frames.size(); ++i)
-        if (const float d = std::fabs(curves.frames[i][k] - compared.frames[i][k]); d > largest)
-          largest = d, at = curves.timesMs[i];
-      if (largest < 1e-6f) {
-        ++unchanged;
-        continue;
-      }
-      std::cerr << "kouxing: against " << comparedLabel << ": " << muscle::controlName(static_cast<muscle::Control>(k))
-                << " differs by up to " << fixed3(largest) << " (at " << at << " ms)\n";
-    }
-    std::cerr << "kouxing: against " << comparedLabel << ": " << unchanged << " of " << muscle::kControlCount
-              << " controls unchanged\n";
+  const auto compared = compareCurves(a, phones, curves.timesMs);
+  if (compared) {
+    std::vector<std::string> names;
+    for (int k = 0; k < muscle::kControlCount; ++k)
+      names.emplace_back(muscle::controlName(static_cast<muscle::Control>(k)));
+    reportDifferences(compared->label, names, curves.timesMs, curves.frames, compared->curves.frames, "");
   }
   if (auto plot = option(a, "--plot")) {
     const std::string title = a.positional.empty() ? "kouxing curves" : a.positional[0];
-    std::vector<coart::PlotSeries> series = {{&curves, describe(option(a, "--table"), options.method)}};
-    if (!compared.frames.empty()) series.push_back({&compared, comparedLabel});
+    std::vector<coart::PlotSeries> series = {{&curves, describeRun(option(a, "--table"), options.method)}};
+    if (compared) series.push_back({&compared->curves, compared->label});
     emit(plot, coart::plotSvg(series, phones,
                               title + (options.method == coart::Method::Linear ? " (linear)" : " (Cohen-Massaro)")));
   }
@@ -674,21 +697,40 @@ int cmdMeasure(const Args& a) {
       });
   const muscle::FaceModel model = loadFaceModel(a);
   const muscle::LipMeter meter(model);
-  std::vector<std::pair<int, muscle::Controls>> frames;
+  std::vector<int> timesMs;
+  std::vector<muscle::Controls> frames;
+  std::optional<Comparison> compared;
   if (pose && !option(a, "--syllables") && !option(a, "--textgrid")) {
     muscle::Controls controls = parseControls(a.positional);
     if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
-    frames.emplace_back(0, controls);
+    timesMs.push_back(0);
+    frames.push_back(controls);
   } else {
     const auto table = loadVisemeTable(a);
-    const auto curves = coart::sampleCurves(visemes::assignVisemes(phoneTrack(a), table), table, coartOptions(a));
-    for (std::size_t i = 0; i < curves.frames.size(); ++i) frames.emplace_back(curves.timesMs[i], curves.frames[i]);
+    const auto phones = phoneTrack(a);
+    auto curves = coart::sampleCurves(visemes::assignVisemes(phones, table), table, coartOptions(a));
+    timesMs = std::move(curves.timesMs);
+    frames = std::move(curves.frames);
+    compared = compareCurves(a, phones, timesMs);
   }
+  auto measureAll = [&](const std::vector<muscle::Controls>& poses) {
+    std::vector<std::array<float, 5>> rows;
+    for (const auto& controls : poses) {
+      const auto m = meter.measure(model.deform(controls));
+      rows.push_back({m.apertureMm, m.widthMm, m.protrusionUpperMm, m.protrusionLowerMm, m.jawMm});
+    }
+    return rows;
+  };
+  const auto rows = measureAll(frames);
+  if (compared)
+    reportDifferences(compared->label,
+                      {"aperture_mm", "width_mm", "protrusion_upper_mm", "protrusion_lower_mm", "jaw_mm"}, timesMs,
+                      rows, measureAll(compared->curves.frames), " mm");
   std::string out = "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n";
-  for (const auto& [time, controls] : frames) {
-    const auto m = meter.measure(model.deform(controls));
-    out += std::to_string(time) + "," + fixed3(m.apertureMm) + "," + fixed3(m.widthMm) + "," +
-           fixed3(m.protrusionUpperMm) + "," + fixed3(m.protrusionLowerMm) + "," + fixed3(m.jawMm) + "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    out += std::to_string(timesMs[i]);
+    for (const float v : rows[i]) out += "," + fixed3(v);
+    out += "\n";
   }
   emit(option(a, "-o"), out);
   return 0;
@@ -1036,7 +1078,9 @@ int main(int argc, char** argv) {
       return extra;
     };
     if (cmd == "measure")
-      return cmdMeasure(parseArgs(argc, argv, 2, with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips"})));
+      return cmdMeasure(parseArgs(
+          argc, argv, 2,
+          with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips", "--compare-table", "--compare-coart"})));
     if (cmd == "visemes") return cmdVisemes(parseArgs(argc, argv, 2, with({"--format"})));
     if (cmd == "check") return cmdCheck(parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit"}));
     if (cmd == "curves")

@@ -109,9 +109,12 @@ expect_exit "curves bad method" 2 "--coart" -- "$kx" curves --coart spline 中�
 sed -e 's/target: {jaw_open: 0.12, lip_protrude: 1, lip_radial: 0.8}/target: {jaw_open: 0.12, lip_protrude: 0.5, lip_radial: 0.8}/' \
     "$(dirname "$kx")/assets/visemes.yaml" >"$tmp/less-round.yaml"
 "$kx" curves 不怕 --compare-table "$tmp/less-round.yaml" --plot "$tmp/cmp.svg" >"$tmp/cmp.csv" 2>"$tmp/cmp.err" &&
-  grep -q "lip_protrude differs by up to" "$tmp/cmp.err" && grep -q "21 of 22 controls unchanged" "$tmp/cmp.err" &&
+  grep -q "lip_protrude differs by up to" "$tmp/cmp.err" && grep -q "21 of 22 unchanged" "$tmp/cmp.err" &&
   grep -q "stroke-dasharray" "$tmp/cmp.svg" && cmp -s "$tmp/cmp.csv" <("$kx" curves 不怕)
 check "curves --compare-table" $?
+"$kx" measure 不怕 --compare-table "$tmp/less-round.yaml" 2>"$tmp/mcmp.err" | cmp -s - <("$kx" measure 不怕) &&
+  grep -q "protrusion_upper_mm differs by up to [0-9.]* mm" "$tmp/mcmp.err"
+check "measure --compare-table: lip geometry in mm" $?
 "$kx" curves 不怕 --compare-coart linear 2>&1 >/dev/null | grep -q "against default table, linear: lip_close differs"
 check "curves --compare-coart" $?
 # the figures in docs/ are what the plot draws now
