@@ -119,7 +119,9 @@ check "measure --compare-table: lip geometry in mm" $?
 check "curves --compare-coart" $?
 # the figures in docs/ are what the plot draws now
 "$kx" curves 中国科大 --plot "$tmp/fig1.svg" >/dev/null && cmp -s "$tmp/fig1.svg" "$here/../docs/figures/zhongguokeda.svg" &&
-  "$kx" curves 不怕麻烦，慢慢来 --plot "$tmp/fig2.svg" >/dev/null && cmp -s "$tmp/fig2.svg" "$here/../docs/figures/bupamafan.svg"
+  "$kx" curves 不怕麻烦，慢慢来 --plot "$tmp/fig2.svg" >/dev/null && cmp -s "$tmp/fig2.svg" "$here/../docs/figures/bupamafan.svg" &&
+  "$kx" curves 中国科大 --compare-coart linear --plot "$tmp/fig3.svg" >/dev/null 2>&1 &&
+  cmp -s "$tmp/fig3.svg" "$here/../docs/figures/zhongguokeda-linear.svg"
 check "docs/figures match the plots" $?
 # --times: rows at the given times, sorted; the same values as the frames at those times
 [ "$("$kx" curves 中国科大 --times 100,0,33 | cut -d, -f1 | tr '\n' ' ')" = "time_ms 0 33 100 " ] &&
