@@ -12,3 +12,7 @@ foreach(target fuzz_gltf fuzz_rig)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(${target} kouxing_data)
 endforeach()
+
+add_executable(fuzz_viseme_table fuzz_viseme_table.cpp)
+target_link_libraries(fuzz_viseme_table PRIVATE kouxing_coart kouxing_warnings)
+target_link_options(fuzz_viseme_table PRIVATE -fsanitize=fuzzer)
