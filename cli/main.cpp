@@ -1,22 +1,16 @@
-// kouxing: the command-line tool. The only place that opens files by path: it reads the
-// input and the tables, calls the pure stages, and writes outputs whole or not at all.
-#include <unistd.h>
-#include <yaml-cpp/yaml.h>
-
+// kouxing: the command-line tool, and with cli/common.cpp and cli/check.cpp the only place that
+// opens files by path: it reads the input and the tables, calls the pure stages, and writes
+// outputs whole or not at all.
 #include <algorithm>
-#include <cctype>
-#include <charconv>
+#include <array>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli/common.h"
 #include "coart/blend.h"
 #include "coart/plot.h"
 #include "frontend/errors.h"
@@ -35,22 +29,13 @@
 #include "visemes/standards.h"
 #include "visemes/table.h"
 
-namespace fs = std::filesystem;
 using namespace kouxing;
 using namespace kouxing::frontend;
+using namespace kouxing::cli;
 
 namespace {
 
 constexpr const char* kVersion = "kouxing 0.1.0";
-constexpr std::size_t kMaxInputBytes = 16 * 1024 * 1024;
-
-// Bad input: exit 2 with "kouxing: PLACE: message".
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 const char* kMainHelp =
     "usage: kouxing COMMAND [OPTIONS]\n"
@@ -117,162 +102,6 @@ const char* kRigHelp =
     "Waters' muscles for each side, the sphincter and the weight regions. The head must look\n"
     "down +Z with +Y up, in metres, with a mouth opening into a cavity.\n";
 
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
-  bool help = false;
-};
-
-Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued) {
-  Args a;
-  for (int i = first; i < argc; ++i) {
-    std::string s = argv[i];
-    if (s == "--help" || s == "-h") {
-      a.help = true;
-    } else if (s == "--update") {  // the one flag without a value
-      a.options[s] = "1";
-    } else if (s.size() > 1 && s[0] == '-' && s != "-") {
-      std::string key = s, value;
-      if (auto eq = s.find('='); eq != std::string::npos) key = s.substr(0, eq), value = s.substr(eq + 1);
-      if (std::find(valued.begin(), valued.end(), key) == valued.end())
-        throw UsageError("unknown option '" + key + "'");
-      if (value.empty()) {
-        if (i + 1 >= argc) throw UsageError("option '" + key + "' needs a value");
-        value = argv[++i];
-      }
-      a.options[key] = value;
-    } else {
-      a.positional.push_back(s);
-    }
-  }
-  return a;
-}
-
-std::string readAll(std::istream& in, const std::string& name) {
-  std::string data;
-  char buf[65536];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    data.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (data.size() > kMaxInputBytes) throw BadInput(name + ": input larger than 16 MiB");
-  }
-  return data;
-}
-
-std::string readPath(const std::string& path) {
-  if (path == "-") return readAll(std::cin, "<stdin>");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw BadInput(path + ": cannot open");
-  return readAll(in, path);
-}
-
-// Where the data lives: $KOUXING_DATA, else assets/ beside the executable.
-fs::path dataDir() {
-  if (const char* env = std::getenv("KOUXING_DATA"); env && *env) return env;
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return exe.parent_path() / "assets";
-}
-
-std::string readData(const std::string& name) {
-  fs::path p = dataDir() / name;
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + p.string() + " (run scripts/setup, or set KOUXING_DATA)");
-  return readAll(in, p.string());
-}
-
-// Writes the output whole: to a temporary name beside the target, then renamed.
-void emit(const std::optional<std::string>& path, const std::string& text) {
-  if (!path || *path == "-") {
-    std::cout << text << std::flush;
-    return;
-  }
-  fs::path target(*path);
-  fs::path tmp = target;
-  tmp += ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw BadInput(*path + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw BadInput(*path + ": cannot write");
-  }
-}
-
-std::optional<std::string> option(const Args& a, const std::string& key) {
-  auto it = a.options.find(key);
-  if (it == a.options.end()) return std::nullopt;
-  return it->second;
-}
-
-std::string inputText(const Args& a, std::string& name) {
-  if (a.positional.empty()) throw UsageError("no text given (pass TEXT, or - to read standard input)");
-  if (a.positional.size() > 1) throw UsageError("give the text as one argument (quote it)");
-  if (a.positional[0] == "-") {
-    name = "<stdin>";
-    return readAll(std::cin, name);
-  }
-  name = "<text>";
-  return a.positional[0];
-}
-
-void printWarnings(const std::string& name, const Utterance& u) {
-  for (const auto& w : u.warnings)
-    std::cerr << "kouxing: " << name << ":" << w.line << ":" << w.column << ": warning: " << w.message << "\n";
-}
-
-Frontend makeFrontend() { return Frontend(Lexicon::fromBytes(readData("lexicon.bin"))); }
-
-DurationModel loadDurations(const Args& a) {
-  auto path = option(a, "--durations");
-  std::string name = path ? *path : (dataDir() / "durations.yaml").string();
-  std::string text = path ? readPath(*path) : readData("durations.yaml");
-  try {
-    return parseDurationModel(text);
-  } catch (const InputError& e) {
-    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
-  }
-}
-
-// The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
-PhoneTrack phoneTrack(const Args& a) {
-  double rate = 4.5;
-  if (auto r = option(a, "--rate")) {
-    char* end = nullptr;
-    rate = std::strtod(r->c_str(), &end);
-    if (end != r->c_str() + r->size() || !(rate >= kMinRate && rate <= kMaxRate))
-      throw UsageError("--rate must be a number from 0.5 to 20 (syllables per second)");
-  }
-  const DurationModel model = loadDurations(a);
-  std::string name;
-  try {
-    if (auto table = option(a, "--syllables")) {
-      name = *table == "-" ? "<stdin>" : *table;
-      return timeGivenSyllables(readSyllableTable(readPath(*table)), model);
-    }
-    if (auto grid = option(a, "--textgrid")) {
-      name = *grid == "-" ? "<stdin>" : *grid;
-      return readTextGrid(readPath(*grid), model);
-    }
-    std::string text = inputText(a, name);
-    Frontend fe = makeFrontend();
-    Utterance u = fe.analyse(text);
-    printWarnings(name, u);
-    if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");
-    return timePhones(u, model, rate);
-  } catch (const InputError& e) {
-    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
-  }
-}
-
 int cmdPhones(const Args& a) {
   if (a.help) return std::cout << kPhonesHelp, 0;
   const std::string format = option(a, "--format").value_or("tsv");
@@ -333,59 +162,6 @@ int cmdPinyin(const Args& a) {
   return 0;
 }
 
-// A head in glTF binary; a file that is not one is bad input named by its path.
-muscle::Head loadHead(const std::string& path) {
-  try {
-    return render::readHeadGlb(readPath(path));
-  } catch (const BadInput&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw BadInput(path + ": " + e.what());
-  }
-}
-
-// "rig: 1:17: message" from the rig loaders → "FILE:1:17: message" (or "FILE: message").
-BadInput rigInputError(const std::string& path, const muscle::RigError& e) {
-  const std::string what = std::string(e.what()).substr(5);
-  return BadInput(path + (!what.empty() && std::isdigit(static_cast<unsigned char>(what[0])) ? ":" : ": ") + what);
-}
-
-// The head and its rig: --head/--rig, or the default head built at set-up.
-muscle::FaceModel loadFaceModel(const Args& a) {
-  const std::string headPath = option(a, "--head").value_or((dataDir() / "head.glb").string());
-  const std::string rigPath =
-      option(a, "--rig").value_or(option(a, "--head") ? "" : (dataDir() / "head.rig.yaml").string());
-  muscle::Head head = loadHead(headPath);
-  muscle::FaceRig rig;
-  try {
-    rig = rigPath.empty() ? muscle::deriveRig(head.skin, muscle::findMouthLandmarks(head.skin))
-                          : muscle::parseRigYaml(readPath(rigPath), head.skin);
-  } catch (const muscle::RigError& e) {
-    throw rigInputError(rigPath, e);
-  } catch (const muscle::NoMouthFound& e) {
-    throw BadInput(headPath + ": " + e.what());
-  }
-  return muscle::FaceModel(std::move(head), std::move(rig));
-}
-
-// CONTROL=VALUE arguments into a control vector.
-muscle::Controls parseControls(const std::vector<std::string>& assignments) {
-  muscle::Controls controls{};
-  for (const auto& assignment : assignments) {
-    const auto eq = assignment.find('=');
-    const auto control = muscle::controlFromName(assignment.substr(0, eq));
-    if (eq == std::string::npos || !control)
-      throw UsageError("'" + assignment + "' is not CONTROL=VALUE with a control of the schema (e.g. jaw_open=0.4)");
-    char* end = nullptr;
-    const std::string value = assignment.substr(eq + 1);
-    const float v = std::strtof(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v))
-      throw UsageError("'" + assignment + "': the value must be a number");
-    controls[static_cast<int>(*control)] = v;
-  }
-  return controls;
-}
-
 int cmdPose(const Args& a) {
   if (a.help) return std::cout << kPoseHelp, 0;
   auto out = option(a, "-o");
@@ -444,13 +220,6 @@ const char* kMeasureHelp =
     "protrusion: along +Z from rest; jaw: opening at the incisors). With --compare-table or\n"
     "--compare-coart, each measure's largest difference from that run goes to stderr.\n";
 
-std::string fixed3(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(v));
-  std::string s = buf;
-  return s == "-0.000" ? "0.000" : s;
-}
-
 const char* kVisemesHelp =
     "usage: kouxing visemes TEXT|- [--table F.yaml] [--format tsv|json|oculus|azure|arkit]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
@@ -471,25 +240,6 @@ const char* kCurvesHelp =
     "of frames. --jaw and --lips scale the jaw and lip parts (0 mumbles … 1.5 enunciates).\n"
     "--compare-table and --compare-coart run the same phones through another table or method:\n"
     "each control's largest difference goes to stderr, and the plot draws the other curves dashed.\n";
-
-// The viseme table at `path`, or the default one.
-visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path) {
-  const std::string name = path ? *path : (dataDir() / "visemes.yaml").string();
-  const std::string text = path ? readPath(*path) : readData("visemes.yaml");
-  try {
-    return visemes::parseVisemeTable(text);
-  } catch (const InputError& e) {
-    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
-  }
-}
-
-visemes::VisemeTable loadVisemeTable(const Args& a) { return loadVisemeTableAt(option(a, "--table")); }
-
-std::string shortest(float v) {
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
 
 int cmdVisemes(const Args& a) {
   if (a.help) return std::cout << kVisemesHelp, 0;
@@ -532,34 +282,6 @@ int cmdVisemes(const Args& a) {
   }
   emit(option(a, "-o"), o.str());
   return 0;
-}
-
-// The coarticulation options; `method` names the method instead of --coart.
-coart::Options coartOptions(const Args& a, const std::optional<std::string>& method = std::nullopt) {
-  coart::Options o;
-  try {
-    o.method = coart::methodFromName(method ? *method : option(a, "--coart").value_or("cohen-massaro"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  if (auto fps = option(a, "--fps")) {
-    char* end = nullptr;
-    const long v = std::strtol(fps->c_str(), &end, 10);
-    if (end != fps->c_str() + fps->size() || v < 1 || v > 1000)
-      throw UsageError("--fps must be a whole number from 1 to 1000");
-    o.fps = static_cast<int>(v);
-  }
-  auto strength = [&](const char* key, float& out) {
-    if (auto s = option(a, key)) {
-      char* end = nullptr;
-      out = std::strtof(s->c_str(), &end);
-      if (end != s->c_str() + s->size() || !(out >= 0 && out <= 1.5f))
-        throw UsageError(std::string(key) + " must be between 0 and 1.5");
-    }
-  };
-  strength("--jaw", o.jawStrength);
-  strength("--lips", o.lipStrength);
-  return o;
 }
 
 // "assets/visemes.yaml, Cohen-Massaro": which table and method a run used.
@@ -734,297 +456,6 @@ int cmdMeasure(const Args& a) {
   }
   emit(option(a, "-o"), out);
   return 0;
-}
-
-const char* kCheckHelp =
-    "usage: kouxing check CASES.yaml [--update] [--table F.yaml] [--json REPORT.json] [--junit REPORT.xml]\n"
-    "\n"
-    "Scripted regression over phoneme cases. Each case has an input (text, syllables FILE or\n"
-    "textgrid FILE), options (rate, coart, fps, jaw, lips) and expectations: visemes (the class\n"
-    "sequence without pauses), closes (lip_close reaches 0.95 inside every listed phone), closed\n"
-    "(the posed lips touch, aperture <= 0, inside every listed phone), leads (a control already at a\n"
-    "value at a phone's onset), range (a control within [min, max] at a phone's centre), wider (the\n"
-    "mouth wider at one phone than at another), rest (every control back near 0 in long pauses),\n"
-    "golden (curves equal a CSV file within a tolerance; --update rewrites it). Prints PASS/FAIL per\n"
-    "case with the reason, exits 1 when a case fails. Format: docs/formats.md.\n";
-
-struct CaseReport {
-  std::string name;
-  std::vector<std::string> failures;
-};
-
-std::string jsonText(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-int cmdCheck(const Args& a) {
-  if (a.help) return std::cout << kCheckHelp, 0;
-  if (a.positional.size() != 1) throw UsageError("check takes one cases file");
-  const std::string casesPath = a.positional[0];
-  const fs::path base = fs::path(casesPath).parent_path();
-  YAML::Node root;
-  try {
-    root = YAML::Load(readPath(casesPath));
-  } catch (const YAML::Exception& e) {
-    throw BadInput(casesPath + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " +
-                   e.msg);
-  }
-  auto bad = [&](const YAML::Node& n, const std::string& what) {
-    return BadInput(casesPath + ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1) +
-                    ": " + what);
-  };
-  if (!root.IsMap() || !root["cases"] || !root["cases"].IsSequence())
-    throw bad(root, "a cases file has a list 'cases'");
-  auto need = [&](const YAML::Node& map, const char* key) {
-    if (!map.IsMap() || !map[key]) throw bad(map, std::string("missing '") + key + "'");
-    return map[key];
-  };
-  const bool update = a.options.count("--update") > 0;
-  Args tableArgs;
-  if (auto t = option(a, "--table"))
-    tableArgs.options["--table"] = *t;
-  else if (root["table"])
-    tableArgs.options["--table"] = (base / root["table"].as<std::string>()).string();
-  const auto table = loadVisemeTable(tableArgs);
-  const DurationModel durations = loadDurations(Args{});
-  const Frontend fe = makeFrontend();
-  std::optional<muscle::FaceModel> model;
-  std::optional<muscle::LipMeter> meter;
-  std::vector<CaseReport> reports;
-  for (const auto& c : root["cases"]) {
-    CaseReport report;
-    try {
-      report.name = c["name"] ? c["name"].as<std::string>() : "case " + std::to_string(reports.size() + 1);
-      // input
-      PhoneTrack phones;
-      const YAML::Node opts = c["options"];
-      const double rate = opts && opts["rate"] ? opts["rate"].as<double>() : 4.5;
-      try {
-        if (c["text"]) {
-          Utterance u = fe.analyse(c["text"].as<std::string>());
-          if (u.syllables.empty()) throw bad(c["text"], report.name + ": nothing to say");
-          phones = timePhones(u, durations, rate);
-        } else if (c["syllables"]) {
-          phones = timeGivenSyllables(readSyllableTable(readPath((base / c["syllables"].as<std::string>()).string())),
-                                      durations);
-        } else if (c["textgrid"]) {
-          phones = readTextGrid(readPath((base / c["textgrid"].as<std::string>()).string()), durations);
-        } else {
-          throw bad(c, report.name + ": a case needs text, syllables or textgrid");
-        }
-      } catch (const InputError& e) {
-        throw bad(c, report.name + ": " + e.what());
-      }
-      Args coartArgs;
-      for (const char* key : {"coart", "fps", "jaw", "lips"})
-        if (opts && opts[key]) coartArgs.options[std::string("--") + key] = opts[key].as<std::string>();
-      const auto options = coartOptions(coartArgs);
-      const auto segments = visemes::assignVisemes(phones, table);
-      const coart::Sampler sampler(segments, table, options);
-      const auto curves = sampler.sample();
-      auto valueAt = [&](int ms, muscle::Control control) { return sampler.at(ms)[static_cast<int>(control)]; };
-      auto controlNamed = [&](const YAML::Node& n) {
-        auto control = muscle::controlFromName(n.as<std::string>());
-        if (!control) throw bad(n, "unknown control '" + n.as<std::string>() + "'");
-        return *control;
-      };
-      auto occurrences = [&](const std::string& ipaName) {
-        std::vector<const visemes::VisemeSegment*> out;
-        for (const auto& seg : segments)
-          if (frontend::ipa(seg.phone) == ipaName) out.push_back(&seg);
-        return out;
-      };
-      auto posed = [&](const muscle::Controls& controls) {
-        if (!model) {
-          model.emplace(loadFaceModel(Args{}));
-          meter.emplace(*model);
-        }
-        return meter->measure(model->deform(controls));
-      };
-      const int halfFrame = 1000 / options.fps / 2 + 1;
-      for (const auto& e : c["expect"]) {
-        if (!e.IsMap() || e.size() != 1) throw bad(e, report.name + ": each expectation is one key: value");
-        const std::string kind = e.begin()->first.as<std::string>();
-        const YAML::Node v = e.begin()->second;
-        if (kind == "visemes") {
-          std::vector<std::string> got, want;
-          for (const auto& seg : segments)
-            if (seg.viseme != visemes::VisemeClass::SIL) got.emplace_back(visemes::visemeClassName(seg.viseme));
-          for (const auto& w : v) want.push_back(w.as<std::string>());
-          if (got != want) {
-            std::string g;
-            for (const auto& x : got) g += x + " ";
-            report.failures.push_back("visemes are " + g);
-          }
-        } else if (kind == "closes" || kind == "closed") {
-          for (const auto& p : v) {
-            const auto occ = occurrences(p.as<std::string>());
-            if (occ.empty()) report.failures.push_back(kind + ": no phone '" + p.as<std::string>() + "' in the input");
-            for (const auto* seg : occ) {
-              float best = kind == "closes" ? 0.0f : 1e9f;
-              for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-                const int t = curves.timesMs[i];
-                if (t < seg->startMs - halfFrame || t > seg->endMs + halfFrame) continue;
-                if (kind == "closes")
-                  best = std::max(best, curves.frames[i][static_cast<int>(muscle::Control::LipClose)]);
-                else
-                  best = std::min(best, posed(curves.frames[i]).apertureMm);
-              }
-              if (kind == "closes" && best < 0.95f)
-                report.failures.push_back("lip_close reaches only " + shortest(best) + " in " + p.as<std::string>() +
-                                          " at " + std::to_string(seg->startMs) + " ms");
-              if (kind == "closed" && best > 0)
-                report.failures.push_back("the lips stay " + shortest(best) + " mm apart in " + p.as<std::string>() +
-                                          " at " + std::to_string(seg->startMs) + " ms");
-            }
-          }
-        } else if (kind == "leads" || kind == "range") {
-          const auto control = controlNamed(need(v, "control"));
-          const std::string phone = need(v, "phone").as<std::string>();
-          const auto occ = occurrences(phone);
-          if (occ.empty()) report.failures.push_back(kind + ": no phone '" + phone + "' in the input");
-          for (const auto* seg : occ) {
-            if (kind == "leads") {
-              const float min = need(v, "min").as<float>(), got = valueAt(seg->startMs, control);
-              if (got < min)
-                report.failures.push_back(std::string(muscle::controlName(control)) + " is " + shortest(got) +
-                                          " at the onset of " + phone + " (" + std::to_string(seg->startMs) +
-                                          " ms), wanted >= " + shortest(min));
-            } else {
-              const float got = valueAt((seg->startMs + seg->endMs) / 2, control);
-              const float lo = v["min"] ? v["min"].as<float>() : -1e9f, hi = v["max"] ? v["max"].as<float>() : 1e9f;
-              if (got < lo || got > hi)
-                report.failures.push_back(std::string(muscle::controlName(control)) + " is " + shortest(got) + " in " +
-                                          phone + " at " + std::to_string(seg->startMs) + " ms, wanted within [" +
-                                          shortest(lo) + ", " + shortest(hi) + "]");
-            }
-          }
-        } else if (kind == "wider") {
-          const std::string at = need(v, "at").as<std::string>(), than = need(v, "than").as<std::string>();
-          const auto oa = occurrences(at), ob = occurrences(than);
-          if (oa.empty() || ob.empty()) {
-            report.failures.push_back("wider: the input lacks '" + (oa.empty() ? at : than) + "'");
-          } else {
-            auto width = [&](const visemes::VisemeSegment* seg) {
-              return posed(sampler.at((seg->startMs + seg->endMs) / 2)).widthMm;
-            };
-            const float wa = width(oa.front()), wb = width(ob.front());
-            if (!(wa > wb))
-              report.failures.push_back("mouth width at " + at + " is " + shortest(wa) + " mm, not more than at " +
-                                        than + " (" + shortest(wb) + " mm)");
-          }
-        } else if (kind == "rest") {
-          const float tolerance = v.as<float>();
-          bool any = false;
-          for (const auto& seg : segments) {
-            if (seg.viseme != visemes::VisemeClass::SIL || seg.endMs - seg.startMs < table.restPauseMs) continue;
-            any = true;
-            const auto values = sampler.at((seg.startMs + seg.endMs) / 2);
-            for (int k = 0; k < muscle::kControlCount; ++k)
-              if (std::fabs(values[k]) > tolerance)
-                report.failures.push_back(std::string(muscle::controlName(static_cast<muscle::Control>(k))) + " is " +
-                                          shortest(values[k]) + " in the pause at " + std::to_string(seg.startMs) +
-                                          " ms");
-          }
-          if (!any) report.failures.push_back("rest: the input has no pause long enough");
-        } else if (kind == "golden") {
-          const fs::path file = base / need(v, "file").as<std::string>();
-          const float tolerance = v["tolerance"] ? v["tolerance"].as<float>() : 1e-4f;
-          std::ostringstream csv;
-          csv << "time_ms";
-          for (int k = 0; k < muscle::kControlCount; ++k)
-            csv << ',' << muscle::controlName(static_cast<muscle::Control>(k));
-          csv << '\n';
-          for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-            csv << curves.timesMs[i];
-            for (float x : curves.frames[i]) csv << ',' << shortest(x);
-            csv << '\n';
-          }
-          if (update) {
-            emit(file.string(), csv.str());
-            continue;
-          }
-          std::ifstream in(file);
-          if (!in) {
-            report.failures.push_back("golden " + file.string() + " is missing (run with --update)");
-            continue;
-          }
-          std::string line, header;
-          std::getline(in, header);
-          std::size_t row = 0;
-          float worst = 0;
-          while (std::getline(in, line) && row < curves.frames.size()) {
-            std::istringstream ls(line);
-            std::string cell;
-            std::getline(ls, cell, ',');
-            for (int k = 0; k < muscle::kControlCount && std::getline(ls, cell, ','); ++k)
-              worst = std::max(worst, std::fabs(std::strtof(cell.c_str(), nullptr) - curves.frames[row][k]));
-            ++row;
-          }
-          if (row != curves.frames.size())
-            report.failures.push_back("golden has " + std::to_string(row) + " frames, curves " +
-                                      std::to_string(curves.frames.size()));
-          else if (worst > tolerance)
-            report.failures.push_back("curves differ from " + file.filename().string() + " by " + shortest(worst) +
-                                      " (tolerance " + shortest(tolerance) + ")");
-        } else {
-          throw bad(e, report.name + ": unknown expectation '" + kind + "'");
-        }
-      }
-    } catch (const YAML::Exception& e) {
-      throw BadInput(casesPath + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": " + e.msg);
-    }
-    reports.push_back(std::move(report));
-  }
-  int failed = 0;
-  for (const auto& r : reports) {
-    failed += !r.failures.empty();
-    std::cout << (r.failures.empty() ? "PASS  " : "FAIL  ") << r.name << "\n";
-    for (const auto& f : r.failures) std::cout << "        " << f << "\n";
-  }
-  std::cout << reports.size() - failed << " passed, " << failed << " failed\n";
-  if (auto json = option(a, "--json")) {
-    std::string o = "{\n  \"cases\": [";
-    for (std::size_t i = 0; i < reports.size(); ++i) {
-      o += std::string(i ? "," : "") + "\n    {\"name\": " + jsonText(reports[i].name) +
-           ", \"pass\": " + (reports[i].failures.empty() ? "true" : "false") + ", \"failures\": [";
-      for (std::size_t k = 0; k < reports[i].failures.size(); ++k)
-        o += (k ? ", " : "") + jsonText(reports[i].failures[k]);
-      o += "]}";
-    }
-    o += "\n  ],\n  \"passed\": " + std::to_string(reports.size() - failed) +
-         ",\n  \"failed\": " + std::to_string(failed) + "\n}\n";
-    emit(json, o);
-  }
-  if (auto junit = option(a, "--junit")) {
-    std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"kouxing check\" tests=\"" +
-                    std::to_string(reports.size()) + "\" failures=\"" + std::to_string(failed) + "\">\n";
-    for (const auto& r : reports) {
-      o += "  <testcase name=\"" + coart::escapeXml(r.name) + "\" classname=\"" +
-           coart::escapeXml(fs::path(casesPath).stem().string()) + "\"";
-      if (r.failures.empty()) {
-        o += "/>\n";
-        continue;
-      }
-      std::string all;
-      for (const auto& f : r.failures) all += f + "\n";
-      o += ">\n    <failure message=\"" + coart::escapeXml(r.failures.front()) + "\">" + coart::escapeXml(all) +
-           "</failure>\n  </testcase>\n";
-    }
-    o += "</testsuite>\n";
-    emit(junit, o);
-  }
-  return failed ? 1 : 0;
 }
 
 int cmdRig(const Args& a) {

@@ -1,0 +1,321 @@
+// kouxing check: the scripted regression over phoneme cases (docs/formats.md).
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/common.h"
+#include "coart/plot.h"
+#include "frontend/errors.h"
+#include "frontend/track_io.h"
+#include "muscle/measure.h"
+#include "visemes/assign.h"
+
+namespace kouxing::cli {
+
+namespace fs = std::filesystem;
+using namespace kouxing::frontend;
+
+namespace {
+
+const char* kCheckHelp =
+    "usage: kouxing check CASES.yaml [--update] [--table F.yaml] [--json REPORT.json] [--junit REPORT.xml]\n"
+    "\n"
+    "Scripted regression over phoneme cases. Each case has an input (text, syllables FILE or\n"
+    "textgrid FILE), options (rate, coart, fps, jaw, lips) and expectations: visemes (the class\n"
+    "sequence without pauses), closes (lip_close reaches 0.95 inside every listed phone), closed\n"
+    "(the posed lips touch, aperture <= 0, inside every listed phone), leads (a control already at a\n"
+    "value at a phone's onset), range (a control within [min, max] at a phone's centre), wider (the\n"
+    "mouth wider at one phone than at another), rest (every control back near 0 in long pauses),\n"
+    "golden (curves equal a CSV file within a tolerance; --update rewrites it). Prints PASS/FAIL per\n"
+    "case with the reason, exits 1 when a case fails. Format: docs/formats.md.\n";
+
+struct CaseReport {
+  std::string name;
+  std::vector<std::string> failures;
+};
+
+std::string jsonText(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+int cmdCheck(const Args& a) {
+  if (a.help) return std::cout << kCheckHelp, 0;
+  if (a.positional.size() != 1) throw UsageError("check takes one cases file");
+  const std::string casesPath = a.positional[0];
+  const fs::path base = fs::path(casesPath).parent_path();
+  YAML::Node root;
+  try {
+    root = YAML::Load(readPath(casesPath));
+  } catch (const YAML::Exception& e) {
+    throw BadInput(casesPath + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " +
+                   e.msg);
+  }
+  auto bad = [&](const YAML::Node& n, const std::string& what) {
+    return BadInput(casesPath + ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1) +
+                    ": " + what);
+  };
+  if (!root.IsMap() || !root["cases"] || !root["cases"].IsSequence())
+    throw bad(root, "a cases file has a list 'cases'");
+  auto need = [&](const YAML::Node& map, const char* key) {
+    if (!map.IsMap() || !map[key]) throw bad(map, std::string("missing '") + key + "'");
+    return map[key];
+  };
+  const bool update = a.options.count("--update") > 0;
+  Args tableArgs;
+  if (auto t = option(a, "--table"))
+    tableArgs.options["--table"] = *t;
+  else if (root["table"])
+    tableArgs.options["--table"] = (base / root["table"].as<std::string>()).string();
+  const auto table = loadVisemeTable(tableArgs);
+  const DurationModel durations = loadDurations(Args{});
+  const Frontend fe = makeFrontend();
+  std::optional<muscle::FaceModel> model;
+  std::optional<muscle::LipMeter> meter;
+  std::vector<CaseReport> reports;
+  for (const auto& c : root["cases"]) {
+    CaseReport report;
+    try {
+      report.name = c["name"] ? c["name"].as<std::string>() : "case " + std::to_string(reports.size() + 1);
+      // input
+      PhoneTrack phones;
+      const YAML::Node opts = c["options"];
+      const double rate = opts && opts["rate"] ? opts["rate"].as<double>() : 4.5;
+      try {
+        if (c["text"]) {
+          Utterance u = fe.analyse(c["text"].as<std::string>());
+          if (u.syllables.empty()) throw bad(c["text"], report.name + ": nothing to say");
+          phones = timePhones(u, durations, rate);
+        } else if (c["syllables"]) {
+          phones = timeGivenSyllables(readSyllableTable(readPath((base / c["syllables"].as<std::string>()).string())),
+                                      durations);
+        } else if (c["textgrid"]) {
+          phones = readTextGrid(readPath((base / c["textgrid"].as<std::string>()).string()), durations);
+        } else {
+          throw bad(c, report.name + ": a case needs text, syllables or textgrid");
+        }
+      } catch (const InputError& e) {
+        throw bad(c, report.name + ": " + e.what());
+      }
+      Args coartArgs;
+      for (const char* key : {"coart", "fps", "jaw", "lips"})
+        if (opts && opts[key]) coartArgs.options[std::string("--") + key] = opts[key].as<std::string>();
+      const auto options = coartOptions(coartArgs);
+      const auto segments = visemes::assignVisemes(phones, table);
+      const coart::Sampler sampler(segments, table, options);
+      const auto curves = sampler.sample();
+      auto valueAt = [&](int ms, muscle::Control control) { return sampler.at(ms)[static_cast<int>(control)]; };
+      auto controlNamed = [&](const YAML::Node& n) {
+        auto control = muscle::controlFromName(n.as<std::string>());
+        if (!control) throw bad(n, "unknown control '" + n.as<std::string>() + "'");
+        return *control;
+      };
+      auto occurrences = [&](const std::string& ipaName) {
+        std::vector<const visemes::VisemeSegment*> out;
+        for (const auto& seg : segments)
+          if (frontend::ipa(seg.phone) == ipaName) out.push_back(&seg);
+        return out;
+      };
+      auto posed = [&](const muscle::Controls& controls) {
+        if (!model) {
+          model.emplace(loadFaceModel(Args{}));
+          meter.emplace(*model);
+        }
+        return meter->measure(model->deform(controls));
+      };
+      const int halfFrame = 1000 / options.fps / 2 + 1;
+      for (const auto& e : c["expect"]) {
+        if (!e.IsMap() || e.size() != 1) throw bad(e, report.name + ": each expectation is one key: value");
+        const std::string kind = e.begin()->first.as<std::string>();
+        const YAML::Node v = e.begin()->second;
+        if (kind == "visemes") {
+          std::vector<std::string> got, want;
+          for (const auto& seg : segments)
+            if (seg.viseme != visemes::VisemeClass::SIL) got.emplace_back(visemes::visemeClassName(seg.viseme));
+          for (const auto& w : v) want.push_back(w.as<std::string>());
+          if (got != want) {
+            std::string g;
+            for (const auto& x : got) g += x + " ";
+            report.failures.push_back("visemes are " + g);
+          }
+        } else if (kind == "closes" || kind == "closed") {
+          for (const auto& p : v) {
+            const auto occ = occurrences(p.as<std::string>());
+            if (occ.empty()) report.failures.push_back(kind + ": no phone '" + p.as<std::string>() + "' in the input");
+            for (const auto* seg : occ) {
+              float best = kind == "closes" ? 0.0f : 1e9f;
+              for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+                const int t = curves.timesMs[i];
+                if (t < seg->startMs - halfFrame || t > seg->endMs + halfFrame) continue;
+                if (kind == "closes")
+                  best = std::max(best, curves.frames[i][static_cast<int>(muscle::Control::LipClose)]);
+                else
+                  best = std::min(best, posed(curves.frames[i]).apertureMm);
+              }
+              if (kind == "closes" && best < 0.95f)
+                report.failures.push_back("lip_close reaches only " + shortest(best) + " in " + p.as<std::string>() +
+                                          " at " + std::to_string(seg->startMs) + " ms");
+              if (kind == "closed" && best > 0)
+                report.failures.push_back("the lips stay " + shortest(best) + " mm apart in " + p.as<std::string>() +
+                                          " at " + std::to_string(seg->startMs) + " ms");
+            }
+          }
+        } else if (kind == "leads" || kind == "range") {
+          const auto control = controlNamed(need(v, "control"));
+          const std::string phone = need(v, "phone").as<std::string>();
+          const auto occ = occurrences(phone);
+          if (occ.empty()) report.failures.push_back(kind + ": no phone '" + phone + "' in the input");
+          for (const auto* seg : occ) {
+            if (kind == "leads") {
+              const float min = need(v, "min").as<float>(), got = valueAt(seg->startMs, control);
+              if (got < min)
+                report.failures.push_back(std::string(muscle::controlName(control)) + " is " + shortest(got) +
+                                          " at the onset of " + phone + " (" + std::to_string(seg->startMs) +
+                                          " ms), wanted >= " + shortest(min));
+            } else {
+              const float got = valueAt((seg->startMs + seg->endMs) / 2, control);
+              const float lo = v["min"] ? v["min"].as<float>() : -1e9f, hi = v["max"] ? v["max"].as<float>() : 1e9f;
+              if (got < lo || got > hi)
+                report.failures.push_back(std::string(muscle::controlName(control)) + " is " + shortest(got) + " in " +
+                                          phone + " at " + std::to_string(seg->startMs) + " ms, wanted within [" +
+                                          shortest(lo) + ", " + shortest(hi) + "]");
+            }
+          }
+        } else if (kind == "wider") {
+          const std::string at = need(v, "at").as<std::string>(), than = need(v, "than").as<std::string>();
+          const auto oa = occurrences(at), ob = occurrences(than);
+          if (oa.empty() || ob.empty()) {
+            report.failures.push_back("wider: the input lacks '" + (oa.empty() ? at : than) + "'");
+          } else {
+            auto width = [&](const visemes::VisemeSegment* seg) {
+              return posed(sampler.at((seg->startMs + seg->endMs) / 2)).widthMm;
+            };
+            const float wa = width(oa.front()), wb = width(ob.front());
+            if (!(wa > wb))
+              report.failures.push_back("mouth width at " + at + " is " + shortest(wa) + " mm, not more than at " +
+                                        than + " (" + shortest(wb) + " mm)");
+          }
+        } else if (kind == "rest") {
+          const float tolerance = v.as<float>();
+          bool any = false;
+          for (const auto& seg : segments) {
+            if (seg.viseme != visemes::VisemeClass::SIL || seg.endMs - seg.startMs < table.restPauseMs) continue;
+            any = true;
+            const auto values = sampler.at((seg.startMs + seg.endMs) / 2);
+            for (int k = 0; k < muscle::kControlCount; ++k)
+              if (std::fabs(values[k]) > tolerance)
+                report.failures.push_back(std::string(muscle::controlName(static_cast<muscle::Control>(k))) + " is " +
+                                          shortest(values[k]) + " in the pause at " + std::to_string(seg.startMs) +
+                                          " ms");
+          }
+          if (!any) report.failures.push_back("rest: the input has no pause long enough");
+        } else if (kind == "golden") {
+          const fs::path file = base / need(v, "file").as<std::string>();
+          const float tolerance = v["tolerance"] ? v["tolerance"].as<float>() : 1e-4f;
+          std::ostringstream csv;
+          csv << "time_ms";
+          for (int k = 0; k < muscle::kControlCount; ++k)
+            csv << ',' << muscle::controlName(static_cast<muscle::Control>(k));
+          csv << '\n';
+          for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+            csv << curves.timesMs[i];
+            for (float x : curves.frames[i]) csv << ',' << shortest(x);
+            csv << '\n';
+          }
+          if (update) {
+            emit(file.string(), csv.str());
+            continue;
+          }
+          std::ifstream in(file);
+          if (!in) {
+            report.failures.push_back("golden " + file.string() + " is missing (run with --update)");
+            continue;
+          }
+          std::string line, header;
+          std::getline(in, header);
+          std::size_t row = 0;
+          float worst = 0;
+          while (std::getline(in, line) && row < curves.frames.size()) {
+            std::istringstream ls(line);
+            std::string cell;
+            std::getline(ls, cell, ',');
+            for (int k = 0; k < muscle::kControlCount && std::getline(ls, cell, ','); ++k)
+              worst = std::max(worst, std::fabs(std::strtof(cell.c_str(), nullptr) - curves.frames[row][k]));
+            ++row;
+          }
+          if (row != curves.frames.size())
+            report.failures.push_back("golden has " + std::to_string(row) + " frames, curves " +
+                                      std::to_string(curves.frames.size()));
+          else if (worst > tolerance)
+            report.failures.push_back("curves differ from " + file.filename().string() + " by " + shortest(worst) +
+                                      " (tolerance " + shortest(tolerance) + ")");
+        } else {
+          throw bad(e, report.name + ": unknown expectation '" + kind + "'");
+        }
+      }
+    } catch (const YAML::Exception& e) {
+      throw BadInput(casesPath + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": " + e.msg);
+    }
+    reports.push_back(std::move(report));
+  }
+  int failed = 0;
+  for (const auto& r : reports) {
+    failed += !r.failures.empty();
+    std::cout << (r.failures.empty() ? "PASS  " : "FAIL  ") << r.name << "\n";
+    for (const auto& f : r.failures) std::cout << "        " << f << "\n";
+  }
+  std::cout << reports.size() - failed << " passed, " << failed << " failed\n";
+  if (auto json = option(a, "--json")) {
+    std::string o = "{\n  \"cases\": [";
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      o += std::string(i ? "," : "") + "\n    {\"name\": " + jsonText(reports[i].name) +
+           ", \"pass\": " + (reports[i].failures.empty() ? "true" : "false") + ", \"failures\": [";
+      for (std::size_t k = 0; k < reports[i].failures.size(); ++k)
+        o += (k ? ", " : "") + jsonText(reports[i].failures[k]);
+      o += "]}";
+    }
+    o += "\n  ],\n  \"passed\": " + std::to_string(reports.size() - failed) +
+         ",\n  \"failed\": " + std::to_string(failed) + "\n}\n";
+    emit(json, o);
+  }
+  if (auto junit = option(a, "--junit")) {
+    std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"kouxing check\" tests=\"" +
+                    std::to_string(reports.size()) + "\" failures=\"" + std::to_string(failed) + "\">\n";
+    for (const auto& r : reports) {
+      o += "  <testcase name=\"" + coart::escapeXml(r.name) + "\" classname=\"" +
+           coart::escapeXml(fs::path(casesPath).stem().string()) + "\"";
+      if (r.failures.empty()) {
+        o += "/>\n";
+        continue;
+      }
+      std::string all;
+      for (const auto& f : r.failures) all += f + "\n";
+      o += ">\n    <failure message=\"" + coart::escapeXml(r.failures.front()) + "\">" + coart::escapeXml(all) +
+           "</failure>\n  </testcase>\n";
+    }
+    o += "</testsuite>\n";
+    emit(junit, o);
+  }
+  return failed ? 1 : 0;
+}
+
+}  // namespace kouxing::cli

@@ -1,0 +1,285 @@
+// The commands' shared parts (see common.h).
+#include "cli/common.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "frontend/errors.h"
+#include "frontend/track_io.h"
+#include "muscle/landmarks.h"
+#include "render/gltf_io.h"
+
+namespace kouxing::cli {
+
+namespace fs = std::filesystem;
+using namespace kouxing::frontend;
+
+namespace {
+constexpr std::size_t kMaxInputBytes = 16 * 1024 * 1024;
+}  // namespace
+
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued) {
+  Args a;
+  for (int i = first; i < argc; ++i) {
+    std::string s = argv[i];
+    if (s == "--help" || s == "-h") {
+      a.help = true;
+    } else if (s == "--update") {  // the one flag without a value
+      a.options[s] = "1";
+    } else if (s.size() > 1 && s[0] == '-' && s != "-") {
+      std::string key = s, value;
+      if (auto eq = s.find('='); eq != std::string::npos) key = s.substr(0, eq), value = s.substr(eq + 1);
+      if (std::find(valued.begin(), valued.end(), key) == valued.end())
+        throw UsageError("unknown option '" + key + "'");
+      if (value.empty()) {
+        if (i + 1 >= argc) throw UsageError("option '" + key + "' needs a value");
+        value = argv[++i];
+      }
+      a.options[key] = value;
+    } else {
+      a.positional.push_back(s);
+    }
+  }
+  return a;
+}
+
+std::string readAll(std::istream& in, const std::string& name) {
+  std::string data;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    data.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (data.size() > kMaxInputBytes) throw BadInput(name + ": input larger than 16 MiB");
+  }
+  return data;
+}
+
+std::string readPath(const std::string& path) {
+  if (path == "-") return readAll(std::cin, "<stdin>");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput(path + ": cannot open");
+  return readAll(in, path);
+}
+
+// Where the data lives: $KOUXING_DATA, else assets/ beside the executable.
+fs::path dataDir() {
+  if (const char* env = std::getenv("KOUXING_DATA"); env && *env) return env;
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return exe.parent_path() / "assets";
+}
+
+std::string readData(const std::string& name) {
+  fs::path p = dataDir() / name;
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + p.string() + " (run scripts/setup, or set KOUXING_DATA)");
+  return readAll(in, p.string());
+}
+
+// Writes the output whole: to a temporary name beside the target, then renamed.
+void emit(const std::optional<std::string>& path, const std::string& text) {
+  if (!path || *path == "-") {
+    std::cout << text << std::flush;
+    return;
+  }
+  fs::path target(*path);
+  fs::path tmp = target;
+  tmp += ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw BadInput(*path + ": cannot write");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw BadInput(*path + ": cannot write");
+  }
+}
+
+std::optional<std::string> option(const Args& a, const std::string& key) {
+  auto it = a.options.find(key);
+  if (it == a.options.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string inputText(const Args& a, std::string& name) {
+  if (a.positional.empty()) throw UsageError("no text given (pass TEXT, or - to read standard input)");
+  if (a.positional.size() > 1) throw UsageError("give the text as one argument (quote it)");
+  if (a.positional[0] == "-") {
+    name = "<stdin>";
+    return readAll(std::cin, name);
+  }
+  name = "<text>";
+  return a.positional[0];
+}
+
+void printWarnings(const std::string& name, const Utterance& u) {
+  for (const auto& w : u.warnings)
+    std::cerr << "kouxing: " << name << ":" << w.line << ":" << w.column << ": warning: " << w.message << "\n";
+}
+
+Frontend makeFrontend() { return Frontend(Lexicon::fromBytes(readData("lexicon.bin"))); }
+
+DurationModel loadDurations(const Args& a) {
+  auto path = option(a, "--durations");
+  std::string name = path ? *path : (dataDir() / "durations.yaml").string();
+  std::string text = path ? readPath(*path) : readData("durations.yaml");
+  try {
+    return parseDurationModel(text);
+  } catch (const InputError& e) {
+    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
+  }
+}
+
+// The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
+PhoneTrack phoneTrack(const Args& a) {
+  double rate = 4.5;
+  if (auto r = option(a, "--rate")) {
+    char* end = nullptr;
+    rate = std::strtod(r->c_str(), &end);
+    if (end != r->c_str() + r->size() || !(rate >= kMinRate && rate <= kMaxRate))
+      throw UsageError("--rate must be a number from 0.5 to 20 (syllables per second)");
+  }
+  const DurationModel model = loadDurations(a);
+  std::string name;
+  try {
+    if (auto table = option(a, "--syllables")) {
+      name = *table == "-" ? "<stdin>" : *table;
+      return timeGivenSyllables(readSyllableTable(readPath(*table)), model);
+    }
+    if (auto grid = option(a, "--textgrid")) {
+      name = *grid == "-" ? "<stdin>" : *grid;
+      return readTextGrid(readPath(*grid), model);
+    }
+    std::string text = inputText(a, name);
+    Frontend fe = makeFrontend();
+    Utterance u = fe.analyse(text);
+    printWarnings(name, u);
+    if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");
+    return timePhones(u, model, rate);
+  } catch (const InputError& e) {
+    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
+  }
+}
+
+// A head in glTF binary; a file that is not one is bad input named by its path.
+muscle::Head loadHead(const std::string& path) {
+  try {
+    return render::readHeadGlb(readPath(path));
+  } catch (const BadInput&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw BadInput(path + ": " + e.what());
+  }
+}
+
+// "rig: 1:17: message" from the rig loaders → "FILE:1:17: message" (or "FILE: message").
+BadInput rigInputError(const std::string& path, const muscle::RigError& e) {
+  const std::string what = std::string(e.what()).substr(5);
+  return BadInput(path + (!what.empty() && std::isdigit(static_cast<unsigned char>(what[0])) ? ":" : ": ") + what);
+}
+
+// The head and its rig: --head/--rig, or the default head built at set-up.
+muscle::FaceModel loadFaceModel(const Args& a) {
+  const std::string headPath = option(a, "--head").value_or((dataDir() / "head.glb").string());
+  const std::string rigPath =
+      option(a, "--rig").value_or(option(a, "--head") ? "" : (dataDir() / "head.rig.yaml").string());
+  muscle::Head head = loadHead(headPath);
+  muscle::FaceRig rig;
+  try {
+    rig = rigPath.empty() ? muscle::deriveRig(head.skin, muscle::findMouthLandmarks(head.skin))
+                          : muscle::parseRigYaml(readPath(rigPath), head.skin);
+  } catch (const muscle::RigError& e) {
+    throw rigInputError(rigPath, e);
+  } catch (const muscle::NoMouthFound& e) {
+    throw BadInput(headPath + ": " + e.what());
+  }
+  return muscle::FaceModel(std::move(head), std::move(rig));
+}
+
+// CONTROL=VALUE arguments into a control vector.
+muscle::Controls parseControls(const std::vector<std::string>& assignments) {
+  muscle::Controls controls{};
+  for (const auto& assignment : assignments) {
+    const auto eq = assignment.find('=');
+    const auto control = muscle::controlFromName(assignment.substr(0, eq));
+    if (eq == std::string::npos || !control)
+      throw UsageError("'" + assignment + "' is not CONTROL=VALUE with a control of the schema (e.g. jaw_open=0.4)");
+    char* end = nullptr;
+    const std::string value = assignment.substr(eq + 1);
+    const float v = std::strtof(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v))
+      throw UsageError("'" + assignment + "': the value must be a number");
+    controls[static_cast<int>(*control)] = v;
+  }
+  return controls;
+}
+
+std::string fixed3(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(v));
+  std::string s = buf;
+  return s == "-0.000" ? "0.000" : s;
+}
+
+// The viseme table at `path`, or the default one.
+visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path) {
+  const std::string name = path ? *path : (dataDir() / "visemes.yaml").string();
+  const std::string text = path ? readPath(*path) : readData("visemes.yaml");
+  try {
+    return visemes::parseVisemeTable(text);
+  } catch (const InputError& e) {
+    throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
+  }
+}
+
+visemes::VisemeTable loadVisemeTable(const Args& a) { return loadVisemeTableAt(option(a, "--table")); }
+
+std::string shortest(float v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+// The coarticulation options; `method` names the method instead of --coart.
+coart::Options coartOptions(const Args& a, const std::optional<std::string>& method) {
+  coart::Options o;
+  try {
+    o.method = coart::methodFromName(method ? *method : option(a, "--coart").value_or("cohen-massaro"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (auto fps = option(a, "--fps")) {
+    char* end = nullptr;
+    const long v = std::strtol(fps->c_str(), &end, 10);
+    if (end != fps->c_str() + fps->size() || v < 1 || v > 1000)
+      throw UsageError("--fps must be a whole number from 1 to 1000");
+    o.fps = static_cast<int>(v);
+  }
+  auto strength = [&](const char* key, float& out) {
+    if (auto s = option(a, key)) {
+      char* end = nullptr;
+      out = std::strtof(s->c_str(), &end);
+      if (end != s->c_str() + s->size() || !(out >= 0 && out <= 1.5f))
+        throw UsageError(std::string(key) + " must be between 0 and 1.5");
+    }
+  };
+  strength("--jaw", o.jawStrength);
+  strength("--lips", o.lipStrength);
+  return o;
+}
+
+}  // namespace kouxing::cli

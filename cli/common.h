@@ -1,0 +1,75 @@
+// What the kouxing commands share: arguments, reading inputs and tables by path (bad input
+// named by its place), writing outputs whole or not at all, and the loaders of the stages.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "coart/blend.h"
+#include "frontend/track.h"
+#include "frontend/utterance.h"
+#include "muscle/face_model.h"
+#include "muscle/rig.h"
+#include "visemes/table.h"
+
+namespace kouxing::cli {
+
+// Bad input: exit 2 with "kouxing: PLACE: message".
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+  bool help = false;
+};
+
+// Options in `valued` take a value (--key VALUE or --key=VALUE); --help and --update are flags.
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued);
+std::optional<std::string> option(const Args& a, const std::string& key);
+
+std::string readPath(const std::string& path);  // "-" is standard input; at most 16 MiB
+std::filesystem::path dataDir();                // $KOUXING_DATA, else assets/ beside the executable
+std::string readData(const std::string& name);
+// Writes the output whole: to a temporary name beside the target, then renamed ("-" or none: stdout).
+void emit(const std::optional<std::string>& path, const std::string& text);
+
+// The text argument, or standard input for "-"; `name` becomes "<text>" or "<stdin>".
+std::string inputText(const Args& a, std::string& name);
+// The frontend's warnings, each at NAME:LINE:COLUMN.
+void printWarnings(const std::string& name, const frontend::Utterance& u);
+frontend::Frontend makeFrontend();
+frontend::DurationModel loadDurations(const Args& a);
+// The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
+frontend::PhoneTrack phoneTrack(const Args& a);
+
+// A head in glTF binary; a file that is not one is bad input named by its path.
+muscle::Head loadHead(const std::string& path);
+// "rig: 1:17: message" from the rig loaders → "FILE:1:17: message" (or "FILE: message").
+BadInput rigInputError(const std::string& path, const muscle::RigError& e);
+// The head and its rig: --head/--rig, or the default head built at set-up.
+muscle::FaceModel loadFaceModel(const Args& a);
+// CONTROL=VALUE arguments into a control vector.
+muscle::Controls parseControls(const std::vector<std::string>& assignments);
+
+// The viseme table at `path`, or the default one; --table.
+visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path);
+visemes::VisemeTable loadVisemeTable(const Args& a);
+// The coarticulation options; `method` names the method instead of --coart.
+coart::Options coartOptions(const Args& a, const std::optional<std::string>& method = std::nullopt);
+
+std::string fixed3(float v);    // "%.3f", never "-0.000"
+std::string shortest(float v);  // the shortest form that reads back
+
+// The scripted regression (cli/check.cpp).
+int cmdCheck(const Args& a);
+
+}  // namespace kouxing::cli
