@@ -282,4 +282,43 @@ coart::Options coartOptions(const Args& a, const std::optional<std::string>& met
   return o;
 }
 
+Picture pictureOptions(const Args& a) {
+  Picture p;
+  if (auto size = option(a, "--size")) {
+    auto parsed = render::parseImageSize(*size);
+    if (!parsed) throw UsageError("--size must be WxH with both between 16 and 8192, e.g. 640x480");
+    p.options.size = *parsed;
+  }
+  if (auto bg = option(a, "--background")) {
+    std::string hex = *bg;
+    if (!hex.empty() && hex[0] == '#') hex.erase(0, 1);
+    if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+      throw UsageError("--background must be a hex colour such as 292b30 or #ffffff");
+    const unsigned long rgb = std::stoul(hex, nullptr, 16);
+    p.options.background = {((rgb >> 16) & 255) / 255.0f, ((rgb >> 8) & 255) / 255.0f, (rgb & 255) / 255.0f};
+  }
+  const std::string frame = option(a, "--frame").value_or("head");
+  if (frame != "head" && frame != "mouth") throw UsageError("--frame must be head or mouth");
+  p.mouth = frame == "mouth";
+  const std::string view = option(a, "--view").value_or("front");
+  if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
+    throw UsageError("--view must be front, side, both or three-quarter");
+  p.bothViews = view == "both";
+  p.options.view = p.bothViews ? render::View::Front : render::viewFromName(view);
+  return p;
+}
+
+render::Image drawPicture(render::Renderer& renderer, Picture p, const muscle::FaceModel& model) {
+  if (p.mouth) {
+    p.options.framed = true;
+    p.options.frameCentre = model.rig().mouth.p3Centre;
+    p.options.frameRadius = model.rig().mouthWidth * 0.95f;
+  }
+  if (!p.bothViews) return renderer.draw(p.options);
+  p.options.view = render::View::Front;
+  const render::Image front = renderer.draw(p.options);
+  p.options.view = render::View::Side;
+  return render::sideBySide(front, renderer.draw(p.options));
+}
+
 }  // namespace kouxing::cli

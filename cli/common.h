@@ -14,6 +14,7 @@
 #include "frontend/utterance.h"
 #include "muscle/face_model.h"
 #include "muscle/rig.h"
+#include "render/renderer.h"
 #include "visemes/table.h"
 
 namespace kouxing::cli {
@@ -60,6 +61,16 @@ muscle::FaceModel loadFaceModel(const Args& a);
 // CONTROL=VALUE arguments into a control vector.
 muscle::Controls parseControls(const std::vector<std::string>& assignments);
 
+// The picture of pose and say: --size, --background, --frame head|mouth, --view
+// front|side|three-quarter|both (front and side, side by side).
+struct Picture {
+  render::RenderOptions options;
+  bool bothViews = false;
+  bool mouth = false;  // a close-up of the lips
+};
+Picture pictureOptions(const Args& a);
+render::Image drawPicture(render::Renderer& renderer, Picture picture, const muscle::FaceModel& model);
+
 // The viseme table at `path`, or the default one; --table.
 visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path);
 visemes::VisemeTable loadVisemeTable(const Args& a);
@@ -69,7 +80,8 @@ coart::Options coartOptions(const Args& a, const std::optional<std::string>& met
 std::string fixed3(float v);    // "%.3f", never "-0.000"
 std::string shortest(float v);  // the shortest form that reads back
 
-// The scripted regression (cli/check.cpp).
+// Commands in their own files: the scripted regression (check.cpp), video (say.cpp).
 int cmdCheck(const Args& a);
+int cmdSay(const Args& a);
 
 }  // namespace kouxing::cli

@@ -41,6 +41,7 @@ const char* kMainHelp =
     "usage: kouxing COMMAND [OPTIONS]\n"
     "\n"
     "Mandarin text to a speaking head. Commands:\n"
+    "  say TEXT|- -o OUT.mp4  the talking head: video (or PNG frames) of the sentence\n"
     "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
     "  visemes TEXT|-  the viseme timeline (also as Oculus, Azure or ARKit visemes)\n"
@@ -166,46 +167,13 @@ int cmdPose(const Args& a) {
   if (a.help) return std::cout << kPoseHelp, 0;
   auto out = option(a, "-o");
   if (!out) throw UsageError("pose needs -o FILE.png");
-  render::RenderOptions options;
-  if (auto size = option(a, "--size")) {
-    auto parsed = render::parseImageSize(*size);
-    if (!parsed) throw UsageError("--size must be WxH with both between 16 and 8192, e.g. 640x480");
-    options.size = *parsed;
-  }
-  if (auto bg = option(a, "--background")) {
-    std::string hex = *bg;
-    if (!hex.empty() && hex[0] == '#') hex.erase(0, 1);
-    if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-      throw UsageError("--background must be a hex colour such as 292b30 or #ffffff");
-    const unsigned long rgb = std::stoul(hex, nullptr, 16);
-    options.background = {((rgb >> 16) & 255) / 255.0f, ((rgb >> 8) & 255) / 255.0f, (rgb & 255) / 255.0f};
-  }
-  const std::string frame = option(a, "--frame").value_or("head");
-  if (frame != "head" && frame != "mouth") throw UsageError("--frame must be head or mouth");
-  const std::string view = option(a, "--view").value_or("front");
-  if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
-    throw UsageError("--view must be front, side, both or three-quarter");
+  const Picture picture = pictureOptions(a);
   muscle::Controls controls = parseControls(a.positional);
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
   const muscle::FaceModel model = loadFaceModel(a);
-  const muscle::Head head = model.deform(controls);
-  if (frame == "mouth") {
-    options.framed = true;
-    options.frameCentre = model.rig().mouth.p3Centre;
-    options.frameRadius = model.rig().mouthWidth * 0.95f;
-  }
   render::EglHeadlessContext context;
-  render::Renderer renderer(head);
-  render::Image image;
-  if (view == "both") {
-    options.view = render::View::Front;
-    render::Image front = renderer.draw(options);
-    options.view = render::View::Side;
-    image = render::sideBySide(front, renderer.draw(options));
-  } else {
-    options.view = render::viewFromName(view);
-    image = renderer.draw(options);
-  }
+  render::Renderer renderer(model.deform(controls));
+  const render::Image image = drawPicture(renderer, picture, model);
   emit(out, render::encodePng(image));
   return 0;
 }
@@ -525,6 +493,10 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (cmd == "say")
+      return cmdSay(parseArgs(argc, argv, 2,
+                              with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
+                                    "--frame", "--background"})));
     if (cmd == "rig") return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks"}));
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {

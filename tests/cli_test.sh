@@ -206,6 +206,23 @@ expect_exit "rig: a mesh with no mouth" 2 "cube.glb: findMouthLandmarks" -- "$kx
 [ ! -e "$tmp/never.yaml" ]
 check "no rig written on failure" $?
 
+# The main job: a sentence in, a video out (one frame per curves row), the same bytes twice.
+"$kx" say 八宝粥 -o "$tmp/say.mp4" --size 160x120 2>"$tmp/say.err" &&
+  [ "$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height,codec_name \
+      -of csv=p=0 "$tmp/say.mp4")" = "h264,160,120,$(("$("$kx" curves 八宝粥 | wc -l)" - 1))" ] &&
+  grep -q "say.mp4: .* frames at 30 fps" "$tmp/say.err"
+check "say: an H.264 video with a frame per curves row" $?
+"$kx" say 八宝粥 -o "$tmp/say2.mp4" --size 160x120 2>/dev/null && cmp -s "$tmp/say.mp4" "$tmp/say2.mp4"
+check "say is deterministic" $?
+"$kx" say 八 -o "$tmp/frames/" --size 96x64 --view both --fps 24 2>/dev/null &&
+  [ "$(ls "$tmp/frames" | grep -c '^frame_[0-9]*\.png$')" = "$(("$("$kx" curves 八 --fps 24 | wc -l)" - 1))" ]
+check "say into a folder of PNG frames" $?
+expect_exit "say: odd video size" 2 "even" -- "$kx" say 八 -o "$tmp/odd.mp4" --size 161x120
+expect_exit "say: no such folder" 2 "no such folder" -- "$kx" say 八 -o "$tmp/nowhere/x.mp4"
+expect_exit "say: not a video name" 2 ".mp4" -- "$kx" say 八 -o "$tmp/x.avi"
+[ ! -e "$tmp/odd.mp4" ] && [ ! -e "$tmp/x.avi" ] && ! ls "$tmp"/*.tmp* >/dev/null 2>&1
+check "say leaves no partial files" $?
+
 # A megabyte of text: no crash, a full track.
 yes '我们在银行门口等了一会儿，然后一起去长城。' | head -c 1000000 >"$tmp/big.txt"
 "$kx" phones - <"$tmp/big.txt" >"$tmp/big.tsv" 2>"$tmp/big.err"

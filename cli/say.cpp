@@ -1,0 +1,82 @@
+// kouxing say: the main job. Text (or a syllable table or TextGrid) → timed phones → visemes →
+// control curves → the head posed by the muscle core and rendered headless, frame by frame →
+// an MP4 through ffmpeg (cli/video_writer.h), or a folder of PNG frames.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "cli/common.h"
+#include "cli/video_writer.h"
+#include "render/gl_context.h"
+#include "render/png.h"
+#include "visemes/assign.h"
+
+namespace kouxing::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kSayHelp =
+    "usage: kouxing say TEXT|- -o OUT.mp4|OUT_DIR/ [--fps N] [--size WxH] [--view V] [--frame F]\n"
+    "                  [--background RRGGBB] [--coart METHOD] [--table F.yaml] [--jaw A] [--lips A]\n"
+    "                  [--head HEAD.glb] [--rig RIG.yaml]\n"
+    "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
+    "\n"
+    "The talking head: the sentence's control curves drive the muscle core, and each frame is\n"
+    "rendered headless. OUT.mp4 is H.264 video made by ffmpeg (even sizes only); OUT_DIR/ gets\n"
+    "frame_00000.png, frame_00001.png, … (made if missing). Views and framing as for pose;\n"
+    "coarticulation options as for curves. The video has no sound yet.\n";
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+int cmdSay(const Args& a) {
+  if (a.help) return std::cout << kSayHelp, 0;
+  const auto out = option(a, "-o");
+  if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
+  const bool frames = endsWith(*out, "/"), video = endsWith(*out, ".mp4") || endsWith(*out, ".MP4");
+  if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
+  const Picture picture = pictureOptions(a);
+  const int width = picture.options.size.width * (picture.bothViews ? 2 : 1), height = picture.options.size.height;
+  if (video && (width % 2 || height % 2)) throw UsageError("video needs an even width and height (--size)");
+  const auto options = coartOptions(a);
+  const auto table = loadVisemeTable(a);
+  const auto curves = coart::sampleCurves(visemes::assignVisemes(phoneTrack(a), table), table, options);
+  const muscle::FaceModel model = loadFaceModel(a);
+
+  std::optional<VideoWriter> writer;
+  if (video) {
+    const fs::path folder = fs::path(*out).parent_path();
+    if (!folder.empty() && !fs::is_directory(folder)) throw BadInput(*out + ": no such folder");
+    writer.emplace(*out, width, height, options.fps);  // before the GL context starts its threads
+  } else {
+    std::error_code ec;
+    fs::create_directories(*out, ec);
+    if (!fs::is_directory(*out)) throw BadInput(*out + ": cannot make the folder");
+  }
+  render::EglHeadlessContext context;
+  render::Renderer renderer(model.deform(curves.frames.front()));
+  for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+    renderer.update(model.deform(curves.frames[i]));
+    const render::Image image = drawPicture(renderer, picture, model);
+    if (writer) {
+      writer->write(image);
+    } else {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+      emit((fs::path(*out) / name).string(), render::encodePng(image));
+    }
+  }
+  if (writer) writer->finish();
+  std::cerr << "kouxing: " << *out << ": " << curves.frames.size() << " frames at " << options.fps << " fps ("
+            << curves.timesMs.back() << " ms)\n";
+  return 0;
+}
+
+}  // namespace kouxing::cli

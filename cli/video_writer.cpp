@@ -1,0 +1,147 @@
+#include "cli/video_writer.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace kouxing::cli {
+
+namespace fs = std::filesystem;
+
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
+    : path_(path), width_(width), height_(height) {
+  if (width % 2 || height % 2) throw std::invalid_argument("video frames need an even width and height");
+  partial_ = path + ".tmp" + std::to_string(::getpid());
+  log_ = (fs::temp_directory_path() / ("kouxing-ffmpeg-" + std::to_string(::getpid()) + ".log")).string();
+  const std::string size = std::to_string(width) + "x" + std::to_string(height), rate = std::to_string(fps);
+  // Fixed threads and bit-exact flags: the same frames give the same bytes on any machine with
+  // the same ffmpeg. No metadata (encoder versions, times) goes into the file.
+  const std::vector<std::string> args = {"ffmpeg",
+                                         "-hide_banner",
+                                         "-loglevel",
+                                         "error",
+                                         "-nostdin",
+                                         "-y",
+                                         "-f",
+                                         "rawvideo",
+                                         "-pix_fmt",
+                                         "rgba",
+                                         "-s",
+                                         size,
+                                         "-r",
+                                         rate,
+                                         "-i",
+                                         "pipe:0",
+                                         "-c:v",
+                                         "libx264",
+                                         "-preset",
+                                         "veryfast",
+                                         "-crf",
+                                         "20",
+                                         "-pix_fmt",
+                                         "yuv420p",
+                                         "-threads",
+                                         "2",
+                                         "-movflags",
+                                         "+faststart",
+                                         "-map_metadata",
+                                         "-1",
+                                         "-fflags",
+                                         "+bitexact",
+                                         "-flags:v",
+                                         "+bitexact",
+                                         "-f",
+                                         "mp4",
+                                         partial_};
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
+  ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+  // ffmpeg reads the pipe on stdin and writes its messages to the log.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  posix_spawn_file_actions_addopen(&actions, 1, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> argv;
+  for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
+  argv.push_back(nullptr);
+  const int failed = ::posix_spawnp(&child_, "ffmpeg", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (failed) {
+    ::close(fds[0]), ::close(fds[1]);
+    child_ = -1;
+    throw std::runtime_error("cannot run ffmpeg (scripts/setup installs it)");
+  }
+  ::close(fds[0]);
+  pipe_ = fds[1];
+  ::signal(SIGPIPE, SIG_IGN);  // a failed ffmpeg shows as a write error, not a dead kouxing
+}
+
+VideoWriter::~VideoWriter() { abandon(); }
+
+void VideoWriter::write(const render::Image& frame) {
+  if (frame.width != width_ || frame.height != height_) throw std::invalid_argument("a video frame changed size");
+  const std::uint8_t* data = frame.rgba.data();
+  std::size_t left = frame.rgba.size();
+  while (left > 0) {
+    const ssize_t n = ::write(pipe_, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      finish();  // reports ffmpeg's own message
+      throw std::runtime_error("ffmpeg stopped reading frames");
+    }
+    data += n, left -= static_cast<std::size_t>(n);
+  }
+}
+
+void VideoWriter::finish() {
+  if (child_ < 0) return;
+  ::close(pipe_);
+  pipe_ = -1;
+  int status = 0;
+  while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
+  }
+  child_ = -1;
+  std::ifstream logFile(log_);
+  std::stringstream message;
+  message << logFile.rdbuf();
+  std::error_code ec;
+  fs::remove(log_, ec);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    fs::remove(partial_, ec);
+    std::string text = message.str();
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    throw std::runtime_error("ffmpeg failed" + (text.empty() ? std::string() : ": " + text));
+  }
+  fs::rename(partial_, path_, ec);
+  if (ec) {
+    fs::remove(partial_, ec);
+    throw std::runtime_error(path_ + ": cannot write");
+  }
+}
+
+void VideoWriter::abandon() {
+  if (child_ < 0) return;
+  ::close(pipe_);
+  ::kill(child_, SIGTERM);
+  int status = 0;
+  while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
+  }
+  child_ = -1;
+  std::error_code ec;
+  fs::remove(partial_, ec);
+  fs::remove(log_, ec);
+}
+
+}  // namespace kouxing::cli
