@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,36 @@
 namespace kouxing::cli {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Interrupted (Ctrl-C, kill): remove the partial video and the log, then die as asked. The
+// paths live in fixed buffers because a signal handler may only call async-signal-safe code.
+char gPartialPath[4096], gLogPath[4096];
+
+void removePartialAndDie(int signal) {
+  if (gPartialPath[0]) ::unlink(gPartialPath);
+  if (gLogPath[0]) ::unlink(gLogPath);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+void guard(const std::string& partial, const std::string& log) {
+  std::snprintf(gPartialPath, sizeof gPartialPath, "%s", partial.c_str());
+  std::snprintf(gLogPath, sizeof gLogPath, "%s", log.c_str());
+  std::signal(SIGINT, removePartialAndDie);
+  std::signal(SIGTERM, removePartialAndDie);
+  std::signal(SIGHUP, removePartialAndDie);
+}
+
+void unguard() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGHUP, SIG_DFL);
+  gPartialPath[0] = gLogPath[0] = 0;
+}
+
+}  // namespace
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
     : path_(path), width_(width), height_(height) {
@@ -85,6 +116,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   }
   ::close(fds[0]);
   pipe_ = fds[1];
+  guard(partial_, log_);
   ::signal(SIGPIPE, SIG_IGN);  // a failed ffmpeg shows as a write error, not a dead kouxing
 }
 
@@ -113,6 +145,7 @@ void VideoWriter::finish() {
   while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
   }
   child_ = -1;
+  unguard();
   std::ifstream logFile(log_);
   std::stringstream message;
   message << logFile.rdbuf();
@@ -139,6 +172,7 @@ void VideoWriter::abandon() {
   while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
   }
   child_ = -1;
+  unguard();
   std::error_code ec;
   fs::remove(partial_, ec);
   fs::remove(log_, ec);

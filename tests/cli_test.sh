@@ -223,6 +223,15 @@ expect_exit "say: not a video name" 2 ".mp4" -- "$kx" say 八 -o "$tmp/x.avi"
 [ ! -e "$tmp/odd.mp4" ] && [ ! -e "$tmp/x.avi" ] && ! ls "$tmp"/*.tmp* >/dev/null 2>&1
 check "say leaves no partial files" $?
 
+# Stopped half-way (kill, Ctrl-C), say leaves nothing behind.
+"$kx" say "$(printf '我们在银行门口等了一会儿，然后一起去长城。%.0s' 1 2 3 4 5 6)" -o "$tmp/stopped.mp4" 2>/dev/null &
+sayPid=$!
+for _ in $(seq 100); do ls "$tmp"/stopped.mp4.tmp* >/dev/null 2>&1 && break; sleep 0.1; done
+kill -TERM $sayPid 2>/dev/null
+wait $sayPid
+[ $? = 143 ] && ! ls "$tmp"/stopped.mp4* >/dev/null 2>&1
+check "say stopped half-way leaves no partial video" $?
+
 # A megabyte of text: no crash, a full track.
 yes '我们在银行门口等了一会儿，然后一起去长城。' | head -c 1000000 >"$tmp/big.txt"
 "$kx" phones - <"$tmp/big.txt" >"$tmp/big.tsv" 2>"$tmp/big.err"
