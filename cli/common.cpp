@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <glm/common.hpp>
 #include <iostream>
 
 #include "frontend/errors.h"
@@ -282,7 +283,7 @@ coart::Options coartOptions(const Args& a, const std::optional<std::string>& met
   return o;
 }
 
-Picture pictureOptions(const Args& a) {
+Picture pictureOptions(const Args& a, const std::string& defaultFrame) {
   Picture p;
   if (auto size = option(a, "--size")) {
     auto parsed = render::parseImageSize(*size);
@@ -297,9 +298,9 @@ Picture pictureOptions(const Args& a) {
     const unsigned long rgb = std::stoul(hex, nullptr, 16);
     p.options.background = {((rgb >> 16) & 255) / 255.0f, ((rgb >> 8) & 255) / 255.0f, (rgb & 255) / 255.0f};
   }
-  const std::string frame = option(a, "--frame").value_or("head");
-  if (frame != "head" && frame != "mouth") throw UsageError("--frame must be head or mouth");
-  p.mouth = frame == "mouth";
+  p.frame = option(a, "--frame").value_or(defaultFrame);
+  if (p.frame != "head" && p.frame != "face" && p.frame != "mouth")
+    throw UsageError("--frame must be head, face or mouth");
   const std::string view = option(a, "--view").value_or("front");
   if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
     throw UsageError("--view must be front, side, both or three-quarter");
@@ -308,12 +309,17 @@ Picture pictureOptions(const Args& a) {
   return p;
 }
 
-render::Image drawPicture(render::Renderer& renderer, Picture p, const muscle::FaceModel& model) {
-  if (p.mouth) {
+void frameModel(Picture& p, const muscle::FaceModel& model) {
+  if (p.frame == "mouth") {
     p.options.framed = true;
     p.options.frameCentre = model.rig().mouth.p3Centre;
     p.options.frameRadius = model.rig().mouthWidth * 0.95f;
+  } else if (p.frame == "face") {
+    p.options.fill = true;
   }
+}
+
+render::Image drawPicture(render::Renderer& renderer, Picture p) {
   if (!p.bothViews) return renderer.draw(p.options);
   p.options.view = render::View::Front;
   const render::Image front = renderer.draw(p.options);

@@ -61,15 +61,18 @@ muscle::FaceModel loadFaceModel(const Args& a);
 // CONTROL=VALUE arguments into a control vector.
 muscle::Controls parseControls(const std::vector<std::string>& assignments);
 
-// The picture of pose and say: --size, --background, --frame head|mouth, --view
-// front|side|three-quarter|both (front and side, side by side).
+// The picture of pose and say: --size, --background, --view front|side|three-quarter|both
+// (front and side, side by side), --frame head|face|mouth (the whole head with room around it,
+// the head filling the frame, or a close-up of the lips; `defaultFrame` when not given).
 struct Picture {
   render::RenderOptions options;
   bool bothViews = false;
-  bool mouth = false;  // a close-up of the lips
+  std::string frame = "head";
 };
-Picture pictureOptions(const Args& a);
-render::Image drawPicture(render::Renderer& renderer, Picture picture, const muscle::FaceModel& model);
+Picture pictureOptions(const Args& a, const std::string& defaultFrame = "head");
+// Fixes the camera's target for `model` (its rest pose), once before drawing many frames.
+void frameModel(Picture& picture, const muscle::FaceModel& model);
+render::Image drawPicture(render::Renderer& renderer, Picture picture);
 
 // The viseme table at `path`, or the default one; --table.
 visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path);

@@ -90,7 +90,7 @@ const char* kPoseHelp =
     "  --view V    front (default), side, three-quarter, or both (front and side side by side)\n"
     "  --size WxH  image size of one view (default 640x480)\n"
     "  --background RRGGBB  background colour in hex (default 292b30)\n"
-    "  --frame F   head (default) or mouth: a close-up of the lips\n"
+    "  --frame F   head (default), face (the head filling the frame) or mouth (the lips)\n"
     "  --head F    a head in glTF binary instead of the default assets/head.glb\n"
     "  --rig F     its rig (kouxing rig makes one; found from the geometry when left out)\n";
 
@@ -167,13 +167,14 @@ int cmdPose(const Args& a) {
   if (a.help) return std::cout << kPoseHelp, 0;
   auto out = option(a, "-o");
   if (!out) throw UsageError("pose needs -o FILE.png");
-  const Picture picture = pictureOptions(a);
+  Picture picture = pictureOptions(a);
   muscle::Controls controls = parseControls(a.positional);
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
   const muscle::FaceModel model = loadFaceModel(a);
   render::EglHeadlessContext context;
   render::Renderer renderer(model.deform(controls));
-  const render::Image image = drawPicture(renderer, picture, model);
+  frameModel(picture, model);
+  const render::Image image = drawPicture(renderer, picture);
   emit(out, render::encodePng(image));
   return 0;
 }

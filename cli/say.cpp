@@ -27,8 +27,9 @@ const char* kSayHelp =
     "\n"
     "The talking head: the sentence's control curves drive the muscle core, and each frame is\n"
     "rendered headless. OUT.mp4 is H.264 video made by ffmpeg (even sizes only); OUT_DIR/ gets\n"
-    "frame_00000.png, frame_00001.png, … (made if missing). Views and framing as for pose;\n"
-    "coarticulation options as for curves. The video has no sound yet.\n";
+    "frame_00000.png, frame_00001.png, … (made if missing). Views and framing as for pose, but\n"
+    "framed on the face by default (--frame face); coarticulation options as for curves. The\n"
+    "video has no sound yet.\n";
 
 bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
@@ -42,13 +43,14 @@ int cmdSay(const Args& a) {
   if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
   const bool frames = endsWith(*out, "/"), video = endsWith(*out, ".mp4") || endsWith(*out, ".MP4");
   if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
-  const Picture picture = pictureOptions(a);
+  Picture picture = pictureOptions(a, "face");
   const int width = picture.options.size.width * (picture.bothViews ? 2 : 1), height = picture.options.size.height;
   if (video && (width % 2 || height % 2)) throw UsageError("video needs an even width and height (--size)");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
   const auto curves = coart::sampleCurves(visemes::assignVisemes(phoneTrack(a), table), table, options);
   const muscle::FaceModel model = loadFaceModel(a);
+  frameModel(picture, model);
 
   std::optional<VideoWriter> writer;
   if (video) {
@@ -61,10 +63,10 @@ int cmdSay(const Args& a) {
     if (!fs::is_directory(*out)) throw BadInput(*out + ": cannot make the folder");
   }
   render::EglHeadlessContext context;
-  render::Renderer renderer(model.deform(curves.frames.front()));
+  render::Renderer renderer(model.deform(muscle::Controls{}));  // the camera frames the rest pose
   for (std::size_t i = 0; i < curves.frames.size(); ++i) {
     renderer.update(model.deform(curves.frames[i]));
-    const render::Image image = drawPicture(renderer, picture, model);
+    const render::Image image = drawPicture(renderer, picture);
     if (writer) {
       writer->write(image);
     } else {

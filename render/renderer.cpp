@@ -143,7 +143,8 @@ struct Renderer::State {
   std::vector<GpuMesh> meshes;
   GLuint program = 0;
   glm::vec3 centre{0};
-  float radius = 0.15f;
+  float radius = 0.15f;     // of the bounding sphere
+  float halfHeight = 0.1f;  // of the bounding box
   // framebuffers: multisampled colour + depth, resolved into a plain colour target
   GLuint msFbo = 0, msColour = 0, msDepth = 0, fbo = 0, colour = 0;
   int width = 0, height = 0, samples = 0;
@@ -166,6 +167,7 @@ Renderer::Renderer(const muscle::Head& head) : state_(std::make_unique<State>())
   for (const auto& p : head.skin.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   s.centre = (lo + hi) * 0.5f;
   s.radius = glm::length(hi - lo) * 0.5f;
+  s.halfHeight = (hi.y - lo.y) * 0.5f;
 
   // Material of each part, in kHeadParts order: skin, eyes, teeth, teeth, gums, gums, tongue.
   constexpr int kMaterial[] = {0, 1, 2, 2, 3, 3, 4};
@@ -295,7 +297,9 @@ Image Renderer::draw(const RenderOptions& o) {
   const float fov = glm::radians(22.0f);
   const float aspect = static_cast<float>(w) / static_cast<float>(h);
   const glm::vec3 target = o.framed ? o.frameCentre : s.centre;
-  const float radius = o.framed ? o.frameRadius : s.radius;
+  // Filling the frame leaves a quarter more than the head's height: the face is nearer the
+  // camera than the centre, so it looks larger.
+  const float radius = o.framed ? o.frameRadius : o.fill ? s.halfHeight * 1.25f : s.radius;
   const float distance = radius / std::sin(fov * 0.5f) * (aspect < 1 ? 1.0f / aspect : 1.0f) * 0.92f;
   const glm::vec3 eye = target + direction * distance;
   // near and far planes around the whole head, wherever the camera looks

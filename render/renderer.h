@@ -28,8 +28,10 @@ struct RenderOptions {
   View view = View::Front;
   glm::vec3 background{0.16f, 0.17f, 0.19f};
   int samples = 4;  // MSAA
-  // What to frame: the whole head by default, or a sphere (centre, radius in metres) such as
-  // the mouth for close-ups.
+  // What to frame: the whole head by default (its bounding sphere, with room around it), the
+  // head filling the frame top to bottom (`fill`), or a sphere (centre, radius in metres) such
+  // as the mouth for close-ups (`framed`).
+  bool fill = false;
   bool framed = false;
   glm::vec3 frameCentre{0};
   float frameRadius = 0.05f;

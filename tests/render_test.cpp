@@ -135,6 +135,28 @@ TEST(RenderLlvmpipe, FaceFillsTheFrameAndDiffersFromBackground) {
   EXPECT_LT(face, 200u * 150u * 3 / 4);
 }
 
+// `fill` frames the head top to bottom: more of the picture is skin, and the head still ends
+// inside the frame (its top and bottom rows are background).
+TEST(RenderLlvmpipe, FillFramesTheHeadTopToBottom) {
+  context();
+  render::Renderer renderer(head());
+  render::RenderOptions options;
+  options.size = {160, 120};
+  auto skinRows = [](const render::Image& image, std::size_t& skin) {
+    std::vector<bool> rows(static_cast<std::size_t>(image.height), false);
+    for (std::size_t i = 0; i < image.rgba.size(); i += 4)
+      if (image.rgba[i] > 120) ++skin, rows[i / 4 / static_cast<std::size_t>(image.width)] = true;
+    return rows;
+  };
+  std::size_t loose = 0, filled = 0;
+  skinRows(renderer.draw(options), loose);
+  options.fill = true;
+  const auto rows = skinRows(renderer.draw(options), filled);
+  EXPECT_GT(filled, loose * 3 / 2);
+  EXPECT_FALSE(rows.front());
+  EXPECT_TRUE(rows[rows.size() / 10]);  // the crown is near the top
+}
+
 // ---- mouth landmarks found from the geometry ---------------------------------------------
 
 namespace {
