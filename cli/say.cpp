@@ -31,17 +31,13 @@ const char* kSayHelp =
     "framed on the face by default (--frame face); coarticulation options as for curves. The\n"
     "video has no sound yet.\n";
 
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 }  // namespace
 
 int cmdSay(const Args& a) {
   if (a.help) return std::cout << kSayHelp, 0;
   const auto out = option(a, "-o");
   if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
-  const bool frames = endsWith(*out, "/"), video = endsWith(*out, ".mp4") || endsWith(*out, ".MP4");
+  const bool frames = out->ends_with('/'), video = out->ends_with(".mp4") || out->ends_with(".MP4");
   if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
   Picture picture = pictureOptions(a, "face");
   const int width = picture.options.size.width * (picture.bothViews ? 2 : 1), height = picture.options.size.height;

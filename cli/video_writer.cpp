@@ -57,43 +57,14 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   const std::string size = std::to_string(width) + "x" + std::to_string(height), rate = std::to_string(fps);
   // Fixed threads and bit-exact flags: the same frames give the same bytes on any machine with
   // the same ffmpeg. No metadata (encoder versions, times) goes into the file.
-  const std::vector<std::string> args = {"ffmpeg",
-                                         "-hide_banner",
-                                         "-loglevel",
-                                         "error",
-                                         "-nostdin",
-                                         "-y",
-                                         "-f",
-                                         "rawvideo",
-                                         "-pix_fmt",
-                                         "rgba",
-                                         "-s",
-                                         size,
-                                         "-r",
-                                         rate,
-                                         "-i",
-                                         "pipe:0",
-                                         "-c:v",
-                                         "libx264",
-                                         "-preset",
-                                         "veryfast",
-                                         "-crf",
-                                         "20",
-                                         "-pix_fmt",
-                                         "yuv420p",
-                                         "-threads",
-                                         "2",
-                                         "-movflags",
-                                         "+faststart",
-                                         "-map_metadata",
-                                         "-1",
-                                         "-fflags",
-                                         "+bitexact",
-                                         "-flags:v",
-                                         "+bitexact",
-                                         "-f",
-                                         "mp4",
-                                         partial_};
+  // clang-format off
+  const std::vector<std::string> args = {
+      "ffmpeg", "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
+      "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
+      "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-threads", "2",
+      "-movflags", "+faststart", "-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact",
+      "-f", "mp4", partial_};
+  // clang-format on
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
   ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);
@@ -137,15 +108,21 @@ void VideoWriter::write(const render::Image& frame) {
   }
 }
 
-void VideoWriter::finish() {
-  if (child_ < 0) return;
+int VideoWriter::endChild(bool stop) {
   ::close(pipe_);
   pipe_ = -1;
+  if (stop) ::kill(child_, SIGTERM);
   int status = 0;
   while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
   }
   child_ = -1;
   unguard();
+  return status;
+}
+
+void VideoWriter::finish() {
+  if (child_ < 0) return;
+  const int status = endChild(false);
   std::ifstream logFile(log_);
   std::stringstream message;
   message << logFile.rdbuf();
@@ -166,13 +143,7 @@ void VideoWriter::finish() {
 
 void VideoWriter::abandon() {
   if (child_ < 0) return;
-  ::close(pipe_);
-  ::kill(child_, SIGTERM);
-  int status = 0;
-  while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
-  }
-  child_ = -1;
-  unguard();
+  endChild(true);
   std::error_code ec;
   fs::remove(partial_, ec);
   fs::remove(log_, ec);

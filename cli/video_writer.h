@@ -25,6 +25,7 @@ class VideoWriter {
 
  private:
   void abandon();
+  int endChild(bool stop);  // closes the pipe, stops ffmpeg if asked, waits; its wait status
 
   std::string path_, partial_, log_;
   int width_, height_;

@@ -35,8 +35,6 @@ float envelope(float t, float c, float h, float ramp) {
   return d <= 0 ? 1.0f : std::max(0.0f, 1 - d / ramp);
 }
 
-int groupIndex(int control) { return static_cast<int>(visemes::groupOf(static_cast<Control>(control))); }
-
 }  // namespace
 
 int Sampler::kernelIndex(float theta) {
@@ -48,13 +46,19 @@ int Sampler::kernelIndex(float theta) {
 
 Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, const Options& options)
     : options_(options) {
+  for (int k = 0; k < muscle::kControlCount; ++k) {
+    const auto g = visemes::groupOf(static_cast<Control>(k));
+    strength_[k] = g == visemes::Group::Jaw ? options.jawStrength : g == visemes::Group::Lips ? options.lipStrength : 1;
+    minimum_[k] = muscle::controlMinimum(static_cast<Control>(k));
+    groupOfControl_[k] = static_cast<int>(g);
+  }
   classes_.resize(visemes::kVisemeClassCount);
   for (int v = 0; v < visemes::kVisemeClassCount; ++v) {
     const auto& entry = table.classes[v];
     auto& c = classes_[v];
     c.target = entry.target;
     for (int k = 0; k < muscle::kControlCount; ++k)
-      if (entry.target[k] != 0) c.terms[c.termCount++] = {k, groupIndex(k), entry.target[k]};
+      if (entry.target[k] != 0) c.terms[c.termCount++] = {k, groupOfControl_[k], entry.target[k]};
     for (int g = 0; g < visemes::kGroupCount; ++g) {
       c.alpha[g] = entry.dominance[g].alpha;
       c.kernel[0][g] = kernelIndex(entry.dominance[g].thetaBefore);
@@ -132,12 +136,6 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
     reachBackMs_ = std::max(reachBackMs_, span.reachEnd2 / 2 + 1 - s.endMs);
     reachAheadMs_ = std::max(reachAheadMs_, s.startMs - span.reachStart2 / 2 + 1);
     spans_.push_back(span);
-  }
-  for (int k = 0; k < muscle::kControlCount; ++k) {
-    const auto g = visemes::groupOf(static_cast<Control>(k));
-    strength_[k] = g == visemes::Group::Jaw ? options.jawStrength : g == visemes::Group::Lips ? options.lipStrength : 1;
-    minimum_[k] = muscle::controlMinimum(static_cast<Control>(k));
-    groupOfControl_[k] = static_cast<int>(g);
   }
   // Bilabials close fully, held at least one frame period so that a frame falls inside at any
   // frame rate; f brings the lower lip in under the upper teeth.
