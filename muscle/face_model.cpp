@@ -1,7 +1,7 @@
 // The muscle core (see face_model.h). Sources and choices:
 //  - Waters (1987) linear muscle in the normalised form of MODELS.md §1.2 (angular factor
 //    cos(μ/Ω·π/2), radial factor rising inside Rs and falling to Rf), contraction toward the
-//    bony attachment; the sphincter of §1.5 on an ellipse larger than the lips.
+//    bony attachment, each muscle with its own maximum K (the rig's contraction_w).
 //  - Zhou & Wang (2008) eq. (1): the lip sub-movements D_Clo, D_Add, D_Ptr, D_Til as
 //    displacement fields at α = 1, summed linearly. Resolutions of the paper's ambiguities,
 //    after MODELS.md §2.2–2.6:
@@ -15,12 +15,28 @@
 //      * eq. (3)'s exponential made symmetric: w_P = (e^{d_c/m} − 1)/(e^{a/m} − 1), d_c the
 //        distance from the nearer corner, m = a/2;
 //      * tilt rotates about the half-size arc κ = 0.5 (largest distance from X on the midline).
+//  - Extension: the radial contraction D_Rad (lip_radial, and C_Ptr inside protrusion). Waters'
+//    sphincter pulls every point toward one centre; on a slit-shaped mouth that pinches the
+//    midline shut and folds the lips into a spike while the corners barely move (seen on the
+//    default head: /u/ at 0.93 of the rest width with a diamond at the midline). The
+//    orbicularis is a ring of fibres around the slit: when it shortens, the corners travel
+//    along the lip line toward the midline, following the dental arch forward, while the
+//    midline keeps its height. So D_Rad here is a horizontal contraction about the midline,
+//    u' = u·(1 − 2c·f), c the corner's travel as a fraction of W and f a fade from the lip
+//    ellipse out to the rig's sphincter ellipse, with the depth following the arch the mouth
+//    lies on (z = −κu², κ from the corners' depth behind the centre). The ring also purses
+//    the lips' lateral parts together, so that only the middle stays open and the opening is
+//    round: the contact below closes the gap there, weighted by lip_radial and a profile that
+//    is 0 in the middle fifth of the mouth and 1 from 0.45 of the half width outward.
 //  - The jaw turns about the line through the temporomandibular joints with linear-blend
 //    weights (1 on the lower lip and chin, 0 on the upper face, ½ at the corners), after the
 //    lip fields have been added at the rest pose (MODELS.md §2.8: jaw, then the lips).
-//  - Lip contact: closure measures the remaining gap between the inner contours after all of
-//    this and closes it, pressing the lips a little past contact, so that b, p, m close at
-//    any jaw opening.
+//  - Lip contact (MODELS.md §2.8 item 1): after all of this, each inner-contour vertex measures
+//    the vertical gap, in the front view, to the other lip's inner contour at its own
+//    position across the mouth, and the lips close it, each covering half: fully for
+//    lip_close (pressing past contact by the rig's press depth), and on the lateral parts for
+//    lip_radial. The lip tissue behind each contour vertex follows it, fading with distance
+//    from the margin; it reaches the corners, so that closure seals corner to corner.
 #include "muscle/face_model.h"
 
 #include <algorithm>
@@ -107,34 +123,36 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
       add(Control::LipAdduct, v,
           rotation(A.adductLowerRadians * tent) + mouthY_ * (A.adductLowerShift * W * tent * inLip));
     }
-    // protrusion: outward rotation, outward translation, radial contraction toward P3
-    const float g =
-        std::max(0.0f, 1 - std::sqrt((u / (1.5f * a)) * (u / (1.5f * a)) + (y / (1.5f * b)) * (y / (1.5f * b))));
-    glm::vec3 toCentre = -(u * mouthX_ + y * mouthY_);
-    const float len = glm::length(toCentre);
-    toCentre = len > 1e-6f ? toCentre / len : glm::vec3(0);
+    // protrusion: outward rotation and translation; its radial contraction C_Ptr is the ring's
+    // contraction below
     add(Control::LipProtrude, v,
-        rotation(-A.protrudeRadians * wP) + mouthZ_ * (A.protrudeShift * W * wP * inLip) +
-            toCentre * (A.protrudeContraction * W * g * inLip));
+        rotation(-A.protrudeRadians * wP) + mouthZ_ * (A.protrudeShift * W * wP * inLip));
     // tilt: outward rotation about the half-size arc (κ = 0.5), for the part of the lip between
     // that axis and the margin
     const float hA = std::max(0.0f, 0.5f * arc - sign * y);
     add(Control::LipTilt, v, glm::cross(tangent, -sign * hA * mouthY_) * (sign * -A.tiltRadians * wP));
   }
 
-  // --- the sphincter alone (lip_radial) -----------------------------------------------------------
+  // --- the ring's contraction along the lip line: D_Rad (lip_radial) and C_Ptr (protrusion) ------
   {
     const Sphincter& s = rig_.orbicularis;
-    for (std::uint32_t v = 0; v < n; ++v) {
+    // the arch: the corners lie this far behind the centre, z = −κ·u²
+    const float cornerDepth = glm::dot(p3 - (p0 + p4) * 0.5f, mouthZ_);
+    const float kappa = std::max(0.0f, cornerDepth) / (a * a);
+    const float lipEllipse = std::min(a / s.semiAxisX, 1.0f);  // where the fade starts
+    auto contraction = [&](std::uint32_t v, float cornerTravel) {
       const glm::vec3 d = P[v] - s.centre;
-      const float u = glm::dot(d, mouthX_), y = glm::dot(d, mouthY_), z = glm::dot(d, mouthZ_);
-      if (std::fabs(z) > s.depth) continue;
-      const float f = 1 - std::sqrt((u / s.semiAxisX) * (u / s.semiAxisX) + (y / s.semiAxisY) * (y / s.semiAxisY));
-      if (f <= 0) continue;
-      const glm::vec3 inPlane = u * mouthX_ + y * mouthY_;
-      const float len = glm::length(inPlane);
-      if (len < 1e-6f) continue;
-      add(Control::LipRadial, v, -inPlane / len * (A.radialContraction * W * f));
+      const float u = glm::dot(P[v] - p3, mouthX_), y = glm::dot(d, mouthY_), z = glm::dot(d, mouthZ_);
+      if (std::fabs(z) > s.depth) return glm::vec3(0);
+      const float r = std::sqrt((u / s.semiAxisX) * (u / s.semiAxisX) + (y / s.semiAxisY) * (y / s.semiAxisY));
+      const float f = 1 - smoothstep(lipEllipse, 1.0f, r);
+      if (f <= 0) return glm::vec3(0);
+      const float moved = u * (1 - 2 * cornerTravel * f);
+      return mouthX_ * (moved - u) + mouthZ_ * (kappa * (u * u - moved * moved));
+    };
+    for (std::uint32_t v = 0; v < n; ++v) {
+      add(Control::LipRadial, v, contraction(v, A.radialContraction));
+      add(Control::LipProtrude, v, contraction(v, A.protrudeContraction));
     }
   }
 
@@ -147,7 +165,7 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
     const bool ofLower = lowerTag[muscle.headVertex] && !upperTag[muscle.headVertex];
     const glm::vec3 axis = glm::normalize(muscle.head - muscle.tail);
     const float omega = muscle.zoneDegrees * pi / 180;
-    const float K = A.muscleContraction * W;
+    const float K = muscle.contraction * W;
     for (std::uint32_t v = 0; v < n; ++v) {
       // lip tags: a muscle of one lip does not drag the other (Face-Project, MODELS.md §1.1)
       if ((ofUpper && lowerTag[v]) || (ofLower && upperTag[v])) continue;
@@ -198,40 +216,51 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
     }
   }
 
-  // --- closure contact: margin pairs and followers ---------------------------------------------------
-  const auto& ui = rig_.mouth.upperInner;
-  const auto& li = rig_.mouth.lowerInner;
-  for (std::size_t i = 1; i + 1 < ui.size(); ++i) {
-    const float u = glm::dot(P[ui[i]] - p3, mouthX_);
-    std::uint32_t best = li[1];
-    float bestDu = 1e30f;
-    for (std::size_t j = 1; j + 1 < li.size(); ++j)
-      if (float du = std::fabs(glm::dot(P[li[j]] - p3, mouthX_) - u); du < bestDu) bestDu = du, best = li[j];
-    marginPairs_.emplace_back(ui[i], best);
-  }
-  auto follow = [&](const std::vector<std::uint32_t>& tags, bool upper,
-                    std::vector<std::pair<std::uint32_t, float>>& out, std::vector<int>& pairOf) {
-    for (auto v : tags) {
-      const float u = glm::dot(P[v] - p3, mouthX_), y = glm::dot(P[v] - p3, mouthY_);
-      int best = -1;
-      float bestDu = 1e30f;
-      for (std::size_t k = 0; k < marginPairs_.size(); ++k) {
-        const auto margin = upper ? marginPairs_[k].first : marginPairs_[k].second;
-        if (float du = std::fabs(glm::dot(P[margin] - p3, mouthX_) - u); du < bestDu)
-          bestDu = du, best = static_cast<int>(k);
-      }
-      if (best < 0) continue;
-      const auto margin = upper ? marginPairs_[best].first : marginPairs_[best].second;
-      const float fromMargin = std::fabs(y - glm::dot(P[margin] - p3, mouthY_));
-      const float reach = (upper ? bU : bL) * 1.2f;
-      const float w = (1 - smoothstep(0.0f, reach, fromMargin)) * smoothstep(a * 1.05f, a * 0.6f, std::fabs(u));
-      if (w <= 0) continue;
-      out.emplace_back(v, w);
-      pairOf.push_back(best);
+  // --- merge each field's entries per vertex (several sub-movements add to one control) --------
+  for (auto* fields : {&fields_, &tongueFields_})
+    for (Field& f : *fields) {
+      std::vector<glm::vec3> sum(n > rest_.tongue.positions.size() ? n : rest_.tongue.positions.size(), glm::vec3(0));
+      std::vector<char> seen(sum.size(), 0);
+      for (std::size_t i = 0; i < f.vertex.size(); ++i) sum[f.vertex[i]] += f.displacement[i], seen[f.vertex[i]] = 1;
+      f.vertex.clear();
+      f.displacement.clear();
+      for (std::uint32_t v = 0; v < sum.size(); ++v)
+        if (seen[v] && glm::dot(sum[v], sum[v]) > 0) f.vertex.push_back(v), f.displacement.push_back(sum[v]);
+    }
+
+  // --- lip contact: the inner contours and the tissue that follows each contour vertex ---------
+  // The front view's vertical: the mouth's ey with its depth part removed, so that a gap is
+  // what a viewer sees between the lips.
+  frontUp_ = glm::normalize(mouthY_ - glm::vec3(0, 0, mouthY_.z));
+  auto contour = [&](const std::vector<std::uint32_t>& c, Contour& out) {
+    out.vertex = c;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const float u = glm::dot(P[c[i]] - p3, mouthX_);
+      // how much the ring's contraction purses the lips together here (0 in the middle)
+      out.purse.push_back(smoothstep(0.1f * a, 0.45f * a, std::fabs(u)));
+      out.restU.push_back(u);
     }
   };
-  follow(rig_.upperLip, true, upperFollow_, upperFollowPair_);
-  follow(rig_.lowerLip, false, lowerFollow_, lowerFollowPair_);
+  contour(rig_.mouth.upperInner, upperContour_);
+  contour(rig_.mouth.lowerInner, lowerContour_);
+  auto follow = [&](const std::vector<std::uint32_t>& tags, const Contour& c, bool upper,
+                    std::vector<Follower>& out) {
+    for (auto v : tags) {
+      const float u = glm::dot(P[v] - p3, mouthX_), y = glm::dot(P[v] - p3, frontUp_);
+      int best = -1;
+      float bestDu = 1e30f;
+      for (std::size_t k = 1; k + 1 < c.vertex.size(); ++k)
+        if (float du = std::fabs(c.restU[k] - u); du < bestDu) bestDu = du, best = static_cast<int>(k);
+      if (best < 0) continue;
+      const float fromMargin = std::fabs(y - glm::dot(P[c.vertex[best]] - p3, frontUp_));
+      const float reach = (upper ? bU : bL) * 1.2f;
+      // all the way to the corners (which are shared by both lips and stay), fading beyond them
+      const float w = (1 - smoothstep(0.0f, reach, fromMargin)) * smoothstep(a * 1.08f, a * 1.0f, std::fabs(u));
+      if (w > 0) out.push_back({v, best, w});
+    }
+  };
+  follow(rig_.upperLip, upperContour_, true, upperFollow_);
+  follow(rig_.lowerLip, lowerContour_, false, lowerFollow_);
 }
 
 void FaceModel::jawTransform(float angle, std::vector<glm::vec3>& positions, const std::vector<float>& weights) const {
@@ -247,18 +276,57 @@ void FaceModel::jawTransform(float angle, std::vector<glm::vec3>& positions, con
   }
 }
 
-void FaceModel::solveLipContact(float close, std::vector<glm::vec3>& positions) const {
-  if (close <= 0 || marginPairs_.empty()) return;
-  const float press = rig_.amplitudes.pressDepth * rig_.mouthWidth;
-  std::vector<float> shift(marginPairs_.size());
-  for (std::size_t k = 0; k < marginPairs_.size(); ++k) {
-    const float gap = glm::dot(positions[marginPairs_[k].first] - positions[marginPairs_[k].second], mouthY_);
-    shift[k] = close * (gap + press) / 2;  // each lip covers half of the gap, plus the press
+namespace {
+
+// The vertical position (along `up`) of a contour at `u` across the mouth, by linear
+// interpolation between its vertices in their posed positions; beyond its ends, the end's.
+float contourHeightAt(const std::vector<float>& us, const std::vector<float>& vs, float u) {
+  for (std::size_t k = 1; k < us.size(); ++k) {
+    const float u0 = us[k - 1], u1 = us[k];
+    if ((u <= u0 && u >= u1) || (u >= u0 && u <= u1)) {
+      const float t = u0 == u1 ? 0.5f : (u - u0) / (u1 - u0);
+      return vs[k - 1] + t * (vs[k] - vs[k - 1]);
+    }
   }
-  for (std::size_t i = 0; i < upperFollow_.size(); ++i)
-    positions[upperFollow_[i].first] -= mouthY_ * (shift[upperFollowPair_[i]] * upperFollow_[i].second);
-  for (std::size_t i = 0; i < lowerFollow_.size(); ++i)
-    positions[lowerFollow_[i].first] += mouthY_ * (shift[lowerFollowPair_[i]] * lowerFollow_[i].second);
+  return std::fabs(u - us.front()) < std::fabs(u - us.back()) ? vs.front() : vs.back();
+}
+
+}  // namespace
+
+void FaceModel::solveLipContact(float close, float purse, std::vector<glm::vec3>& positions) const {
+  if ((close <= 0 && purse <= 0) || upperContour_.vertex.size() < 3 || lowerContour_.vertex.size() < 3) return;
+  const glm::vec3 p3 = rig_.mouth.p3Centre;
+  auto project = [&](const Contour& c, std::vector<float>& us, std::vector<float>& vs) {
+    us.resize(c.vertex.size());
+    vs.resize(c.vertex.size());
+    for (std::size_t k = 0; k < c.vertex.size(); ++k) {
+      us[k] = glm::dot(positions[c.vertex[k]] - p3, mouthX_);
+      vs[k] = glm::dot(positions[c.vertex[k]] - p3, frontUp_);
+    }
+  };
+  // closure presses past contact; pursing only brings the lips together
+  const float target = -close * rig_.amplitudes.pressDepth * rig_.mouthWidth;
+  auto shifts = [&](const Contour& c, const std::vector<float>& us, const std::vector<float>& vs,
+                    const std::vector<float>& otherU, const std::vector<float>& otherV, float side,
+                    std::vector<float>& shift) {
+    shift.assign(c.vertex.size(), 0.0f);
+    for (std::size_t k = 1; k + 1 < c.vertex.size(); ++k) {
+      const float gap = side * (vs[k] - contourHeightAt(otherU, otherV, us[k]));  // > 0: apart
+      const float weight = std::min(1.0f, close + purse * c.purse[k]);
+      shift[k] = weight * std::max(0.0f, gap - target) / 2;  // each lip covers half
+    }
+  };
+  // Three rounds: next to the corners the other lip's contour ends at the corner, which does
+  // not move, so one round leaves half the gap there; each round halves what is left.
+  std::vector<float> upperU, upperV, lowerU, lowerV, upperShift, lowerShift;
+  for (int round = 0; round < 3; ++round) {
+    project(upperContour_, upperU, upperV);
+    project(lowerContour_, lowerU, lowerV);
+    shifts(upperContour_, upperU, upperV, lowerU, lowerV, 1.0f, upperShift);
+    shifts(lowerContour_, lowerU, lowerV, upperU, upperV, -1.0f, lowerShift);
+    for (const auto& f : upperFollow_) positions[f.vertex] -= frontUp_ * (upperShift[f.contourIndex] * f.weight);
+    for (const auto& f : lowerFollow_) positions[f.vertex] += frontUp_ * (lowerShift[f.contourIndex] * f.weight);
+  }
 }
 
 void FaceModel::deformSkin(const Controls& input, std::vector<glm::vec3>& out) const {
@@ -272,7 +340,7 @@ void FaceModel::deformSkin(const Controls& input, std::vector<glm::vec3>& out) c
     for (std::size_t i = 0; i < f.vertex.size(); ++i) out[f.vertex[i]] += value * f.displacement[i];
   }
   jawTransform(c[static_cast<int>(Control::JawOpen)] * rig_.amplitudes.jawRadians, out, jawWeight_);
-  solveLipContact(c[static_cast<int>(Control::LipClose)], out);
+  solveLipContact(c[static_cast<int>(Control::LipClose)], c[static_cast<int>(Control::LipRadial)], out);
 }
 
 Head FaceModel::deform(const Controls& input) const {

@@ -43,7 +43,7 @@ class FaceModel {
     std::vector<glm::vec3> displacement;
   };
   void jawTransform(float angle, std::vector<glm::vec3>& positions, const std::vector<float>& weights) const;
-  void solveLipContact(float close, std::vector<glm::vec3>& positions) const;
+  void solveLipContact(float close, float purse, std::vector<glm::vec3>& positions) const;
 
   Head rest_;
   FaceRig rig_;
@@ -51,11 +51,21 @@ class FaceModel {
   std::array<Field, kControlCount> tongueFields_;
   std::vector<float> jawWeight_;  // per skin vertex, 0 … 1
   glm::vec3 mouthX_{1, 0, 0}, mouthY_{0, 1, 0}, mouthZ_{0, 0, 1};
-  // closure contact: inner-contour pairs (upper vertex, lower vertex) across the slit, and each
-  // lip vertex's weight of following its margin
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> marginPairs_;
-  std::vector<std::pair<std::uint32_t, float>> upperFollow_, lowerFollow_;
-  std::vector<int> upperFollowPair_, lowerFollowPair_;
+  glm::vec3 frontUp_{0, 1, 0};  // the mouth's vertical in the front view
+  // Lip contact: an inner contour (corner to corner), each vertex's position across the mouth
+  // at rest and how much the ring's contraction purses the lips there; the lip vertices that
+  // follow a contour vertex, with their weights.
+  struct Contour {
+    std::vector<std::uint32_t> vertex;
+    std::vector<float> restU, purse;
+  };
+  struct Follower {
+    std::uint32_t vertex;
+    int contourIndex;
+    float weight;
+  };
+  Contour upperContour_, lowerContour_;
+  std::vector<Follower> upperFollow_, lowerFollow_;
 };
 
 }  // namespace kouxing::muscle

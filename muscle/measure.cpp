@@ -49,22 +49,50 @@ LipMeter::LipMeter(const FaceModel& model) : model_(model) {
   lowerMargin_ = nearestToMidline(skin, rig.mouth.lowerInner, midX);
   upperFront_ = frontMost(skin, rig.upperLip, midX);
   lowerFront_ = frontMost(skin, rig.lowerLip, midX);
+  const glm::vec3 p0 = skin.positions[rig.mouth.p0LeftCorner], p4 = skin.positions[rig.mouth.p4RightCorner];
+  across_ = glm::normalize(glm::vec3(p0.x - p4.x, p0.y - p4.y, 0));
+  up_ = glm::vec3(-across_.y, across_.x, 0);
+  restWidthMm_ = glm::distance(p0, p4) * 1000;
+  const float halfWidth = glm::distance(p0, p4) / 2;
+  for (auto v : rig.mouth.lowerInner)
+    if (std::fabs(glm::dot(skin.positions[v] - rig.mouth.p3Centre, across_)) < halfWidth / 3) lowerLipEdge_.push_back(v);
   const Head& rest = model.rest();
   if (!rest.upperTeeth.positions.empty() && !rest.lowerTeeth.positions.empty()) {
     upperIncisor_ = incisalEdge(rest.upperTeeth, rig.mouth.p3Centre.y, midX);
     lowerIncisor_ = incisalEdge(rest.lowerTeeth, rig.mouth.p3Centre.y, midX);
     restJaw_ = glm::distance(rest.upperTeeth.positions[upperIncisor_], rest.lowerTeeth.positions[lowerIncisor_]);
+    // the incisal edges of the upper incisors: within a third of the half width of the
+    // midline, the vertices within 1 mm of the lowest and 1.5 mm of the front-most there
+    const auto& t = rest.upperTeeth.positions;
+    float lowest = 1e30f, front = -1e30f;
+    for (const auto& p : t)
+      if (std::fabs(p.x - midX) < halfWidth / 3) lowest = std::min(lowest, p.y), front = std::max(front, p.z);
+    for (std::uint32_t v = 0; v < t.size(); ++v)
+      if (std::fabs(t[v].x - midX) < halfWidth / 3 && t[v].y < lowest + 0.001f && t[v].z > front - 0.0015f)
+        upperIncisalEdge_.push_back(v);
   }
 }
+
+namespace {
+
+// Height of the polyline (us, vs) at u; beyond its ends, the nearer end's.
+float heightAt(const std::vector<float>& us, const std::vector<float>& vs, float u) {
+  for (std::size_t k = 1; k < us.size(); ++k)
+    if ((u <= us[k - 1] && u >= us[k]) || (u >= us[k - 1] && u <= us[k])) {
+      const float t = us[k - 1] == us[k] ? 0.5f : (u - us[k - 1]) / (us[k] - us[k - 1]);
+      return vs[k - 1] + t * (vs[k] - vs[k - 1]);
+    }
+  return std::fabs(u - us.front()) < std::fabs(u - us.back()) ? vs.front() : vs.back();
+}
+
+}  // namespace
 
 LipMeasures LipMeter::measure(const Head& posed) const {
   const Mesh& rest = model_.rest().skin;
   const auto& p = posed.skin.positions;
   const FaceRig& rig = model_.rig();
-  const glm::vec3 ey =
-      glm::normalize(rest.positions[rig.mouth.p1UpperLipTop] - rest.positions[rig.mouth.p2LowerLipBottom]);
   LipMeasures m;
-  m.apertureMm = glm::dot(p[upperMargin_] - p[lowerMargin_], ey) * 1000;
+  m.apertureMm = glm::dot(p[upperMargin_] - p[lowerMargin_], up_) * 1000;
   m.widthMm = glm::distance(p[rig.mouth.p0LeftCorner], p[rig.mouth.p4RightCorner]) * 1000;
   m.protrusionUpperMm = (p[upperFront_].z - rest.positions[upperFront_].z) * 1000;
   m.protrusionLowerMm = (p[lowerFront_].z - rest.positions[lowerFront_].z) * 1000;
@@ -72,6 +100,31 @@ LipMeasures LipMeter::measure(const Head& posed) const {
     m.jawMm = (glm::distance(posed.upperTeeth.positions[upperIncisor_], posed.lowerTeeth.positions[lowerIncisor_]) -
                restJaw_) *
               1000;
+  // The gap between the inner contours, in the front view, at every contour vertex of either lip.
+  auto project = [&](const std::vector<std::uint32_t>& contour, std::vector<float>& us, std::vector<float>& vs) {
+    for (auto v : contour) us.push_back(glm::dot(p[v], across_) * 1000), vs.push_back(glm::dot(p[v], up_) * 1000);
+  };
+  std::vector<float> upperU, upperV, lowerU, lowerV;
+  project(rig.mouth.upperInner, upperU, upperV);
+  project(rig.mouth.lowerInner, lowerU, lowerV);
+  float openFrom = 1e30f, openTo = -1e30f;
+  auto scan = [&](const std::vector<float>& us, const std::vector<float>& vs, const std::vector<float>& otherU,
+                  const std::vector<float>& otherV, float side) {
+    for (std::size_t k = 1; k + 1 < us.size(); ++k) {
+      const float gap = side * (vs[k] - heightAt(otherU, otherV, us[k]));
+      m.largestGapMm = std::max(m.largestGapMm, gap);
+      if (gap > kSealGapMm) openFrom = std::min(openFrom, us[k]), openTo = std::max(openTo, us[k]);
+    }
+  };
+  scan(upperU, upperV, lowerU, lowerV, 1.0f);
+  scan(lowerU, lowerV, upperU, upperV, -1.0f);
+  m.innerWidthMm = openTo > openFrom ? openTo - openFrom : 0.0f;
+  if (!upperIncisalEdge_.empty()) {
+    float nearest = 1e30f;
+    for (auto v : lowerLipEdge_)
+      for (auto t : upperIncisalEdge_) nearest = std::min(nearest, glm::distance(p[v], posed.upperTeeth.positions[t]));
+    m.lipTeethMm = nearest * 1000;
+  }
   return m;
 }
 

@@ -6,8 +6,8 @@
 // face has its left at −x, ours at +x). The muscles the table lacks for speech (risorius,
 // buccinator, levator labii superioris on the upper lip, depressor labii inferioris, mentalis)
 // are placed by the anatomy they are named for, with the same proportions [proposal]; zone
-// angles and fall-off radii follow the table's (zygomatic 45°, fe 1.5 × mouth width; depressor
-// 65°, fe 1.4 ×). The sphincter ellipse is 1.6 × the lip ellipse so that the corners move
+// angles follow the table's (zygomatic 45°, depressor 65°); fall-off radii are our own (below).
+// The sphincter ellipse is 1.6 × the lip ellipse so that the corners move
 // (MODELS.md §1.5). The jaw pivots sit in front of the ears, about 2 cm inside the skin: the
 // temporomandibular joints [proposal: an anatomical approximation, to be tuned on the mesh].
 #include "muscle/rig.h"
@@ -188,8 +188,13 @@ FaceRig deriveRig(const Mesh& skin, const MouthLandmarks& mouth) {
   const float upperLipY = (p1.y + p3.y) / 2, lowerLipY = (p2.y + p3.y) / 2;
   const glm::vec3 upperLipPoint(midX + 0.3f * (p0.x - midX), upperLipY, p3.z);
   const glm::vec3 lowerLipPoint(midX + 0.3f * (p0.x - midX), lowerLipY, p3.z);
+  // Fall-off: Waters' table starts the fall-off 0.1 units from the bone (fs), which puts a
+  // muscle's largest pull next to its attachment and leaves the insertion (a mouth corner)
+  // with a quarter of it. Here the radial factor rises from the bone to the insertion
+  // (Rs = 0.95 × the muscle's length) and falls to 0 `reach` mouth widths past it, so that the
+  // skin the muscle is named for moves most, as in the anatomy [proposal; MODELS.md §1.2 form].
   auto place = [&](const std::string& name, glm::vec3 reference, glm::vec3 headOffset, glm::vec3 tailOffset, float zone,
-                   float fs, float fe, float side) {
+                   float reach, float side) {
     LinearMuscle m;
     m.name = name;
     auto toHead = [&](glm::vec3 o) { return glm::vec3(o.x * side, o.y, o.z) * unit; };
@@ -199,27 +204,29 @@ FaceRig deriveRig(const Mesh& skin, const MouthLandmarks& mouth) {
     m.head = skin.positions[m.headVertex];
     m.tail = ref + toHead(tailOffset);
     m.zoneDegrees = zone;
-    m.falloffStart = fs * unit;
-    m.falloffEnd = fe * unit;
+    const float length = glm::distance(m.head, m.tail);
+    m.falloffStart = 0.95f * length;
+    m.falloffEnd = length + reach * width;
+    m.contraction = rig.amplitudes.muscleContraction;
     rig.muscles.push_back(m);
   };
   for (float side : {1.0f, -1.0f}) {
     const std::string s = side > 0 ? "_l" : "_r";
     // Waters' table, relative to its mouth corner (−1.57, −2.221, 7.82), x mirrored.
-    place("zygomatic_major" + s, p0, {0, 0, 0}, {2.235f, 3.089f, -1.22f}, 45, 0.1f, 4.8f, side);
-    place("depressor_anguli" + s, p0, {0, 0, 0.205f}, {0.989f, -2.056f, -2.674f}, 65, 0.3f, 4.5f, side);
+    place("zygomatic_major" + s, p0, {0, 0, 0}, {2.235f, 3.089f, -1.22f}, 45, 0.45f, side);
+    place("depressor_anguli" + s, p0, {0, 0, 0.205f}, {0.989f, -2.056f, -2.674f}, 65, 0.45f, side);
     // Speech muscles by anatomy [proposal]: risorius pulls the corner sideways and a little
     // back; buccinator straight back against the teeth; levator labii superioris raises the
     // upper lip from below the eye; depressor labii inferioris lowers the lower lip toward the
     // chin.
-    place("risorius" + s, p0, {0, 0, 0}, {2.6f, 0.15f, -1.9f}, 30, 0.1f, 3.8f, side);
-    place("buccinator" + s, p0, {0, 0, 0}, {1.4f, 0.0f, -3.2f}, 35, 0.1f, 4.0f, side);
-    place("levator_labii" + s, upperLipPoint, {0, 0, 0}, {0.36f, 1.87f, -0.8f}, 35, 0.1f, 3.0f, side);
-    place("depressor_labii" + s, lowerLipPoint, {0, 0, 0}, {0.35f, -1.5f, -0.5f}, 40, 0.1f, 2.6f, side);
+    place("risorius" + s, p0, {0, 0, 0}, {2.6f, 0.15f, -1.9f}, 30, 0.5f, side);
+    place("buccinator" + s, p0, {0, 0, 0}, {1.4f, 0.0f, -3.2f}, 35, 0.45f, side);
+    place("levator_labii" + s, upperLipPoint, {0, 0, 0}, {0.36f, 1.87f, -0.8f}, 35, 0.35f, side);
+    place("depressor_labii" + s, lowerLipPoint, {0, 0, 0}, {0.35f, -1.5f, -0.5f}, 40, 0.35f, side);
   }
   // Mentalis (one, on the midline): from the chin skin up and back to the mandible below the
   // incisors; it raises the chin and pushes the lower lip out.
-  place("mentalis", glm::vec3(midX, p2.y, p2.z), {0, -0.35f, 0}, {0, 0.25f, -0.9f}, 40, 0.1f, 2.2f, 1.0f);
+  place("mentalis", glm::vec3(midX, p2.y, p2.z), {0, -0.35f, 0}, {0, 0.25f, -0.9f}, 40, 0.4f, 1.0f);
 
   rig.orbicularis = Sphincter{p3 - glm::vec3(0, 0, 0.005f), 0.8f * width, 0.8f * (p1.y - p2.y), 0.3f * width};
 

@@ -24,6 +24,7 @@ struct LinearMuscle {
   glm::vec3 tail{0};                       // bony attachment, fixed (V1)
   float zoneDegrees = 45;                  // Ω, the cone's half-angle
   float falloffStart = 0, falloffEnd = 0;  // Rs, Rf (metres from the tail)
+  float contraction = 0.14f;               // Waters K at value 1, × the mouth width
   friend bool operator==(const LinearMuscle&, const LinearMuscle&) = default;
 };
 
@@ -44,8 +45,9 @@ struct WeightRegion {
 };
 
 // Maxima reached at control value 1. Distances as fractions of the mouth width W, so that
-// they scale with the head; the paper's section-4 values in its own units are converted with
-// W = 3.14 units (the paper's unit taken as Waters' face unit, MODELS.md §2.5).
+// they scale with the head. The paper's section-4 values (in a unit it never defines) keep
+// their role as signs and as starting points; `kouxing rig --calibrate` fits the ones that
+// set the visible sizes to the measured lips of ../shared/design/LIPS.md (muscle/calibrate.h).
 struct Amplitudes {
   float jawRadians = 0.21f;                   // ≈12°: open /a/ (MODELS.md §1.7)
   float closeUpperRadians = 0.15f;            // paper: closure, upper lip, inward
@@ -57,14 +59,26 @@ struct Amplitudes {
   float adductUpperRadians = 0.25f;           // not in the paper [MODELS.md §2.5]
   float adductUpperShift = 0.06f / 3.14f;     // down
   float protrudeRadians = 0.20f;              // paper: both lips, outward
-  float protrudeContraction = 0.17f / 3.14f;  // paper: a_p = 0.17 unit toward the centre
+  float protrudeContraction = 0.17f / 3.14f;  // C_Ptr: each corner's travel along the lip line
   float protrudeShift = 0.10f / 3.14f;        // not in the paper: T_Ptr outward [MODELS.md §2.5]
   float tiltRadians = 0.35f;                  // paper: both lips, outward
-  float radialContraction = 0.17f / 3.14f;    // the sphincter alone (lip_radial)
-  float muscleContraction = 0.14f;            // Waters K at 1, × W (≈ 6 mm on the default head)
-  float pressDepth = 0.012f;                  // closure presses the lips 0.5 mm past contact
+  float radialContraction = 0.17f / 3.14f;    // D_Rad (lip_radial): each corner's travel along the lip line
+  float muscleContraction = 0.14f;            // Waters K at 1, × W, for muscles without their own
+  float pressDepth = 0.012f;                  // closure presses the lips past contact
   float tongueTipRise = 0.22f, tongueBackRise = 0.18f, tongueForward = 0.25f;  // × W
   friend bool operator==(const Amplitudes&, const Amplitudes&) = default;
+};
+
+// One line of a calibration report: a measure of a class's pose, in fractions of the rest
+// mouth width W0, against its range (lo, hi; NaN where open). `fitted` names the amplitude
+// that was solved to put it at `target`; otherwise the measure is only checked.
+struct CalibrationResidual {
+  std::string name;    // "U width"
+  float measured = 0;  // × W0
+  float target = 0;    // the fit's value, or the middle of the range
+  float lo = 0, hi = 0;
+  std::string fitted;  // the amplitude solved from it, or empty
+  friend bool operator==(const CalibrationResidual&, const CalibrationResidual&) = default;
 };
 
 struct FaceRig {
@@ -79,6 +93,9 @@ struct FaceRig {
   std::vector<WeightRegion> regions;
   float mouthWidth = 0;   // |P0 − P4|, metres
   Amplitudes amplitudes;  // the muscle core's maxima for this head
+  // Written by kouxing rig --calibrate: what the calibration measured, and against which targets.
+  std::string calibrationSource;
+  std::vector<CalibrationResidual> calibration;
   friend bool operator==(const FaceRig&, const FaceRig&) = default;
 };
 

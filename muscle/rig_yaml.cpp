@@ -16,6 +16,7 @@ namespace kouxing::muscle {
 namespace {
 
 std::string num(float v) {
+  if (std::isnan(v)) return ".nan";  // YAML's spelling, read back by yaml-cpp
   char buf[32];
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, end);
@@ -87,17 +88,27 @@ std::string writeRigYaml(const FaceRig& r) {
   for (const auto& m : r.muscles)
     o << "  - {name: " << m.name << ", head_vertex: " << m.headVertex << ", head: " << vec(m.head)
       << ", tail: " << vec(m.tail) << ", zone_deg: " << num(m.zoneDegrees)
-      << ", falloff_start_m: " << num(m.falloffStart) << ", falloff_end_m: " << num(m.falloffEnd) << "}\n";
+      << ", falloff_start_m: " << num(m.falloffStart) << ", falloff_end_m: " << num(m.falloffEnd)
+      << ", contraction_w: " << num(m.contraction) << "}\n";
   o << "sphincter: {centre: " << vec(r.orbicularis.centre) << ", semi_axis_x_m: " << num(r.orbicularis.semiAxisX)
     << ", semi_axis_y_m: " << num(r.orbicularis.semiAxisY) << ", depth_m: " << num(r.orbicularis.depth) << "}\n";
-  o << "# maxima at control value 1: angles in radians, lengths as fractions of the mouth width;\n"
-       "# Zhou & Wang (2008) section 4 in its units converted with W = 3.14 units (muscle/rig.h)\n";
+  o << "# maxima at control value 1: angles in radians, lengths as fractions of the mouth width\n"
+       "# (muscle/rig.h); kouxing rig --calibrate fits them to measured lips (calibration below)\n";
   o << "amplitudes:\n";
   for (const auto& f : kAmplitudeFields) o << "  " << f.name << ": " << num(r.amplitudes.*f.member) << "\n";
   o << "regions:\n";
   for (const auto& g : r.regions)
     o << "  - {name: " << g.name << ", centre: " << vec(g.centre) << ", inner_radii: " << vec(g.innerRadii)
       << ", outer_radii: " << vec(g.outerRadii) << "}\n";
+  if (!r.calibration.empty()) {
+    o << "# measured on the posed mesh after calibration, as fractions of the rest mouth width W0;\n"
+         "# range [lo, hi] (.nan: open), target: the fitted value or the middle of the range\n";
+    o << "calibration:\n  source: " << quoted(r.calibrationSource) << "\n  residuals:\n";
+    for (const auto& c : r.calibration)
+      o << "    - {name: " << quoted(c.name) << ", measured: " << num(c.measured) << ", target: " << num(c.target)
+        << ", range: [" << num(c.lo) << ", " << num(c.hi) << "]" << (c.fitted.empty() ? "" : ", fitted: " + c.fitted)
+        << "}\n";
+  }
   return o.str();
 }
 
@@ -192,6 +203,7 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
   const YAML::Node muscles = need(root, "muscles", "the rig");
   if (!muscles.IsSequence()) fail(muscles, "muscles must be a list");
   std::set<std::string> names;
+  std::vector<bool> hasOwnContraction;  // older rigs give one contraction for all muscles
   for (const auto& m : muscles) {
     LinearMuscle lm2;
     lm2.name = need(m, "name", "a muscle").as<std::string>();
@@ -211,6 +223,13 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
     if (!(lm2.falloffStart >= 0 && lm2.falloffStart < lm2.falloffEnd))
       fail(m["falloff_start_m"], part + ": falloff_start_m must be at least 0 and below falloff_end_m");
     if (glm::distance(lm2.head, lm2.tail) < 1e-4f) fail(m, part + ": head and tail coincide");
+    if (const YAML::Node k = m["contraction_w"]) {
+      lm2.contraction = k.as<float>();
+      if (!(lm2.contraction >= 0 && lm2.contraction <= 2)) fail(k, part + ": contraction_w must be between 0 and 2");
+      hasOwnContraction.push_back(true);
+    } else {
+      hasOwnContraction.push_back(false);
+    }
     r.muscles.push_back(lm2);
   }
   const YAML::Node s = need(root, "sphincter", "the rig");
@@ -224,6 +243,26 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
     const float x = v.as<float>();
     if (!(x >= 0 && x <= 2)) fail(v, std::string("amplitudes: ") + f.name + " must be between 0 and 2");
     r.amplitudes.*f.member = x;
+  }
+  for (std::size_t i = 0; i < r.muscles.size(); ++i)
+    if (!hasOwnContraction[i]) r.muscles[i].contraction = r.amplitudes.muscleContraction;
+  if (const YAML::Node cal = root["calibration"]) {
+    if (!cal.IsMap()) fail(cal, "calibration must be a map");
+    if (cal["source"]) r.calibrationSource = cal["source"].as<std::string>();
+    const YAML::Node residuals = need(cal, "residuals", "calibration");
+    if (!residuals.IsSequence()) fail(residuals, "calibration residuals must be a list");
+    for (const auto& e : residuals) {
+      CalibrationResidual item;
+      item.name = need(e, "name", "a calibration residual").as<std::string>();
+      item.measured = need(e, "measured", "a calibration residual").as<float>();
+      item.target = need(e, "target", "a calibration residual").as<float>();
+      const YAML::Node range = need(e, "range", "a calibration residual");
+      if (!range.IsSequence() || range.size() != 2) fail(range, "a calibration range is [lo, hi]");
+      item.lo = range[0].as<float>();
+      item.hi = range[1].as<float>();
+      if (e["fitted"]) item.fitted = e["fitted"].as<std::string>();
+      r.calibration.push_back(item);
+    }
   }
   const YAML::Node regions = need(root, "regions", "the rig");
   if (!regions.IsSequence()) fail(regions, "regions must be a list");
