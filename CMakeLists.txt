@@ -68,12 +68,15 @@ add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/lexicon.bin
           ${CMAKE_SOURCE_DIR}/assets/lexicon.yaml ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/essay.txt
   COMMENT "Building the pronunciation lexicon"
   VERBATIM)
-# The default head (tools/headprep.cpp) from Debian's assimp-testmodels, converted by assimp.
+# The default head (tools/headprep.cpp) from Debian's assimp-testmodels, converted by assimp;
+# headprep writes the head and its uncalibrated rig, and `kouxing rig --calibrate` (below, once
+# kouxing is built) fits the rig's maxima to the lip targets.
 set(HUMAN_ZAE /usr/share/assimp/models/Collada/human.zae CACHE FILEPATH "The MakeHuman test model")
-add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.rig.yaml
+add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/data ${KOUXING_DATA_DIR}
   COMMAND assimp export ${HUMAN_ZAE} ${CMAKE_BINARY_DIR}/data/human.glb -fglb2
-  COMMAND headprep ${CMAKE_BINARY_DIR}/data/human.glb ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.rig.yaml
+  COMMAND headprep ${CMAKE_BINARY_DIR}/data/human.glb ${KOUXING_DATA_DIR}/head.glb
+          ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
   DEPENDS headprep ${HUMAN_ZAE}
   COMMENT "Preparing the default head"
   VERBATIM)
@@ -87,7 +90,17 @@ foreach(table ${KOUXING_ASSET_TABLES})
   list(APPEND copied_tables ${KOUXING_DATA_DIR}/${name})
 endforeach()
 add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb
-  ${KOUXING_DATA_DIR}/head.rig.yaml ${copied_tables})
+  ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml ${copied_tables})
+# The default head's rig, calibrated to measured lips (../shared/design/LIPS.md) with the
+# default viseme table; the residuals go into the rig file and the log.
+add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.rig.yaml
+  COMMAND kouxing rig ${KOUXING_DATA_DIR}/head.glb --rig ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
+          --calibrate -o ${KOUXING_DATA_DIR}/head.rig.yaml
+  DEPENDS kouxing ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
+          ${KOUXING_DATA_DIR}/visemes.yaml ${KOUXING_DATA_DIR}/lip_targets.yaml ${KOUXING_DATA_DIR}/durations.yaml
+  COMMENT "Calibrating the default head's rig"
+  VERBATIM)
+add_custom_target(kouxing_rig ALL DEPENDS ${KOUXING_DATA_DIR}/head.rig.yaml)
 
 if(KOUXING_BUILD_TESTS)
   enable_testing()

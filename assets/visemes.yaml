@@ -71,8 +71,8 @@ classes:
     dominance: {lips: [1.0, 0.035, 0.035], jaw: [0.6, 0.03, 0.03], tongue: [0.1, 0.03, 0.03]}
   F:
     source: "lower lip under the upper teeth: D_Add plus levator labii raising the upper lip, jaw slightly open (MODELS.md 5.2 F); lips alpha 1 as for BPM (3.2)"
-    target: {lip_adduct: 0.7, levator_labii_l: 0.35, levator_labii_r: 0.35, jaw_open: 0.12}
-    dominance: {lips: [1.0, 0.035, 0.035], jaw: [0.5, 0.03, 0.03], tongue: [0.1, 0.03, 0.03]}
+    target: {lip_adduct: 0.7, levator_labii_l: 0.35, levator_labii_r: 0.35, jaw_open: 0.05}
+    dominance: {lips: [1.0, 0.035, 0.035], jaw: [0.8, 0.03, 0.03], tongue: [0.1, 0.03, 0.03]}
   DTN:
     source: "jaw about 0.15 as in the ARKit column, tongue tip up; lips alpha 0.15: no lip target, lips follow the vowel (MODELS.md 5.2 DTN, 3.2)"
     target: {jaw_open: 0.15, tongue_tip_up: 0.8}
@@ -107,7 +107,7 @@ classes:
     dominance: {lips: [1.0, 0.025, 0.025], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025]}
   O:
     source: "rounded mid: D_Rad + D_Ptr about 0.5, jaw about 0.35-0.4 (MODELS.md 5.2 O); lips anticipate early, theta_before 0.012 < theta_after 0.02 (3.2: anticipation wider than carry-over; 3.4 rounding starts early)"
-    target: {jaw_open: 0.4, lip_protrude: 0.55, lip_radial: 0.5}
+    target: {jaw_open: 0.4, lip_protrude: 0.65, lip_radial: 0.5}
     dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025]}
   E:
     source: "mid, unrounded, neutral width, jaw about 0.35 (MODELS.md 5.2 E); vowel alpha 1 (3.2)"
@@ -123,11 +123,11 @@ classes:
     dominance: {lips: [1.0, 0.025, 0.025], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025]}
   U:
     source: "rounded and protruded, close: D_Rad + D_Ptr, jaw about 0.12 (MODELS.md 5.2 U); wide anticipation as O (3.2, 3.4)"
-    target: {jaw_open: 0.12, lip_protrude: 1, lip_radial: 0.8}
+    target: {jaw_open: 0.16, lip_protrude: 1, lip_radial: 1}
     dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025]}
   UE:
     source: "rounded, close, less protruded than u (MODELS.md 5.2 UE); anticipation as U"
-    target: {jaw_open: 0.1, lip_protrude: 0.7, lip_radial: 0.7}
+    target: {jaw_open: 0.1, lip_protrude: 0.8, lip_radial: 0.8}
     dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025]}
   ER:
     source: "slightly rounded (funnel about 0.3), retroflex tongue, jaw about 0.25 (MODELS.md 5.2 ER); alpha 0.8-0.9 (3.2)"

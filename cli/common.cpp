@@ -26,13 +26,14 @@ namespace {
 constexpr std::size_t kMaxInputBytes = 16 * 1024 * 1024;
 }  // namespace
 
-Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued) {
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued,
+               const std::vector<std::string>& flags) {
   Args a;
   for (int i = first; i < argc; ++i) {
     std::string s = argv[i];
     if (s == "--help" || s == "-h") {
       a.help = true;
-    } else if (s == "--update") {  // the one flag without a value
+    } else if (s == "--update" || std::find(flags.begin(), flags.end(), s) != flags.end()) {  // flags
       a.options[s] = "1";
     } else if (s.size() > 1 && s[0] == '-' && s != "-") {
       std::string key = s, value;

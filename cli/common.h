@@ -12,6 +12,7 @@
 #include "coart/blend.h"
 #include "frontend/track.h"
 #include "frontend/utterance.h"
+#include "muscle/calibrate.h"
 #include "muscle/face_model.h"
 #include "muscle/rig.h"
 #include "render/renderer.h"
@@ -33,8 +34,10 @@ struct Args {
   bool help = false;
 };
 
-// Options in `valued` take a value (--key VALUE or --key=VALUE); --help and --update are flags.
-Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued);
+// Options in `valued` take a value (--key VALUE or --key=VALUE); --help, --update and those in
+// `flags` take none.
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued,
+               const std::vector<std::string>& flags = {});
 std::optional<std::string> option(const Args& a, const std::string& key);
 
 std::string readPath(const std::string& path);  // "-" is standard input; at most 16 MiB
@@ -86,5 +89,12 @@ std::string shortest(float v);  // the shortest form that reads back
 // Commands in their own files: the scripted regression (check.cpp), video (say.cpp).
 int cmdCheck(const Args& a);
 int cmdSay(const Args& a);
+
+// Calibration (calibrate.cpp): the lip targets of --targets (default assets/lip_targets.yaml),
+// each target's pose through the viseme table as a sustained syllable, and the rig fitted to
+// them (the residual table on stderr; a target out of reach is BadInput naming it).
+muscle::LipTargets loadLipTargets(const Args& a);
+std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, const visemes::VisemeTable& table);
+muscle::FaceRig calibrateRig(const Args& a, const muscle::Head& head, const muscle::FaceRig& rig);
 
 }  // namespace kouxing::cli

@@ -95,13 +95,22 @@ const char* kPoseHelp =
     "  --rig F     its rig (kouxing rig makes one; found from the geometry when left out)\n";
 
 const char* kRigHelp =
-    "usage: kouxing rig HEAD.glb [--landmarks POINTS.yaml] -o RIG.yaml\n"
+    "usage: kouxing rig HEAD.glb [--landmarks POINTS.yaml | --rig RIG.yaml] [--calibrate]\n"
+    "                   [--targets TARGETS.yaml] [--table F.yaml] -o RIG.yaml\n"
     "\n"
     "Rigs a head in glTF binary: finds the mouth (or starts from the points you marked, as the\n"
     "paper does: p0_left_corner, p1_upper_lip_top, p2_lower_lip_bottom, each [x, y, z] in\n"
     "metres or a vertex index), then derives the lip contours and tags, the jaw joints,\n"
     "Waters' muscles for each side, the sphincter and the weight regions. The head must look\n"
-    "down +Z with +Y up, in metres, with a mouth opening into a cavity.\n";
+    "down +Z with +Y up, in metres, with a mouth opening into a cavity.\n"
+    "\n"
+    "  --rig F        start from this rig instead of deriving one\n"
+    "  --calibrate    fit the muscle core's maxima so that the viseme classes, posed by the\n"
+    "                 viseme table (--table) as sustained syllables, measure inside the ranges of\n"
+    "                 the lip targets (--targets, default assets/lip_targets.yaml: measured lips as\n"
+    "                 fractions of the rest mouth width); writes the residuals into the rig and a\n"
+    "                 table of them to stderr. A target out of reach is an error (exit 2) naming\n"
+    "                 it and by how much; nothing is written then.\n";
 
 int cmdPhones(const Args& a) {
   if (a.help) return std::cout << kPhonesHelp, 0;
@@ -432,23 +441,35 @@ int cmdRig(const Args& a) {
   auto out = option(a, "-o");
   if (!out) throw UsageError("rig needs -o RIG.yaml");
   if (a.positional.size() != 1) throw UsageError("rig takes one head file (HEAD.glb)");
+  if (option(a, "--rig") && option(a, "--landmarks")) throw UsageError("give --rig or --landmarks, not both");
+  const bool calibrating = a.options.count("--calibrate") > 0;
+  if (!calibrating && (option(a, "--targets") || option(a, "--table")))
+    throw UsageError("--targets and --table go with --calibrate");
   const std::string headPath = a.positional[0];
   const muscle::Head head = loadHead(headPath);
-  muscle::MouthLandmarks mouth;
+  muscle::FaceRig rig;
   try {
-    if (auto points = option(a, "--landmarks")) {
+    if (auto given = option(a, "--rig")) {
       try {
-        mouth = muscle::findMouthLandmarks(head.skin, muscle::parseMarkedPoints(readPath(*points), head.skin));
+        rig = muscle::parseRigYaml(readPath(*given), head.skin);
+      } catch (const muscle::RigError& e) {
+        throw rigInputError(*given, e);
+      }
+    } else if (auto points = option(a, "--landmarks")) {
+      try {
+        rig = muscle::deriveRig(
+            head.skin, muscle::findMouthLandmarks(head.skin, muscle::parseMarkedPoints(readPath(*points), head.skin)));
       } catch (const muscle::RigError& e) {
         throw rigInputError(*points, e);
       }
     } else {
-      mouth = muscle::findMouthLandmarks(head.skin);
+      rig = muscle::deriveRig(head.skin, muscle::findMouthLandmarks(head.skin));
     }
-    emit(out, muscle::writeRigYaml(muscle::deriveRig(head.skin, mouth)));
   } catch (const muscle::NoMouthFound& e) {
     throw BadInput(headPath + ": " + e.what());
   }
+  if (calibrating) rig = calibrateRig(a, head, rig);
+  emit(out, muscle::writeRigYaml(rig));
   return 0;
 }
 
@@ -498,7 +519,8 @@ int main(int argc, char** argv) {
       return cmdSay(parseArgs(argc, argv, 2,
                               with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
                                     "--frame", "--background"})));
-    if (cmd == "rig") return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks"}));
+    if (cmd == "rig")
+      return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}));
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
     std::cerr << "kouxing: " << e.what() << "\n(kouxing --help lists the commands)\n";

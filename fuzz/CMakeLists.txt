@@ -3,14 +3,14 @@ foreach(target fuzz_syllable fuzz_analyse fuzz_textgrid fuzz_syllable_table fuzz
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE kouxing_frontend kouxing_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
-  add_dependencies(${target} kouxing_data)
+  add_dependencies(${target} kouxing_data kouxing_rig)
 endforeach()
 
 foreach(target fuzz_gltf fuzz_rig)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE kouxing_render kouxing_muscle kouxing_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
-  add_dependencies(${target} kouxing_data)
+  add_dependencies(${target} kouxing_data kouxing_rig)
 endforeach()
 
 add_executable(fuzz_viseme_table fuzz_viseme_table.cpp)

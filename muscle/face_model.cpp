@@ -10,10 +10,11 @@
 //      * rotations about the lip's boundary arc (the lip ellipse through the corners and P1 or
 //        P2) as small-angle displacements θ·(t × (P − B)), with the sign semantic: inward turns
 //        the free margin toward the teeth, outward away;
-//      * eq. (2)'s horizontal weight as the tent 1 − |u|/a (0 at the corners, 1 on the midline;
-//        the printed d0/d4 has the same end points but stays near 0 until close to the middle);
-//      * eq. (3)'s exponential made symmetric: w_P = (e^{d_c/m} − 1)/(e^{a/m} − 1), d_c the
-//        distance from the nearer corner, m = a/2;
+//      * eq. (2)'s horizontal weight as 1 − (u/a)² (0 at the corners, 1 on the midline, smooth
+//        across it; the printed d0/d4 has the same end points but stays near 0 until close to
+//        the middle);
+//      * eq. (3)'s exponential made symmetric: w_P = (e^{d_c/m} − 1)/(e^{a/m} − 1), d_c = a − u²/a
+//        the (smooth) distance from the nearer corner, m = a (rounder than a/2);
 //      * tilt rotates about the half-size arc κ = 0.5 (largest distance from X on the midline).
 //  - Extension: the radial contraction D_Rad (lip_radial, and C_Ptr inside protrusion). Waters'
 //    sphincter pulls every point toward one centre; on a slit-shaped mouth that pinches the
@@ -27,7 +28,7 @@
 //    lies on (z = −κu², κ from the corners' depth behind the centre). The ring also purses
 //    the lips' lateral parts together, so that only the middle stays open and the opening is
 //    round: the contact below closes the gap there, weighted by lip_radial and a profile that
-//    is 0 in the middle fifth of the mouth and 1 from 0.45 of the half width outward.
+//    is 0 in the middle 8 % of the mouth and 1 from 0.4 of the half width outward.
 //  - The jaw turns about the line through the temporomandibular joints with linear-blend
 //    weights (1 on the lower lip and chin, 0 on the upper face, ½ at the corners), after the
 //    lip fields have been added at the rest pose (MODELS.md §2.8: jaw, then the lips).
@@ -87,7 +88,7 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
 
   // --- lip sub-movements (Zhou & Wang 2008, eq. 1–3) -----------------------------------------
   constexpr float kRegionScale = 1.3f;  // the orbicularis region reaches past the red lips
-  const float m = a / 2;
+  const float m = a;  // MODELS.md proposes a/2; a gives the protruded lips a rounder front (a/2 came to a point)
   for (std::uint32_t v = 0; v < n; ++v) {
     const glm::vec3 d = P[v] - p3;
     const float u = glm::dot(d, mouthX_), y = glm::dot(d, mouthY_), z = glm::dot(d, mouthZ_);
@@ -105,8 +106,11 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
     const glm::vec3 tangent = glm::normalize(mouthX_ + sign * std::clamp(slope, -4.0f, 4.0f) * mouthY_);
     // fades translations out between the lip ellipse and the region's edge
     const float inLip = 1 - smoothstep(1.0f / kRegionScale, 1.0f, std::sqrt(rx * rx + ry * ry));
-    const float tent = std::max(0.0f, 1 - std::fabs(u) / a);
-    const float dc = std::max(0.0f, a - std::fabs(u));
+    // Both profiles measure the distance from the nearer corner smoothly, a − u²/a rather than
+    // a − |u|: the same ends (a on the midline, 0 at the corners), but without the kink |u| has
+    // on the midline, which showed as a ridge down both lips once protrusion was calibrated.
+    const float dc = std::max(0.0f, a - u * u / a);
+    const float tent = dc / a;
     const float wP = (std::exp(dc / m) - 1) / (std::exp(a / m) - 1);
     // The margin is at distance h below (upper) or above (lower) the hinge: P − B = −sign·h·ey.
     const glm::vec3 arm = -sign * h * mouthY_;
@@ -125,8 +129,7 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
     }
     // protrusion: outward rotation and translation; its radial contraction C_Ptr is the ring's
     // contraction below
-    add(Control::LipProtrude, v,
-        rotation(-A.protrudeRadians * wP) + mouthZ_ * (A.protrudeShift * W * wP * inLip));
+    add(Control::LipProtrude, v, rotation(-A.protrudeRadians * wP) + mouthZ_ * (A.protrudeShift * W * wP * inLip));
     // tilt: outward rotation about the half-size arc (κ = 0.5), for the part of the lip between
     // that axis and the margin
     const float hA = std::max(0.0f, 0.5f * arc - sign * y);
@@ -237,26 +240,39 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
     for (std::size_t i = 0; i < c.size(); ++i) {
       const float u = glm::dot(P[c[i]] - p3, mouthX_);
       // how much the ring's contraction purses the lips together here (0 in the middle)
-      out.purse.push_back(smoothstep(0.1f * a, 0.45f * a, std::fabs(u)));
+      out.purse.push_back(smoothstep(0.08f * a, 0.4f * a, std::fabs(u)));
       out.restU.push_back(u);
     }
   };
   contour(rig_.mouth.upperInner, upperContour_);
   contour(rig_.mouth.lowerInner, lowerContour_);
-  auto follow = [&](const std::vector<std::uint32_t>& tags, const Contour& c, bool upper,
-                    std::vector<Follower>& out) {
+  // Each lip vertex follows the contour between the two contour vertices either side of it
+  // across the mouth (interpolated, so that a shift that varies along the lip stays smooth).
+  auto follow = [&](const std::vector<std::uint32_t>& tags, const Contour& c, bool upper, std::vector<Follower>& out) {
     for (auto v : tags) {
       const float u = glm::dot(P[v] - p3, mouthX_), y = glm::dot(P[v] - p3, frontUp_);
-      int best = -1;
-      float bestDu = 1e30f;
-      for (std::size_t k = 1; k + 1 < c.vertex.size(); ++k)
-        if (float du = std::fabs(c.restU[k] - u); du < bestDu) bestDu = du, best = static_cast<int>(k);
-      if (best < 0) continue;
-      const float fromMargin = std::fabs(y - glm::dot(P[c.vertex[best]] - p3, frontUp_));
+      // the contour runs from the left corner (u = a) to the right (u = −a)
+      int left = -1;
+      for (std::size_t k = 0; k + 1 < c.vertex.size(); ++k)
+        if ((u <= c.restU[k] && u >= c.restU[k + 1]) || (u >= c.restU[k] && u <= c.restU[k + 1])) {
+          left = static_cast<int>(k);
+          break;
+        }
+      float t = 0;
+      if (left < 0) {
+        left =
+            std::fabs(u - c.restU.front()) < std::fabs(u - c.restU.back()) ? 0 : static_cast<int>(c.vertex.size()) - 2;
+        t = left == 0 ? 0.0f : 1.0f;
+      } else {
+        const float u0 = c.restU[left], u1 = c.restU[left + 1];
+        t = u0 == u1 ? 0.5f : (u - u0) / (u1 - u0);
+      }
+      const glm::vec3 margin = glm::mix(P[c.vertex[left]], P[c.vertex[left + 1]], t);
+      const float fromMargin = std::fabs(y - glm::dot(margin - p3, frontUp_));
       const float reach = (upper ? bU : bL) * 1.2f;
       // all the way to the corners (which are shared by both lips and stay), fading beyond them
       const float w = (1 - smoothstep(0.0f, reach, fromMargin)) * smoothstep(a * 1.08f, a * 1.0f, std::fabs(u));
-      if (w > 0) out.push_back({v, best, w});
+      if (w > 0) out.push_back({v, left, t, w});
     }
   };
   follow(rig_.upperLip, upperContour_, true, upperFollow_);
@@ -276,24 +292,7 @@ void FaceModel::jawTransform(float angle, std::vector<glm::vec3>& positions, con
   }
 }
 
-namespace {
-
-// The vertical position (along `up`) of a contour at `u` across the mouth, by linear
-// interpolation between its vertices in their posed positions; beyond its ends, the end's.
-float contourHeightAt(const std::vector<float>& us, const std::vector<float>& vs, float u) {
-  for (std::size_t k = 1; k < us.size(); ++k) {
-    const float u0 = us[k - 1], u1 = us[k];
-    if ((u <= u0 && u >= u1) || (u >= u0 && u <= u1)) {
-      const float t = u0 == u1 ? 0.5f : (u - u0) / (u1 - u0);
-      return vs[k - 1] + t * (vs[k] - vs[k - 1]);
-    }
-  }
-  return std::fabs(u - us.front()) < std::fabs(u - us.back()) ? vs.front() : vs.back();
-}
-
-}  // namespace
-
-void FaceModel::solveLipContact(float close, float purse, std::vector<glm::vec3>& positions) const {
+void FaceModel::solveLipContact(float close, float purse, std::vector<glm::vec3>& positions, float pressDepth) const {
   if ((close <= 0 && purse <= 0) || upperContour_.vertex.size() < 3 || lowerContour_.vertex.size() < 3) return;
   const glm::vec3 p3 = rig_.mouth.p3Centre;
   auto project = [&](const Contour& c, std::vector<float>& us, std::vector<float>& vs) {
@@ -305,13 +304,13 @@ void FaceModel::solveLipContact(float close, float purse, std::vector<glm::vec3>
     }
   };
   // closure presses past contact; pursing only brings the lips together
-  const float target = -close * rig_.amplitudes.pressDepth * rig_.mouthWidth;
+  const float target = -close * pressDepth * rig_.mouthWidth;
   auto shifts = [&](const Contour& c, const std::vector<float>& us, const std::vector<float>& vs,
                     const std::vector<float>& otherU, const std::vector<float>& otherV, float side,
                     std::vector<float>& shift) {
     shift.assign(c.vertex.size(), 0.0f);
     for (std::size_t k = 1; k + 1 < c.vertex.size(); ++k) {
-      const float gap = side * (vs[k] - contourHeightAt(otherU, otherV, us[k]));  // > 0: apart
+      const float gap = side * (vs[k] - polylineHeightAt(otherU, otherV, us[k]));  // > 0: apart
       const float weight = std::min(1.0f, close + purse * c.purse[k]);
       shift[k] = weight * std::max(0.0f, gap - target) / 2;  // each lip covers half
     }
@@ -324,8 +323,11 @@ void FaceModel::solveLipContact(float close, float purse, std::vector<glm::vec3>
     project(lowerContour_, lowerU, lowerV);
     shifts(upperContour_, upperU, upperV, lowerU, lowerV, 1.0f, upperShift);
     shifts(lowerContour_, lowerU, lowerV, upperU, upperV, -1.0f, lowerShift);
-    for (const auto& f : upperFollow_) positions[f.vertex] -= frontUp_ * (upperShift[f.contourIndex] * f.weight);
-    for (const auto& f : lowerFollow_) positions[f.vertex] += frontUp_ * (lowerShift[f.contourIndex] * f.weight);
+    auto shiftAt = [](const std::vector<float>& shift, const Follower& f) {
+      return shift[f.contourIndex] + f.along * (shift[f.contourIndex + 1] - shift[f.contourIndex]);
+    };
+    for (const auto& f : upperFollow_) positions[f.vertex] -= frontUp_ * (shiftAt(upperShift, f) * f.weight);
+    for (const auto& f : lowerFollow_) positions[f.vertex] += frontUp_ * (shiftAt(lowerShift, f) * f.weight);
   }
 }
 
@@ -340,7 +342,14 @@ void FaceModel::deformSkin(const Controls& input, std::vector<glm::vec3>& out) c
     for (std::size_t i = 0; i < f.vertex.size(); ++i) out[f.vertex[i]] += value * f.displacement[i];
   }
   jawTransform(c[static_cast<int>(Control::JawOpen)] * rig_.amplitudes.jawRadians, out, jawWeight_);
-  solveLipContact(c[static_cast<int>(Control::LipClose)], c[static_cast<int>(Control::LipRadial)], out);
+  solveLipContact(c[static_cast<int>(Control::LipClose)], c[static_cast<int>(Control::LipRadial)], out,
+                  rig_.amplitudes.pressDepth);
+}
+
+std::vector<glm::vec3> FaceModel::restWithLipsTogether() const {
+  std::vector<glm::vec3> out = rest_.skin.positions;
+  solveLipContact(1, 0, out, 0);
+  return out;
 }
 
 Head FaceModel::deform(const Controls& input) const {

@@ -31,6 +31,10 @@ class FaceModel {
   // Positions of the skin only, into `out` (resized); no normals. The hot path.
   void deformSkin(const Controls& controls, std::vector<glm::vec3>& out) const;
 
+  // The rest skin with the inner lips brought into contact (no gap in the front view) and
+  // nothing else moved: for preparing a head whose mesh leaves a slit between the lips.
+  std::vector<glm::vec3> restWithLipsTogether() const;
+
   const Head& rest() const { return rest_; }
   const FaceRig& rig() const { return rig_; }
   const Amplitudes& amplitudes() const { return rig_.amplitudes; }
@@ -43,7 +47,7 @@ class FaceModel {
     std::vector<glm::vec3> displacement;
   };
   void jawTransform(float angle, std::vector<glm::vec3>& positions, const std::vector<float>& weights) const;
-  void solveLipContact(float close, float purse, std::vector<glm::vec3>& positions) const;
+  void solveLipContact(float close, float purse, std::vector<glm::vec3>& positions, float pressDepth) const;
 
   Head rest_;
   FaceRig rig_;
@@ -61,7 +65,8 @@ class FaceModel {
   };
   struct Follower {
     std::uint32_t vertex;
-    int contourIndex;
+    int contourIndex;  // it lies between this contour vertex and the next
+    float along;       // 0 at the one, 1 at the next
     float weight;
   };
   Contour upperContour_, lowerContour_;

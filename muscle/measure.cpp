@@ -1,5 +1,6 @@
 #include "muscle/measure.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -55,7 +56,8 @@ LipMeter::LipMeter(const FaceModel& model) : model_(model) {
   restWidthMm_ = glm::distance(p0, p4) * 1000;
   const float halfWidth = glm::distance(p0, p4) / 2;
   for (auto v : rig.mouth.lowerInner)
-    if (std::fabs(glm::dot(skin.positions[v] - rig.mouth.p3Centre, across_)) < halfWidth / 3) lowerLipEdge_.push_back(v);
+    if (std::fabs(glm::dot(skin.positions[v] - rig.mouth.p3Centre, across_)) < halfWidth / 3)
+      lowerLipEdge_.push_back(v);
   const Head& rest = model.rest();
   if (!rest.upperTeeth.positions.empty() && !rest.lowerTeeth.positions.empty()) {
     upperIncisor_ = incisalEdge(rest.upperTeeth, rig.mouth.p3Centre.y, midX);
@@ -72,20 +74,6 @@ LipMeter::LipMeter(const FaceModel& model) : model_(model) {
         upperIncisalEdge_.push_back(v);
   }
 }
-
-namespace {
-
-// Height of the polyline (us, vs) at u; beyond its ends, the nearer end's.
-float heightAt(const std::vector<float>& us, const std::vector<float>& vs, float u) {
-  for (std::size_t k = 1; k < us.size(); ++k)
-    if ((u <= us[k - 1] && u >= us[k]) || (u >= us[k - 1] && u <= us[k])) {
-      const float t = us[k - 1] == us[k] ? 0.5f : (u - us[k - 1]) / (us[k] - us[k - 1]);
-      return vs[k - 1] + t * (vs[k] - vs[k - 1]);
-    }
-  return std::fabs(u - us.front()) < std::fabs(u - us.back()) ? vs.front() : vs.back();
-}
-
-}  // namespace
 
 LipMeasures LipMeter::measure(const Head& posed) const {
   const Mesh& rest = model_.rest().skin;
@@ -107,18 +95,39 @@ LipMeasures LipMeter::measure(const Head& posed) const {
   std::vector<float> upperU, upperV, lowerU, lowerV;
   project(rig.mouth.upperInner, upperU, upperV);
   project(rig.mouth.lowerInner, lowerU, lowerV);
-  float openFrom = 1e30f, openTo = -1e30f;
+  std::vector<std::pair<float, float>> gaps;  // (across, gap) at every contour vertex of either lip
   auto scan = [&](const std::vector<float>& us, const std::vector<float>& vs, const std::vector<float>& otherU,
                   const std::vector<float>& otherV, float side) {
     for (std::size_t k = 1; k + 1 < us.size(); ++k) {
-      const float gap = side * (vs[k] - heightAt(otherU, otherV, us[k]));
+      const float gap = side * (vs[k] - polylineHeightAt(otherU, otherV, us[k]));
       m.largestGapMm = std::max(m.largestGapMm, gap);
-      if (gap > kSealGapMm) openFrom = std::min(openFrom, us[k]), openTo = std::max(openTo, us[k]);
+      gaps.emplace_back(us[k], gap);
     }
   };
   scan(upperU, upperV, lowerU, lowerV, 1.0f);
   scan(lowerU, lowerV, upperU, upperV, -1.0f);
-  m.innerWidthMm = openTo > openFrom ? openTo - openFrom : 0.0f;
+  // The opening around the midline: from the sample nearest the middle outward while the lips
+  // are more than kSealGapMm apart, the ends interpolated where the gap crosses it.
+  std::sort(gaps.begin(), gaps.end());
+  const float middle = glm::dot(rig.mouth.p3Centre, across_) * 1000;
+  std::size_t centre = 0;
+  for (std::size_t k = 1; k < gaps.size(); ++k)
+    if (std::fabs(gaps[k].first - middle) < std::fabs(gaps[centre].first - middle)) centre = k;
+  if (!gaps.empty() && gaps[centre].second > kSealGapMm) {
+    auto edge = [&](int step) {
+      std::size_t k = centre;
+      while (true) {
+        const std::size_t next = k + step;
+        if (next >= gaps.size()) return gaps[k].first;
+        if (gaps[next].second <= kSealGapMm) {
+          const float t = (gaps[k].second - kSealGapMm) / (gaps[k].second - gaps[next].second);
+          return gaps[k].first + t * (gaps[next].first - gaps[k].first);
+        }
+        k = next;
+      }
+    };
+    m.innerWidthMm = edge(1) - edge(-1);
+  }
   if (!upperIncisalEdge_.empty()) {
     float nearest = 1e30f;
     for (auto v : lowerLipEdge_)

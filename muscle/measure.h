@@ -16,7 +16,7 @@ namespace kouxing::muscle {
 struct LipMeasures {
   float apertureMm = 0, widthMm = 0, protrusionUpperMm = 0, protrusionLowerMm = 0, jawMm = 0;
   float largestGapMm = 0;  // the widest vertical gap between the inner contours, corner to corner
-  float innerWidthMm = 0;  // across the mouth, the extent where the lips are more than 0.5 mm apart
+  float innerWidthMm = 0;  // the opening at the midline: how far across the lips stay more than 0.5 mm apart
   float lipTeethMm = 0;    // lower lip's inner edge (middle third) to the nearest upper incisal edge
 };
 

@@ -78,4 +78,15 @@ Mesh weldByPosition(const Mesh& mesh) {
   return out;
 }
 
+float polylineHeightAt(const std::vector<float>& us, const std::vector<float>& vs, float u) {
+  for (std::size_t k = 1; k < us.size(); ++k) {
+    const float u0 = us[k - 1], u1 = us[k];
+    if ((u <= u0 && u >= u1) || (u >= u0 && u <= u1)) {
+      const float t = u0 == u1 ? 0.5f : (u - u0) / (u1 - u0);
+      return vs[k - 1] + t * (vs[k] - vs[k - 1]);
+    }
+  }
+  return std::fabs(u - us.front()) < std::fabs(u - us.back()) ? vs.front() : vs.back();
+}
+
 }  // namespace kouxing::muscle

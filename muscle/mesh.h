@@ -45,6 +45,10 @@ void computeNormals(Mesh& mesh);
 // Edges used by exactly one triangle, as vertex pairs; a closed mesh has none.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> boundaryEdges(const Mesh& mesh);
 
+// The height vs[k] of the polyline (us[k], vs[k]) at u, linearly interpolated on the first
+// segment that spans u; beyond both ends, the nearer end's. For the lip contours across the mouth.
+float polylineHeightAt(const std::vector<float>& us, const std::vector<float>& vs, float u);
+
 // Joins vertices that share a position exactly (glTF exporters split them at UV seams).
 Mesh weldByPosition(const Mesh& mesh);
 

@@ -55,7 +55,8 @@ struct Amplitudes {
   float closeLowerRadians = 0.15f;            // not in the paper: as the upper [MODELS.md §2.5]
   float closeLowerShift = 0.05f / 3.14f;      // up
   float adductLowerRadians = 0.25f;           // paper: adduction, lower lip, inward
-  float adductLowerShift = 0.06f / 3.14f;     // paper: +0.06 unit, up
+  float adductLowerShift = 0.05f;             // paper: +0.06 unit, up; 0.05 W brings the lower lip up to the
+                                              // upper incisors for f (0.06/3.14 W, 0.8 mm, fell 2 mm short)
   float adductUpperRadians = 0.25f;           // not in the paper [MODELS.md §2.5]
   float adductUpperShift = 0.06f / 3.14f;     // down
   float protrudeRadians = 0.20f;              // paper: both lips, outward
@@ -67,6 +68,33 @@ struct Amplitudes {
   float pressDepth = 0.012f;                  // closure presses the lips past contact
   float tongueTipRise = 0.22f, tongueBackRise = 0.18f, tongueForward = 0.25f;  // × W
   friend bool operator==(const Amplitudes&, const Amplitudes&) = default;
+};
+
+// The amplitudes' YAML names, in file order.
+struct AmplitudeField {
+  const char* name;
+  float Amplitudes::*member;
+};
+inline constexpr AmplitudeField kAmplitudeFields[] = {
+    {"jaw_rad", &Amplitudes::jawRadians},
+    {"close_upper_rad", &Amplitudes::closeUpperRadians},
+    {"close_upper_shift_w", &Amplitudes::closeUpperShift},
+    {"close_lower_rad", &Amplitudes::closeLowerRadians},
+    {"close_lower_shift_w", &Amplitudes::closeLowerShift},
+    {"adduct_lower_rad", &Amplitudes::adductLowerRadians},
+    {"adduct_lower_shift_w", &Amplitudes::adductLowerShift},
+    {"adduct_upper_rad", &Amplitudes::adductUpperRadians},
+    {"adduct_upper_shift_w", &Amplitudes::adductUpperShift},
+    {"protrude_rad", &Amplitudes::protrudeRadians},
+    {"protrude_contraction_w", &Amplitudes::protrudeContraction},
+    {"protrude_shift_w", &Amplitudes::protrudeShift},
+    {"tilt_rad", &Amplitudes::tiltRadians},
+    {"radial_contraction_w", &Amplitudes::radialContraction},
+    {"muscle_contraction_w", &Amplitudes::muscleContraction},
+    {"press_depth_w", &Amplitudes::pressDepth},
+    {"tongue_tip_rise_w", &Amplitudes::tongueTipRise},
+    {"tongue_back_rise_w", &Amplitudes::tongueBackRise},
+    {"tongue_forward_w", &Amplitudes::tongueForward},
 };
 
 // One line of a calibration report: a measure of a class's pose, in fractions of the rest

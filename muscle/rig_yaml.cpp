@@ -6,9 +6,11 @@
 #include <charconv>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <set>
 #include <sstream>
 
+#include "muscle/calibrate.h"
 #include "muscle/controls.h"
 #include "muscle/rig.h"
 
@@ -32,33 +34,6 @@ std::string quoted(const std::string& s) {
   for (char c : s) out += c == '"' ? std::string("\\\"") : c == '\\' ? std::string("\\\\") : std::string(1, c);
   return out + "\"";
 }
-
-// The amplitudes' YAML names, in file order.
-struct AmplitudeField {
-  const char* name;
-  float Amplitudes::*member;
-};
-constexpr AmplitudeField kAmplitudeFields[] = {
-    {"jaw_rad", &Amplitudes::jawRadians},
-    {"close_upper_rad", &Amplitudes::closeUpperRadians},
-    {"close_upper_shift_w", &Amplitudes::closeUpperShift},
-    {"close_lower_rad", &Amplitudes::closeLowerRadians},
-    {"close_lower_shift_w", &Amplitudes::closeLowerShift},
-    {"adduct_lower_rad", &Amplitudes::adductLowerRadians},
-    {"adduct_lower_shift_w", &Amplitudes::adductLowerShift},
-    {"adduct_upper_rad", &Amplitudes::adductUpperRadians},
-    {"adduct_upper_shift_w", &Amplitudes::adductUpperShift},
-    {"protrude_rad", &Amplitudes::protrudeRadians},
-    {"protrude_contraction_w", &Amplitudes::protrudeContraction},
-    {"protrude_shift_w", &Amplitudes::protrudeShift},
-    {"tilt_rad", &Amplitudes::tiltRadians},
-    {"radial_contraction_w", &Amplitudes::radialContraction},
-    {"muscle_contraction_w", &Amplitudes::muscleContraction},
-    {"press_depth_w", &Amplitudes::pressDepth},
-    {"tongue_tip_rise_w", &Amplitudes::tongueTipRise},
-    {"tongue_back_rise_w", &Amplitudes::tongueBackRise},
-    {"tongue_forward_w", &Amplitudes::tongueForward},
-};
 
 }  // namespace
 
@@ -315,6 +290,119 @@ MarkedMouthPoints parseMarkedPoints(std::string_view text, const Mesh& skin) {
   if (skin.positions.empty()) throw RigError("rig: the mesh has no vertices");
   try {
     return parseMarkedChecked(text, skin);
+  } catch (const YAML::Exception& e) {
+    throw RigError("rig: " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+}
+
+namespace {
+
+float optionalNumber(const YAML::Node& n, const std::string& part) {
+  if (n.IsNull()) return std::numeric_limits<float>::quiet_NaN();
+  const float v = n.as<float>();
+  if (!std::isfinite(v)) fail(n, part + ": a number or null");
+  return v;
+}
+
+Range range(const YAML::Node& n, const std::string& part) {
+  if (!n.IsSequence() || n.size() != 2) fail(n, part + " must be [lo, hi] (null for an open end)");
+  Range r{optionalNumber(n[0], part), optionalNumber(n[1], part)};
+  if (std::isnan(r.lo) && std::isnan(r.hi)) fail(n, part + ": at least one end must be given");
+  if (r.lo > r.hi) fail(n, part + ": lo is above hi");
+  return r;
+}
+
+LipQuantity quantity(const YAML::Node& n) {
+  const auto q = quantityFromName(n.as<std::string>());
+  if (!q) fail(n, "unknown quantity '" + n.as<std::string>() + "'");
+  return *q;
+}
+
+void onlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> known, const std::string& part,
+              bool quantitiesToo) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    if (quantitiesToo && quantityFromName(key)) continue;
+    fail(kv.first, part + ": unknown field '" + key + "'");
+  }
+}
+
+LipTargets parseTargetsChecked(std::string_view text) {
+  const YAML::Node root = YAML::Load(std::string(text));
+  if (!root.IsMap()) fail(root, "lip targets: a map with source, rate, targets, fits and orderings");
+  onlyKeys(root, {"source", "rate", "targets", "fits", "orderings"}, "lip targets", false);
+  LipTargets t;
+  t.source = need(root, "source", "lip targets").as<std::string>();
+  t.rate = need(root, "rate", "lip targets").as<float>();
+  if (!(t.rate >= 0.5f && t.rate <= 10)) fail(root["rate"], "rate must be between 0.5 and 10 syllables per second");
+  const YAML::Node targets = need(root, "targets", "lip targets");
+  if (!targets.IsSequence() || targets.size() == 0) fail(targets, "targets must be a list");
+  std::set<std::string> names;
+  for (const auto& e : targets) {
+    LipTarget target;
+    target.name = need(e, "name", "a target").as<std::string>();
+    const std::string part = "target " + target.name;
+    if (!names.insert(target.name).second) fail(e["name"], part + " appears twice");
+    onlyKeys(e, {"name", "syllable", "phone", "reference_phone", "source"}, part, true);
+    if (e["syllable"]) {
+      target.syllable = e["syllable"].as<std::string>();
+      target.phone = need(e, "phone", part).as<std::string>();
+    }
+    if (e["reference_phone"]) target.referencePhone = e["reference_phone"].as<std::string>();
+    for (const auto& kv : e) {
+      const auto q = quantityFromName(kv.first.as<std::string>());
+      if (!q) continue;
+      target.ranges.emplace_back(*q, range(kv.second, part + " " + kv.first.as<std::string>()));
+      if (*q == LipQuantity::ProtrusionGain && target.referencePhone.empty())
+        fail(kv.first, part + ": protrusion_gain needs a reference_phone");
+    }
+    if (target.ranges.empty()) fail(e, part + " has no range to check");
+    t.targets.push_back(target);
+  }
+  const YAML::Node fits = need(root, "fits", "lip targets");
+  if (!fits.IsSequence()) fail(fits, "fits must be a list");
+  for (const auto& e : fits) {
+    onlyKeys(e, {"amplitude", "target", "quantity", "value", "search"}, "a fit", false);
+    LipFit f;
+    f.amplitude = need(e, "amplitude", "a fit").as<std::string>();
+    f.target = need(e, "target", "a fit").as<std::string>();
+    if (!names.count(f.target)) fail(e["target"], "a fit names the target '" + f.target + "', which is not listed");
+    f.quantity = quantity(need(e, "quantity", "a fit"));
+    f.value = need(e, "value", "a fit").as<float>();
+    if (!std::isfinite(f.value)) fail(e["value"], "a fit's value must be a number");
+    f.bounds = range(need(e, "search", "a fit"), "a fit's search");
+    if (!(f.bounds.lo >= 0 && f.bounds.hi <= 2 && f.bounds.lo < f.bounds.hi))
+      fail(e["search"], "a fit's search is [lo, hi] with 0 <= lo < hi <= 2");
+    t.fits.push_back(f);
+  }
+  const YAML::Node orderings = need(root, "orderings", "lip targets");
+  if (!orderings.IsSequence()) fail(orderings, "orderings must be a list");
+  for (const auto& e : orderings) {
+    onlyKeys(e, {"quantity", "order"}, "an ordering", false);
+    LipOrdering o;
+    o.quantity = quantity(need(e, "quantity", "an ordering"));
+    const YAML::Node order = need(e, "order", "an ordering");
+    if (!order.IsSequence() || order.size() < 2) fail(order, "an order lists at least two groups of targets");
+    for (const auto& g : order) {
+      if (!g.IsSequence() || g.size() == 0) fail(g, "each group of an order is a list of target names");
+      std::vector<std::string> group;
+      for (const auto& n : g) {
+        if (!names.count(n.as<std::string>())) fail(n, "an order names '" + n.as<std::string>() + "', not a target");
+        group.push_back(n.as<std::string>());
+      }
+      o.groups.push_back(group);
+    }
+    t.orderings.push_back(o);
+  }
+  return t;
+}
+
+}  // namespace
+
+LipTargets parseLipTargetsYaml(std::string_view text) {
+  try {
+    return parseTargetsChecked(text);
   } catch (const YAML::Exception& e) {
     throw RigError("rig: " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }

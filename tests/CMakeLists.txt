@@ -8,7 +8,7 @@ target_link_libraries(kouxing_tests PRIVATE kouxing_frontend kouxing_visemes kou
                       kouxing_render GTest::gtest GTest::gtest_main kouxing_warnings)
 target_compile_definitions(kouxing_tests PRIVATE KOUXING_TEST_DATA_DIR="${KOUXING_DATA_DIR}"
                            KOUXING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(kouxing_tests kouxing_data)
+add_dependencies(kouxing_tests kouxing_data kouxing_rig)
 gtest_discover_tests(kouxing_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:kouxing>

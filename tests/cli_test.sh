@@ -106,7 +106,7 @@ cmp -s <("$kx" curves 我们在银行门口等了一会儿) <("$kx" curves 我�
 check "curves are deterministic" $?
 expect_exit "curves bad method" 2 "--coart" -- "$kx" curves --coart spline 中国
 # what an edit changes: the same phones through another table, differences on stderr, both in the plot
-sed -e 's/target: {jaw_open: 0.12, lip_protrude: 1, lip_radial: 0.8}/target: {jaw_open: 0.12, lip_protrude: 0.5, lip_radial: 0.8}/' \
+sed -e 's/target: {jaw_open: 0.16, lip_protrude: 1, lip_radial: 1}/target: {jaw_open: 0.16, lip_protrude: 0.5, lip_radial: 1}/' \
     "$(dirname "$kx")/assets/visemes.yaml" >"$tmp/less-round.yaml"
 "$kx" curves 不怕 --compare-table "$tmp/less-round.yaml" --plot "$tmp/cmp.svg" >"$tmp/cmp.csv" 2>"$tmp/cmp.err" &&
   grep -q "lip_protrude differs by up to" "$tmp/cmp.err" && grep -q "21 of 22 unchanged" "$tmp/cmp.err" &&
@@ -138,7 +138,7 @@ check "measure a sentence: the lips close for b and p" $?
 # The check runner catches a deliberately broken viseme table: p mapped to a vowel (so it never
 # closes) and u that does not round.
 sed -e 's/^  p: BPM$/  p: A/' \
-    -e 's/target: {jaw_open: 0.12, lip_protrude: 1, lip_radial: 0.8}/target: {jaw_open: 0.12}/' \
+    -e 's/target: {jaw_open: 0.16, lip_protrude: 1, lip_radial: 1}/target: {jaw_open: 0.16}/' \
     "$(dirname "$kx")/assets/visemes.yaml" >"$tmp/broken.yaml"
 "$kx" check "$here/cases/regression.yaml" --table "$tmp/broken.yaml" --json "$tmp/report.json" --junit "$tmp/report.xml" >"$tmp/check.out"
 rc=$?
@@ -187,15 +187,37 @@ check "the jaw opens the mouth" $?
 
 # Rigging a head.
 assets=$(dirname "$kx")/assets
-"$kx" rig "$assets/head.glb" -o "$tmp/rig.yaml"
-cmp -s "$tmp/rig.yaml" "$assets/head.rig.yaml"
-check "rig of the default head equals the prepared rig" $?
+"$kx" rig "$assets/head.glb" --rig "$assets/head.uncalibrated.rig.yaml" -o "$tmp/rig.yaml" &&
+  cmp -s "$tmp/rig.yaml" "$assets/head.uncalibrated.rig.yaml"
+check "rig --rig reads and writes a rig unchanged" $?
+"$kx" rig "$assets/head.glb" --rig "$assets/head.uncalibrated.rig.yaml" --calibrate -o "$tmp/rig.yaml" 2>"$tmp/cal.err" &&
+  cmp -s "$tmp/rig.yaml" "$assets/head.rig.yaml" && grep -q "U width .*= radial_contraction_w" "$tmp/cal.err"
+check "calibrating the default head gives the prepared rig, residuals on stderr" $?
 landmark() { sed -n "s/^  $1: \([0-9]*\)$/\1/p" "$assets/head.rig.yaml"; }
 printf 'p0_left_corner: %s\np1_upper_lip_top: %s\np2_lower_lip_bottom: %s\n' \
   "$(landmark p0_left_corner)" "$(landmark p1_upper_lip_top)" "$(landmark p2_lower_lip_bottom)" >"$tmp/points.yaml"
-"$kx" rig "$assets/head.glb" --landmarks "$tmp/points.yaml" -o "$tmp/rig2.yaml"
-cmp -s "$tmp/rig2.yaml" "$assets/head.rig.yaml"
+"$kx" rig "$assets/head.glb" --landmarks "$tmp/points.yaml" -o "$tmp/rig2.yaml" &&
+  grep -q "^  p0_left_corner: $(landmark p0_left_corner)$" "$tmp/rig2.yaml" &&
+  grep -q "^  p4_right_corner: $(landmark p4_right_corner)$" "$tmp/rig2.yaml"
 check "rig from marked points" $?
+# A second head, reshaped (wider, taller, deeper by different factors), its rig derived from its
+# own geometry with the same landmark vertices, and calibrated: its classes land in the same
+# ranges, as fractions of its own mouth.
+"$(dirname "$kx")/tools/headprep" --reshape 1.25,1.1,1.15 "$assets/head.glb" "$assets/head.uncalibrated.rig.yaml" \
+  "$tmp/wide.glb" "$tmp/wide.uncalibrated.rig.yaml" &&
+  "$kx" rig "$tmp/wide.glb" --rig "$tmp/wide.uncalibrated.rig.yaml" --calibrate -o "$tmp/wide.rig.yaml" 2>"$tmp/wide.err" &&
+  grep -q "rest mouth width 5[0-9].[0-9]* mm" "$tmp/wide.err" && grep -q "^calibration:" "$tmp/wide.rig.yaml"
+check "a reshaped head calibrates to the same fractions" $?
+# A target no rig can reach: exit 2, which target and by how much, nothing written.
+sed -e 's/    width: \[null, 0.80\]/    width: [null, 0.30]/' "$assets/lip_targets.yaml" >"$tmp/unreachable.yaml"
+expect_exit "calibration out of reach" 2 "U width: 0.[0-9]* W0, above its range (at most 0.300) by" -- \
+  "$kx" rig "$assets/head.glb" --rig "$assets/head.uncalibrated.rig.yaml" --calibrate --targets "$tmp/unreachable.yaml" \
+  -o "$tmp/never.yaml"
+[ ! -e "$tmp/never.yaml" ]
+check "no rig written when calibration fails" $?
+printf 'source: x\nrate: 2\ntargets: []\n' >"$tmp/badtargets.yaml"
+expect_exit "broken lip targets" 2 "badtargets.yaml:3:" -- \
+  "$kx" rig "$assets/head.glb" --calibrate --targets "$tmp/badtargets.yaml" -o "$tmp/never.yaml"
 "$kx" rig --help | grep -q "usage: kouxing rig"; check "rig --help" $?
 printf 'p0_left_corner: [0.02, -0.066, 0.3]\np1_upper_lip_top: [0, -0.05, 0.094]\np2_lower_lip_bottom: [0, -0.079, 0.089]\n' >"$tmp/off.yaml"
 expect_exit "rig: landmarks off the mesh" 2 "off.yaml:1:17: p0_left_corner is" -- "$kx" rig "$assets/head.glb" --landmarks "$tmp/off.yaml" -o "$tmp/never.yaml"

@@ -42,17 +42,46 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 }
 }  // namespace
 
-TEST(Rig, DefaultRigIsTheDerivedOneAndRoundTrips) {
-  const auto derived = muscle::deriveRig(head().skin, muscle::findMouthLandmarks(head().skin));
-  EXPECT_EQ(muscle::writeRigYaml(derived), rigText());
-  EXPECT_EQ(rig(), derived);  // shortest round-trip numbers read back exactly
+// headprep writes the rig derived from the mouth's landmarks; set-up calibrates it. The two
+// differ only in the maxima (amplitudes, muscle contractions) and the calibration report.
+TEST(Rig, DefaultRigIsTheDerivedOneCalibratedAndRoundTrips) {
+  const std::string uncalibratedText =
+      test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.uncalibrated.rig.yaml");
+  const auto uncalibrated = muscle::parseRigYaml(uncalibratedText, head().skin);
+  const auto derived = muscle::deriveRig(head().skin, uncalibrated.mouth);
+  EXPECT_EQ(muscle::writeRigYaml(derived), uncalibratedText);
+  EXPECT_EQ(uncalibrated, derived);  // shortest round-trip numbers read back exactly
+  EXPECT_EQ(muscle::writeRigYaml(rig()), rigText());
+  EXPECT_FALSE(rig().calibration.empty());
+  auto withoutMaxima = rig();
+  withoutMaxima.amplitudes = derived.amplitudes;
+  for (std::size_t i = 0; i < withoutMaxima.muscles.size(); ++i)
+    withoutMaxima.muscles[i].contraction = derived.muscles[i].contraction;
+  withoutMaxima.calibration.clear();
+  withoutMaxima.calibrationSource.clear();
+  EXPECT_EQ(withoutMaxima, derived);
+  EXPECT_NE(rig().amplitudes, derived.amplitudes);
 }
 
-TEST(Rig, MarkedPointsGiveTheSameRig) {
+// Marking the paper's three points on the default head finds the rig's mouth: the same corners
+// and contours within one row of vertices (3 mm) of the rig's (the default head's lips were closed after
+// its landmarks were found, which moves the rim by a vertex here and there).
+TEST(Rig, MarkedPointsFindTheSameMouth) {
   const auto& p = head().skin.positions;
   const muscle::MarkedMouthPoints marked{p[rig().mouth.p0LeftCorner], p[rig().mouth.p1UpperLipTop],
                                          p[rig().mouth.p2LowerLipBottom]};
-  EXPECT_EQ(muscle::findMouthLandmarks(head().skin, marked), rig().mouth);
+  const auto found = muscle::findMouthLandmarks(head().skin, marked);
+  EXPECT_LT(glm::distance(p[found.p0LeftCorner], p[rig().mouth.p0LeftCorner]), 0.0015f);
+  EXPECT_LT(glm::distance(p[found.p4RightCorner], p[rig().mouth.p4RightCorner]), 0.0015f);
+  auto near = [&](const std::vector<std::uint32_t>& contour, const std::vector<std::uint32_t>& reference) {
+    for (auto v : contour) {
+      float best = 1e30f;
+      for (auto r : reference) best = std::min(best, glm::distance(p[v], p[r]));
+      EXPECT_LT(best, 0.003f) << "vertex " << v;
+    }
+  };
+  near(found.upperInner, rig().mouth.upperInner);
+  near(found.lowerInner, rig().mouth.lowerInner);
 }
 
 TEST(Rig, MusclesMirrorLeftAndRight) {
@@ -141,7 +170,12 @@ TEST(Rig, MarkedPointsOffTheMeshOrOutOfOrderAreRefused) {
 TEST(Rig, AmplitudesAreReadFromTheRigFile) {
   EXPECT_FLOAT_EQ(rig().amplitudes.closeUpperRadians, 0.15f);  // the paper's section-4 value
   EXPECT_FLOAT_EQ(rig().amplitudes.tiltRadians, 0.35f);
-  const auto halved = muscle::parseRigYaml(replaced(rigText(), "  jaw_rad: 0.21\n", "  jaw_rad: 0.105\n"), head().skin);
+  const std::string jaw = "  jaw_rad: " + std::to_string(rig().amplitudes.jawRadians).substr(0, 4);
+  const auto at = rigText().find(jaw);
+  ASSERT_NE(at, std::string::npos);
+  std::string halvedText = rigText();
+  halvedText.replace(at, rigText().find('\n', at) - at, "  jaw_rad: 0.105");
+  const auto halved = muscle::parseRigYaml(halvedText, head().skin);
   EXPECT_FLOAT_EQ(halved.amplitudes.jawRadians, 0.105f);
   EXPECT_NE(refusal(replaced(rigText(), "  tilt_rad: 0.35\n", "")).find("lacks 'tilt_rad'"), std::string::npos);
   EXPECT_NE(refusal(replaced(rigText(), "  tilt_rad: 0.35\n", "  tilt_rad: 7\n")).find("between 0 and 2"),

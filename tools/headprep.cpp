@@ -1,6 +1,10 @@
 // headprep: makes kouxing's default head from the MakeHuman export that Debian ships.
 //
 //   headprep HUMAN.glb HEAD.glb RIG.yaml
+//   headprep --reshape SX,SY,SZ HEAD.glb RIG.yaml OUT.glb OUT.rig.yaml
+//       a second head for tests: every part scaled about the origin by its own factor per axis,
+//       and its rig derived from the scaled skin with the same landmark vertices (the same
+//       topology), uncalibrated
 //
 // HUMAN.glb is /usr/share/assimp/models/Collada/human.zae (package assimp-testmodels; MakeHuman
 // releases its output under CC0, Debian lists the test models under BSD-3) converted by
@@ -9,12 +13,14 @@
 // moved so that the origin is the centre of the head's bounding box (metres, +Y up, face +Z).
 // The mouth landmarks are found from the geometry, and teeth, gums and tongue built to fit.
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <glm/common.hpp>
 #include <iostream>
 #include <map>
 #include <sstream>
 
+#include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
 #include "muscle/mouth_parts.h"
@@ -82,8 +88,60 @@ Mesh clipAbove(const Mesh& in, float cutY) {
 
 }  // namespace
 
+void writeWhole(const char* path, const std::string& content) {
+  const std::string tmp = std::string(path) + ".tmp";
+  std::ofstream(tmp, std::ios::binary) << content;
+  if (std::rename(tmp.c_str(), path) != 0) die(std::string("cannot write ") + path);
+}
+
+// A prepared head scaled per axis (a different face for calibration tests).
+int reshape(const std::string& factors, const char* in, const char* rigIn, const char* out, const char* rigOut) {
+  glm::vec3 scale;
+  if (std::sscanf(factors.c_str(), "%f,%f,%f", &scale.x, &scale.y, &scale.z) != 3 ||
+      !(scale.x > 0.1f && scale.x < 10) || !(scale.y > 0.1f && scale.y < 10) || !(scale.z > 0.1f && scale.z < 10))
+    die("--reshape takes three factors between 0.1 and 10: SX,SY,SZ");
+  std::ifstream file(in, std::ios::binary);
+  if (!file) die(std::string("cannot read ") + in);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  Head head;
+  try {
+    head = kouxing::render::readHeadGlb(bytes.str());
+  } catch (const std::exception& e) {
+    die(std::string(in) + ": " + e.what());
+  }
+  std::ifstream rigFile(rigIn, std::ios::binary);
+  if (!rigFile) die(std::string("cannot read ") + rigIn);
+  std::ostringstream rigText;
+  rigText << rigFile.rdbuf();
+  kouxing::muscle::MouthLandmarks mouth;
+  try {
+    mouth = kouxing::muscle::parseRigYaml(rigText.str(), head.skin).mouth;
+  } catch (const std::exception& e) {
+    die(std::string(rigIn) + ": " + e.what());
+  }
+  for (const auto& part : kouxing::muscle::kHeadParts) {
+    Mesh& m = head.*part.member;
+    for (auto& p : m.positions) p *= scale;
+    if (!m.positions.empty()) kouxing::muscle::computeNormals(m);
+  }
+  mouth.p3Centre *= scale;
+  std::string rigYaml;
+  try {
+    rigYaml = kouxing::muscle::writeRigYaml(kouxing::muscle::deriveRig(head.skin, mouth));
+  } catch (const std::exception& e) {
+    die(e.what());
+  }
+  writeWhole(out, kouxing::render::writeHeadGlb(head));
+  writeWhole(rigOut, rigYaml);
+  return 0;
+}
+
 int main(int argc, char** argv) {
-  if (argc != 4) die("usage: headprep HUMAN.glb HEAD.glb RIG.yaml");
+  if (argc == 7 && std::string(argv[1]) == "--reshape") return reshape(argv[2], argv[3], argv[4], argv[5], argv[6]);
+  if (argc != 4)
+    die("usage: headprep HUMAN.glb HEAD.glb RIG.yaml | headprep --reshape SX,SY,SZ HEAD.glb RIG.yaml OUT.glb "
+        "OUT.rig.yaml");
   std::ifstream in(argv[1], std::ios::binary);
   if (!in) die(std::string("cannot read ") + argv[1]);
   std::ostringstream bytes;
@@ -119,10 +177,19 @@ int main(int argc, char** argv) {
     for (auto& p : m->positions) p -= centre;
   kouxing::muscle::computeNormals(head.skin);
   if (!head.eyes.positions.empty()) kouxing::muscle::computeNormals(head.eyes);
-  // Teeth, gums and tongue, sized and placed from the mouth the geometry shows; the rig.
+  // The rig, then the lips closed at rest: MakeHuman's mesh leaves a slit up to 0.9 mm wide
+  // between the inner lips (seen from the front, a dark line across a closed mouth), which
+  // the lip contact of the muscle core closes once here. The landmarks stay the ones found on
+  // the open slit (found again on the closed one, the rim shifts by a vertex here and there).
+  // Teeth, gums and tongue are sized and placed from the mouth the geometry shows.
   std::string rigYaml;
   try {
     const auto landmarks = kouxing::muscle::findMouthLandmarks(head.skin);
+    {
+      const kouxing::muscle::FaceModel open(head, kouxing::muscle::deriveRig(head.skin, landmarks));
+      head.skin.positions = open.restWithLipsTogether();
+      kouxing::muscle::computeNormals(head.skin);
+    }
     rigYaml = kouxing::muscle::writeRigYaml(kouxing::muscle::deriveRig(head.skin, landmarks));
     auto parts = kouxing::muscle::buildMouthParts(head.skin, landmarks);
     head.upperTeeth = std::move(parts.upperTeeth);
@@ -134,11 +201,6 @@ int main(int argc, char** argv) {
     die(e.what());
   }
 
-  auto writeWhole = [](const char* path, const std::string& content) {
-    const std::string tmp = std::string(path) + ".tmp";
-    std::ofstream(tmp, std::ios::binary) << content;
-    if (std::rename(tmp.c_str(), path) != 0) die(std::string("cannot write ") + path);
-  };
   writeWhole(argv[2], kouxing::render::writeHeadGlb(head));
   writeWhole(argv[3], rigYaml);
   std::cerr << "headprep: skin " << head.skin.positions.size() << " vertices, " << head.skin.triangleCount()
