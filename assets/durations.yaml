@@ -7,6 +7,9 @@ source: >
   the neutral tone shortest (Wu & Kenstowicz 2015; Wu, Adda-Decker & Lamel, Interspeech 2020).
   Phrase-final lengthening x1.4 (within the x1.3-1.5 range of the same sources). Pause lengths
   are our own choice, ordered by the strength of the punctuation, at the reference rate.
+  Utterance lead and tail: silence before the first sound and after the last, so that the face
+  starts and ends at rest and moves before the voice (it leads by 100-300 ms at onset: LIPS.md
+  section 3, MODELS.md 3.4); 200 and 300 ms are our choice within that.
 reference_rate: 4.5          # syllables per second at which phone_ms and pause_ms hold
 phone_ms:
   pause: 0
@@ -25,3 +28,5 @@ tone_factor: {1: 1.0, 2: 1.05, 3: 1.15, 4: 0.9, 5: 0.6}
 phrase_final_factor: 1.4
 pause_ms: {short: 120, comma: 250, clause: 350, sentence: 500, long: 700}
 pauses_scale_with_rate: true
+utterance_lead_ms: 200       # silence before the first sound (not scaled with the rate)
+utterance_tail_ms: 300       # and after the last, a sentence's final pause included

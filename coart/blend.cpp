@@ -29,6 +29,11 @@ constexpr int kMaxTimeMs = 1'000'000'000;  // twice this still fits an int (time
 constexpr float kRestingPauseAlpha = 3;    // > any class's α ≤ 1: a long pause outweighs its neighbours
 constexpr int kRuleRampMs = 25;            // the closure and labiodental envelopes ramp over this
 
+float smoothstep(float edge0, float edge1, float x) {
+  const float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
+  return t * t * (3 - 2 * t);
+}
+
 // A hold of full value over [centre − h, centre + h], falling linearly to 0 over `ramp` ms.
 float envelope(float t, float c, float h, float ramp) {
   const float d = std::fabs(t - c) - h;
@@ -124,7 +129,11 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
     span.centreMs = (s.startMs + s.endMs) * 0.5f;
     span.viseme = static_cast<int>(s.viseme);
     const int duration = s.endMs - s.startMs;
-    span.restingPause = s.viseme == VisemeClass::SIL && duration >= table.restPauseMs;
+    // The utterance's opening and closing silences are never resting pauses: their low
+    // dominance lets the first sound's gesture start during the one (the face leads the voice)
+    // and the last sound reach its target before the other; the edge fade brings them to rest.
+    const bool edge = &s == &track.front() || &s == &track.back();
+    span.restingPause = s.viseme == VisemeClass::SIL && duration >= table.restPauseMs && !edge;
     span.alpha = classes_[span.viseme].alpha;
     if (span.restingPause) span.alpha.fill(kRestingPauseAlpha);
     // plateau: the segment, widened symmetrically to the minimum hold (in half ms, exact)
@@ -137,9 +146,10 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
     reachAheadMs_ = std::max(reachAheadMs_, s.startMs - span.reachStart2 / 2 + 1);
     spans_.push_back(span);
   }
-  // Bilabials close fully, held at least one frame period so that a frame falls inside at any
-  // frame rate; f brings the lower lip in under the upper teeth.
-  const float frameHoldMs = 1000.0f / static_cast<float>(std::max(options.fps, 1)) / 2 + 1;
+  // Bilabials close fully, held at least a frame period either side of the centre, so that two
+  // frames fall inside at any frame rate and speech rate (LIPS.md §2: the seal on ≥ 2 frames); f
+  // brings the lower lip in under the upper teeth.
+  const float frameHoldMs = 1000.0f / static_cast<float>(std::max(options.fps, 1)) + 1;
   const float labiodentalAdduct =
       table.classes[static_cast<int>(VisemeClass::F)].target[static_cast<int>(Control::LipAdduct)];
   for (const auto& s : track) {
@@ -153,6 +163,28 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
     rules_.push_back(r);
   }
   for (const auto& c : classes_) anyPerControl_ = anyPerControl_ || c.perControl;
+  if (!spans_.empty() && spans_.front().viseme == static_cast<int>(VisemeClass::SIL))
+    leadStartMs_ = spans_.front().startMs, leadEndMs_ = spans_.front().endMs;
+  if (spans_.size() > 1 && spans_.back().viseme == static_cast<int>(VisemeClass::SIL))
+    tailStartMs_ = spans_.back().startMs, tailEndMs_ = spans_.back().endMs;
+}
+
+// An utterance starts and ends at rest (LIPS.md §3): every control is 0 in the first quarter of
+// the opening silence, rising to its blended value by 60 % of the way through it, and falls
+// from 20 % of the way through the closing silence to 0 at 60 % (the mouth comes back to rest
+// in about 100 ms after the last sound, and stays there).
+float Sampler::edgeFade(int timeMs) const {
+  float f = 1;
+  const float t = static_cast<float>(timeMs);
+  if (leadEndMs_ > leadStartMs_) {
+    const float d = static_cast<float>(leadEndMs_ - leadStartMs_);
+    f *= smoothstep(leadStartMs_ + 0.25f * d, leadStartMs_ + 0.6f * d, t);
+  }
+  if (tailEndMs_ > tailStartMs_) {
+    const float d = static_cast<float>(tailEndMs_ - tailStartMs_);
+    f *= 1 - smoothstep(tailStartMs_ + 0.2f * d, tailStartMs_ + 0.6f * d, t);
+  }
+  return f;
 }
 
 muscle::Controls Sampler::linearAt(float t) const {
@@ -259,8 +291,10 @@ std::vector<muscle::Controls> Sampler::at(std::span<const int> times) const {
     }
   }
   if (cohenMassaro) applyRules(times, out);
-  for (auto& frame : out)
-    for (int k = 0; k < muscle::kControlCount; ++k) frame[k] = std::clamp(frame[k], minimum_[k], 1.0f);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const float fade = edgeFade(times[i]);
+    for (int k = 0; k < muscle::kControlCount; ++k) out[i][k] = std::clamp(out[i][k] * fade, minimum_[k], 1.0f);
+  }
   return out;
 }
 

@@ -96,6 +96,7 @@ class Sampler {
   void blend(std::span<const int> timesMs, std::vector<muscle::Controls>& out) const;
   void applyRules(std::span<const int> timesMs, std::vector<muscle::Controls>& out) const;
   muscle::Controls linearAt(float timeMs) const;
+  float edgeFade(int timeMs) const;
 
   Options options_;
   std::vector<Span> spans_;
@@ -111,6 +112,8 @@ class Sampler {
   // How far a span's dominance may reach past its end, and ahead of its start.
   int reachBackMs_ = 0, reachAheadMs_ = 0;
   muscle::Controls strength_{}, minimum_{};
+  // the opening and closing silences of the utterance (equal ends: none)
+  int leadStartMs_ = 0, leadEndMs_ = 0, tailStartMs_ = 0, tailEndMs_ = 0;
   std::array<int, muscle::kControlCount> groupOfControl_{};
 };
 

@@ -60,6 +60,18 @@ void addPause(PhoneTrack& t, int& clock, int ms) {
   clock += ms;
 }
 
+// The utterance's final silence lasts at least the model's tail (a sentence's own final pause
+// counts toward it).
+void addTail(PhoneTrack& t, int& clock, const DurationModel& m) {
+  if (t.phones.empty()) return;
+  if (t.phones.back().phone == Phone::Silence) {
+    const int missing = m.tailMs - (t.phones.back().endMs - t.phones.back().startMs);
+    if (missing > 0) t.phones.back().endMs += missing, clock += missing;
+  } else {
+    addPause(t, clock, m.tailMs);
+  }
+}
+
 }  // namespace
 
 int PhoneTrack::speechMs() const {
@@ -86,6 +98,7 @@ PhoneTrack timePhones(const Utterance& u, const DurationModel& m, double rate) {
   t.syllables.reserve(n);
   t.phones.reserve(n * 4);
   int clock = 0;
+  addPause(t, clock, m.leadMs);
   double cumulative = 0;
   int speechClock = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -99,12 +112,14 @@ PhoneTrack timePhones(const Utterance& u, const DurationModel& m, double rate) {
     clock += duration;
     addPause(t, clock, pause);
   }
+  addTail(t, clock, m);
   return t;
 }
 
 PhoneTrack timeGivenSyllables(const std::vector<GivenSyllable>& given, const DurationModel& m) {
   PhoneTrack t;
   int clock = 0;
+  addPause(t, clock, m.leadMs);
   for (std::size_t i = 0; i < given.size(); ++i) {
     const auto& g = given[i];
     const bool phraseFinal = i + 1 == given.size() || g.pauseAfterMs > 0;
@@ -113,6 +128,7 @@ PhoneTrack timeGivenSyllables(const std::vector<GivenSyllable>& given, const Dur
     clock += g.durationMs;
     addPause(t, clock, g.pauseAfterMs);
   }
+  addTail(t, clock, m);
   return t;
 }
 

@@ -52,8 +52,8 @@ DurationModel parseChecked(std::string_view text) {
   YAML::Node root = YAML::Load(std::string(text));
   if (!root.IsMap()) fail(root.Mark(), "a duration table is a map (see docs/formats.md)");
   static const std::set<std::string> kKnown = {
-      "source",   "reference_rate",        "phone_ms", "tone_factor", "phrase_final_factor",
-      "pause_ms", "pauses_scale_with_rate"};
+      "source",   "reference_rate",         "phone_ms",          "tone_factor",      "phrase_final_factor",
+      "pause_ms", "pauses_scale_with_rate", "utterance_lead_ms", "utterance_tail_ms"};
   for (const auto& kv : root)
     if (!kKnown.count(kv.first.as<std::string>()))
       fail(kv.first.Mark(), "unknown field '" + kv.first.as<std::string>() + "'");
@@ -98,6 +98,9 @@ DurationModel parseChecked(std::string_view text) {
     if (!v) fail(pauses.Mark(), "pause_ms lacks '" + name + "'");
     m.pauseMs[p] = static_cast<int>(positive(v, "pause_ms." + name, 10000));
   }
+  for (auto [key, field] :
+       {std::pair{"utterance_lead_ms", &DurationModel::leadMs}, std::pair{"utterance_tail_ms", &DurationModel::tailMs}})
+    if (YAML::Node v = root[key]) m.*field = static_cast<int>(positive(v, key, 5000));
   if (YAML::Node s = root["pauses_scale_with_rate"]) {
     try {
       m.pausesScaleWithRate = s.as<bool>();

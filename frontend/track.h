@@ -45,6 +45,9 @@ struct DurationModel {
   double phraseFinalFactor = 1.4;                      // last syllable before a pause
   std::array<int, static_cast<int>(Pause::Count)> pauseMs{};
   bool pausesScaleWithRate = true;
+  // Silence before the first sound and after the last: the face starts from rest and moves
+  // before the voice (LIPS.md §3: it leads by 100–300 ms at utterance onset), and comes back.
+  int leadMs = 200, tailMs = 300;
 };
 
 // Parses a duration table; throws InputError with the line and column of the bad field.

@@ -55,8 +55,13 @@ check "textgrid round trip" $?
 "$kx" phones --format syllables 银行行长 | "$kx" phones --syllables - >"$tmp/from-table.tsv"
 cmp -s "$tmp/from-table.tsv" "$tmp/direct.tsv"
 check "syllable table round trip" $?
-"$kx" phones --rate 2 中国科大 | tail -1 | awk -F'\t' '{exit !($2 > 1900 && $2 < 2100)}'
-check "--rate 2 gives about 2 s for four syllables" $?
+"$kx" phones --rate 2 中国科大 | awk -F'\t' 'NR > 1 && $3 != "sil" {if (!first) first = $1; last = $2}
+  END {exit !(first == 200 && last - first > 1900 && last - first < 2100)}'
+check "--rate 2 gives about 2 s for four syllables, after the 200 ms lead" $?
+"$kx" phones 中国科大 | sed -n '2p;$p' | awk -F'\t' '$3 != "sil" {exit 1} NR == 1 && $2 != 200 {exit 1} NR == 2 && $2 - $1 != 300 {exit 1}'
+check "phones start and end with silence: 200 ms before the first sound, 300 ms after the last" $?
+"$kx" curves 八 | sed -n '2p;$p' | awk -F, '{for (i = 2; i <= NF; ++i) if ($i != 0) exit 1}'
+check "curves start and end at rest" $?
 
 # Help and version for every subcommand.
 for sub in phones pinyin; do "$kx" "$sub" --help | grep -q "usage: kouxing $sub"; check "$sub --help" $?; done
@@ -87,11 +92,11 @@ expect_exit "bad duration table" 2 "d.yaml:" -- "$kx" phones --durations "$tmp/d
 expect_exit "emoji warns" 0 "warning: skipped '😀'" -- "$kx" phones "😀中国"
 
 # Visemes and curves.
-[ "$("$kx" visemes 八 | tail -n +2 | cut -f3 | tr '\n' ' ')" = "BPM A " ]
+[ "$("$kx" visemes 八 | tail -n +2 | cut -f3 | tr '\n' ' ')" = "SIL BPM A SIL " ]
 check "visemes of 八" $?
-[ "$("$kx" visemes --format oculus 八 | tail -n +2 | cut -f3 | tr '\n' ' ')" = "PP aa " ]
+[ "$("$kx" visemes --format oculus 八 | tail -n +2 | cut -f3 | tr '\n' ' ')" = "sil PP aa sil " ]
 check "visemes as Oculus" $?
-[ "$("$kx" visemes --format azure 八 | tail -n +2 | cut -f2 | tr '\n' ' ')" = "21 2 " ]
+[ "$("$kx" visemes --format azure 八 | tail -n +2 | cut -f2 | tr '\n' ' ')" = "0 21 2 0 " ]
 check "visemes as Azure ids" $?
 [ "$("$kx" visemes --format arkit 八 | head -1 | tr ',' '\n' | wc -l)" = 54 ]
 check "visemes as ARKit weights (52 shapes)" $?

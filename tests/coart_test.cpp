@@ -101,19 +101,31 @@ namespace {
 float directBlend(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, int timeMs, int k) {
   double weighted = 0, weight = 0;
   for (const auto& s : track) {
+    const bool edge = &s == &track.front() || &s == &track.back();
     const auto& entry = table.classes[static_cast<int>(s.viseme)];
     const double duration = s.endMs - s.startMs;
     const double half = std::max(duration, static_cast<double>(table.minimumHoldMs)) / 2;
     const double tau = (s.startMs + s.endMs) / 2.0 - timeMs;
     const double d = std::max(0.0, std::fabs(tau) - half);
     const auto& dominance = entry.controlDominance[k];
-    const bool resting = s.viseme == visemes::VisemeClass::SIL && duration >= table.restPauseMs;
+    const bool resting = s.viseme == visemes::VisemeClass::SIL && duration >= table.restPauseMs && !edge;
     const double D = (resting ? 3.0 : dominance.alpha) *
                      std::exp(-(tau > 0 ? dominance.thetaBefore : dominance.thetaAfter) * std::pow(d, table.exponent));
     weighted += D * entry.target[k];
     weight += D;
   }
-  return static_cast<float>(weight > 0 ? weighted / weight : 0);
+  // the utterance starts and ends at rest: 0 in the first quarter of the opening silence, up to
+  // the blend by 60 % of it; down from 20 % of the closing silence to 0 at 60 %
+  auto smooth = [](double a, double b, double x) {
+    const double u = std::clamp((x - a) / (b - a), 0.0, 1.0);
+    return u * u * (3 - 2 * u);
+  };
+  const auto& lead = track.front();
+  const auto& tail = track.back();
+  const double l = lead.endMs - lead.startMs, r = tail.endMs - tail.startMs;
+  const double fade = smooth(lead.startMs + 0.25 * l, lead.startMs + 0.6 * l, timeMs) *
+                      (1 - smooth(tail.startMs + 0.2 * r, tail.startMs + 0.6 * r, timeMs));
+  return static_cast<float>(weight > 0 ? weighted / weight * fade : 0);
 }
 std::string editedTable(const std::string& from, const std::string& to) {
   std::string text = test::readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml");
@@ -217,31 +229,31 @@ TEST(Coarticulation, BilabialsCloseOnAFrameAtAnyRate) {
 // are already protruding during the k.
 TEST(Coarticulation, RoundingAnticipatesAcrossVelars) {
   const auto t = track("ka1 ku1");
-  const auto& k2 = t[2];  // ka: k a; ku: k u
+  const auto& k2 = t[3];  // silence, ka: k a, ku: k u
   ASSERT_EQ(k2.viseme, visemes::VisemeClass::GKH);
   const int mid = (k2.startMs + k2.endMs) / 2;
   const float beforeU = at(t, mid, Control::LipProtrude);
   EXPECT_GT(beforeU, 0.4f);
   // the k before a is hardly rounded
-  EXPECT_LT(at(t, (t[0].startMs + t[0].endMs) / 2, Control::LipProtrude), beforeU / 3);
+  EXPECT_LT(at(t, (t[1].startMs + t[1].endMs) / 2, Control::LipProtrude), beforeU / 3);
 }
 
 // A control named in a class's dominance overrides its group for that control only.
 TEST(Coarticulation, PerControlDominanceOverridesItsGroup) {
   std::string text = test::readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml");
   const std::string from =
-      "    dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025]}\n  UE:";
+      "    dominance: {lips: [1.0, 0.012, 0.02], jaw: [0.6, 0.03, 0.03], tongue: [0.6, 0.025, 0.025]}\n  UE:";
   const auto at_ = text.find(from);
   ASSERT_NE(at_, std::string::npos);
   text.replace(at_, from.size(),
-               "    dominance: {lips: [1.0, 0.012, 0.02], jaw: [1.0, 0.025, 0.025], tongue: [0.6, 0.025, 0.025], "
+               "    dominance: {lips: [1.0, 0.012, 0.02], jaw: [0.6, 0.03, 0.03], tongue: [0.6, 0.025, 0.025], "
                "lip_protrude: [1.0, 0.005, 0.02]}\n  UE:");
   const auto wide = visemes::parseVisemeTable(text);
   EXPECT_TRUE(wide.classes[static_cast<int>(visemes::VisemeClass::U)].perControl);
   const auto t = visemes::assignVisemes(
       frontend::timePhones(test::frontend().analyse("ta1 ta1 tu1"), test::durations(), 4.5), wide);
   coart::Options o;
-  const int early = (t[1].startMs + t[1].endMs) / 2;  // the first a, well before u
+  const int early = (t[2].startMs + t[2].endMs) / 2;  // the first a (after silence and t), well before u
   const auto withOverride = coart::evaluate(t, wide, o, early);
   const auto plain = coart::evaluate(
       visemes::assignVisemes(frontend::timePhones(test::frontend().analyse("ta1 ta1 tu1"), test::durations(), 4.5),
@@ -280,7 +292,7 @@ TEST(Plot, LanesAxisAndComparison) {
   EXPECT_NE(one.find(">risorius_l = _r</text>"), std::string::npos);
   EXPECT_NE(one.find("八宝粥 &lt;1&gt;"), std::string::npos);
   EXPECT_NE(one.find(">lip_close</text>"), std::string::npos);
-  EXPECT_NE(one.find(">200</text>"), std::string::npos);  // the time axis
+  EXPECT_NE(one.find(">400</text>"), std::string::npos);  // the time axis
   EXPECT_EQ(one.find("stroke-dasharray"), std::string::npos);
   const std::string two = coart::plotSvg({{&blended, "cohen-massaro"}, {&interpolated, "linear"}}, phones, "x");
   EXPECT_EQ(count(two, "<polyline"), 2 * lanes);
