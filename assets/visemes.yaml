@@ -125,7 +125,7 @@ classes:
     dominance: {lips: [1.0, 0.025, 0.025], jaw: [0.6, 0.03, 0.03], tongue: [0.6, 0.025, 0.025]}
   I:
     source: "spread, close: risorius + zygomatic, jaw about 0.1 (MODELS.md 5.2 I); vowel alpha 1 (3.2)"
-    target: {jaw_open: 0.1, risorius_l: 0.55, risorius_r: 0.55, zygomatic_major_l: 0.2, zygomatic_major_r: 0.2}
+    target: {jaw_open: 0.18, risorius_l: 0.55, risorius_r: 0.55, zygomatic_major_l: 0.2, zygomatic_major_r: 0.2}
     dominance: {lips: [1.0, 0.025, 0.025], jaw: [0.6, 0.03, 0.03], tongue: [0.6, 0.025, 0.025]}
   U:
     source: "rounded and protruded, close: D_Rad + D_Ptr, jaw about 0.12 (MODELS.md 5.2 U); wide anticipation as O (3.2, 3.4)"
@@ -133,7 +133,7 @@ classes:
     dominance: {lips: [1.0, 0.012, 0.02], jaw: [0.6, 0.03, 0.03], tongue: [0.6, 0.025, 0.025]}
   UE:
     source: "rounded, close, less protruded than u (MODELS.md 5.2 UE); anticipation as U"
-    target: {jaw_open: 0.1, lip_protrude: 0.8, lip_radial: 0.8}
+    target: {jaw_open: 0.14, lip_protrude: 0.8, lip_radial: 0.8}
     dominance: {lips: [1.0, 0.012, 0.02], jaw: [0.6, 0.03, 0.03], tongue: [0.6, 0.025, 0.025]}
   ER:
     source: "slightly rounded (funnel about 0.3), retroflex tongue, jaw about 0.25 (MODELS.md 5.2 ER); alpha 0.8-0.9 (3.2)"
@@ -141,5 +141,5 @@ classes:
     dominance: {lips: [0.9, 0.02, 0.025], jaw: [0.6, 0.03, 0.03], tongue: [0.8, 0.025, 0.025]}
   API:
     source: "near-closed, jaw about 0.05, slight spread, tongue tip raised (MODELS.md 5.2 API); alpha 0.8-0.9 (3.2)"
-    target: {jaw_open: 0.06, risorius_l: 0.15, risorius_r: 0.15, tongue_tip_up: 0.4}
+    target: {jaw_open: 0.1, risorius_l: 0.15, risorius_r: 0.15, tongue_tip_up: 0.4}
     dominance: {lips: [0.9, 0.025, 0.025], jaw: [0.6, 0.03, 0.03], tongue: [0.8, 0.025, 0.025]}

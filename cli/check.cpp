@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -15,6 +16,7 @@
 #include "coart/plot.h"
 #include "frontend/errors.h"
 #include "frontend/track_io.h"
+#include "muscle/calibrate.h"
 #include "muscle/measure.h"
 #include "visemes/assign.h"
 
@@ -26,7 +28,8 @@ using namespace kouxing::frontend;
 namespace {
 
 const char* kCheckHelp =
-    "usage: kouxing check CASES.yaml [--update] [--table F.yaml] [--json REPORT.json] [--junit REPORT.xml]\n"
+    "usage: kouxing check CASES.yaml [--update] [--table F.yaml] [--head HEAD.glb] [--rig RIG.yaml]\n"
+    "                     [--json REPORT.json] [--junit REPORT.xml]\n"
     "\n"
     "Scripted regression over phoneme cases. Each case has an input (text, syllables FILE or\n"
     "textgrid FILE), options (rate, coart, fps, jaw, lips) and expectations: visemes (the class\n"
@@ -34,8 +37,11 @@ const char* kCheckHelp =
     "(the posed lips touch, aperture <= 0, inside every listed phone), leads (a control already at a\n"
     "value at a phone's onset), range (a control within [min, max] at a phone's centre), wider (the\n"
     "mouth wider at one phone than at another), rest (every control back near 0 in long pauses),\n"
-    "golden (curves equal a CSV file within a tolerance; --update rewrites it). Prints PASS/FAIL per\n"
-    "case with the reason, exits 1 when a case fails. Format: docs/formats.md.\n";
+    "golden (curves equal a CSV file within a tolerance; --update rewrites it), lips (measures of the\n"
+    "posed lips at a phone's centre within ranges, in W0 or mm: width, aperture, protrusion,\n"
+    "protrusion_lower, jaw, protrusion_gain, largest_gap_mm, lip_teeth_mm, round_ratio), sealed (the\n"
+    "lips sealed corner to corner on at least two frames), ordered (a measure ordered across phones).\n"
+    "Prints PASS/FAIL per case with the reason, exits 1 when a case fails. Format: docs/formats.md.\n";
 
 struct CaseReport {
   std::string name;
@@ -86,6 +92,9 @@ int cmdCheck(const Args& a) {
   else if (root["table"])
     tableArgs.options["--table"] = (base / root["table"].as<std::string>()).string();
   const auto table = loadVisemeTable(tableArgs);
+  Args headArgs;  // the head the lip measures pose: --head/--rig, or the default head
+  for (const char* key : {"--head", "--rig"})
+    if (auto o = option(a, key)) headArgs.options[key] = *o;
   const DurationModel durations = loadDurations(Args{});
   const Frontend fe = makeFrontend();
   std::optional<muscle::FaceModel> model;
@@ -136,7 +145,7 @@ int cmdCheck(const Args& a) {
       };
       auto posed = [&](const muscle::Controls& controls) {
         if (!model) {
-          model.emplace(loadFaceModel(Args{}));
+          model.emplace(loadFaceModel(headArgs));
           meter.emplace(*model);
         }
         return meter->measure(model->deform(controls));
@@ -199,6 +208,101 @@ int cmdCheck(const Args& a) {
                                           shortest(lo) + ", " + shortest(hi) + "]");
             }
           }
+        } else if (kind == "lips") {
+          // lip measures at a phone's centre (every occurrence) or at a time, each within [lo, hi]
+          // (null: open), in fractions of the rest mouth width W0, or in mm with unit: mm
+          const bool mm = v["unit"] && v["unit"].as<std::string>() == "mm";
+          if (v["unit"] && !mm && v["unit"].as<std::string>() != "w0") throw bad(v["unit"], "unit is w0 or mm");
+          std::vector<std::pair<std::string, int>> places;
+          if (v["time"]) {
+            places.emplace_back(std::to_string(v["time"].as<int>()) + " ms", v["time"].as<int>());
+          } else {
+            const std::string phone = need(v, "phone").as<std::string>();
+            for (const auto* seg : occurrences(phone))
+              places.emplace_back(phone + " at " + std::to_string(seg->startMs) + " ms",
+                                  (seg->startMs + seg->endMs) / 2);
+            if (places.empty()) report.failures.push_back("lips: no phone '" + phone + "' in the input");
+          }
+          std::optional<int> referenceAt;
+          if (v["reference_phone"]) {
+            const auto ref = occurrences(v["reference_phone"].as<std::string>());
+            if (ref.empty()) throw bad(v["reference_phone"], "lips: no such reference phone in the input");
+            referenceAt = (ref.front()->startMs + ref.front()->endMs) / 2;
+          }
+          for (const auto& kv : v) {
+            const std::string key = kv.first.as<std::string>();
+            if (key == "phone" || key == "time" || key == "unit" || key == "reference_phone") continue;
+            const auto q = muscle::quantityFromName(key);
+            if (!q) throw bad(kv.first, "lips: unknown quantity '" + key + "'");
+            if (!kv.second.IsSequence() || kv.second.size() != 2) throw bad(kv.second, "lips: a range is [lo, hi]");
+            auto end = [&](const YAML::Node& n) {
+              return n.IsNull() ? std::numeric_limits<float>::quiet_NaN() : n.as<float>();
+            };
+            const muscle::Range range{end(kv.second[0]), end(kv.second[1])};
+            for (const auto& [where, ms] : places) {
+              const auto m = posed(sampler.at(ms));
+              std::optional<muscle::LipMeasures> reference;
+              if (referenceAt) reference = posed(sampler.at(*referenceAt));
+              const bool inW0 = muscle::quantityUnit(*q) == "W0";
+              const float scale = mm && inW0 ? meter->restWidthMm() : 1.0f;
+              const float got =
+                  muscle::lipQuantity(m, meter->restWidthMm(), *q, reference ? &*reference : nullptr) * scale;
+              if (!range.contains(got))
+                report.failures.push_back(
+                    key + " is " + fixed3(got) +
+                    (mm && inW0 ? " mm" : std::string(" ") + std::string(muscle::quantityUnit(*q))) + " in " + where +
+                    ", wanted within [" + (std::isnan(range.lo) ? "-" : shortest(range.lo)) + ", " +
+                    (std::isnan(range.hi) ? "-" : shortest(range.hi)) + "]");
+            }
+          }
+        } else if (kind == "sealed") {
+          // b p m: on at least `frames` frames in or next to the phone, no gap wider than 0.5 mm
+          // between the inner lips anywhere from corner to corner, and the midline pressed
+          // (aperture at most `pressed` W0, default −0.01)
+          const int wanted = v["frames"] ? v["frames"].as<int>() : 2;
+          const float pressed = v["pressed"] ? v["pressed"].as<float>() : -0.01f;
+          const YAML::Node phonesNode = need(v, "phones");
+          for (const auto& p : phonesNode) {
+            const auto occ = occurrences(p.as<std::string>());
+            if (occ.empty()) report.failures.push_back("sealed: no phone '" + p.as<std::string>() + "' in the input");
+            for (const auto* seg : occ) {
+              const int frame = 1000 / options.fps;
+              int sealedFrames = 0;
+              float widest = 1e9f;
+              for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+                const int t = curves.timesMs[i];
+                if (t < seg->startMs - frame || t > seg->endMs + frame) continue;
+                const auto m = posed(curves.frames[i]);
+                widest = std::min(widest, m.largestGapMm);
+                sealedFrames += m.largestGapMm <= muscle::kSealGapMm && m.apertureMm <= pressed * meter->restWidthMm();
+              }
+              if (sealedFrames < wanted)
+                report.failures.push_back("the lips seal on " + std::to_string(sealedFrames) + " frames in " +
+                                          p.as<std::string>() + " at " + std::to_string(seg->startMs) + " ms, wanted " +
+                                          std::to_string(wanted) + " (its widest gap at best " + fixed3(widest) +
+                                          " mm)");
+            }
+          }
+        } else if (kind == "ordered") {
+          // a quantity at the centres of phones, each group above every phone of the next
+          const auto q = muscle::quantityFromName(need(v, "quantity").as<std::string>());
+          if (!q) throw bad(v["quantity"], "ordered: unknown quantity");
+          std::vector<std::vector<std::pair<std::string, float>>> groups;
+          for (const auto& g : need(v, "order")) {
+            groups.emplace_back();
+            for (const auto& p : g) {
+              const auto occ = occurrences(p.as<std::string>());
+              if (occ.empty()) throw bad(p, "ordered: no phone '" + p.as<std::string>() + "' in the input");
+              const auto m = posed(sampler.at((occ.front()->startMs + occ.front()->endMs) / 2));
+              groups.back().emplace_back(p.as<std::string>(), muscle::lipQuantity(m, meter->restWidthMm(), *q));
+            }
+          }
+          for (std::size_t g = 0; g + 1 < groups.size(); ++g)
+            for (const auto& [above, va] : groups[g])
+              for (const auto& [below, vb] : groups[g + 1])
+                if (!(va > vb))
+                  report.failures.push_back(need(v, "quantity").as<std::string>() + " at " + above + " (" + fixed3(va) +
+                                            ") is not above " + below + " (" + fixed3(vb) + ")");
         } else if (kind == "wider") {
           const std::string at = need(v, "at").as<std::string>(), than = need(v, "than").as<std::string>();
           const auto oa = occurrences(at), ob = occurrences(than);

@@ -13,6 +13,7 @@
 #include "cli/common.h"
 #include "coart/blend.h"
 #include "coart/plot.h"
+#include "coart/rhythm.h"
 #include "frontend/errors.h"
 #include "frontend/track_io.h"
 #include "frontend/utterance.h"
@@ -196,7 +197,10 @@ const char* kMeasureHelp =
     "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n"
     "(aperture: inner lips at the midline, negative when pressed; width: corner to corner;\n"
     "protrusion: along +Z from rest; jaw: opening at the incisors). With --compare-table or\n"
-    "--compare-coart, each measure's largest difference from that run goes to stderr.\n";
+    "--compare-coart, each measure's largest difference from that run goes to stderr.\n"
+    "  --plot F.svg  the tracks of a sentence plotted with its phones and syllables, and on stderr\n"
+    "                how many syllables' nuclei have their own aperture peak (rising at least\n"
+    "                0.5 mm above the lowest aperture toward each neighbouring nucleus)\n";
 
 const char* kVisemesHelp =
     "usage: kouxing visemes TEXT|- [--table F.yaml] [--format tsv|json|oculus|azure|arkit]\n"
@@ -426,6 +430,36 @@ int cmdMeasure(const Args& a) {
     reportDifferences(compared->label,
                       {"aperture_mm", "width_mm", "protrusion_upper_mm", "protrusion_lower_mm", "jaw_mm"}, timesMs,
                       rows, measureAll(compared->curves.frames), " mm");
+  if (auto plot = option(a, "--plot")) {
+    if (pose) throw UsageError("--plot draws the tracks of a sentence, not of one pose");
+    const auto phones = phoneTrack(a);
+    std::vector<float> aperture;
+    for (const auto& r : rows) aperture.push_back(r[0]);
+    const auto peaks = coart::nucleusPeaks(phones, timesMs, aperture, 0.5f);
+    const auto own = std::count_if(peaks.begin(), peaks.end(), [](const auto& p) { return p.own; });
+    const std::string share =
+        std::to_string(own) + " of " + std::to_string(peaks.size()) + " syllables with their own aperture peak";
+    std::cerr << "kouxing: " << share << " (at least 0.5 mm above the aperture toward each neighbour)\n";
+    // one lane per measure (mm), each between its own extremes rounded out to whole mm
+    static constexpr const char* kNames[] = {"aperture", "width", "upper lip fwd", "lower lip fwd", "jaw"};
+    std::vector<coart::PlotLane> lanes;
+    for (std::size_t q = 0; q < 5; ++q) {
+      coart::PlotLane lane{kNames[q], 1e30f, -1e30f, "", "", {{}}};
+      for (const auto& r : rows) {
+        lane.values[0].push_back(r[q]);
+        lane.lo = std::min(lane.lo, r[q]);
+        lane.hi = std::max(lane.hi, r[q]);
+      }
+      lane.lo = std::floor(lane.lo);
+      lane.hi = std::max(std::ceil(lane.hi), lane.lo + 1);
+      lane.loLabel = std::to_string(static_cast<int>(lane.lo));
+      lane.hiLabel = std::to_string(static_cast<int>(lane.hi)) + " mm";
+      lanes.push_back(std::move(lane));
+    }
+    const std::string title =
+        (a.positional.empty() ? std::string("kouxing measure") : a.positional[0]) + " (" + share + ")";
+    emit(plot, coart::plotLanesSvg(lanes, {{&timesMs, "measured"}}, phones, title));
+  }
   std::string out = "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     out += std::to_string(timesMs[i]);
@@ -499,11 +533,12 @@ int main(int argc, char** argv) {
       return extra;
     };
     if (cmd == "measure")
-      return cmdMeasure(parseArgs(
-          argc, argv, 2,
-          with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips", "--compare-table", "--compare-coart"})));
+      return cmdMeasure(parseArgs(argc, argv, 2,
+                                  with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips", "--compare-table",
+                                        "--compare-coart", "--plot"})));
     if (cmd == "visemes") return cmdVisemes(parseArgs(argc, argv, 2, with({"--format"})));
-    if (cmd == "check") return cmdCheck(parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit"}));
+    if (cmd == "check")
+      return cmdCheck(parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit", "--head", "--rig"}));
     if (cmd == "curves")
       return cmdCurves(parseArgs(argc, argv, 2,
                                  with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot",

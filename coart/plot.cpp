@@ -35,10 +35,7 @@ std::string escapeXml(const std::string& s) {
 
 std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::PhoneTrack& phones,
                     const std::string& title) {
-  static constexpr const char* kColour[] = {"#1f5fa8", "#d9730d"};
-  static constexpr const char* kDash[] = {"", " stroke-dasharray=\"5,3\""};
   std::vector<int> active;
-  int lastTime = 1;
   for (int k = 0; k < muscle::kControlCount; ++k)
     if (std::any_of(series.begin(), series.end(), [&](const PlotSeries& s) {
           return std::any_of(s.curves->frames.begin(), s.curves->frames.end(),
@@ -46,7 +43,6 @@ std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::Phone
         }))
       active.push_back(k);
   // A left/right pair that moves alike shares one lane ("risorius_l = _r").
-  std::vector<bool> paired(muscle::kControlCount, false);
   auto sameAsLeft = [&](int k) {
     const std::string_view name = muscle::controlName(static_cast<muscle::Control>(k));
     if (k == 0 || !name.ends_with("_r")) return false;
@@ -57,21 +53,47 @@ std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::Phone
                          [&](const auto& f) { return f[k] == f[k - 1]; });
     });
   };
-  std::vector<int> lanes;
+  std::vector<int> kept;
+  std::vector<bool> paired(muscle::kControlCount, false);
   for (const int k : active) {
-    if (!lanes.empty() && lanes.back() == k - 1 && sameAsLeft(k))
+    if (!kept.empty() && kept.back() == k - 1 && sameAsLeft(k))
       paired[k - 1] = true;
     else
-      lanes.push_back(k);
+      kept.push_back(k);
   }
-  active = std::move(lanes);
+  std::vector<PlotLane> lanes;
+  for (const int k : kept) {
+    const auto c = static_cast<muscle::Control>(k);
+    const float minimum = muscle::controlMinimum(c);
+    PlotLane lane{std::string(muscle::controlName(c)) + (paired[k] ? " = _r" : ""),
+                  minimum,
+                  1,
+                  minimum < 0 ? "-1" : "0",
+                  "1",
+                  {}};
+    for (const auto& s : series) {
+      lane.values.emplace_back();
+      for (const auto& f : s.curves->frames) lane.values.back().push_back(f[k]);
+    }
+    lanes.push_back(std::move(lane));
+  }
+  std::vector<PlotTimeline> timelines;
+  for (const auto& s : series) timelines.push_back({&s.curves->timesMs, s.label});
+  return plotLanesSvg(lanes, timelines, phones, title);
+}
+
+std::string plotLanesSvg(const std::vector<PlotLane>& lanes, const std::vector<PlotTimeline>& series,
+                         const frontend::PhoneTrack& phones, const std::string& title) {
+  static constexpr const char* kColour[] = {"#1f5fa8", "#d9730d"};
+  static constexpr const char* kDash[] = {"", " stroke-dasharray=\"5,3\""};
+  int lastTime = 1;
   for (const auto& s : series)
-    if (!s.curves->timesMs.empty()) lastTime = std::max(lastTime, s.curves->timesMs.back());
+    if (!s.timesMs->empty()) lastTime = std::max(lastTime, s.timesMs->back());
   const int duration = std::max(phones.durationMs(), lastTime);
   const double left = 130, right = 20, laneHeight = 46, top = series.size() > 1 ? 58 : 40;
   const double width = std::clamp(duration * 0.8, 600.0, 4000.0);
   const double plotWidth = width - left - right;
-  const double lanesBottom = top + laneHeight * static_cast<double>(active.size());
+  const double lanesBottom = top + laneHeight * static_cast<double>(lanes.size());
   const double height = lanesBottom + 96;
   auto x = [&](double ms) { return left + plotWidth * ms / std::max(duration, 1); };
   std::ostringstream o;
@@ -90,27 +112,26 @@ std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::Phone
   for (const auto& p : phones.phones)
     o << "<line x1=\"" << fmt(x(p.startMs)) << "\" y1=\"" << fmt(top) << "\" x2=\"" << fmt(x(p.startMs)) << "\" y2=\""
       << fmt(lanesBottom + 50) << "\" stroke=\"#ddd\"/>\n";
-  for (std::size_t lane = 0; lane < active.size(); ++lane) {
-    const int k = active[lane];
+  for (std::size_t lane = 0; lane < lanes.size(); ++lane) {
+    const PlotLane& l = lanes[lane];
     const double y0 = top + laneHeight * static_cast<double>(lane), y1 = y0 + laneHeight - 8;
-    const double minimum = muscle::controlMinimum(static_cast<muscle::Control>(k));
     o << "<text x=\"" << fmt(left - 22) << "\" y=\"" << fmt((y0 + y1) / 2 + 4) << "\" text-anchor=\"end\">"
-      << muscle::controlName(static_cast<muscle::Control>(k)) << (paired[k] ? " = _r" : "") << "</text>\n";
-    // the lane's range: its top is 1, its baseline the control's minimum
+      << escapeXml(l.name) << "</text>\n";
+    // the lane's range: its top is hi, its baseline lo
     o << "<text x=\"" << fmt(left - 4) << "\" y=\"" << fmt(y0 + 8) << "\" text-anchor=\"end\" font-size=\"9\" "
-      << "fill=\"#888\">1</text>\n<text x=\"" << fmt(left - 4) << "\" y=\"" << fmt(y1) << "\" text-anchor=\"end\" "
-      << "font-size=\"9\" fill=\"#888\">" << (minimum < 0 ? "-1" : "0") << "</text>\n";
+      << "fill=\"#888\">" << escapeXml(l.hiLabel) << "</text>\n<text x=\"" << fmt(left - 4) << "\" y=\"" << fmt(y1)
+      << "\" text-anchor=\"end\" font-size=\"9\" fill=\"#888\">" << escapeXml(l.loLabel) << "</text>\n";
     o << "<line x1=\"" << fmt(left) << "\" y1=\"" << fmt(y0) << "\" x2=\"" << fmt(left + plotWidth) << "\" y2=\""
       << fmt(y0) << "\" stroke=\"#f0f0f0\"/>\n";
     o << "<line x1=\"" << fmt(left) << "\" y1=\"" << fmt(y1) << "\" x2=\"" << fmt(left + plotWidth) << "\" y2=\""
       << fmt(y1) << "\" stroke=\"#999\"/>\n";
-    for (std::size_t s = series.size(); s-- > 0;) {  // the first series on top
-      const ControlCurves& curves = *series[s].curves;
+    for (std::size_t s = std::min(series.size(), l.values.size()); s-- > 0;) {  // the first series on top
+      const auto& times = *series[s].timesMs;
       o << "<polyline fill=\"none\" stroke=\"" << kColour[std::min<std::size_t>(s, 1)] << "\" stroke-width=\"1.6\""
         << kDash[std::min<std::size_t>(s, 1)] << " points=\"";
-      for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-        const double v = (curves.frames[i][k] - minimum) / (1 - minimum);
-        o << fmt(x(curves.timesMs[i])) << "," << fmt(y1 - v * (y1 - y0)) << " ";
+      for (std::size_t i = 0; i < l.values[s].size() && i < times.size(); ++i) {
+        const double v = (l.values[s][i] - l.lo) / std::max(l.hi - l.lo, 1e-9f);
+        o << fmt(x(times[i])) << "," << fmt(y1 - v * (y1 - y0)) << " ";
       }
       o << "\"/>\n";
     }

@@ -21,6 +21,21 @@ struct PlotSeries {
 std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::PhoneTrack& phones,
                     const std::string& title);
 
+// The same drawing for any signals: lanes of values, each drawn between its lo (baseline) and hi
+// (top), one series per timeline (a second dashed).
+struct PlotLane {
+  std::string name;
+  float lo = 0, hi = 1;
+  std::string loLabel, hiLabel;
+  std::vector<std::vector<float>> values;  // per series, one per time of its timeline
+};
+struct PlotTimeline {
+  const std::vector<int>* timesMs = nullptr;
+  std::string label;
+};
+std::string plotLanesSvg(const std::vector<PlotLane>& lanes, const std::vector<PlotTimeline>& series,
+                         const frontend::PhoneTrack& phones, const std::string& title);
+
 // Text made safe inside XML (SVG, JUnit reports): & < > " escaped.
 std::string escapeXml(const std::string& text);
 

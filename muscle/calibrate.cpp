@@ -63,23 +63,11 @@ class Evaluation {
   Evaluation(const Head& head, const FaceRig& rig) : model_(head, rig), meter_(model_) {}
   float value(const TargetPose& pose, LipQuantity q) const {
     const LipMeasures m = meter_.measure(model_.deform(pose.controls));
-    const float w0 = meter_.restWidthMm();
-    switch (q) {
-      case LipQuantity::Width: return m.widthMm / w0;
-      case LipQuantity::Aperture: return m.apertureMm / w0;
-      case LipQuantity::Protrusion: return m.protrusionUpperMm / w0;
-      case LipQuantity::ProtrusionLower: return m.protrusionLowerMm / w0;
-      case LipQuantity::Jaw: return m.jawMm / w0;
-      case LipQuantity::ProtrusionGain: {
-        const float reference =
-            pose.reference ? meter_.measure(model_.deform(*pose.reference)).protrusionUpperMm : 0.0f;
-        return (m.protrusionUpperMm - reference) / w0;
-      }
-      case LipQuantity::LargestGapMm: return m.largestGapMm;
-      case LipQuantity::LipTeethMm: return m.lipTeethMm;
-      case LipQuantity::RoundRatio: return m.innerWidthMm / std::max(m.apertureMm, 0.1f);
+    if (q == LipQuantity::ProtrusionGain && pose.reference) {
+      const LipMeasures reference = meter_.measure(model_.deform(*pose.reference));
+      return lipQuantity(m, meter_.restWidthMm(), q, &reference);
     }
-    return 0;
+    return lipQuantity(m, meter_.restWidthMm(), q);
   }
   float restWidthMm() const { return meter_.restWidthMm(); }
 
@@ -144,6 +132,34 @@ std::string describe(const LipTarget& t, LipQuantity q, float v, const Range& r,
 }  // namespace
 
 std::string_view quantityName(LipQuantity q) { return kQuantityNames[static_cast<std::size_t>(q)]; }
+
+std::string_view quantityUnit(LipQuantity q) {
+  return inMillimetres(q) ? "mm" : q == LipQuantity::RoundRatio ? "" : "W0";
+}
+
+float lipQuantity(const LipMeasures& m, float w0, LipQuantity q, const LipMeasures* reference) {
+  switch (q) {
+    case LipQuantity::Width:
+      return m.widthMm / w0;
+    case LipQuantity::Aperture:
+      return m.apertureMm / w0;
+    case LipQuantity::Protrusion:
+      return m.protrusionUpperMm / w0;
+    case LipQuantity::ProtrusionLower:
+      return m.protrusionLowerMm / w0;
+    case LipQuantity::Jaw:
+      return m.jawMm / w0;
+    case LipQuantity::ProtrusionGain:
+      return (m.protrusionUpperMm - (reference ? reference->protrusionUpperMm : 0.0f)) / w0;
+    case LipQuantity::LargestGapMm:
+      return m.largestGapMm;
+    case LipQuantity::LipTeethMm:
+      return m.lipTeethMm;
+    case LipQuantity::RoundRatio:
+      return m.innerWidthMm / std::max(m.apertureMm, 0.1f);
+  }
+  return 0;
+}
 
 std::optional<LipQuantity> quantityFromName(std::string_view name) {
   for (std::size_t i = 0; i < kQuantityNames.size(); ++i)

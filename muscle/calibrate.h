@@ -41,6 +41,13 @@ enum class LipQuantity {
 std::string_view quantityName(LipQuantity q);  // its YAML name: "width", "largest_gap_mm", …
 std::optional<LipQuantity> quantityFromName(std::string_view name);
 
+struct LipMeasures;
+// One quantity of measured lips: `w0` is the rest mouth width (mm); protrusion_gain needs the
+// measures of the reference pose (without one it is the protrusion itself).
+float lipQuantity(const LipMeasures& m, float w0, LipQuantity q, const LipMeasures* reference = nullptr);
+// "W0", "mm" or "" (round_ratio): the unit a quantity is given in.
+std::string_view quantityUnit(LipQuantity q);
+
 struct Range {
   float lo = std::numeric_limits<float>::quiet_NaN(), hi = std::numeric_limits<float>::quiet_NaN();
   bool contains(float v) const { return !(v < lo) && !(v > hi) && std::isfinite(v); }

@@ -152,6 +152,14 @@ rc=$?
 check "check catches a broken table (exit 1, reasons, JSON and JUnit reports)" $?
 "$kx" check "$here/cases/regression.yaml" >"$tmp/check-good.out"
 check "check passes with the real table" $?
+# ... and a rig that does not press the lips together, or that cannot round them, fails the lips cases.
+sed -e 's/^  press_depth_w: .*/  press_depth_w: 0/' -e 's/^  radial_contraction_w: .*/  radial_contraction_w: 0/' \
+  "$(dirname "$kx")/assets/head.rig.yaml" >"$tmp/weak.rig.yaml"
+"$kx" check "$here/cases/regression.yaml" --rig "$tmp/weak.rig.yaml" >"$tmp/check-weak.out"
+rc=$?
+[ $rc = 1 ] && grep -q "^FAIL  sealed: 爸爸 at 2 syll/s" "$tmp/check-weak.out" &&
+  grep -q "the lips seal on 0 frames in p" "$tmp/check-weak.out" && grep -q "^FAIL  lips: U 五" "$tmp/check-weak.out"
+check "check fails a rig that does not seal or round (exit 1, which cases and why)" $?
 printf 'cases:\n  - name: x\n    text: 八\n    expect: [{bogus: 1}]\n' >"$tmp/badcases.yaml"
 expect_exit "check: unknown expectation" 2 "badcases.yaml:4:" -- "$kx" check "$tmp/badcases.yaml"
 

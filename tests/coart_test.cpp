@@ -17,11 +17,7 @@ using namespace kouxing;
 using muscle::Control;
 
 namespace {
-const visemes::VisemeTable& table() {
-  static const visemes::VisemeTable t =
-      visemes::parseVisemeTable(test::readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml"));
-  return t;
-}
+const visemes::VisemeTable& table() { return test::visemeTable(); }
 visemes::VisemeTrack track(const std::string& text, double rate = 4.5) {
   return visemes::assignVisemes(frontend::timePhones(test::frontend().analyse(text), test::durations(), rate), table());
 }

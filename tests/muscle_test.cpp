@@ -14,14 +14,7 @@ using namespace kouxing;
 using muscle::Control;
 
 namespace {
-const muscle::FaceModel& model() {
-  static const muscle::FaceModel m = [] {
-    auto head = render::readHeadGlb(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
-    auto rig = muscle::parseRigYaml(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.rig.yaml"), head.skin);
-    return muscle::FaceModel(std::move(head), std::move(rig));
-  }();
-  return m;
-}
+const muscle::FaceModel& model() { return test::faceModel(); }
 muscle::Controls one(Control c, float v = 1.0f) {
   muscle::Controls controls{};
   controls[static_cast<int>(c)] = v;

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "render/gltf_io.h"
+
 namespace kouxing::test {
 
 std::string readFile(const std::string& path) {
@@ -23,6 +25,21 @@ const frontend::Frontend& frontend() {
 const frontend::DurationModel& durations() {
   static const frontend::DurationModel m =
       frontend::parseDurationModel(readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/durations.yaml"));
+  return m;
+}
+
+const visemes::VisemeTable& visemeTable() {
+  static const visemes::VisemeTable t =
+      visemes::parseVisemeTable(readFile(std::string(KOUXING_SOURCE_DIR) + "/assets/visemes.yaml"));
+  return t;
+}
+
+const muscle::FaceModel& faceModel() {
+  static const muscle::FaceModel m = [] {
+    auto head = render::readHeadGlb(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+    auto rig = muscle::parseRigYaml(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.rig.yaml"), head.skin);
+    return muscle::FaceModel(std::move(head), std::move(rig));
+  }();
   return m;
 }
 

@@ -5,12 +5,16 @@
 
 #include "frontend/track.h"
 #include "frontend/utterance.h"
+#include "muscle/face_model.h"
+#include "visemes/table.h"
 
 namespace kouxing::test {
 
 std::string readFile(const std::string& path);
 const frontend::Frontend& frontend();
 const frontend::DurationModel& durations();
+const visemes::VisemeTable& visemeTable();  // assets/visemes.yaml
+const muscle::FaceModel& faceModel();       // the default head with its calibrated rig
 // Tone-numbered pinyin of a text (written tones unless asked otherwise).
 std::string pinyin(const std::string& text, frontend::ToneKind kind = frontend::ToneKind::Written);
 

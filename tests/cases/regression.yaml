@@ -223,3 +223,82 @@ cases:
     text: "不怕麻烦"
     options: {rate: 2}
     expect: [{golden: {file: "goldens/bupamafan-slow.csv", tolerance: 0.0001}}]
+  # Measured lips (../shared/design/LIPS.md section 2): every class as a sustained syllable at
+  # 2 syllables/s, measured on the posed default head at the phone's centre, in fractions of
+  # the rest mouth width W0 (unit: mm for millimetres).
+  - name: "lips: rest, lips together and corners sealed"
+    text: "八"
+    expect: [{lips: {time: 0, width: [0.999, 1.001], aperture: [-0.02, 0], protrusion: [-0.001, 0.001], largest_gap_mm: [null, 0.5]}}]
+  - name: "lips: A 啊 open, jaw 10-18 mm"
+    text: "a1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "a", width: [0.95, 1.08], aperture: [0.20, null], protrusion: [null, 0.04]}},
+             {lips: {phone: "a", unit: mm, jaw: [10, 18]}}]
+  - name: "lips: O 哦 rounded mid"
+    text: "o1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "o", width: [null, 0.88], aperture: [0.06, 0.20], protrusion: [0.09, null]}}]
+  - name: "lips: E 饿 neutral width"
+    text: "e4"
+    options: {rate: 2}
+    expect: [{lips: {phone: "ɤ", width: [0.95, 1.05], aperture: [0.08, 0.20], protrusion: [null, 0.04]}}]
+  - name: "lips: I 一 spread, teeth nearly together"
+    text: "yi1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "i", width: [1.06, null], aperture: [0.03, 0.12], protrusion: [null, 0.02], jaw: [null, 0.093]}}]
+  - name: "lips: U 五 rounded, protruded, a round opening"
+    text: "wu3"
+    options: {rate: 2}
+    expect: [{lips: {phone: "u", width: [null, 0.80], aperture: [0.03, 0.10], protrusion: [0.12, null], round_ratio: [null, 3]}}]
+  - name: "lips: UE 鱼 rounded, protruded"
+    text: "yu2"
+    options: {rate: 2}
+    expect: [{lips: {phone: "y", width: [null, 0.84], aperture: [0.03, 0.10], protrusion: [0.10, null]}}]
+  - name: "lips: BPM 八 pressed past contact, sealed corner to corner"
+    text: "ba1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "p", aperture: [null, -0.01], largest_gap_mm: [null, 0.5]}}, {sealed: {phones: ["p"]}}]
+  - name: "lips: F 发 lower lip on the upper incisors, lips a little apart"
+    text: "fa1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "f", width: [0.95, 1.05], aperture: [0.02, 0.08], protrusion_lower: [null, 0], lip_teeth_mm: [null, 1.5]}}]
+  - name: "lips: ZHCHSH 沙 protruded above the a, lips apart"
+    text: "sha1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "ʂ", reference_phone: "a", width: [null, 0.95], aperture: [0.05, null], protrusion_gain: [0.04, null]}}]
+  - name: "lips: R 热 protruded above the e, lips apart"
+    text: "re4"
+    options: {rate: 2}
+    expect: [{lips: {phone: "ɻ", reference_phone: "ɤ", width: [null, 0.95], aperture: [0.05, null], protrusion_gain: [0.04, null]}}]
+  - name: "lips: ZCS 撒 teeth within 4 mm"
+    text: "sa1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "s", unit: mm, jaw: [null, 4]}}]
+  - name: "lips: JQX 虾 teeth within 4 mm"
+    text: "xia1"
+    options: {rate: 2}
+    expect: [{lips: {phone: "ɕ", unit: mm, jaw: [null, 4]}}]
+  - name: "order: width i > e, a > o > u, ü"
+    text: "yi1 e4 a1 o1 wu3 yu2"
+    options: {rate: 2}
+    expect: [{ordered: {quantity: width, order: [["i"], ["ɤ", "a"], ["o"], ["u", "y"]]}}]
+  - name: "order: aperture a > e, o > i, u, ü"
+    text: "a1 e4 o1 yi1 wu3 yu2"
+    options: {rate: 2}
+    expect: [{ordered: {quantity: aperture, order: [["a"], ["ɤ", "o"], ["i", "u", "y"]]}}]
+  - name: "order: protrusion u, ü > o > a, e, i"
+    text: "wu3 yu2 o1 a1 e4 yi1"
+    options: {rate: 2}
+    expect: [{ordered: {quantity: protrusion, order: [["u", "y"], ["o"], ["a", "ɤ", "i"]]}}]
+  # Closures that seal: every bilabial of running speech, at 2 to 6 syllables per second.
+  - name: "sealed: 爸爸 at 2 syll/s"
+    text: "爸爸"
+    options: {rate: 2}
+    expect: [{sealed: {phones: ["p"]}}]
+  - name: "sealed: 不怕麻烦，慢慢来 at the default rate"
+    text: "不怕麻烦，慢慢来"
+    expect: [{sealed: {phones: ["p", "pʰ", "m"]}}]
+  - name: "sealed: 爸爸妈妈不怕 at 6 syll/s"
+    text: "爸爸妈妈不怕"
+    options: {rate: 6}
+    expect: [{sealed: {phones: ["p", "pʰ", "m"]}}]
