@@ -89,6 +89,7 @@ std::string shortest(float v);  // the shortest form that reads back
 // Commands in their own files: the scripted regression (check.cpp), video (say.cpp).
 int cmdCheck(const Args& a);
 int cmdSay(const Args& a);
+int cmdKeyframes(const Args& a);  // keyframes.cpp
 
 // Calibration (calibrate.cpp): the lip targets of --targets (default assets/lip_targets.yaml),
 // each target's pose through the viseme table as a sustained syllable, and the rig fitted to

@@ -43,6 +43,7 @@ const char* kMainHelp =
     "\n"
     "Mandarin text to a speaking head. Commands:\n"
     "  say TEXT|- -o OUT.mp4  the talking head: video (or PNG frames) of the sentence\n"
+    "  keyframes TEXT -o F.png  one key frame per syllable, front above side (the paper's figure 7)\n"
     "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
     "  visemes TEXT|-  the viseme timeline (also as Oculus, Azure or ARKit visemes)\n"
@@ -554,6 +555,10 @@ int main(int argc, char** argv) {
       return cmdSay(parseArgs(argc, argv, 2,
                               with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
                                     "--frame", "--background"})));
+    if (cmd == "keyframes")
+      return cmdKeyframes(parseArgs(
+          argc, argv, 2,
+          with({"--coart", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame", "--background"})));
     if (cmd == "rig")
       return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}));
     throw UsageError("unknown command '" + cmd + "'");

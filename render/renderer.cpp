@@ -344,19 +344,32 @@ Image Renderer::draw(const RenderOptions& o) {
   return img;
 }
 
-Image sideBySide(const Image& a, const Image& b) {
+Image blankImage(int width, int height, std::array<std::uint8_t, 3> rgb) {
   Image out;
-  out.width = a.width + b.width;
-  out.height = std::max(a.height, b.height);
-  out.rgba.assign(static_cast<std::size_t>(out.width) * out.height * 4, 0);
-  for (int y = 0; y < out.height; ++y) {
-    if (y < a.height)
-      std::copy_n(a.rgba.begin() + static_cast<std::ptrdiff_t>(y) * a.width * 4, a.width * 4,
-                  out.rgba.begin() + static_cast<std::ptrdiff_t>(y) * out.width * 4);
-    if (y < b.height)
-      std::copy_n(b.rgba.begin() + static_cast<std::ptrdiff_t>(y) * b.width * 4, b.width * 4,
-                  out.rgba.begin() + static_cast<std::ptrdiff_t>(y) * out.width * 4 + a.width * 4);
+  out.width = width;
+  out.height = height;
+  out.rgba.resize(static_cast<std::size_t>(width) * height * 4);
+  for (std::size_t i = 0; i < out.rgba.size(); i += 4)
+    out.rgba[i] = rgb[0], out.rgba[i + 1] = rgb[1], out.rgba[i + 2] = rgb[2], out.rgba[i + 3] = 255;
+  return out;
+}
+
+void paste(Image& into, const Image& from, int x, int y) {
+  for (int row = 0; row < from.height; ++row) {
+    const int ty = y + row;
+    if (ty < 0 || ty >= into.height) continue;
+    const int x0 = std::max(0, -x), x1 = std::min(from.width, into.width - x);
+    if (x1 <= x0) continue;
+    std::copy_n(from.rgba.begin() + (static_cast<std::ptrdiff_t>(row) * from.width + x0) * 4, (x1 - x0) * 4,
+                into.rgba.begin() + (static_cast<std::ptrdiff_t>(ty) * into.width + x + x0) * 4);
   }
+}
+
+Image sideBySide(const Image& a, const Image& b) {
+  Image out = blankImage(a.width + b.width, std::max(a.height, b.height), {0, 0, 0});
+  std::fill(out.rgba.begin(), out.rgba.end(), 0);
+  paste(out, a, 0, 0);
+  paste(out, b, a.width, 0);
   return out;
 }
 

@@ -4,6 +4,7 @@
 // specular, separate materials for teeth, gums, tongue and eyes, and a darkened mouth interior.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
@@ -56,5 +57,8 @@ class Renderer {
 
 // Places images side by side (same height).
 Image sideBySide(const Image& left, const Image& right);
+// An opaque image of one colour, and another image copied into it at (x, y), clipped.
+Image blankImage(int width, int height, std::array<std::uint8_t, 3> rgb);
+void paste(Image& into, const Image& from, int x, int y);
 
 }  // namespace kouxing::render

@@ -188,6 +188,18 @@ expect_exit "pose with a broken head" 2 "bad.glb: readGlbMeshes" -- "$kx" pose -
 [ ! -e "$tmp/x.png" ]
 check "no image written on failure" $?
 
+# Key frames: one column per syllable, front above side, labelled; deterministic.
+"$kx" keyframes 中国科大 --rate 2 -o "$tmp/kf.png" 2>"$tmp/kf.err" && grep -q "4 key frames" "$tmp/kf.err" &&
+  [ "$(od -An -tu1 -j16 -N8 "$tmp/kf.png" | tr -s ' ')" = " 0 0 3 192 0 0 1 149" ] &&
+  "$kx" keyframes 中国科大 --rate 2 -o "$tmp/kf2.png" 2>/dev/null && cmp -s "$tmp/kf.png" "$tmp/kf2.png"
+check "keyframes 中国科大: a 960x405 sheet of four columns, the same bytes twice" $?
+expect_exit "keyframes without -o" 2 "needs -o" -- "$kx" keyframes 中国
+expect_exit "keyframes with --view" 2 "front view above the side view" -- "$kx" keyframes 中国 --view side -o "$tmp/x.png"
+# The aperture of a sentence, plotted, with the share of syllables that have their own peak.
+"$kx" measure 中国科大 --plot "$tmp/ap.svg" >/dev/null 2>"$tmp/ap.err" && grep -q "<svg" "$tmp/ap.svg" &&
+  grep -q "of 4 syllables with their own aperture peak" "$tmp/ap.err"
+check "measure --plot: aperture track and syllable peaks" $?
+
 # Measuring lip geometry.
 "$kx" measure >"$tmp/rest.csv"
 [ "$(head -1 "$tmp/rest.csv")" = "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm" ]

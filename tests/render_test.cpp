@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "coart/blend.h"
 #include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
@@ -19,6 +20,7 @@
 #include "render/png.h"
 #include "render/renderer.h"
 #include "test_data.h"
+#include "visemes/assign.h"
 
 using namespace kouxing;
 
@@ -293,5 +295,44 @@ TEST(RenderLlvmpipe, PaperFigureFiveSubMovements) {
     const auto image = both(model.deform(c));
     compareImageWithGolden(image, name);
     EXPECT_GT(difference(image, rest).second, 100u) << name << " looks like the rest pose";
+  }
+}
+
+// The shapes the project is named for, as the default table and rig pose them for sustained
+// syllables at 2 syllables/s (LIPS.md §2), measured at the phone's centre: 八's a, 发's f, 五's
+// u, 一's i and the second p of 爸爸, front and side close-ups against committed images.
+TEST(RenderLlvmpipe, VisemeShapesMatchGoldens) {
+  context();
+  const auto& model = test::faceModel();
+  render::Renderer renderer(model.rest());
+  render::RenderOptions options;
+  options.size = {240, 192};
+  options.framed = true;
+  options.frameCentre = model.rig().mouth.p3Centre;
+  options.frameRadius = model.rig().mouthWidth * 0.95f;
+  struct Shape {
+    const char* text;
+    const char* phone;
+    int occurrence;  // 1: the first phone of that name
+    const char* golden;
+  };
+  const Shape shapes[] = {{"八", "a", 1, "lips_ba_a.png"},
+                          {"发", "f", 1, "lips_fa_f.png"},
+                          {"五", "u", 1, "lips_wu_u.png"},
+                          {"一", "i", 1, "lips_yi_i.png"},
+                          {"爸爸", "p", 2, "lips_baba_p2.png"}};
+  for (const auto& shape : shapes) {
+    const auto phones = frontend::timePhones(test::frontend().analyse(shape.text), test::durations(), 2);
+    const auto track = visemes::assignVisemes(phones, test::visemeTable());
+    const coart::Sampler sampler(track, test::visemeTable(), coart::Options{});
+    int seen = 0, at = -1;
+    for (const auto& p : phones.phones)
+      if (frontend::ipa(p.phone) == shape.phone && ++seen == shape.occurrence) at = (p.startMs + p.endMs) / 2;
+    ASSERT_GE(at, 0) << shape.text;
+    renderer.update(model.deform(sampler.at(at)));
+    options.view = render::View::Front;
+    const auto front = renderer.draw(options);
+    options.view = render::View::Side;
+    compareImageWithGolden(render::sideBySide(front, renderer.draw(options)), shape.golden);
   }
 }
