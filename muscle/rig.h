@@ -106,7 +106,12 @@ struct CalibrationResidual {
   float target = 0;    // the fit's value, or the middle of the range
   float lo = 0, hi = 0;
   std::string fitted;  // the amplitude solved from it, or empty
-  friend bool operator==(const CalibrationResidual&, const CalibrationResidual&) = default;
+  // equal when every number is equal or both are NaN (an open end reads back as NaN)
+  friend bool operator==(const CalibrationResidual& a, const CalibrationResidual& b) {
+    auto same = [](float x, float y) { return x == y || (x != x && y != y); };
+    return a.name == b.name && same(a.measured, b.measured) && same(a.target, b.target) && same(a.lo, b.lo) &&
+           same(a.hi, b.hi) && a.fitted == b.fitted;
+  }
 };
 
 struct FaceRig {
