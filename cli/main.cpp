@@ -199,6 +199,8 @@ const char* kMeasureHelp =
     "(aperture: inner lips at the midline, negative when pressed; width: corner to corner;\n"
     "protrusion: along +Z from rest; jaw: opening at the incisors). With --compare-table or\n"
     "--compare-coart, each measure's largest difference from that run goes to stderr.\n"
+    "  --centres     one row per phone of the sentence, at its centre, with the phone and its\n"
+    "                viseme class after the time (time_ms,phone,viseme,aperture_mm,…)\n"
     "  --plot F.svg  the tracks of a sentence plotted with its phones and syllables, and on stderr\n"
     "                how many syllables' nuclei have their own aperture peak (rising at least\n"
     "                0.5 mm above the lowest aperture toward each neighbouring nucleus)\n";
@@ -402,6 +404,11 @@ int cmdMeasure(const Args& a) {
       });
   const muscle::FaceModel model = loadFaceModel(a);
   const muscle::LipMeter meter(model);
+  const bool centres = a.options.count("--centres") > 0;
+  if (centres && (pose && !option(a, "--syllables") && !option(a, "--textgrid")))
+    throw UsageError("--centres measures the phones of a sentence, not one pose");
+  if (centres && option(a, "--plot")) throw UsageError("give --centres or --plot, not both");
+  std::vector<std::string> centreLabels;  // "phone,viseme" per row with --centres
   std::vector<int> timesMs;
   std::vector<muscle::Controls> frames;
   std::optional<Comparison> compared;
@@ -413,9 +420,20 @@ int cmdMeasure(const Args& a) {
   } else {
     const auto table = loadVisemeTable(a);
     const auto phones = phoneTrack(a);
-    auto curves = coart::sampleCurves(visemes::assignVisemes(phones, table), table, coartOptions(a));
-    timesMs = std::move(curves.timesMs);
-    frames = std::move(curves.frames);
+    const auto track = visemes::assignVisemes(phones, table);
+    const coart::Sampler sampler(track, table, coartOptions(a));
+    if (centres) {  // one row per phone, at its centre
+      for (const auto& s : track) {
+        timesMs.push_back((s.startMs + s.endMs) / 2);
+        centreLabels.push_back(std::string(frontend::ipa(s.phone)) + "," +
+                               std::string(visemes::visemeClassName(s.viseme)));
+      }
+      frames = sampler.at(timesMs);
+    } else {
+      auto curves = sampler.sample();
+      timesMs = std::move(curves.timesMs);
+      frames = std::move(curves.frames);
+    }
     compared = compareCurves(a, phones, timesMs);
   }
   auto measureAll = [&](const std::vector<muscle::Controls>& poses) {
@@ -461,9 +479,11 @@ int cmdMeasure(const Args& a) {
         (a.positional.empty() ? std::string("kouxing measure") : a.positional[0]) + " (" + share + ")";
     emit(plot, coart::plotLanesSvg(lanes, {{&timesMs, "measured"}}, phones, title));
   }
-  std::string out = "time_ms,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n";
+  std::string out = std::string(centres ? "time_ms,phone,viseme," : "time_ms,") +
+                    "aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     out += std::to_string(timesMs[i]);
+    if (centres) out += "," + centreLabels[i];
     for (const float v : rows[i]) out += "," + fixed3(v);
     out += "\n";
   }
@@ -536,7 +556,8 @@ int main(int argc, char** argv) {
     if (cmd == "measure")
       return cmdMeasure(parseArgs(argc, argv, 2,
                                   with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips", "--compare-table",
-                                        "--compare-coart", "--plot"})));
+                                        "--compare-coart", "--plot"}),
+                                  {"--centres"}));
     if (cmd == "visemes") return cmdVisemes(parseArgs(argc, argv, 2, with({"--format"})));
     if (cmd == "check")
       return cmdCheck(parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit", "--head", "--rig"}));

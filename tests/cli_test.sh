@@ -128,6 +128,14 @@ check "curves --compare-coart" $?
   "$kx" curves 中国科大 --compare-coart linear --plot "$tmp/fig3.svg" >/dev/null 2>&1 &&
   cmp -s "$tmp/fig3.svg" "$here/../docs/figures/zhongguokeda-linear.svg"
 check "docs/figures match the plots" $?
+ok=0
+for pair in "中国科学技术大学是一所以理工科为主的综合性全国重点大学 zhongguokeji" \
+  "我们在银行门口等了一会儿他才慢慢地走过来跟我们打招呼 yinhang" "今天天气很好我们一起去公园散步吧然后再去图书馆看书 gongyuan"; do
+  set -- $pair
+  "$kx" measure "$1" --plot "$tmp/ap-$2.svg" >/dev/null 2>&1 && cmp -s "$tmp/ap-$2.svg" "$here/../docs/figures/aperture-$2.svg" || ok=1
+done
+[ $ok = 0 ]
+check "docs/figures: the aperture tracks of three sentences match the plots" $?
 # --times: rows at the given times, sorted; the same values as the frames at those times
 [ "$("$kx" curves 中国科大 --times 100,0,33 | cut -d, -f1 | tr '\n' ' ')" = "time_ms 0 33 100 " ] &&
   [ "$("$kx" curves 中国科大 --times 33 | sed -n 2p)" = "$(sed -n 3p "$tmp/curves.csv")" ]
@@ -199,6 +207,13 @@ expect_exit "keyframes with --view" 2 "front view above the side view" -- "$kx" 
 "$kx" measure 中国科大 --plot "$tmp/ap.svg" >/dev/null 2>"$tmp/ap.err" && grep -q "<svg" "$tmp/ap.svg" &&
   grep -q "of 4 syllables with their own aperture peak" "$tmp/ap.err"
 check "measure --plot: aperture track and syllable peaks" $?
+
+"$kx" measure wu3 --rate 2 --centres >"$tmp/centres.csv" &&
+  [ "$(head -1 "$tmp/centres.csv")" = "time_ms,phone,viseme,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm" ] &&
+  [ "$(cut -d, -f2,3 "$tmp/centres.csv" | tail -n +2 | tr '\n' ' ')" = "sil,SIL u,U sil,SIL " ] &&
+  awk -F, '$2 == "u" {exit !($5 < 0.8 * 43 && $6 > 0.12 * 43)}' "$tmp/centres.csv"
+check "measure --centres: u at 2 syll/s narrows and protrudes (LIPS.md)" $?
+expect_exit "measure --centres of a pose" 2 "not one pose" -- "$kx" measure jaw_open=1 --centres
 
 # Measuring lip geometry.
 "$kx" measure >"$tmp/rest.csv"
