@@ -523,7 +523,10 @@ int cmdRig(const Args& a) {
   } catch (const muscle::NoMouthFound& e) {
     throw BadInput(headPath + ": " + e.what());
   }
-  if (calibrating) rig = calibrateRig(a, head, rig);
+  if (calibrating)
+    rig = calibrateRig(a, head, rig);
+  else if (rig.calibration.empty())
+    std::cerr << "kouxing: note: the rig's maxima are not calibrated; --calibrate fits them to measured lips\n";
   emit(out, muscle::writeRigYaml(rig));
   return 0;
 }
