@@ -10,7 +10,8 @@ source: >
   the Mandarin key-frame study for width as the rounding cue). The jaw limit for z c s and
   j q x is 4 mm on the 43 mm default mouth (0.093 W0). The fitted values are our choice inside
   each range (its middle, or the measured value where LIPS.md gives one: u protruded about
-  8-9 mm on a 55 mm mouth, 0.15 W0; f with the lower lip's inner edge on the incisors).
+  8-9 mm on a 55 mm mouth, 0.15 W0; f with the lower lip's inner edge 1.1 mm from the incisors,
+  just short of the 1.0 mm that is as near as the default head's lip reaches).
 rate: 2
 targets:
   - name: rest
@@ -98,7 +99,7 @@ fits:
   - {amplitude: radial_contraction_w, target: U, quantity: width, value: 0.72, search: [0, 0.3]}
   - {amplitude: protrude_shift_w, target: U, quantity: protrusion, value: 0.15, search: [0, 0.4]}
   - {amplitude: risorius, target: I, quantity: width, value: 1.10, search: [0, 0.5]}
-  - {amplitude: adduct_lower_rad, target: F, quantity: lip_teeth_mm, value: 0.5, search: [0, 1]}
+  - {amplitude: adduct_lower_rad, target: F, quantity: lip_teeth_mm, value: 1.1, search: [0, 1]}
   - {amplitude: levator_labii, target: F, quantity: aperture, value: 0.05, search: [0, 0.5]}
   - {amplitude: press_depth_w, target: BPM, quantity: aperture, value: -0.02, search: [0, 0.05]}
 # LIPS.md §2: width i > e ≈ a > o > u ≈ ü; aperture a > e ≈ o > i ≈ u ≈ ü; protrusion

@@ -83,7 +83,7 @@ std::size_t targetIndex(const LipTargets& t, const std::string& name) {
 }
 
 // The amplitude in `bounds` that puts f at 0: a scan for the bracket nearest the current
-// value, then bisection; where f keeps one sign, the scanned point where |f| is least.
+// value, then bisection; where f keeps one sign, where |f| is least near the best scanned point.
 template <typename F>
 float solve(F f, Range bounds, float current) {
   constexpr int kScan = 12;
@@ -100,10 +100,26 @@ float solve(F f, Range bounds, float current) {
         bracket = i;
     }
   if (bracket < 0) {
+    // no crossing (f keeps one sign, e.g. a distance whose least value is above the target):
+    // the least |f| between the scanned neighbours of the best scanned point, by golden section
     int best = 0;
     for (int i = 1; i <= kScan; ++i)
       if (std::fabs(fs[i]) < std::fabs(fs[best])) best = i;
-    return xs[best];
+    float lo = xs[std::max(best - 1, 0)], hi = xs[std::min(best + 1, kScan)];
+    constexpr float kGolden = 0.618034f;
+    float a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+    float fa = std::fabs(f(a)), fb = std::fabs(f(b));
+    for (int k = 0; k < 16; ++k) {
+      if (fa < fb) {
+        hi = b, b = a, fb = fa;
+        a = hi - kGolden * (hi - lo), fa = std::fabs(f(a));
+      } else {
+        lo = a, a = b, fa = fb;
+        b = lo + kGolden * (hi - lo), fb = std::fabs(f(b));
+      }
+    }
+    const float refined = (lo + hi) / 2;
+    return std::fabs(f(refined)) < std::fabs(fs[best]) ? refined : xs[best];
   }
   float lo = xs[bracket], hi = xs[bracket + 1], flo = fs[bracket];
   for (int k = 0; k < 18; ++k) {
@@ -139,24 +155,16 @@ std::string_view quantityUnit(LipQuantity q) {
 
 float lipQuantity(const LipMeasures& m, float w0, LipQuantity q, const LipMeasures* reference) {
   switch (q) {
-    case LipQuantity::Width:
-      return m.widthMm / w0;
-    case LipQuantity::Aperture:
-      return m.apertureMm / w0;
-    case LipQuantity::Protrusion:
-      return m.protrusionUpperMm / w0;
-    case LipQuantity::ProtrusionLower:
-      return m.protrusionLowerMm / w0;
-    case LipQuantity::Jaw:
-      return m.jawMm / w0;
+    case LipQuantity::Width: return m.widthMm / w0;
+    case LipQuantity::Aperture: return m.apertureMm / w0;
+    case LipQuantity::Protrusion: return m.protrusionUpperMm / w0;
+    case LipQuantity::ProtrusionLower: return m.protrusionLowerMm / w0;
+    case LipQuantity::Jaw: return m.jawMm / w0;
     case LipQuantity::ProtrusionGain:
       return (m.protrusionUpperMm - (reference ? reference->protrusionUpperMm : 0.0f)) / w0;
-    case LipQuantity::LargestGapMm:
-      return m.largestGapMm;
-    case LipQuantity::LipTeethMm:
-      return m.lipTeethMm;
-    case LipQuantity::RoundRatio:
-      return m.innerWidthMm / std::max(m.apertureMm, 0.1f);
+    case LipQuantity::LargestGapMm: return m.largestGapMm;
+    case LipQuantity::LipTeethMm: return m.lipTeethMm;
+    case LipQuantity::RoundRatio: return m.innerWidthMm / std::max(m.apertureMm, 0.1f);
   }
   return 0;
 }
