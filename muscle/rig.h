@@ -28,8 +28,9 @@ struct LinearMuscle {
   friend bool operator==(const LinearMuscle&, const LinearMuscle&) = default;
 };
 
-// Waters' sphincter (MODELS.md §1.5): an ellipse in the mouth plane, made larger than the lips
-// so that the corners move.
+// The orbicularis oris region: an ellipse in the mouth plane, larger than the lips; the ring's
+// contraction along the lip line (docs/lips.md §1, in place of Waters' point sphincter of
+// MODELS.md §1.5) fades out toward it.
 struct Sphincter {
   glm::vec3 centre{0};
   float semiAxisX = 0, semiAxisY = 0, depth = 0;
