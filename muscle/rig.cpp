@@ -8,8 +8,9 @@
 // are placed by the anatomy they are named for, with the same proportions [proposal]; zone
 // angles follow the table's (zygomatic 45°, depressor 65°); fall-off radii are our own (below).
 // The sphincter ellipse is 1.6 × the lip ellipse: the orbicularis ring's contraction (lip_radial,
-// face_model.cpp) acts fully inside the lips and fades to 0 at this ellipse. The jaw pivots sit in front of the ears, about 2 cm inside the skin: the
-// temporomandibular joints [proposal: an anatomical approximation, to be tuned on the mesh].
+// face_model.cpp) acts fully inside the lips and fades to 0 at this ellipse. The jaw pivots sit
+// in front of the ears, about 2 cm inside the skin: the temporomandibular joints [proposal: an
+// anatomical approximation, to be tuned on the mesh].
 #include "muscle/rig.h"
 
 #include <algorithm>
