@@ -223,12 +223,15 @@ int cmdCheck(const Args& a) {
                                   (seg->startMs + seg->endMs) / 2);
             if (places.empty()) report.failures.push_back("lips: no phone '" + phone + "' in the input");
           }
-          std::optional<int> referenceAt;
+          // each place (and the reference) posed and measured once, for every quantity below
+          std::optional<muscle::LipMeasures> reference;
           if (v["reference_phone"]) {
             const auto ref = occurrences(v["reference_phone"].as<std::string>());
             if (ref.empty()) throw bad(v["reference_phone"], "lips: no such reference phone in the input");
-            referenceAt = (ref.front()->startMs + ref.front()->endMs) / 2;
+            reference = posed(sampler.at((ref.front()->startMs + ref.front()->endMs) / 2));
           }
+          std::vector<muscle::LipMeasures> measured;
+          for (const auto& place : places) measured.push_back(posed(sampler.at(place.second)));
           for (const auto& kv : v) {
             const std::string key = kv.first.as<std::string>();
             if (key == "phone" || key == "time" || key == "unit" || key == "reference_phone") continue;
@@ -239,10 +242,9 @@ int cmdCheck(const Args& a) {
               return n.IsNull() ? std::numeric_limits<float>::quiet_NaN() : n.as<float>();
             };
             const muscle::Range range{end(kv.second[0]), end(kv.second[1])};
-            for (const auto& [where, ms] : places) {
-              const auto m = posed(sampler.at(ms));
-              std::optional<muscle::LipMeasures> reference;
-              if (referenceAt) reference = posed(sampler.at(*referenceAt));
+            for (std::size_t i = 0; i < places.size(); ++i) {
+              const std::string& where = places[i].first;
+              const auto& m = measured[i];
               const bool inW0 = muscle::quantityUnit(*q) == "W0";
               const float scale = mm && inW0 ? meter->restWidthMm() : 1.0f;
               const float got =

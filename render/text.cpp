@@ -64,8 +64,6 @@ TextPainter::~TextPainter() {
   if (state_->library) FT_Done_FreeType(state_->library);
 }
 
-const std::string& TextPainter::fontFile() const { return state_->file; }
-
 int TextPainter::measure(std::string_view utf8, int pixels) const {
   FT_Set_Pixel_Sizes(state_->face, 0, static_cast<FT_UInt>(pixels));
   long width = 0;

@@ -30,8 +30,6 @@ class TextPainter {
   // Draws `utf8` with its baseline at y, starting at x, blended over the image in `rgb`.
   void draw(Image& image, int x, int baseline, std::string_view utf8, int pixels,
             std::array<std::uint8_t, 3> rgb) const;
-  // The file of the font in use (for messages).
-  const std::string& fontFile() const;
 
  private:
   struct State;
