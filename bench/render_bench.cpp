@@ -1,11 +1,16 @@
-// Headless rendering speed of the default head (frames per second, readback included).
+// Headless rendering speed of the default head, as `say` renders it: the head filling the frame,
+// the skin refined around the mouth (levels 0, 1 = the default, 2), each frame a new pose
+// (subdivision, normals, upload, draw, read back). Frames per second under whatever GL the
+// machine has (llvmpipe without a GPU; the label says).
 // Run: build/bench/render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <sstream>
+#include <cstdlib>
+#include <string>
 
 #include "bench_data.h"
+#include "muscle/face_model.h"
+#include "muscle/rig.h"
 #include "render/gl_context.h"
 #include "render/gltf_io.h"
 #include "render/renderer.h"
@@ -14,18 +19,52 @@ namespace {
 
 using namespace kouxing;
 
+const muscle::FaceModel& model() {
+  static const muscle::FaceModel m = [] {
+    muscle::Head head = render::readHeadGlb(bench::readData("head.glb"));
+    muscle::FaceRig rig = muscle::parseRigYaml(bench::readData("head.rig.yaml"), head.skin);
+    return muscle::FaceModel(std::move(head), std::move(rig));
+  }();
+  return m;
+}
+
 void BM_RenderFrame(benchmark::State& state) {
   static render::EglHeadlessContext context;
-  const muscle::Head head = render::readHeadGlb(bench::readData("head.glb"));
-  render::Renderer renderer(head);
+  render::Renderer renderer(model().rest(), &model().rig(), static_cast<int>(state.range(2)));
   render::RenderOptions options;
   options.size = {static_cast<int>(state.range(0)), static_cast<int>(state.range(1))};
+  options.fill = true;
+  if (const char* s = std::getenv("SAMPLES")) options.samples = std::atoi(s);
+  // two poses in turn: an open /a/ and a rounded /u/
+  muscle::Controls open{}, round{};
+  open[static_cast<int>(muscle::Control::JawOpen)] = 0.6f;
+  round[static_cast<int>(muscle::Control::LipProtrude)] = 0.8f;
+  round[static_cast<int>(muscle::Control::LipRadial)] = 0.8f;
+  const muscle::Head poses[] = {model().deform(open), model().deform(round)};
   renderer.draw(options);  // allocate the framebuffers outside the timing
-  for (auto _ : state) benchmark::DoNotOptimize(renderer.draw(options).rgba.data());
+  std::size_t frame = 0;
+  for (auto _ : state) {
+    renderer.update(poses[frame++ % 2]);
+    benchmark::DoNotOptimize(renderer.draw(options).rgba.data());
+  }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(context.rendererName());
+  // the split of a frame (ms): refining the skin, drawing, reading back
+  const render::RenderTimings& t = renderer.timings();
+  const double frames = static_cast<double>(t.draws);
+  state.counters["subdivide_ms"] = t.subdivideMs / frames;
+  state.counters["draw_ms"] = t.drawMs / frames;
+  state.counters["readback_ms"] = t.readbackMs / frames;
+  state.SetLabel(context.rendererName() + ", skin " + std::to_string(renderer.skinTriangleCount()) + " triangles");
 }
-BENCHMARK(BM_RenderFrame)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderFrame)
+    ->ArgNames({"w", "h", "levels"})
+    ->Args({640, 480, 1})
+    ->Args({1280, 720, 1})
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 2})
+    ->Args({64, 48, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -183,7 +183,8 @@ int cmdPose(const Args& a) {
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
   const muscle::FaceModel model = loadFaceModel(a);
   render::EglHeadlessContext context;
-  render::Renderer renderer(model.deform(controls));
+  render::Renderer renderer(model.rest(), &model.rig());  // painted and framed at rest
+  renderer.update(model.deform(controls));
   frameModel(picture, model);
   const render::Image image = drawPicture(renderer, picture);
   emit(out, render::encodePng(image));
@@ -578,7 +579,8 @@ int main(int argc, char** argv) {
     if (cmd == "say")
       return cmdSay(parseArgs(argc, argv, 2,
                               with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                    "--frame", "--background"})));
+                                    "--frame", "--background"}),
+                              {"--timings"}));
     if (cmd == "keyframes")
       return cmdKeyframes(parseArgs(
           argc, argv, 2,

@@ -1,6 +1,7 @@
 // kouxing say: the main job. Text (or a syllable table or TextGrid) → timed phones → visemes →
 // control curves → the head posed by the muscle core and rendered headless, frame by frame →
 // an MP4 through ffmpeg (cli/video_writer.h), or a folder of PNG frames.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -22,19 +23,46 @@ namespace {
 const char* kSayHelp =
     "usage: kouxing say TEXT|- -o OUT.mp4|OUT_DIR/ [--fps N] [--size WxH] [--view V] [--frame F]\n"
     "                  [--background RRGGBB] [--coart METHOD] [--table F.yaml] [--jaw A] [--lips A]\n"
-    "                  [--head HEAD.glb] [--rig RIG.yaml]\n"
+    "                  [--head HEAD.glb] [--rig RIG.yaml] [--timings]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
     "The talking head: the sentence's control curves drive the muscle core, and each frame is\n"
     "rendered headless. OUT.mp4 is H.264 video made by ffmpeg (even sizes only); OUT_DIR/ gets\n"
     "frame_00000.png, frame_00001.png, … (made if missing). Views and framing as for pose, but\n"
     "framed on the face by default (--frame face); coarticulation options as for curves. The\n"
-    "video has no sound yet.\n";
+    "video has no sound yet. --timings prints where the time went (per stage, per frame).\n";
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Where the time of one `say` went, for --timings.
+struct SayTimings {
+  double curvesMs = 0, setupMs = 0, deformMs = 0, composeMs = 0, encodeMs = 0, finishMs = 0, totalMs = 0;
+  void print(const render::RenderTimings& r, std::size_t frames, double speechMs) const {
+    const auto line = [&](const char* name, double ms) {
+      std::fprintf(stderr, "  %-34s %9.1f ms %7.2f ms/frame %5.1f %%\n", name, ms, ms / static_cast<double>(frames),
+                   100 * ms / totalMs);
+    };
+    std::fprintf(stderr, "kouxing: timings: %zu frames in %.2f s for %.2f s of speech (%.2f x real time)\n", frames,
+                 totalMs / 1000, speechMs / 1000, totalMs / speechMs);
+    line("text to control curves", curvesMs);
+    line("set-up (head, rig, GL, ffmpeg)", setupMs);
+    line("deform (muscle core)", deformMs);
+    line("subdivide (skin surface, normals)", r.subdivideMs);
+    line("draw (upload, render, resolve)", r.drawMs);
+    line("read back", r.readbackMs);
+    line("compose (views side by side)", composeMs);
+    line("encode (waiting on ffmpeg's pipe)", encodeMs);
+    line("finish (ffmpeg's last frames)", finishMs);
+  }
+};
 
 }  // namespace
 
 int cmdSay(const Args& a) {
   if (a.help) return std::cout << kSayHelp, 0;
+  const auto started = Clock::now();
+  SayTimings timings;
   const auto out = option(a, "-o");
   if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
   const bool frames = out->ends_with('/'), video = out->ends_with(".mp4") || out->ends_with(".MP4");
@@ -45,6 +73,8 @@ int cmdSay(const Args& a) {
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
   const auto curves = coart::sampleCurves(visemes::assignVisemes(phoneTrack(a), table), table, options);
+  timings.curvesMs = msSince(started);
+  const auto setup = Clock::now();
   const muscle::FaceModel model = loadFaceModel(a);
   frameModel(picture, model);
 
@@ -59,19 +89,35 @@ int cmdSay(const Args& a) {
     if (!fs::is_directory(*out)) throw BadInput(*out + ": cannot make the folder");
   }
   render::EglHeadlessContext context;
-  render::Renderer renderer(model.deform(muscle::Controls{}));  // the camera frames the rest pose
+  render::Renderer renderer(model.rest(), &model.rig());  // painted and framed at rest
+  timings.setupMs = msSince(setup);
   for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-    renderer.update(model.deform(curves.frames[i]));
+    auto t = Clock::now();
+    const muscle::Head posed = model.deform(curves.frames[i]);
+    timings.deformMs += msSince(t);
+    renderer.update(posed);
+    const render::RenderTimings before = renderer.timings();
+    t = Clock::now();
     const render::Image image = drawPicture(renderer, picture);
+    const render::RenderTimings& after = renderer.timings();
+    timings.composeMs += msSince(t) - (after.drawMs - before.drawMs) - (after.readbackMs - before.readbackMs);
     if (writer) {
+      t = Clock::now();
       writer->write(image);
+      timings.encodeMs += msSince(t);
     } else {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05zu.png", i);
       emit((fs::path(*out) / name).string(), render::encodePng(image));
     }
   }
-  if (writer) writer->finish();
+  if (writer) {
+    const auto t = Clock::now();
+    writer->finish();
+    timings.finishMs = msSince(t);
+  }
+  timings.totalMs = msSince(started);
+  if (option(a, "--timings")) timings.print(renderer.timings(), curves.frames.size(), curves.timesMs.back());
   std::cerr << "kouxing: " << *out << ": " << curves.frames.size() << " frames at " << options.fps << " fps ("
             << curves.timesMs.back() << " ms)\n";
   return 0;

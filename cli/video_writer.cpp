@@ -61,7 +61,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   const std::vector<std::string> args = {
       "ffmpeg", "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
       "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
-      "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-threads", "2",
+      "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-threads", "1",
       "-movflags", "+faststart", "-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact",
       "-f", "mp4", partial_};
   // clang-format on
@@ -87,31 +87,75 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   }
   ::close(fds[0]);
   pipe_ = fds[1];
+  // A pipe of a megabyte (the most an unprivileged process may ask for) holds most of a frame, so
+  // the renderer rarely waits for ffmpeg to take one (the default 64 KiB made it wait on every frame).
+  ::fcntl(pipe_, F_SETPIPE_SZ, 1 << 20);
   guard(partial_, log_);
   ::signal(SIGPIPE, SIG_IGN);  // a failed ffmpeg shows as a write error, not a dead kouxing
+  feeder_ = std::thread([this] { feed(); });
 }
 
 VideoWriter::~VideoWriter() { abandon(); }
 
 void VideoWriter::write(const render::Image& frame) {
   if (frame.width != width_ || frame.height != height_) throw std::invalid_argument("a video frame changed size");
-  const std::uint8_t* data = frame.rgba.data();
-  std::size_t left = frame.rgba.size();
-  while (left > 0) {
-    const ssize_t n = ::write(pipe_, data, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      finish();  // reports ffmpeg's own message
-      throw std::runtime_error("ffmpeg stopped reading frames");
+  {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return !hasPending_; });
+    if (!failed_) {
+      pending_.assign(frame.rgba.begin(), frame.rgba.end());
+      hasPending_ = true;
     }
-    data += n, left -= static_cast<std::size_t>(n);
+  }
+  changed_.notify_all();
+  if (failed_) {
+    finish();  // reports ffmpeg's own message
+    throw std::runtime_error("ffmpeg stopped reading frames");
+  }
+}
+
+// The feeder thread: writes each handed-over frame into ffmpeg's pipe, so that the next frame
+// is rendered while ffmpeg takes this one.
+void VideoWriter::feed() {
+  std::vector<std::uint8_t> frame;
+  while (true) {
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return hasPending_ || stopping_; });
+      if (!hasPending_) return;
+      frame.swap(pending_);
+    }
+    const std::uint8_t* data = frame.data();
+    std::size_t left = frame.size();
+    bool ok = true;
+    while (left > 0) {
+      const ssize_t n = ::write(pipe_, data, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        ok = false;
+        break;
+      }
+      data += n, left -= static_cast<std::size_t>(n);
+    }
+    {
+      std::lock_guard lock(mutex_);
+      hasPending_ = false;
+      if (!ok) failed_ = true;
+    }
+    changed_.notify_all();
   }
 }
 
 int VideoWriter::endChild(bool stop) {
+  if (stop) ::kill(child_, SIGTERM);  // a write blocked on a full pipe fails, and the feeder ends
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (feeder_.joinable()) feeder_.join();  // the last frame is in the pipe
   ::close(pipe_);
   pipe_ = -1;
-  if (stop) ::kill(child_, SIGTERM);
   int status = 0;
   while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
   }

@@ -5,7 +5,12 @@
 
 #include <sys/types.h>
 
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "render/renderer.h"
 
@@ -19,18 +24,26 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  void write(const render::Image& frame);  // the size given at construction
+  // The size given at construction. Returns once the frame is handed to the feeder thread (it
+  // waits while the previous frame is still going into ffmpeg's pipe).
+  void write(const render::Image& frame);
   // Waits for ffmpeg and moves the file into place; throws with ffmpeg's message on failure.
   void finish();
 
  private:
   void abandon();
-  int endChild(bool stop);  // closes the pipe, stops ffmpeg if asked, waits; its wait status
+  void feed();
+  int endChild(bool stop);  // stops ffmpeg if asked, ends the feeder, closes the pipe, waits; its wait status
 
   std::string path_, partial_, log_;
   int width_, height_;
   int pipe_ = -1;
   pid_t child_ = -1;
+  std::thread feeder_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<std::uint8_t> pending_;
+  bool hasPending_ = false, stopping_ = false, failed_ = false;
 };
 
 }  // namespace kouxing::cli

@@ -64,21 +64,46 @@ struct Arch {
   }
 };
 
-// A box: centre, axes (unit) and half extents; 24 vertices so that its faces shade flat.
-void addBox(Mesh& m, glm::vec3 c, glm::vec3 ax, glm::vec3 ay, glm::vec3 az, glm::vec3 half) {
-  const glm::vec3 axes[3] = {ax * half.x, ay * half.y, az * half.z};
-  for (int face = 0; face < 6; ++face) {
-    const int n = face / 2;
-    const float sign = face % 2 ? -1.0f : 1.0f;
-    const glm::vec3 normal = axes[n] * sign, u = axes[(n + 1) % 3], v = axes[(n + 2) % 3];
-    const auto base = static_cast<std::uint32_t>(m.positions.size());
-    const glm::vec3 corners[4] = {c + normal - u - v, c + normal + u - v, c + normal + u + v, c + normal - u + v};
-    for (const auto& p : corners) m.positions.push_back(p);
-    if (sign > 0)
-      m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-    else
-      m.indices.insert(m.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+// The crown shapes: incisors are blades (thin at the edge, thicker at the neck), canines come to
+// a cusp, premolars and molars are rounded blocks; all narrow a little toward the neck.
+enum class Crown { Incisor, Canine, Cheek };
+Crown crownOf(std::size_t k) { return k < 2 ? Crown::Incisor : k == 2 ? Crown::Canine : Crown::Cheek; }
+
+// One crown: a superellipsoid (a rounded box) tapered along its height, in the frame
+// (tangent ax, up ay, outward az) with half extents `half`; `up` = +1 for an upper tooth (its
+// edge at the bottom). Smoothly shaded: one vertex per grid point.
+void addCrown(Mesh& m, glm::vec3 centre, glm::vec3 ax, glm::vec3 ay, glm::vec3 az, glm::vec3 half, float up,
+              Crown crown) {
+  const int rings = crown == Crown::Cheek ? 4 : 6, segments = crown == Crown::Cheek ? 8 : 10;
+  // rounded in cross-section, flatter along the height: a straight biting edge, a broad neck
+  constexpr float kExponent = 0.45f, kHeightExponent = 0.25f;
+  auto signedPow = [](float v, float e) { return std::copysign(std::pow(std::fabs(v), e), v); };
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  for (int r = 0; r <= rings; ++r) {
+    const float theta = static_cast<float>(M_PI) * (static_cast<float>(r) / rings - 0.5f);  // −π/2 … π/2
+    const float y = signedPow(std::sin(theta), kHeightExponent), ring = signedPow(std::cos(theta), kHeightExponent);
+    const float fromEdge = (1 - up * y) / 2;  // 0 at the biting edge … 1 at the neck
+    float width = 1 - 0.18f * fromEdge, thickness = 1 - 0.1f * fromEdge;
+    if (crown == Crown::Incisor) thickness *= 0.3f + 0.7f * std::sqrt(std::min(1.0f, fromEdge / 0.75f));
+    if (crown == Crown::Canine) {
+      width *= 0.35f + 0.65f * std::sqrt(std::min(1.0f, fromEdge / 0.45f));
+      thickness *= 0.55f + 0.45f * std::sqrt(std::min(1.0f, fromEdge / 0.6f));
+    }
+    for (int k = 0; k < segments; ++k) {
+      const float phi = 2 * static_cast<float>(M_PI) * static_cast<float>(k) / segments;
+      const float x = ring * signedPow(std::cos(phi), kExponent) * width,
+                  z = ring * signedPow(std::sin(phi), kExponent) * thickness;
+      m.positions.push_back(centre + ax * (x * half.x) + ay * (y * half.y) + az * (z * half.z));
+    }
   }
+  // (ax, ay, az) is right-handed, so this winding faces outward.
+  for (int r = 0; r < rings; ++r)
+    for (int k = 0; k < segments; ++k) {
+      const auto a = base + static_cast<std::uint32_t>(r * segments + k),
+                 b = base + static_cast<std::uint32_t>(r * segments + (k + 1) % segments);
+      const auto c = a + static_cast<std::uint32_t>(segments), d = b + static_cast<std::uint32_t>(segments);
+      m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+    }
 }
 
 // Point and outward unit normal (toward the lips and cheeks) of the arch at signed parameter
@@ -101,7 +126,8 @@ void buildRow(const std::array<ToothSize, 7>& sizes, float scale, const Arch& ar
   constexpr float kGapM = 0.0003f;  // between neighbouring crowns
   float along = 0;
   float maxHeight = 0, maxThickness = 0;
-  for (const auto& t : sizes) {
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    const ToothSize& t = sizes[k];
     const float w = t.width * scale / 1000, h = t.height * scale / 1000, th = t.thickness * scale / 1000;
     maxHeight = std::max(maxHeight, h);
     maxThickness = std::max(maxThickness, th);
@@ -110,7 +136,10 @@ void buildRow(const std::array<ToothSize, 7>& sizes, float scale, const Arch& ar
     for (float side : {1.0f, -1.0f}) {
       const ArchFrame f = frameAt(arch, side * s);
       const glm::vec3 centre = f.point - f.outward * (th / 2) + glm::vec3(0, edgeY + up * h / 2, 0);
-      addBox(teeth, centre, f.tangent, glm::vec3(0, 1, 0), f.outward, {w / 2 - kGapM / 2, h / 2, th / 2});
+      // the tangent runs away from the midline on each side: flip it on the right so that the
+      // frame stays right-handed
+      addCrown(teeth, centre, f.tangent * side, glm::vec3(0, 1, 0), glm::cross(f.tangent * side, glm::vec3(0, 1, 0)),
+               {w / 2 - kGapM / 2, h / 2, th / 2}, up, crownOf(k));
     }
   }
   // Gum band over the crowns' necks: a closed strip of quads, 3.5 mm tall, 1 mm thicker than
@@ -118,7 +147,7 @@ void buildRow(const std::array<ToothSize, 7>& sizes, float scale, const Arch& ar
   const float sMax = arch.paramAt(along);
   const float yNear = edgeY + up * (maxHeight - 0.0015f * scale), yFar = yNear + up * 0.0035f * scale;
   const float outerOffset = 0.0005f, innerOffset = -(maxThickness + 0.0005f);
-  constexpr int kSamples = 48;
+  constexpr int kSamples = 24;
   const std::array<std::pair<float, float>, 4> rings = {
       {{outerOffset, yNear}, {outerOffset, yFar}, {innerOffset, yFar}, {innerOffset, yNear}}};
   for (int i = -kSamples; i <= kSamples; ++i) {
@@ -133,6 +162,34 @@ void buildRow(const std::array<ToothSize, 7>& sizes, float scale, const Arch& ar
         gums.indices.insert(gums.indices.end(), {a, b, c, b, d, c});
       else
         gums.indices.insert(gums.indices.end(), {a, c, b, b, c, d});
+    }
+}
+
+// Half an ellipsoid (centre, radii) on the side `up` (+1 above the centre, −1 below) of its
+// horizontal plane, continued past that plane at the back (35°) and the sides (17°) but not at
+// the front, where the mouth is looked into; its faces toward the inside.
+void addCavityHalf(Mesh& m, glm::vec3 centre, glm::vec3 radii, float up) {
+  constexpr int kRings = 8, kSegments = 24;
+  const auto base = static_cast<std::uint32_t>(m.positions.size());
+  for (int r = 0; r <= kRings; ++r) {
+    for (int k = 0; k < kSegments; ++k) {
+      const float phi = 2 * static_cast<float>(M_PI) * static_cast<float>(k) / kSegments;
+      // polar angle from the pole (0) to the equator (π/2) and on
+      const float beyond = 35.0f * static_cast<float>(M_PI) / 180 * (1 - std::sin(phi)) / 2;
+      const float theta = (static_cast<float>(M_PI) / 2 + beyond) * static_cast<float>(r) / kRings;
+      const glm::vec3 d(std::sin(theta) * std::cos(phi), up * std::cos(theta), std::sin(theta) * std::sin(phi));
+      m.positions.push_back(centre + d * radii);
+    }
+  }
+  for (int r = 0; r < kRings; ++r)
+    for (int k = 0; k < kSegments; ++k) {
+      const auto a = base + static_cast<std::uint32_t>(r * kSegments + k),
+                 b = base + static_cast<std::uint32_t>(r * kSegments + (k + 1) % kSegments);
+      const auto c = a + kSegments, d = b + kSegments;
+      if (up > 0)
+        m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+      else
+        m.indices.insert(m.indices.end(), {a, b, c, b, d, c});
     }
 }
 
@@ -162,6 +219,17 @@ MouthParts buildMouthParts(const Mesh& skin, const MouthLandmarks& lm) {
   buildRow(kUpper, scale, upper, centre.y + 0.0005f, +1, parts.upperTeeth, parts.upperGums);
   buildRow(kLower, scale, lower, centre.y - 0.0005f, -1, parts.lowerTeeth, parts.lowerGums);
 
+  // The oral cavity, closed: a dome over the upper arch (the palate and the back of the mouth)
+  // with the upper gums, and a bowl under the lower one (the floor of the mouth) with the lower
+  // gums, which ride on the jaw. Each half-ellipsoid sits just inside its row of teeth and
+  // reaches a little past the biting plane, so the two overlap even with the jaw wide open and
+  // nothing behind the mouth shows through it. Their surfaces face inward, toward the viewer.
+  const float lingual = kUpper[0].thickness * scale / 1000;
+  addCavityHalf(parts.upperGums, glm::vec3(centre.x, centre.y, upper.front - lingual - upper.depth * 0.55f),
+                glm::vec3(upper.halfWidth - lingual, 0.016f * scale, upper.depth * 0.55f + 0.002f * scale), +1);
+  addCavityHalf(parts.lowerGums, glm::vec3(centre.x, centre.y, lower.front - lingual - lower.depth * 0.55f),
+                glm::vec3(lower.halfWidth - lingual, 0.020f * scale, lower.depth * 0.55f + 0.002f * scale), -1);
+
   // Tongue: a flattened ellipsoid on the floor of the mouth, its tip behind the lower incisors,
   // narrowing toward the tip.
   // The tip stays 1 mm behind the lower incisors' lingual face; the top 2 mm below the
@@ -169,14 +237,17 @@ MouthParts buildMouthParts(const Mesh& skin, const MouthLandmarks& lm) {
   const glm::vec3 radius(0.38f * mouthWidth, 0.0065f * scale, 0.5f * upper.depth);
   const float tipZ = lower.front - (kLower[0].thickness + 1.0f) * scale / 1000;
   const glm::vec3 tc(0, centre.y - 0.002f * scale - radius.y * 0.8f, tipZ - radius.z);
-  constexpr int kRings = 14, kSegments = 24;
+  constexpr int kRings = 10, kSegments = 18;
   for (int r = 0; r <= kRings; ++r) {
     const float theta = static_cast<float>(M_PI) * r / kRings;  // 0 top … π bottom
     for (int k = 0; k < kSegments; ++k) {
       const float phi = 2 * static_cast<float>(M_PI) * k / kSegments;
       glm::vec3 d(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
       const float taper = 0.75f + 0.25f * (1 - d.z);  // narrower at the front (+z)
-      glm::vec3 p = tc + glm::vec3(d.x * radius.x * taper, d.y * radius.y * (d.y > 0 ? 0.8f : 1.0f), d.z * radius.z);
+      // a flattened top with a shallow groove down the middle (the median sulcus), fuller sides
+      const float top = d.y > 0 ? 0.65f * d.y - 0.22f * d.y * std::exp(-std::pow(d.x / 0.3f, 2.0f)) : d.y;
+      const float side = std::copysign(std::pow(std::fabs(d.x), 0.8f), d.x);
+      glm::vec3 p = tc + glm::vec3(side * radius.x * taper, top * radius.y, d.z * radius.z);
       parts.tongue.positions.push_back(p);
     }
   }

@@ -5,6 +5,13 @@ find_package(PNG REQUIRED)
 # (fonts-dejavu-core: Latin, tone marks and IPA); both Debian's, both what desktops use.
 find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
-add_library(kouxing_render STATIC image_size.cpp gltf_io.cpp gl_context.cpp renderer.cpp png.cpp text.cpp)
+# The smooth skin: OpenSubdiv's CPU library (Debian's libosd-dev, Pixar's), Catmull–Clark
+# stencils applied to the posed cage. Its CMake config names static libraries Debian does not
+# ship, so the shared library and headers are found directly (../shared/design/FACTS.md).
+find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
+find_path(OSD_INCLUDE_DIR opensubdiv/far/stencilTableFactory.h REQUIRED)
+add_library(kouxing_render STATIC image_size.cpp gltf_io.cpp gl_context.cpp renderer.cpp png.cpp text.cpp skin_paint.cpp
+  subdivision.cpp)
+target_include_directories(kouxing_render SYSTEM PRIVATE ${OSD_INCLUDE_DIR})
 target_link_libraries(kouxing_render PUBLIC kouxing_muscle TinyGLTF::TinyGLTF
-  PRIVATE PkgConfig::EPOXY PNG::PNG Freetype::Freetype Fontconfig::Fontconfig glfw OpenGL::EGL kouxing_warnings)
+  PRIVATE PkgConfig::EPOXY PNG::PNG ${OSD_CPU_LIBRARY} Freetype::Freetype Fontconfig::Fontconfig glfw OpenGL::EGL kouxing_warnings)

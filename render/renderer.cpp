@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -12,71 +13,109 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/trigonometric.hpp>
 #include <stdexcept>
-#include <unordered_map>
+
+#include "render/skin_paint.h"
+#include "render/subdivision.h"
 
 namespace kouxing::render {
 namespace {
 
+// Materials: 0 skin, 1 eyes, 2 teeth, 3 gums, 4 tongue. Colours are linear reflectances; the
+// output is gamma-encoded. Skin: wrapped diffuse with a reddened band past the terminator (light
+// scattered under the skin), a faint broad specular; lips: a lip red with a tighter, brighter
+// (moist) highlight; brows and lashes are painted hair colour. Lit per vertex: the skin is
+// refined finely where it curves most (render/subdivision.h), and llvmpipe's cost is in its
+// fragments (per-pixel lighting took a third of each frame).
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in float occlusion;
+layout(location = 3) in vec4 paint;
+layout(location = 4) in vec3 tint;
 uniform mat4 viewProjection;
-out vec3 worldPosition;
-out vec3 worldNormal;
-out float cavity;
-void main() {
-  worldPosition = position;
-  worldNormal = normal;
-  cavity = occlusion;
-  gl_Position = viewProjection * vec4(position, 1.0);
-}
-)";
-
-// Materials: 0 skin, 1 eyes, 2 teeth, 3 gums, 4 tongue.
-const char* kFragmentShader = R"(#version 330 core
-in vec3 worldPosition;
-in vec3 worldNormal;
-in float cavity;
 uniform vec3 cameraPosition;
 uniform int material;
-out vec4 colour;
+uniform float mouthLight;  // how much light gets into the mouth: 1 wide open … less when nearly shut
+out vec3 shade;
+out vec3 encodedShade;  // shade, gamma-encoded
+out vec3 highlight;   // the specular part of shade
+out float eyeForward; // for the eyes: how far the eyeball faces forward; −2 elsewhere
 
 const vec3 keyDirection = normalize(vec3(0.45, 0.55, 0.70));
 const vec3 fillDirection = normalize(vec3(-0.65, 0.10, 0.55));
 const vec3 rimDirection = normalize(vec3(0.0, 0.4, -1.0));
 
 void main() {
-  vec3 n = normalize(worldNormal);
-  vec3 v = normalize(cameraPosition - worldPosition);
-  if (dot(n, v) < 0.0) n = -n;  // the inside of the mouth is seen from behind its faces
-  vec3 albedo = vec3(0.80, 0.58, 0.47);
-  float wrap = 0.45, shininess = 20.0, specularStrength = 0.06;
-  vec3 scatter = vec3(0.22, 0.05, 0.03);
+  gl_Position = viewProjection * vec4(position, 1.0);
+  vec3 n = normalize(normal);
+  vec3 v = normalize(cameraPosition - position);
+  if (dot(n, v) < 0.0) n = -n;  // thin parts (the eyelids' rims) are seen from behind
+  vec3 albedo = vec3(0.74, 0.50, 0.40) * tint;
+  float wrap = 0.5, shininess = 14.0, specularStrength = 0.045;
+  vec3 scatter = vec3(0.26, 0.06, 0.03);
+  float inside = occlusion;
+  if (material == 0) {
+    float lip = paint.x;
+    albedo = mix(albedo, vec3(0.60, 0.27, 0.27), lip);
+    albedo *= 1.0 - 0.55 * paint.y;  // where the lips meet
+    shininess = mix(shininess, 55.0, lip);
+    specularStrength = mix(specularStrength, 0.22, lip);
+    albedo = mix(albedo, vec3(0.075, 0.055, 0.045), paint.z * 0.92);  // brows
+    albedo = mix(albedo, vec3(0.05, 0.04, 0.035), paint.w * 0.9);     // lash line
+    specularStrength *= 1.0 - 0.8 * max(paint.z, paint.w);
+  }
+  eyeForward = -2.0;
   if (material == 1) {
-    // no texture: iris and pupil where the eyeball faces forward (the eyes look straight ahead)
-    float forward = normalize(worldNormal).z;
-    albedo = forward > 0.985 ? vec3(0.03) : forward > 0.93 ? vec3(0.28, 0.17, 0.10) : vec3(0.86, 0.84, 0.82);
-    wrap = 0.1; shininess = 80.0; specularStrength = 0.5; scatter = vec3(0);
+    // white here; the iris and pupil are drawn per pixel where the eyeball faces forward
+    eyeForward = normalize(normal).z;
+    albedo = vec3(1.0);
+    wrap = 0.1; shininess = 90.0; specularStrength = 0.6; scatter = vec3(0);
   }
-  if (material == 2) { albedo = vec3(0.93, 0.91, 0.84); wrap = 0.2; shininess = 60.0; specularStrength = 0.25; scatter = vec3(0.02); }
-  if (material == 3) { albedo = vec3(0.78, 0.38, 0.40); wrap = 0.4; shininess = 30.0; specularStrength = 0.15; scatter = vec3(0.15, 0.02, 0.02); }
-  if (material == 4) { albedo = vec3(0.80, 0.40, 0.42); wrap = 0.5; shininess = 40.0; specularStrength = 0.2; scatter = vec3(0.18, 0.03, 0.03); }
-  vec3 lit = vec3(0.0);
-  vec3 directions[3] = vec3[3](keyDirection, fillDirection, rimDirection);
-  vec3 intensities[3] = vec3[3](vec3(1.00, 0.97, 0.92), vec3(0.35, 0.38, 0.45), vec3(0.35));
-  for (int i = 0; i < 3; ++i) {
-    float nl = dot(n, directions[i]);
-    float diffuse = max(0.0, (nl + wrap) / (1.0 + wrap));  // wrapped diffuse
-    // light that "bleeds" past the terminator, reddened, stands in for subsurface scattering
-    float bleed = max(0.0, (nl + wrap) / (1.0 + wrap)) - max(0.0, nl);
-    vec3 h = normalize(directions[i] + v);
-    float specular = specularStrength * pow(max(0.0, dot(n, h)), shininess) * step(0.0, nl);
-    lit += intensities[i] * (albedo * diffuse + scatter * bleed * 2.0 + vec3(specular));
-  }
+  if (material == 2) { albedo = vec3(0.88, 0.84, 0.74); wrap = 0.3; shininess = 50.0; specularStrength = 0.3; scatter = vec3(0.04, 0.03, 0.02); }
+  if (material == 3) { albedo = vec3(0.66, 0.28, 0.30); wrap = 0.4; shininess = 40.0; specularStrength = 0.18; scatter = vec3(0.15, 0.02, 0.02); }
+  if (material == 4) { albedo = vec3(0.70, 0.33, 0.34); wrap = 0.5; shininess = 40.0; specularStrength = 0.2; scatter = vec3(0.18, 0.03, 0.03); }
+  if (material >= 2) inside = 1.0 - (1.0 - inside) * mouthLight;  // teeth, gums, tongue: all inside
+  else if (material == 0) inside = 1.0 - (1.0 - inside) * mix(1.0, mouthLight, step(0.01, inside));
+  // key light: wrapped diffuse, the band past the terminator, a specular highlight
+  float nl = dot(n, keyDirection);
+  float diffuse = max(0.0, (nl + wrap) / (1.0 + wrap));
+  vec3 h = normalize(keyDirection + v);
+  float specular = specularStrength * pow(max(0.0, dot(n, h)), shininess) * step(0.0, nl);
+  vec3 lit = vec3(1.00, 0.97, 0.92) * (albedo * diffuse + scatter * (2.0 * (diffuse - max(0.0, nl))) + vec3(specular));
+  // fill and rim lights: wrapped diffuse only
+  lit += vec3(0.35, 0.38, 0.45) * albedo * max(0.0, (dot(n, fillDirection) + wrap) / (1.0 + wrap));
+  lit += vec3(0.35) * albedo * max(0.0, (dot(n, rimDirection) + wrap) / (1.0 + wrap));
   vec3 ambient = albedo * mix(vec3(0.10, 0.08, 0.08), vec3(0.20, 0.21, 0.24), n.y * 0.5 + 0.5);
-  vec3 c = lit + ambient;
-  c *= mix(1.0, 0.12, cavity);  // the mouth interior and deep creases are dark
+  float darken = mix(1.0, 0.04, inside);  // the mouth darkens with depth
+  shade = (lit + ambient) * darken;
+  encodedShade = pow(shade, vec3(1.0 / 2.2));
+  highlight = vec3(specular) * darken;
+}
+)";
+
+// Gamma-encoded in the vertex shader, so the fragments only copy it (pow per pixel cost llvmpipe
+// a tenth of the frame); the eyes' program encodes per pixel after mixing in the iris.
+const char* kFragmentShader = R"(#version 330 core
+in vec3 encodedShade;
+out vec4 colour;
+void main() { colour = vec4(encodedShade, 1.0); }
+)";
+
+// The eyes: their iris and pupil per pixel (a disc of the eyeball's forward-facing cap: the eyes
+// look straight ahead), so that they are round at any mesh resolution. A program of their own:
+// the extra inputs cost every other pixel a tenth of its time under llvmpipe.
+const char* kEyeFragmentShader = R"(#version 330 core
+in vec3 shade;
+in vec3 highlight;
+in float eyeForward;
+out vec4 colour;
+void main() {
+  vec3 c = shade;
+  {
+    vec3 albedo = eyeForward > 0.984 ? vec3(0.02) : eyeForward > 0.925 ? vec3(0.20, 0.11, 0.05) : vec3(0.80, 0.77, 0.74);
+    albedo *= 1.0 - 0.35 * smoothstep(0.90, 0.925, eyeForward) * (1.0 - smoothstep(0.925, 0.95, eyeForward));  // limbal ring
+    c = (shade - highlight) * albedo + highlight;
+  }
   colour = vec4(pow(c, vec3(1.0 / 2.2)), 1.0);
 }
 )";
@@ -95,40 +134,68 @@ GLuint compile(GLenum type, const char* source) {
   return s;
 }
 
-// How deep each vertex lies behind the front of the face at its (x, y), mapped to 0…1, for
-// the middle of the face (|x| < 3 cm) and surfaces that do not face the viewer: this is the
-// mouth cavity seen through the lips. A 1.5 mm height field of the front-most surface is
-// enough for it (no ray casting); steep surfaces such as the cheeks' sides are left alone.
-std::vector<float> cavityOcclusion(const muscle::Mesh& skin) {
-  constexpr float kCell = 0.0015f, kHalfWidth = 0.03f;
-  std::unordered_map<std::int64_t, float> front;
-  auto key = [](int i, int j) { return (static_cast<std::int64_t>(i) << 32) ^ static_cast<std::uint32_t>(j); };
-  for (const auto& p : skin.positions) {
-    const int i = static_cast<int>(std::floor(p.x / kCell)), j = static_cast<int>(std::floor(p.y / kCell));
-    auto [it, inserted] = front.emplace(key(i, j), p.z);
-    if (!inserted) it->second = std::max(it->second, p.z);
-  }
-  std::vector<float> out(skin.positions.size(), 0.0f);
-  for (std::size_t v = 0; v < skin.positions.size(); ++v) {
-    const auto& p = skin.positions[v];
-    if (p.z < 0.0f || std::fabs(p.x) > kHalfWidth) continue;
-    if (v < skin.normals.size() && skin.normals[v].z > 0.5f) continue;  // faces the viewer: outer surface
-    const int i = static_cast<int>(std::floor(p.x / kCell)), j = static_cast<int>(std::floor(p.y / kCell));
-    float top = p.z;
-    for (int di = -1; di <= 1; ++di)
-      for (int dj = -1; dj <= 1; ++dj)
-        if (auto it = front.find(key(i + di, j + dj)); it != front.end()) top = std::max(top, it->second);
-    const float t = std::clamp((top - p.z - 0.004f) / 0.010f, 0.0f, 1.0f);
-    out[v] = t * t * (3 - 2 * t);
+GLuint link(const char* vertexSource, const char* fragmentSource) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vertexSource), fs = compile(GL_FRAGMENT_SHADER, fragmentSource);
+  GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("Renderer: shader program did not link");
+  return program;
+}
+
+struct GpuMesh {
+  GLuint vao = 0, positions = 0, normals = 0, occlusion = 0, marks = 0, tint = 0, indices = 0;
+  // The index buffer holds one list of triangles per view (front, side, three-quarter).
+  std::array<GLsizei, 3> first{}, count{};
+  int material = 0;
+};
+
+// Where the camera looks from, for each view: the side view looks at the face's left profile.
+glm::vec3 viewDirection(View view) {
+  return view == View::Front  ? glm::vec3(0, 0, 1)
+         : view == View::Side ? glm::vec3(1, 0, 0)
+                              : glm::normalize(glm::vec3(0.6f, 0.05f, 0.8f));
+}
+
+// The triangles a view can show: those with a vertex whose rest normal is less than about 115°
+// from the camera. The rest are the far side of the head, which no pose brings round (the jaw
+// turns at most 12°), and skipping them saves llvmpipe a third of its work; the mouth region's
+// triangles (`always`) are kept whatever their normals, since its shapes change the most.
+std::vector<std::uint32_t> visibleTriangles(const std::vector<std::uint32_t>& indices,
+                                            const std::vector<glm::vec3>& normals, glm::vec3 direction,
+                                            const std::vector<bool>& always) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    bool keep = false;
+    for (std::size_t k = 0; k < 3 && !keep; ++k) {
+      const std::uint32_t v = indices[t + k];
+      keep = (v < always.size() && always[v]) || v >= normals.size() || glm::dot(normals[v], direction) > -0.42f;
+    }
+    if (keep)
+      out.insert(out.end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
+                 indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
   }
   return out;
 }
 
-struct GpuMesh {
-  GLuint vao = 0, positions = 0, normals = 0, occlusion = 0, indices = 0;
-  GLsizei count = 0;
-  int material = 0;
-};
+GLuint arrayBuffer(GLuint location, int components, const void* data, std::size_t bytes, GLenum usage) {
+  GLuint buffer = 0;
+  glGenBuffers(1, &buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, usage);
+  glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(location);
+  return buffer;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace
 
@@ -141,27 +208,45 @@ View viewFromName(const std::string& name) {
 
 struct Renderer::State {
   std::vector<GpuMesh> meshes;
-  GLuint program = 0;
+  GLuint program = 0, eyeProgram = 0;  // the eyes' draws their iris per pixel
   glm::vec3 centre{0};
   float radius = 0.15f;     // of the bounding sphere
   float halfHeight = 0.1f;  // of the bounding box
   // framebuffers: multisampled colour + depth, resolved into a plain colour target
   GLuint msFbo = 0, msColour = 0, msDepth = 0, fbo = 0, colour = 0;
   int width = 0, height = 0, samples = 0;
+  SubdivisionSurface skinSurface;
+  muscle::Mesh refinedSkin;  // the posed skin's refined surface, reused frame to frame
+  RenderTimings timings;
+  // The middle of the slit's rims (cage vertices), to tell how open the mouth is.
+  std::vector<std::uint32_t> upperRim, lowerRim;
+  float mouthWidth = 0, mouthLight = 1;
+  explicit State(SubdivisionSurface surface) : skinSurface(std::move(surface)) {}
 };
 
-Renderer::Renderer(const muscle::Head& head) : state_(std::make_unique<State>()) {
+namespace {
+// How finely each part of the skin is refined: the lips and the skin around them (within about
+// a mouth width of the mouth) at the finest level, the rest of the face one level less, the
+// back and top of the head and the neck two less. Without a rig, one level less everywhere.
+SubdivisionSurface::LevelOfFace levelsAroundTheMouth(const muscle::FaceRig* rig, int levels) {
+  if (!rig) return [levels](const glm::vec3&) { return levels - 1; };
+  const glm::vec3 mouth = rig->mouth.p3Centre;
+  const float w = rig->mouthWidth;
+  return [mouth, w, levels](const glm::vec3& c) {
+    const glm::vec3 d = (c - mouth) / glm::vec3(0.85f * w, 0.6f * w, 0.7f * w);
+    if (glm::dot(d, d) < 1) return levels;
+    const bool face = c.z > mouth.z - 1.0f * w && c.y > mouth.y - 1.0f * w && std::fabs(c.x - mouth.x) < 1.7f * w;
+    return face ? levels - 1 : levels - 2;
+  };
+}
+}  // namespace
+
+Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int subdivisionLevels)
+    : state_(std::make_unique<State>(
+          SubdivisionSurface(head.skin, subdivisionLevels, levelsAroundTheMouth(rig, subdivisionLevels)))) {
   auto& s = *state_;
-  GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  s.program = glCreateProgram();
-  glAttachShader(s.program, vs);
-  glAttachShader(s.program, fs);
-  glLinkProgram(s.program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("Renderer: shader program did not link");
+  s.program = link(kVertexShader, kFragmentShader);
+  s.eyeProgram = link(kVertexShader, kEyeFragmentShader);
 
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const auto& p : head.skin.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -169,64 +254,80 @@ Renderer::Renderer(const muscle::Head& head) : state_(std::make_unique<State>())
   s.radius = glm::length(hi - lo) * 0.5f;
   s.halfHeight = (hi.y - lo.y) * 0.5f;
 
+  if (rig) {
+    s.mouthWidth = rig->mouthWidth;
+    for (auto [contour, rim] :
+         {std::pair{&rig->mouth.upperInner, &s.upperRim}, std::pair{&rig->mouth.lowerInner, &s.lowerRim}})
+      for (std::uint32_t v : *contour)
+        if (std::fabs(head.skin.positions[v].x - rig->mouth.p3Centre.x) < rig->mouthWidth / 6) rim->push_back(v);
+  }
+  // The paint belongs to the rest pose and moves with the vertices: the lips stay red and the
+  // cavity dark when the mouth opens.
+  const muscle::Mesh restSkin = s.skinSurface.refineMesh(head.skin.positions);
+  const SkinPaint paint = paintSkin(restSkin, head.skin, rig, head.eyes);
+
   // Material of each part, in kHeadParts order: skin, eyes, teeth, teeth, gums, gums, tongue.
   constexpr int kMaterial[] = {0, 1, 2, 2, 3, 3, 4};
   for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {
-    const muscle::Mesh* mesh = &(head.*muscle::kHeadParts[k].member);
-    const int material = kMaterial[k];
+    const muscle::Mesh& mesh = k == 0 ? restSkin : head.*muscle::kHeadParts[k].member;
     GpuMesh g;
-    g.material = material;
+    g.material = kMaterial[k];
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
-    glGenBuffers(1, &g.positions);
-    glGenBuffers(1, &g.normals);
-    glGenBuffers(1, &g.occlusion);
+    const std::size_t n = mesh.positions.size();
+    g.positions = arrayBuffer(0, 3, nullptr, n * sizeof(glm::vec3), GL_DYNAMIC_DRAW);
+    g.normals = arrayBuffer(1, 3, nullptr, n * sizeof(glm::vec3), GL_DYNAMIC_DRAW);
+    // Teeth, gums, the cavity and the tongue darken with depth behind the upper incisors.
+    std::vector<float> occlusion(n, 0.0f);
+    if (k == 0) {
+      occlusion = paint.cavity;
+    } else if (k >= 2) {
+      float front = -1e30f;
+      for (const auto& p : head.upperTeeth.positions) front = std::max(front, p.z);
+      if (head.upperTeeth.positions.empty())
+        for (const auto& p : mesh.positions) front = std::max(front, p.z);
+      for (std::size_t i = 0; i < n; ++i)
+        occlusion[i] = 0.85f * std::clamp((front - mesh.positions[i].z - 0.004f) / 0.03f, 0.0f, 1.0f);
+    }
+    g.occlusion = arrayBuffer(2, 1, occlusion.data(), n * sizeof(float), GL_STATIC_DRAW);
+    if (k == 0) {
+      g.marks = arrayBuffer(3, 4, paint.marks.data(), n * sizeof(glm::vec4), GL_STATIC_DRAW);
+      g.tint = arrayBuffer(4, 3, paint.tint.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
+    } else {
+      glVertexAttrib4f(3, 0, 0, 0, 0);  // unpainted: constant attributes
+      glVertexAttrib3f(4, 1, 1, 1);
+    }
+    const std::vector<std::uint32_t>& indices = k == 0 ? s.skinSurface.indices() : mesh.indices;
+    std::vector<glm::vec3> normals = mesh.normals;
+    if (normals.size() != n) {
+      muscle::Mesh copy = mesh;
+      muscle::computeNormals(copy);
+      normals = std::move(copy.normals);
+    }
+    std::vector<bool> always(k == 0 ? n : 0);
+    for (std::size_t i = 0; i < always.size(); ++i) always[i] = paint.marks[i].x > 0 || paint.cavity[i] > 0;
+    std::vector<std::uint32_t> perView;
+    for (View view : {View::Front, View::Side, View::ThreeQuarter}) {
+      const auto subset = visibleTriangles(indices, normals, viewDirection(view), always);
+      g.first[static_cast<std::size_t>(view)] = static_cast<GLsizei>(perView.size());
+      g.count[static_cast<std::size_t>(view)] = static_cast<GLsizei>(subset.size());
+      perView.insert(perView.end(), subset.begin(), subset.end());
+    }
     glGenBuffers(1, &g.indices);
-    glBindBuffer(GL_ARRAY_BUFFER, g.positions);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glEnableVertexAttribArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, g.normals);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glEnableVertexAttribArray(1);
-    glBindBuffer(GL_ARRAY_BUFFER, g.occlusion);
-    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glEnableVertexAttribArray(2);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh->indices.size() * 4), mesh->indices.data(),
-                 GL_STATIC_DRAW);
-    g.count = static_cast<GLsizei>(mesh->indices.size());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(perView.size() * 4), perView.data(), GL_STATIC_DRAW);
     s.meshes.push_back(g);
   }
   glBindVertexArray(0);
-  // Occlusion belongs to the rest pose and moves with the vertices: the cavity stays dark when
-  // the mouth opens. Teeth, gums and tongue darken with depth behind the front incisors.
-  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
-    const muscle::Mesh& m = head.*muscle::kHeadParts[k].member;
-    std::vector<float> occlusion(m.positions.size(), 0.0f);
-    if (k == 0) {
-      muscle::Mesh withNormals = m;
-      if (withNormals.normals.size() != withNormals.positions.size()) muscle::computeNormals(withNormals);
-      occlusion = cavityOcclusion(withNormals);
-    } else if (k >= 2) {
-      float front = -1e30f;
-      for (const auto& p : m.positions) front = std::max(front, p.z);
-      for (std::size_t i = 0; i < m.positions.size(); ++i)
-        occlusion[i] = 0.85f * std::clamp((front - m.positions[i].z - 0.004f) / 0.03f, 0.0f, 1.0f);
-    }
-    glBindBuffer(GL_ARRAY_BUFFER, s.meshes[k].occlusion);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(occlusion.size() * sizeof(float)), occlusion.data(),
-                 GL_STATIC_DRAW);
-  }
   update(head);
+  s.timings = {};
 }
 
 Renderer::~Renderer() {
   auto& s = *state_;
   for (auto& g : s.meshes) {
-    glDeleteBuffers(1, &g.positions);
-    glDeleteBuffers(1, &g.normals);
-    glDeleteBuffers(1, &g.occlusion);
-    glDeleteBuffers(1, &g.indices);
+    for (GLuint b : {g.positions, g.normals, g.occlusion, g.marks, g.tint, g.indices})
+      if (b) glDeleteBuffers(1, &b);
     glDeleteVertexArrays(1, &g.vao);
   }
   glDeleteFramebuffers(1, &s.msFbo);
@@ -235,29 +336,56 @@ Renderer::~Renderer() {
   glDeleteRenderbuffers(1, &s.msDepth);
   glDeleteRenderbuffers(1, &s.colour);
   glDeleteProgram(s.program);
+  glDeleteProgram(s.eyeProgram);
 }
 
 void Renderer::update(const muscle::Head& head) {
-  for (std::size_t k = 0; k < state_->meshes.size(); ++k) {
-    const muscle::Mesh& m = head.*muscle::kHeadParts[k].member;
-    const GpuMesh& g = state_->meshes[k];
-    std::vector<glm::vec3> normals = m.normals;
-    if (normals.size() != m.positions.size()) {
+  auto& s = *state_;
+  const auto start = std::chrono::steady_clock::now();
+  s.skinSurface.refine(head.skin.positions, s.refinedSkin.positions);
+  if (s.refinedSkin.indices.empty()) s.refinedSkin.indices = s.skinSurface.indices();
+  muscle::computeNormals(s.refinedSkin);
+  s.timings.subdivideMs += millisecondsSince(start);
+  // Light inside the mouth grows with the opening, from a little when shut (the teeth glimpsed
+  // through a slit are in shadow) to all of it at an eighth of the mouth's width (/f/ shows its
+  // incisors half lit).
+  if (!s.upperRim.empty() && !s.lowerRim.empty()) {
+    auto meanHeight = [&](const std::vector<std::uint32_t>& rim) {
+      float sum = 0;
+      for (auto v : rim) sum += head.skin.positions[v].y;
+      return sum / static_cast<float>(rim.size());
+    };
+    const float t = std::clamp((meanHeight(s.upperRim) - meanHeight(s.lowerRim)) / (0.12f * s.mouthWidth), 0.0f, 1.0f);
+    s.mouthLight = 0.15f + 0.85f * t * t * (3 - 2 * t);
+  }
+  const auto upload = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
+    const muscle::Mesh& m = k == 0 ? s.refinedSkin : head.*muscle::kHeadParts[k].member;
+    const GpuMesh& g = s.meshes[k];
+    std::vector<glm::vec3> computed;
+    const std::vector<glm::vec3>* normals = &m.normals;
+    if (m.normals.size() != m.positions.size()) {
       muscle::Mesh copy = m;
       muscle::computeNormals(copy);
-      normals = copy.normals;
+      computed = std::move(copy.normals);
+      normals = &computed;
     }
     glBindBuffer(GL_ARRAY_BUFFER, g.positions);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.positions.size() * sizeof(glm::vec3)), m.positions.data(),
-                 GL_DYNAMIC_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(m.positions.size() * sizeof(glm::vec3)),
+                    m.positions.data());
     glBindBuffer(GL_ARRAY_BUFFER, g.normals);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(normals.size() * sizeof(glm::vec3)), normals.data(),
-                 GL_DYNAMIC_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals->size() * sizeof(glm::vec3)), normals->data());
   }
+  s.timings.drawMs += millisecondsSince(upload);
 }
+
+const RenderTimings& Renderer::timings() const { return state_->timings; }
+std::size_t Renderer::skinTriangleCount() const { return state_->skinSurface.indices().size() / 3; }
+int Renderer::subdivisionLevels() const { return state_->skinSurface.levels(); }
 
 Image Renderer::draw(const RenderOptions& o) {
   auto& s = *state_;
+  const auto start = std::chrono::steady_clock::now();
   const int w = o.size.width, h = o.size.height;
   if (w != s.width || h != s.height || o.samples != s.samples) {
     glDeleteFramebuffers(1, &s.msFbo);
@@ -291,9 +419,7 @@ Image Renderer::draw(const RenderOptions& o) {
     s.samples = o.samples;
   }
   // Camera: perspective, framing the head; the side view looks at the face's left profile.
-  glm::vec3 direction = o.view == View::Front  ? glm::vec3(0, 0, 1)
-                        : o.view == View::Side ? glm::vec3(1, 0, 0)
-                                               : glm::normalize(glm::vec3(0.6f, 0.05f, 0.8f));
+  const glm::vec3 direction = viewDirection(o.view);
   const float fov = glm::radians(22.0f);
   const float aspect = static_cast<float>(w) / static_cast<float>(h);
   const glm::vec3 target = o.framed ? o.frameCentre : s.centre;
@@ -311,23 +437,32 @@ Image Renderer::draw(const RenderOptions& o) {
   glViewport(0, 0, w, h);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_MULTISAMPLE);
-  glDisable(GL_CULL_FACE);  // the mouth interior shows back faces
+  glEnable(GL_CULL_FACE);  // every part is closed or seen from outside: back faces are hidden
   glClearColor(o.background.r, o.background.g, o.background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(s.program);
-  glUniformMatrix4fv(glGetUniformLocation(s.program, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-  glUniform3fv(glGetUniformLocation(s.program, "cameraPosition"), 1, glm::value_ptr(eye));
-  const GLint material = glGetUniformLocation(s.program, "material");
+  for (GLuint program : {s.program, s.eyeProgram}) {
+    glUseProgram(program);
+    glUniformMatrix4fv(glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform3fv(glGetUniformLocation(program, "cameraPosition"), 1, glm::value_ptr(eye));
+    glUniform1f(glGetUniformLocation(program, "mouthLight"), s.mouthLight);
+  }
   for (const auto& g : s.meshes) {
-    if (g.count == 0) continue;
-    glUniform1i(material, g.material);
+    const auto view = static_cast<std::size_t>(o.view);
+    if (g.count[view] == 0) continue;
+    const GLuint program = g.material == 1 ? s.eyeProgram : s.program;
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "material"), g.material);
     glBindVertexArray(g.vao);
-    glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, g.count[view], GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(g.first[view]) * 4));
   }
   glBindVertexArray(0);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msFbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.fbo);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glFinish();  // the drawing done, so that the read-back time is the read-back's
+  s.timings.drawMs += millisecondsSince(start);
+  const auto readStart = std::chrono::steady_clock::now();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
   Image img;
   img.width = w;
@@ -341,6 +476,8 @@ Image Renderer::draw(const RenderOptions& o) {
     std::swap_ranges(img.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
                      img.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
                      img.rgba.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+  s.timings.readbackMs += millisecondsSince(readStart);
+  ++s.timings.draws;
   return img;
 }
 

@@ -1,7 +1,9 @@
 // The headless renderer: draws a head into an offscreen multisampled framebuffer and reads
 // the pixels back. Needs a current OpenGL 3.3 core context (gl_context.h); knows nothing of
-// windows. Shading: wrapped diffuse with a warm subsurface-like term for skin, a soft
-// specular, separate materials for teeth, gums, tongue and eyes, and a darkened mouth interior.
+// windows. The skin is drawn as its Catmull–Clark surface (render/subdivision.h) and painted
+// (render/skin_paint.h). Shading: wrapped diffuse with a warm subsurface-like term for skin, a
+// soft specular, moist lips, separate materials for teeth, gums, tongue and eyes, and a mouth
+// interior that darkens with depth.
 #pragma once
 
 #include <array>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "muscle/mesh.h"
+#include "muscle/rig.h"
 #include "render/image_size.h"
 
 namespace kouxing::render {
@@ -38,10 +41,25 @@ struct RenderOptions {
   float frameRadius = 0.05f;
 };
 
+// Where a renderer's time went, summed over its frames (milliseconds): refining the skin and
+// its normals, uploading and drawing (up to the finished picture), and reading the pixels back.
+struct RenderTimings {
+  double subdivideMs = 0, drawMs = 0, readbackMs = 0;
+  int draws = 0;
+};
+
 class Renderer {
  public:
-  // Uploads the head's meshes; the camera frames the skin's bounding box.
-  explicit Renderer(const muscle::Head& head);
+  // Catmull–Clark levels for the skin around the mouth (the rest of the face gets one less, the
+  // back of the head two less): one halves the default head's 2 mm lip rims to 1 mm (21 vertices
+  // from corner to corner along the slit become 41) and rounds the lips' silhouettes, which is
+  // as fine as a 640×480 face or a mouth close-up shows; two quadruple the triangles there.
+  static constexpr int kDefaultSubdivisionLevels = 1;
+
+  // Uploads the head's meshes; the camera frames the skin's bounding box. With the rig, the
+  // lips are painted (vermilion, the line where they meet); without it the skin is all skin.
+  explicit Renderer(const muscle::Head& head, const muscle::FaceRig* rig = nullptr,
+                    int subdivisionLevels = kDefaultSubdivisionLevels);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -49,6 +67,10 @@ class Renderer {
   // Replaces vertex positions and normals (same topology), e.g. a posed frame.
   void update(const muscle::Head& posed);
   Image draw(const RenderOptions& options);
+
+  const RenderTimings& timings() const;
+  std::size_t skinTriangleCount() const;  // as drawn, after subdivision
+  int subdivisionLevels() const;
 
  private:
   struct State;

@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <glm/vec2.hpp>
 #include <map>
 #include <set>
 
@@ -114,7 +115,8 @@ void compareImageWithGolden(const render::Image& image, const char* name) {
 
 void compareWithGolden(render::View view, const char* name) {
   context();
-  render::Renderer renderer(head());
+  const auto& model = test::faceModel();
+  render::Renderer renderer(model.rest(), &model.rig());
   render::RenderOptions options;
   options.size = {320, 320};
   options.view = view;
@@ -123,6 +125,9 @@ void compareWithGolden(render::View view, const char* name) {
 
 TEST(RenderLlvmpipe, FrontRestPoseMatchesGolden) { compareWithGolden(render::View::Front, "rest_front.png"); }
 TEST(RenderLlvmpipe, SideRestPoseMatchesGolden) { compareWithGolden(render::View::Side, "rest_side.png"); }
+TEST(RenderLlvmpipe, ThreeQuarterRestPoseMatchesGolden) {
+  compareWithGolden(render::View::ThreeQuarter, "rest_three_quarter.png");
+}
 
 TEST(RenderLlvmpipe, FaceFillsTheFrameAndDiffersFromBackground) {
   context();
@@ -271,7 +276,7 @@ TEST(RenderLlvmpipe, PaperFigureFiveSubMovements) {
   context();
   static const muscle::FaceModel model(
       head(), muscle::parseRigYaml(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.rig.yaml"), head().skin));
-  render::Renderer renderer(head());
+  render::Renderer renderer(head(), &model.rig());
   render::RenderOptions options;
   options.size = {240, 192};
   options.framed = true;
@@ -304,7 +309,7 @@ TEST(RenderLlvmpipe, PaperFigureFiveSubMovements) {
 TEST(RenderLlvmpipe, VisemeShapesMatchGoldens) {
   context();
   const auto& model = test::faceModel();
-  render::Renderer renderer(model.rest());
+  render::Renderer renderer(model.rest(), &model.rig());
   render::RenderOptions options;
   options.size = {240, 192};
   options.framed = true;
@@ -316,18 +321,18 @@ TEST(RenderLlvmpipe, VisemeShapesMatchGoldens) {
     int occurrence;  // 1: the first phone of that name
     const char* golden;
   };
-  const Shape shapes[] = {{"八", "a", 1, "lips_ba_a.png"},
-                          {"发", "f", 1, "lips_fa_f.png"},
-                          {"五", "u", 1, "lips_wu_u.png"},
-                          {"一", "i", 1, "lips_yi_i.png"},
+  const Shape shapes[] = {{"八", "", 0, "lips_rest.png"},  // the first frame: at rest
+                          {"八", "a", 1, "lips_ba_a.png"},     {"发", "f", 1, "lips_fa_f.png"},
+                          {"五", "u", 1, "lips_wu_u.png"},     {"一", "i", 1, "lips_yi_i.png"},
                           {"爸爸", "p", 2, "lips_baba_p2.png"}};
   for (const auto& shape : shapes) {
     const auto phones = frontend::timePhones(test::frontend().analyse(shape.text), test::durations(), 2);
     const auto track = visemes::assignVisemes(phones, test::visemeTable());
     const coart::Sampler sampler(track, test::visemeTable(), coart::Options{});
-    int seen = 0, at = -1;
+    int seen = 0, at = shape.occurrence == 0 ? 0 : -1;
     for (const auto& p : phones.phones)
-      if (frontend::ipa(p.phone) == shape.phone && ++seen == shape.occurrence) at = (p.startMs + p.endMs) / 2;
+      if (shape.occurrence > 0 && frontend::ipa(p.phone) == shape.phone && ++seen == shape.occurrence)
+        at = (p.startMs + p.endMs) / 2;
     ASSERT_GE(at, 0) << shape.text;
     renderer.update(model.deform(sampler.at(at)));
     options.view = render::View::Front;
@@ -335,4 +340,111 @@ TEST(RenderLlvmpipe, VisemeShapesMatchGoldens) {
     options.view = render::View::Side;
     compareImageWithGolden(render::sideBySide(front, renderer.draw(options)), shape.golden);
   }
+}
+
+// Pixels of the key colour (pure green) that the background outside cannot reach: a flood fill
+// from the image's border leaves them out. The fill also passes pixels that are only partly
+// background (green over skin, at silhouettes), so that a thin wedge of air between the lips
+// seen from the side stays connected to the outside.
+int backgroundHoles(const render::Image& image) {
+  auto isKey = [&](int i) {
+    const std::uint8_t* p = &image.rgba[static_cast<std::size_t>(i) * 4];
+    return p[0] < 40 && p[1] > 215 && p[2] < 40;
+  };
+  auto partlyKey = [&](int i) {
+    const std::uint8_t* p = &image.rgba[static_cast<std::size_t>(i) * 4];
+    return p[1] > p[0] + 40 && p[1] > p[2] + 40;
+  };
+  const int w = image.width, h = image.height;
+  std::vector<char> outside(static_cast<std::size_t>(w * h), 0);
+  std::vector<int> stack;
+  auto push = [&](int x, int y) {
+    const int i = y * w + x;
+    if (outside[static_cast<std::size_t>(i)] || !partlyKey(i)) return;
+    outside[static_cast<std::size_t>(i)] = 1;
+    stack.push_back(i);
+  };
+  for (int x = 0; x < w; ++x) push(x, 0), push(x, h - 1);
+  for (int y = 0; y < h; ++y) push(0, y), push(w - 1, y);
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const int x = i % w, y = i / w;
+    if (x > 0) push(x - 1, y);
+    if (x + 1 < w) push(x + 1, y);
+    if (y > 0) push(x, y - 1);
+    if (y + 1 < h) push(x, y + 1);
+  }
+  int holes = 0;
+  for (int i = 0; i < w * h; ++i) holes += !outside[static_cast<std::size_t>(i)] && isKey(i);
+  return holes;
+}
+
+// Nothing behind the head shows through it: every viseme class's target pose, each control at its
+// maximum (and the signed ones at their minimum) and all of them at once, rendered over a pure
+// green background from the front, the side and three-quarters, mouth close-up and whole face.
+// Background pixels that the background outside cannot reach (a flood fill from the border
+// through background-coloured pixels) are holes inside the silhouette: there must be none.
+TEST(RenderLlvmpipe, NoBackgroundShowsThroughTheHead) {
+  context();
+  const auto& model = test::faceModel();
+  render::Renderer renderer(model.rest(), &model.rig());
+  std::vector<std::pair<std::string, muscle::Controls>> poses;
+  for (int k = 0; k < visemes::kVisemeClassCount; ++k)
+    poses.emplace_back(std::string(visemes::visemeClassName(static_cast<visemes::VisemeClass>(k))),
+                       test::visemeTable().classes[k].target);
+  muscle::Controls all{};
+  for (int i = 0; i < muscle::kControlCount; ++i) {
+    const auto c = static_cast<muscle::Control>(i);
+    muscle::Controls one{};
+    one[i] = 1;
+    poses.emplace_back(std::string(muscle::controlName(c)) + "=1", one);
+    if (muscle::controlMinimum(c) < 0) {
+      one[i] = -1;
+      poses.emplace_back(std::string(muscle::controlName(c)) + "=-1", one);
+    }
+    all[i] = 1;
+  }
+  poses.emplace_back("every control at 1", all);
+  render::RenderOptions options;
+  options.size = {200, 160};
+  options.background = {0, 1, 0};
+  int renders = 0;
+  for (const auto& [name, controls] : poses) {
+    renderer.update(model.deform(controls));
+    for (bool mouth : {true, false})
+      for (auto view : {render::View::Front, render::View::Side, render::View::ThreeQuarter}) {
+        options.view = view;
+        options.framed = mouth;
+        options.fill = !mouth;
+        options.frameCentre = model.rig().mouth.p3Centre;
+        options.frameRadius = model.rig().mouthWidth * 0.95f;
+        const render::Image image = renderer.draw(options);
+        ++renders;
+        EXPECT_EQ(backgroundHoles(image), 0)
+            << name << (mouth ? ", mouth" : ", face") << ", view " << static_cast<int>(view);
+      }
+  }
+  EXPECT_GT(renders, 200);
+  // The check can fail: with the lips cut away around the middle, the background shows.
+  muscle::Head cut = model.rest();
+  std::vector<std::uint32_t> kept;
+  const glm::vec3 centre = model.rig().mouth.p3Centre;
+  for (std::size_t t = 0; t < cut.skin.indices.size(); t += 3) {
+    bool near = false;  // in front view within 8 mm of the mouth's centre, at any depth
+    for (std::size_t k = 0; k < 3; ++k) {
+      const glm::vec3 p = cut.skin.positions[cut.skin.indices[t + k]];
+      near = near || glm::length(glm::vec2(p.x - centre.x, p.y - centre.y)) < 0.008f;
+    }
+    if (!near)
+      kept.insert(kept.end(), cut.skin.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                  cut.skin.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+  }
+  cut.skin.indices = kept;
+  cut.upperTeeth = cut.lowerTeeth = cut.upperGums = cut.lowerGums = cut.tongue = muscle::Mesh{};
+  render::Renderer holed(cut, &model.rig());
+  options.view = render::View::Front;
+  options.framed = true;
+  options.fill = false;
+  EXPECT_GT(backgroundHoles(holed.draw(options)), 20);
 }

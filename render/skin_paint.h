@@ -1,0 +1,38 @@
+// What the renderer paints on the skin, per vertex of the (refined) rest surface: the lips'
+// vermilion and the line where they meet (from the rig's outer borders and inner contours), the
+// eyebrows and the lash line (from the eyeballs), a skin tint that varies over the face, and
+// how deep each point lies in the mouth cavity. Computed once per head from the rest pose; the
+// values ride on their vertices when the face moves, so the paint follows the lips.
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <vector>
+
+#include "muscle/mesh.h"
+#include "muscle/rig.h"
+
+namespace kouxing::render {
+
+struct SkinPaint {
+  // x vermilion (0 skin … 1 lip), y the lip line, z eyebrow hair, w the lash line; each 0…1
+  std::vector<glm::vec4> marks;
+  std::vector<glm::vec3> tint;  // multiplies the skin's albedo (≈1)
+  std::vector<float> cavity;    // 0 at the face's front … 1 deep in the mouth
+};
+
+// The lip and mouth marks need the rig (nullptr: none; the tint and the cavity remain); the
+// brows and lashes need eyes (an empty mesh: none). `rest` is the refined rest skin with normals,
+// `restCage` the rig's skin (its lip contours are cage vertex indices).
+SkinPaint paintSkin(const muscle::Mesh& rest, const muscle::Mesh& restCage, const muscle::FaceRig* rig,
+                    const muscle::Mesh& eyes);
+
+// How deep each vertex lies behind the front of the face at its (x, y), mapped to 0…1, for
+// surfaces around the mouth that do not face the viewer: the cavity seen through the lips.
+struct MouthRegion {
+  glm::vec3 centre;
+  float halfWidth, halfHeight, depth;  // metres: the box in which the cavity is looked for
+};
+std::vector<float> cavityOcclusion(const muscle::Mesh& skin, const MouthRegion& mouth);
+
+}  // namespace kouxing::render
