@@ -303,10 +303,20 @@ Picture pictureOptions(const Args& a, const std::string& defaultFrame) {
   if (p.frame != "head" && p.frame != "face" && p.frame != "mouth")
     throw UsageError("--frame must be head, face or mouth");
   const std::string view = option(a, "--view").value_or("front");
-  if (view != "front" && view != "side" && view != "both" && view != "three-quarter")
-    throw UsageError("--view must be front, side, both or three-quarter");
-  p.bothViews = view == "both";
-  p.options.view = p.bothViews ? render::View::Front : render::viewFromName(view);
+  if (view == "both")
+    p.views = {render::View::Front, render::View::Side};
+  else if (view == "all")
+    p.views = {render::View::Front, render::View::ThreeQuarter, render::View::Side};
+  else if (view == "front" || view == "side" || view == "three-quarter")
+    p.views = {render::viewFromName(view)};
+  else
+    throw UsageError("--view must be front, side, three-quarter, both or all");
+  p.options.view = p.views.front();
+  if (auto levels = option(a, "--subdivision")) {
+    if (levels->size() != 1 || (*levels)[0] < '0' || (*levels)[0] > '3')
+      throw UsageError("--subdivision must be 0, 1, 2 or 3 (Catmull–Clark levels around the mouth)");
+    p.subdivisionLevels = (*levels)[0] - '0';
+  }
   return p;
 }
 
@@ -321,11 +331,13 @@ void frameModel(Picture& p, const muscle::FaceModel& model) {
 }
 
 render::Image drawPicture(render::Renderer& renderer, Picture p) {
-  if (!p.bothViews) return renderer.draw(p.options);
-  p.options.view = render::View::Front;
-  const render::Image front = renderer.draw(p.options);
-  p.options.view = render::View::Side;
-  return render::sideBySide(front, renderer.draw(p.options));
+  p.options.view = p.views.front();
+  render::Image picture = renderer.draw(p.options);
+  for (std::size_t k = 1; k < p.views.size(); ++k) {
+    p.options.view = p.views[k];
+    picture = render::sideBySide(picture, renderer.draw(p.options));
+  }
+  return picture;
 }
 
 }  // namespace kouxing::cli

@@ -69,8 +69,12 @@ muscle::Controls parseControls(const std::vector<std::string>& assignments);
 // the head filling the frame, or a close-up of the lips; `defaultFrame` when not given).
 struct Picture {
   render::RenderOptions options;
-  bool bothViews = false;
+  // The views drawn side by side: one, front and side (`both`, the paper's figure 7), or front,
+  // three-quarter and side (`all`).
+  std::vector<render::View> views{render::View::Front};
   std::string frame = "head";
+  int subdivisionLevels = render::Renderer::kDefaultSubdivisionLevels;  // --subdivision
+  int width() const { return options.size.width * static_cast<int>(views.size()); }
 };
 Picture pictureOptions(const Args& a, const std::string& defaultFrame = "head");
 // Fixes the camera's target for `model` (its rest pose), once before drawing many frames.

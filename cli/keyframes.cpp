@@ -95,7 +95,7 @@ int cmdKeyframes(const Args& a) {
   const std::array<std::uint8_t, 3> paper{255, 255, 255}, ink{30, 30, 30}, grey{110, 110, 110};
   render::Image sheet = render::blankImage(w * static_cast<int>(keys.size()), 2 * h + label, paper);
   render::EglHeadlessContext context;
-  render::Renderer renderer(model.rest(), &model.rig());
+  render::Renderer renderer(model.rest(), &model.rig(), picture.subdivisionLevels);
   for (std::size_t k = 0; k < keys.size(); ++k) {
     renderer.update(model.deform(keys[k].controls));
     const int x = w * static_cast<int>(k);

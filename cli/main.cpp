@@ -83,16 +83,19 @@ const char* kPinyinHelp =
     "  -o FILE           write to FILE instead of standard output\n";
 
 const char* kPoseHelp =
-    "usage: kouxing pose [CONTROL=VALUE …] -o FILE.png [--view front|side|both|three-quarter]\n"
-    "                    [--size WxH] [--head HEAD.glb]\n"
+    "usage: kouxing pose [CONTROL=VALUE …] -o FILE.png [--view front|side|three-quarter|both|all]\n"
+    "                    [--size WxH] [--frame F] [--subdivision N] [--head HEAD.glb] [--rig RIG.yaml]\n"
     "\n"
     "Renders the head headless (EGL; Mesa's llvmpipe without a GPU) to a PNG, posed by the\n"
     "muscle core. CONTROL names come from the Controls schema (kouxing controls lists them);\n"
     "values are 0…1 (−1…1 for lip_tilt and tongue_out), clamped with a warning.\n"
-    "  --view V    front (default), side, three-quarter, or both (front and side side by side)\n"
+    "  --view V    front (default), side, three-quarter, both (front and side side by side, as\n"
+    "              the paper's figure 7) or all (front, three-quarter and side)\n"
     "  --size WxH  image size of one view (default 640x480)\n"
     "  --background RRGGBB  background colour in hex (default 292b30)\n"
     "  --frame F   head (default), face (the head filling the frame) or mouth (the lips)\n"
+    "  --subdivision N  Catmull–Clark levels of the skin around the mouth, 0–3 (default 1; the\n"
+    "              rest of the face gets one less); 0 draws the muscle core's mesh as it is\n"
     "  --head F    a head in glTF binary instead of the default assets/head.glb\n"
     "  --rig F     its rig (kouxing rig makes one; found from the geometry when left out)\n";
 
@@ -183,7 +186,7 @@ int cmdPose(const Args& a) {
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
   const muscle::FaceModel model = loadFaceModel(a);
   render::EglHeadlessContext context;
-  render::Renderer renderer(model.rest(), &model.rig());  // painted and framed at rest
+  render::Renderer renderer(model.rest(), &model.rig(), picture.subdivisionLevels);  // painted and framed at rest
   renderer.update(model.deform(controls));
   frameModel(picture, model);
   const render::Image image = drawPicture(renderer, picture);
@@ -549,8 +552,8 @@ int main(int argc, char** argv) {
           parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
     if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
     if (cmd == "pose")
-      return cmdPose(
-          parseArgs(argc, argv, 2, {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame"}));
+      return cmdPose(parseArgs(
+          argc, argv, 2, {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame", "--subdivision"}));
     const std::vector<std::string> trackOptions = {"--rate",     "--durations", "--syllables",
                                                    "--textgrid", "--table",     "-o"};
     auto with = [&](std::vector<std::string> extra) {
@@ -579,12 +582,12 @@ int main(int argc, char** argv) {
     if (cmd == "say")
       return cmdSay(parseArgs(argc, argv, 2,
                               with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                    "--frame", "--background"}),
+                                    "--frame", "--background", "--subdivision"}),
                               {"--timings"}));
     if (cmd == "keyframes")
-      return cmdKeyframes(parseArgs(
-          argc, argv, 2,
-          with({"--coart", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame", "--background"})));
+      return cmdKeyframes(parseArgs(argc, argv, 2,
+                                    with({"--coart", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
+                                          "--frame", "--background", "--subdivision"})));
     if (cmd == "rig")
       return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}));
     throw UsageError("unknown command '" + cmd + "'");

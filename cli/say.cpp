@@ -22,14 +22,16 @@ namespace {
 
 const char* kSayHelp =
     "usage: kouxing say TEXT|- -o OUT.mp4|OUT_DIR/ [--fps N] [--size WxH] [--view V] [--frame F]\n"
-    "                  [--background RRGGBB] [--coart METHOD] [--table F.yaml] [--jaw A] [--lips A]\n"
+    "                  [--subdivision N] [--background RRGGBB] [--coart METHOD] [--table F.yaml]\n"
+    "                  [--jaw A] [--lips A]\n"
     "                  [--head HEAD.glb] [--rig RIG.yaml] [--timings]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
     "The talking head: the sentence's control curves drive the muscle core, and each frame is\n"
     "rendered headless. OUT.mp4 is H.264 video made by ffmpeg (even sizes only); OUT_DIR/ gets\n"
-    "frame_00000.png, frame_00001.png, … (made if missing). Views and framing as for pose, but\n"
-    "framed on the face by default (--frame face); coarticulation options as for curves. The\n"
+    "frame_00000.png, frame_00001.png, … (made if missing). Views (--view all: front,\n"
+    "three-quarter and side), framing and subdivision as for pose, but framed on the face by\n"
+    "default (--frame face); coarticulation options as for curves. The\n"
     "video has no sound yet. --timings prints where the time went (per stage, per frame).\n";
 
 using Clock = std::chrono::steady_clock;
@@ -68,7 +70,7 @@ int cmdSay(const Args& a) {
   const bool frames = out->ends_with('/'), video = out->ends_with(".mp4") || out->ends_with(".MP4");
   if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
   Picture picture = pictureOptions(a, "face");
-  const int width = picture.options.size.width * (picture.bothViews ? 2 : 1), height = picture.options.size.height;
+  const int width = picture.width(), height = picture.options.size.height;
   if (video && (width % 2 || height % 2)) throw UsageError("video needs an even width and height (--size)");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
@@ -89,7 +91,7 @@ int cmdSay(const Args& a) {
     if (!fs::is_directory(*out)) throw BadInput(*out + ": cannot make the folder");
   }
   render::EglHeadlessContext context;
-  render::Renderer renderer(model.rest(), &model.rig());  // painted and framed at rest
+  render::Renderer renderer(model.rest(), &model.rig(), picture.subdivisionLevels);  // painted and framed at rest
   timings.setupMs = msSince(setup);
   for (std::size_t i = 0; i < curves.frames.size(); ++i) {
     auto t = Clock::now();

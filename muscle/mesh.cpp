@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -38,27 +39,44 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> boundaryEdges(const Mesh& m
 }
 
 namespace {
-// Möller–Trumbore ray/triangle intersections in front of p; stops after `limit` hits.
+// Möller–Trumbore: the distance along d (a unit vector) from p to triangle abc, or −1 for none
+// in front of p.
+float rayTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& p, const glm::vec3& d) {
+  const glm::vec3 e1 = b - a, e2 = c - a, h = glm::cross(d, e2);
+  const float det = glm::dot(e1, h);
+  if (std::fabs(det) < 1e-12f) return -1;
+  const float inv = 1.0f / det;
+  const glm::vec3 s = p - a;
+  const float u = inv * glm::dot(s, h);
+  if (u < 0 || u > 1) return -1;
+  const glm::vec3 q = glm::cross(s, e1);
+  const float v = inv * glm::dot(d, q);
+  if (v < 0 || u + v > 1) return -1;
+  const float t = inv * glm::dot(e2, q);
+  return t > 0 ? t : -1;
+}
+
+// Ray/triangle intersections in front of p; stops after `limit` hits.
 int rayCrossings(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d, int limit) {
   int crossings = 0;
-  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
-                    c = mesh.positions[mesh.indices[t + 2]];
-    const glm::vec3 e1 = b - a, e2 = c - a, h = glm::cross(d, e2);
-    const float det = glm::dot(e1, h);
-    if (std::fabs(det) < 1e-12f) continue;
-    const float inv = 1.0f / det;
-    const glm::vec3 s = p - a;
-    const float u = inv * glm::dot(s, h);
-    if (u < 0 || u > 1) continue;
-    const glm::vec3 q = glm::cross(s, e1);
-    const float v = inv * glm::dot(d, q);
-    if (v < 0 || u + v > 1) continue;
-    if (inv * glm::dot(e2, q) > 0 && ++crossings >= limit) break;
-  }
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    if (rayTriangle(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                    mesh.positions[mesh.indices[t + 2]], p, d) > 0 &&
+        ++crossings >= limit)
+      break;
   return crossings;
 }
 }  // namespace
+
+float nearestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction) {
+  float nearest = std::numeric_limits<float>::infinity();
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const float d = rayTriangle(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                                mesh.positions[mesh.indices[t + 2]], p, direction);
+    if (d > 0) nearest = std::min(nearest, d);
+  }
+  return nearest;
+}
 
 bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d) { return rayCrossings(mesh, p, d, 1) > 0; }
 

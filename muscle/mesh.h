@@ -38,6 +38,9 @@ inline constexpr HeadPart kHeadParts[] = {{"skin", &Head::skin},
 
 // Whether a ray from `p` along `direction` meets the mesh.
 bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
+// The distance along `direction` (a unit vector) from `p` to the nearest triangle it meets, or
+// infinity.
+float nearestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
 
 // Area-weighted vertex normals.
 void computeNormals(Mesh& mesh);

@@ -224,23 +224,6 @@ struct Renderer::State {
   explicit State(SubdivisionSurface surface) : skinSurface(std::move(surface)) {}
 };
 
-namespace {
-// How finely each part of the skin is refined: the lips and the skin around them (within about
-// a mouth width of the mouth) at the finest level, the rest of the face one level less, the
-// back and top of the head and the neck two less. Without a rig, one level less everywhere.
-SubdivisionSurface::LevelOfFace levelsAroundTheMouth(const muscle::FaceRig* rig, int levels) {
-  if (!rig) return [levels](const glm::vec3&) { return levels - 1; };
-  const glm::vec3 mouth = rig->mouth.p3Centre;
-  const float w = rig->mouthWidth;
-  return [mouth, w, levels](const glm::vec3& c) {
-    const glm::vec3 d = (c - mouth) / glm::vec3(0.85f * w, 0.6f * w, 0.7f * w);
-    if (glm::dot(d, d) < 1) return levels;
-    const bool face = c.z > mouth.z - 1.0f * w && c.y > mouth.y - 1.0f * w && std::fabs(c.x - mouth.x) < 1.7f * w;
-    return face ? levels - 1 : levels - 2;
-  };
-}
-}  // namespace
-
 Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int subdivisionLevels)
     : state_(std::make_unique<State>(
           SubdivisionSurface(head.skin, subdivisionLevels, levelsAroundTheMouth(rig, subdivisionLevels)))) {

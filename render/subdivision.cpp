@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
 #include <stdexcept>
@@ -37,13 +38,16 @@ PolygonMesh pairTrianglesIntoQuads(const muscle::Mesh& mesh) {
     for (int k = 0; k < 3; ++k) directed[{corner(t, k), corner(t, k + 1)}] = t;
   std::vector<std::size_t> partner(triangles, SIZE_MAX);
   std::vector<int> sharedEdge(triangles, -1);
-  auto tryPair = [&](std::size_t t, std::size_t other) {
+  // `neighbours`: the two were written one after the other, as exporters write the halves of a
+  // quad, so their shared edge is the diagonal whatever its length (a skewed quad's diagonal can
+  // be shorter than a side). Otherwise it must be the longest edge of both.
+  auto tryPair = [&](std::size_t t, std::size_t other, bool neighbours) {
     for (int k = 0; k < 3; ++k) {
-      if (!isLongest(t, k)) continue;
       auto it = directed.find({corner(t, k + 1), corner(t, k)});
       if (it == directed.end() || it->second != other) continue;
       for (int j = 0; j < 3; ++j)
-        if (corner(other, j) == corner(t, k + 1) && corner(other, j + 1) == corner(t, k) && isLongest(other, j)) {
+        if (corner(other, j) == corner(t, k + 1) && corner(other, j + 1) == corner(t, k) &&
+            (neighbours || (isLongest(t, k) && isLongest(other, j)))) {
           partner[t] = other, partner[other] = t, sharedEdge[t] = k, sharedEdge[other] = j;
           return true;
         }
@@ -53,13 +57,13 @@ PolygonMesh pairTrianglesIntoQuads(const muscle::Mesh& mesh) {
   // Exporters write the two halves of a quad one after the other: pair neighbours in the list
   // first, then any triangle left with an unpaired neighbour across its longest edge.
   for (std::size_t t = 0; t + 1 < triangles; ++t)
-    if (partner[t] == SIZE_MAX && partner[t + 1] == SIZE_MAX) tryPair(t, t + 1);
+    if (partner[t] == SIZE_MAX && partner[t + 1] == SIZE_MAX) tryPair(t, t + 1, true);
   for (std::size_t t = 0; t < triangles; ++t) {
     if (partner[t] != SIZE_MAX) continue;
     for (int k = 0; k < 3 && partner[t] == SIZE_MAX; ++k)
       if (auto it = directed.find({corner(t, k + 1), corner(t, k)});
           it != directed.end() && partner[it->second] == SIZE_MAX)
-        tryPair(t, it->second);
+        tryPair(t, it->second, false);
   }
   PolygonMesh out;
   for (std::size_t t = 0; t < triangles; ++t) {
@@ -278,6 +282,21 @@ muscle::Mesh SubdivisionSurface::refineMesh(const std::vector<glm::vec3>& cage) 
   out.indices = indices_;
   muscle::computeNormals(out);
   return out;
+}
+
+// The lips and a margin around them (an ellipsoid of 0.85 × 0.6 × 0.7 mouth widths about the
+// mouth's centre: the corners, the vermilion borders, the lips' inner linings) at the finest
+// level; the face (in front of the cheeks, above the chin) one less; the rest two less.
+SubdivisionSurface::LevelOfFace levelsAroundTheMouth(const muscle::FaceRig* rig, int levels) {
+  if (!rig) return [levels](const glm::vec3&) { return levels - 1; };
+  const glm::vec3 mouth = rig->mouth.p3Centre;
+  const float w = rig->mouthWidth;
+  return [mouth, w, levels](const glm::vec3& c) {
+    const glm::vec3 d = (c - mouth) / glm::vec3(0.85f * w, 0.6f * w, 0.7f * w);
+    if (glm::dot(d, d) < 1) return levels;
+    const bool face = c.z > mouth.z - 1.0f * w && c.y > mouth.y - 1.0f * w && std::fabs(c.x - mouth.x) < 1.7f * w;
+    return face ? levels - 1 : levels - 2;
+  };
 }
 
 }  // namespace kouxing::render

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "muscle/mesh.h"
+#include "muscle/rig.h"
 
 namespace kouxing::render {
 
@@ -62,5 +63,10 @@ struct PolygonMesh {
   std::vector<int> corners;
 };
 PolygonMesh pairTrianglesIntoQuads(const muscle::Mesh& mesh);
+
+// The renderer's choice of levels per cage face: `levels` for the lips and the skin around them,
+// one less for the rest of the face, two less for the back and top of the head and the neck;
+// without a rig, one less everywhere.
+SubdivisionSurface::LevelOfFace levelsAroundTheMouth(const muscle::FaceRig* rig, int levels);
 
 }  // namespace kouxing::render
