@@ -62,7 +62,7 @@ BENCHMARK(BM_RenderFrame)
     ->Args({1280, 720, 1})
     ->Args({640, 480, 0})
     ->Args({640, 480, 2})
-    ->Args({64, 48, 1})
+    ->Args({64, 48, 1})  // next to nothing to fill: what a frame costs apart from its pixels
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -224,9 +224,20 @@ struct Renderer::State {
   explicit State(SubdivisionSurface surface) : skinSurface(std::move(surface)) {}
 };
 
+namespace {
+// The skin's smooth surface, or its mesh as it is where OpenSubdiv cannot refine the topology
+// (a head from elsewhere may have faces that share an edge three ways): still drawable.
+SubdivisionSurface skinSurface(const muscle::Mesh& skin, const muscle::FaceRig* rig, int levels) {
+  try {
+    return SubdivisionSurface(skin, levels, levelsAroundTheMouth(rig, levels));
+  } catch (const std::invalid_argument&) {
+    return SubdivisionSurface(skin, 0);
+  }
+}
+}  // namespace
+
 Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int subdivisionLevels)
-    : state_(std::make_unique<State>(
-          SubdivisionSurface(head.skin, subdivisionLevels, levelsAroundTheMouth(rig, subdivisionLevels)))) {
+    : state_(std::make_unique<State>(skinSurface(head.skin, rig, subdivisionLevels))) {
   auto& s = *state_;
   s.program = link(kVertexShader, kFragmentShader);
   s.eyeProgram = link(kVertexShader, kEyeFragmentShader);

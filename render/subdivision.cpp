@@ -3,6 +3,7 @@
 // on arbitrary topological meshes"; the rules for boundaries and triangles are OpenSubdiv's.
 #include "render/subdivision.h"
 
+#include <opensubdiv/far/error.h>
 #include <opensubdiv/far/stencilTable.h>
 #include <opensubdiv/far/stencilTableFactory.h>
 #include <opensubdiv/far/topologyDescriptor.h>
@@ -82,8 +83,14 @@ PolygonMesh pairTrianglesIntoQuads(const muscle::Mesh& mesh) {
   return out;
 }
 
+// OpenSubdiv's float-only StencilTableFactory::Create downcasts the table its template base
+// made to StencilTable, which the object is not (UndefinedBehaviorSanitizer reports it); the
+// template's own factory and table type avoid the cast.
+using StencilTable = Far::StencilTableReal<float>;
+using StencilTableFactory = Far::StencilTableFactoryReal<float>;
+
 struct SubdivisionSurface::Stencils {
-  std::unique_ptr<const Far::StencilTable> table;
+  std::unique_ptr<const StencilTable> table;
   std::vector<int> used;  // the finest-level vertex behind each drawn vertex
 };
 
@@ -168,9 +175,19 @@ class LocalTriangulation {
 
 }  // namespace
 
+namespace {
+// OpenSubdiv prints its errors and warnings on standard output, which may be a command's data;
+// a topology it refuses comes back as a null refiner instead, reported by the exception below.
+void ignoreOpenSubdivMessage(Far::ErrorType, const char*) {}
+void ignoreOpenSubdivWarning(const char*) {}
+}  // namespace
+
 SubdivisionSurface::SubdivisionSurface(const muscle::Mesh& cage, int levels, const LevelOfFace& levelOfFace)
     : stencils_(std::make_unique<Stencils>()), levels_(levels), cageVertices_(cage.positions.size()) {
   if (levels < 0 || levels > 4) throw std::invalid_argument("subdivision levels must be 0 to 4");
+  static const bool quiet =
+      (Far::SetErrorCallback(ignoreOpenSubdivMessage), Far::SetWarningCallback(ignoreOpenSubdivWarning), true);
+  (void)quiet;
   const PolygonMesh polygons = pairTrianglesIntoQuads(cage);
   quads_ = static_cast<std::size_t>(std::count(polygons.sizes.begin(), polygons.sizes.end(), 4));
   if (levels == 0) {
@@ -193,10 +210,10 @@ SubdivisionSurface::SubdivisionSurface(const muscle::Mesh& cage, int levels, con
   Far::TopologyRefiner::UniformOptions uniform(levels);
   uniform.fullTopologyInLastLevel = true;
   refiner->RefineUniform(uniform);
-  Far::StencilTableFactory::Options options;
+  StencilTableFactory::Options options;
   options.generateIntermediateLevels = false;  // only the finest level's vertices
   options.generateOffsets = true;
-  stencils_->table.reset(Far::StencilTableFactory::Create(*refiner, options));
+  stencils_->table.reset(StencilTableFactory::Create(*refiner, options));
 
   // Each cage face's level, and each cage edge's: the finer of its two faces'.
   const Far::TopologyLevel& base = refiner->GetLevel(0);
@@ -240,7 +257,7 @@ SubdivisionSurface& SubdivisionSurface::operator=(SubdivisionSurface&&) noexcept
 namespace {
 // One weighted sum of cage values per drawn vertex, with the stencil table's weights.
 template <typename T>
-void applyStencils(const Far::StencilTable& table, const std::vector<int>& used, const std::vector<T>& cage,
+void applyStencils(const StencilTable& table, const std::vector<int>& used, const std::vector<T>& cage,
                    std::vector<T>& refined) {
   const auto& sizes = table.GetSizes();
   const auto& offsets = table.GetOffsets();

@@ -182,6 +182,16 @@ expect_exit "pose without -o" 2 "needs -o" -- "$kx" pose
 expect_exit "pose unknown control" 2 "not CONTROL=VALUE" -- "$kx" pose jaw_opne=1 -o "$tmp/x.png"
 expect_exit "pose bad size" 2 "--size" -- "$kx" pose --size 5x5 -o "$tmp/x.png"
 expect_exit "pose bad view" 2 "--view" -- "$kx" pose --view top -o "$tmp/x.png"
+# --view all: front, three-quarter and side, three views wide
+"$kx" pose --view all --size 100x80 -o "$tmp/all.png" &&
+  [ "$(od -An -tu1 -j16 -N8 "$tmp/all.png" | tr -s ' ')" = " 0 0 1 44 0 0 0 80" ]  # PNG width 300, height 80
+check "pose --view all: three views side by side" $?
+# --subdivision: 0 (the cage) and 2 differ from the default 1; anything else is refused
+"$kx" pose --size 96x96 --frame mouth -o "$tmp/s0.png" --subdivision 0 &&
+  "$kx" pose --size 96x96 --frame mouth -o "$tmp/s1.png" && "$kx" pose --size 96x96 --frame mouth -o "$tmp/s2.png" --subdivision 2 &&
+  ! cmp -s "$tmp/s0.png" "$tmp/s1.png" && ! cmp -s "$tmp/s1.png" "$tmp/s2.png"
+check "pose --subdivision changes the surface drawn" $?
+expect_exit "pose bad subdivision" 2 "--subdivision must be" -- "$kx" pose --subdivision 5 -o "$tmp/x.png"
 expect_exit "pose bad background" 2 "--background" -- "$kx" pose --background red -o "$tmp/x.png"
 "$kx" pose --background '#ffffff' --size 64x64 -o "$tmp/white.png"
 check "pose --background" $?
@@ -274,6 +284,10 @@ check "no rig written on failure" $?
       -of csv=p=0 "$tmp/say.mp4")" = "h264,160,120,$(("$("$kx" curves 八宝粥 | wc -l)" - 1))" ] &&
   grep -q "say.mp4: .* frames at 30 fps" "$tmp/say.err"
 check "say: an H.264 video with a frame per curves row" $?
+"$kx" say 八 -o "$tmp/timed.mp4" --size 160x120 --timings 2>"$tmp/timed.err" &&
+  grep -q "x real time" "$tmp/timed.err" && grep -q "^  draw (upload, render, resolve) " "$tmp/timed.err" &&
+  grep -q "^  subdivide " "$tmp/timed.err" && grep -q "^  encode " "$tmp/timed.err"
+check "say --timings: the split by stage" $?
 "$kx" say 八宝粥 -o "$tmp/say2.mp4" --size 160x120 2>/dev/null && cmp -s "$tmp/say.mp4" "$tmp/say2.mp4"
 check "say is deterministic" $?
 "$kx" say 八 -o "$tmp/frames/" --size 96x64 --view both --fps 24 2>/dev/null &&

@@ -173,3 +173,20 @@ TEST(Subdivision, ClosedLipsStayClosedWhenSmoothed) {
     }
   }
 }
+
+// A head from elsewhere: faces sharing an edge three ways, a face with a repeated corner, an
+// unused vertex. OpenSubdiv takes them (non-manifold topology is allowed) and prints nothing;
+// a mesh it refuses (no vertices) is an exception, not a message on standard output.
+TEST(Subdivision, OddTopologyIsTakenQuietly) {
+  muscle::Mesh odd;
+  odd.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 2, 0}, {9, 9, 9}};
+  odd.indices = {0, 1, 2, 0, 0, 1, 1, 3, 2, 1, 4, 2, 2, 4, 1};
+  testing::internal::CaptureStdout();
+  const render::SubdivisionSurface surface(odd, 2);
+  std::vector<glm::vec3> refined;
+  surface.refine(odd.positions, refined);
+  for (const auto& p : refined) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+  EXPECT_GT(surface.indices().size(), odd.indices.size());
+  EXPECT_THROW(render::SubdivisionSurface(muscle::Mesh{}, 1), std::invalid_argument);
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+}
