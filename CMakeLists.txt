@@ -44,6 +44,7 @@ add_subdirectory(visemes)
 add_subdirectory(coart)
 add_subdirectory(muscle)
 add_subdirectory(render)
+add_subdirectory(speech)
 add_subdirectory(tools)
 add_subdirectory(cli)
 

@@ -1,4 +1,9 @@
-add_executable(kouxing main.cpp common.cpp check.cpp say.cpp calibrate.cpp keyframes.cpp video_writer.cpp)
-target_link_libraries(kouxing PRIVATE kouxing_frontend kouxing_visemes kouxing_coart kouxing_muscle kouxing_render kouxing_warnings)
+add_executable(kouxing main.cpp common.cpp check.cpp say.cpp calibrate.cpp keyframes.cpp video_writer.cpp
+  speaker.cpp)
+target_link_libraries(kouxing PRIVATE kouxing_frontend kouxing_visemes kouxing_coart kouxing_muscle kouxing_render
+  kouxing_speech kouxing_warnings)
 add_dependencies(kouxing kouxing_data)
 set_target_properties(kouxing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(TARGET kouxing-speak)
+  add_dependencies(kouxing kouxing-speak)  # the voice of `say`, a separate (GPL) program
+endif()

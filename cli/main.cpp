@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/common.h"
+#include "cli/speaker.h"
 #include "coart/blend.h"
 #include "coart/plot.h"
 #include "coart/rhythm.h"
@@ -58,7 +59,7 @@ const char* kMainHelp =
     "  kouxing --version\n";
 
 const char* kPhonesHelp =
-    "usage: kouxing phones TEXT|- [--rate S] [--format tsv|json|textgrid|syllables]\n"
+    "usage: kouxing phones TEXT|- [--rate S] [--format tsv|json|textgrid|syllables] [--voice espeak]\n"
     "       kouxing phones --syllables FILE|- [--format …]\n"
     "       kouxing phones --textgrid FILE|- [--format …]\n"
     "\n"
@@ -71,6 +72,7 @@ const char* kPhonesHelp =
     "  --format F        tsv (default): start_ms end_ms phone initial final syllable tone\n"
     "                    json, textgrid (Praat), syllables (a syllable table)\n"
     "  --durations FILE  duration table instead of the default assets/durations.yaml\n"
+    "  --voice espeak    time the phones as espeak-ng speaks them (kouxing-speak; what say uses)\n"
     "  -o FILE           write to FILE (whole or not at all) instead of standard output\n";
 
 const char* kPinyinHelp =
@@ -122,7 +124,15 @@ int cmdPhones(const Args& a) {
   const std::string format = option(a, "--format").value_or("tsv");
   if (format != "tsv" && format != "json" && format != "textgrid" && format != "syllables")
     throw UsageError("--format must be tsv, json, textgrid or syllables");
-  const PhoneTrack track = phoneTrack(a);
+  PhoneTrack track = phoneTrack(a);
+  const std::string voice = option(a, "--voice").value_or("none");
+  if (voice != "espeak" && voice != "none") throw UsageError("--voice must be espeak or none");
+  if (voice == "espeak") {
+    if (option(a, "--syllables") || option(a, "--textgrid"))
+      throw UsageError("--voice espeak times text; a syllable table or TextGrid has its own timing");
+    std::string why;
+    if (!speakTrack(track, loadDurations(a), why)) throw BadInput("--voice espeak: " + why);
+  }
   std::ostringstream out;
   if (format == "tsv")
     writeTsv(out, track);
@@ -549,8 +559,8 @@ int main(int argc, char** argv) {
     if (cmd == "--help" || cmd == "-h" || cmd == "help") return std::cout << kMainHelp, 0;
     if (cmd == "--version") return std::cout << kVersion << "\n", 0;
     if (cmd == "phones")
-      return cmdPhones(
-          parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o"}));
+      return cmdPhones(parseArgs(argc, argv, 2,
+                                 {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o", "--voice"}));
     if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
     if (cmd == "pose")
       return cmdPose(parseArgs(
@@ -583,7 +593,7 @@ int main(int argc, char** argv) {
     if (cmd == "say")
       return cmdSay(parseArgs(argc, argv, 2,
                               with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                    "--frame", "--background", "--subdivision"}),
+                                    "--frame", "--background", "--subdivision", "--voice"}),
                               {"--timings"}));
     if (cmd == "keyframes")
       return cmdKeyframes(parseArgs(argc, argv, 2,

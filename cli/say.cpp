@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/common.h"
+#include "cli/speaker.h"
 #include "cli/video_writer.h"
 #include "render/gl_context.h"
 #include "render/png.h"
@@ -23,7 +24,7 @@ namespace {
 const char* kSayHelp =
     "usage: kouxing say TEXT|- -o OUT.mp4|OUT_DIR/ [--fps N] [--size WxH] [--view V] [--frame F]\n"
     "                  [--subdivision N] [--background RRGGBB] [--coart METHOD] [--table F.yaml]\n"
-    "                  [--jaw A] [--lips A]\n"
+    "                  [--jaw A] [--lips A] [--voice espeak|none]\n"
     "                  [--head HEAD.glb] [--rig RIG.yaml] [--timings]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
@@ -31,8 +32,12 @@ const char* kSayHelp =
     "rendered headless. OUT.mp4 is H.264 video made by ffmpeg (even sizes only); OUT_DIR/ gets\n"
     "frame_00000.png, frame_00001.png, … (made if missing). Views (--view all: front,\n"
     "three-quarter and side), framing and subdivision as for pose, but framed on the face by\n"
-    "default (--frame face); coarticulation options as for curves. The\n"
-    "video has no sound yet. --timings prints where the time went (per stage, per frame).\n";
+    "default (--frame face); coarticulation options as for curves.\n"
+    "  --voice espeak|none  speech in the video (default espeak: espeak-ng's Mandarin voice,\n"
+    "              through the helper kouxing-speak, reading kouxing's pinyin; the phones follow\n"
+    "              its timing). Without the helper or espeak-ng the video is silent, with a\n"
+    "              warning. Text input only (a syllable table or TextGrid keeps its timing).\n"
+    "  --timings   where the time went (per stage, per frame)\n";
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
@@ -74,7 +79,20 @@ int cmdSay(const Args& a) {
   if (video && (width % 2 || height % 2)) throw UsageError("video needs an even width and height (--size)");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
-  const auto curves = coart::sampleCurves(visemes::assignVisemes(phoneTrack(a), table), table, options);
+  const std::string voice = option(a, "--voice").value_or("espeak");
+  if (voice != "espeak" && voice != "none") throw UsageError("--voice must be espeak or none");
+  frontend::PhoneTrack track = phoneTrack(a);
+  // The voice speaks kouxing's own reading (tone-numbered pinyin, sandhi applied), and the
+  // phones are retimed to its phoneme events: the face follows the audio. Only for text: a
+  // syllable table or a TextGrid already says when each phone is.
+  std::optional<speech::Speech> speech;
+  const bool fromText = !option(a, "--syllables") && !option(a, "--textgrid");
+  if (video && voice == "espeak" && fromText) {
+    std::string why;
+    speech = speakTrack(track, loadDurations(a), why);
+    if (!speech) std::cerr << "kouxing: warning: no speech (" << why << "); the video is silent\n";
+  }
+  const auto curves = coart::sampleCurves(visemes::assignVisemes(track, table), table, options);
   timings.curvesMs = msSince(started);
   const auto setup = Clock::now();
   const muscle::FaceModel model = loadFaceModel(a);
@@ -84,7 +102,14 @@ int cmdSay(const Args& a) {
   if (video) {
     const fs::path folder = fs::path(*out).parent_path();
     if (!folder.empty() && !fs::is_directory(folder)) throw BadInput(*out + ": no such folder");
-    writer.emplace(*out, width, height, options.fps);  // before the GL context starts its threads
+    std::optional<VideoWriter::Audio> audio;
+    if (speech) {
+      const int totalMs = static_cast<int>(static_cast<long long>(curves.frames.size()) * 1000 / options.fps);
+      const frontend::DurationModel durations = loadDurations(a);
+      audio = VideoWriter::Audio{speech->sampleRate, speech::pcmBytes(*speech, durations.leadMs, totalMs)};
+    }
+    // before the GL context starts its threads
+    writer.emplace(*out, width, height, options.fps, audio ? &*audio : nullptr);
   } else {
     std::error_code ec;
     fs::create_directories(*out, ec);

@@ -49,7 +49,7 @@ void unguard() {
 
 }  // namespace
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
+VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps, const Audio* audio)
     : path_(path), width_(width), height_(height) {
   if (width % 2 || height % 2) throw std::invalid_argument("video frames need an even width and height");
   partial_ = path + ".tmp" + std::to_string(::getpid());
@@ -58,21 +58,38 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   // Fixed threads and bit-exact flags: the same frames give the same bytes on any machine with
   // the same ffmpeg. No metadata (encoder versions, times) goes into the file.
   // clang-format off
-  const std::vector<std::string> args = {
+  std::vector<std::string> args = {
       "ffmpeg", "-hide_banner", "-loglevel", "error", "-nostdin", "-y",
-      "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0",
+      "-f", "rawvideo", "-pix_fmt", "rgba", "-s", size, "-r", rate, "-i", "pipe:0"};
+  // The audio, when there is some, comes on a second pipe (ffmpeg's fd 3) as 16-bit mono PCM
+  // and goes into the file as AAC.
+  if (audio)
+    args.insert(args.end(), {"-f", "s16le", "-ar", std::to_string(audio->sampleRate), "-ac", "1", "-i", "pipe:3",
+                             "-c:a", "aac", "-b:a", "96k", "-flags:a", "+bitexact"});
+  args.insert(args.end(), {
       "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-threads", "1",
       "-movflags", "+faststart", "-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact",
-      "-f", "mp4", partial_};
+      "-f", "mp4", partial_});
   // clang-format on
-  int fds[2];
+  int fds[2], audioFds[2] = {-1, -1};
   if (::pipe(fds) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
   ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+  if (audio) {
+    if (::pipe(audioFds) != 0) {
+      ::close(fds[0]), ::close(fds[1]);
+      throw std::runtime_error("cannot make a pipe for ffmpeg");
+    }
+    ::fcntl(audioFds[1], F_SETFD, FD_CLOEXEC);
+  }
   // ffmpeg reads the pipe on stdin and writes its messages to the log.
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
   posix_spawn_file_actions_addclose(&actions, fds[0]);
+  if (audio) {
+    posix_spawn_file_actions_adddup2(&actions, audioFds[0], 3);
+    posix_spawn_file_actions_addclose(&actions, audioFds[0]);
+  }
   posix_spawn_file_actions_addopen(&actions, 1, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   std::vector<char*> argv;
@@ -82,11 +99,26 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   posix_spawn_file_actions_destroy(&actions);
   if (failed) {
     ::close(fds[0]), ::close(fds[1]);
+    if (audio) ::close(audioFds[0]), ::close(audioFds[1]);
     child_ = -1;
     throw std::runtime_error("cannot run ffmpeg (scripts/setup installs it)");
   }
   ::close(fds[0]);
   pipe_ = fds[1];
+  if (audio) {
+    ::close(audioFds[0]);
+    // its own thread: ffmpeg reads the two inputs as it needs them
+    audioFeeder_ = std::thread([fd = audioFds[1], bytes = audio->pcm] {
+      std::size_t done = 0;
+      while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;  // ffmpeg stopped: its own message says why
+        done += static_cast<std::size_t>(n);
+      }
+      ::close(fd);
+    });
+  }
   // A pipe of a megabyte (the most an unprivileged process may ask for) holds most of a frame, so
   // the renderer rarely waits for ffmpeg to take one (the default 64 KiB made it wait on every frame).
   ::fcntl(pipe_, F_SETPIPE_SZ, 1 << 20);
@@ -154,8 +186,9 @@ int VideoWriter::endChild(bool stop) {
   }
   changed_.notify_all();
   if (feeder_.joinable()) feeder_.join();  // the last frame is in the pipe
-  ::close(pipe_);
+  ::close(pipe_);                          // before waiting for the audio: ffmpeg may wait for the video's end first
   pipe_ = -1;
+  if (audioFeeder_.joinable()) audioFeeder_.join();
   int status = 0;
   while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
   }

@@ -18,8 +18,13 @@ namespace kouxing::cli {
 
 class VideoWriter {
  public:
+  // Audio to mux: 16-bit little-endian mono samples, as long as the video.
+  struct Audio {
+    int sampleRate = 0;
+    std::string pcm;
+  };
   // Starts ffmpeg; width and height must be even. Throws std::runtime_error when it cannot.
-  VideoWriter(const std::string& path, int width, int height, int fps);
+  VideoWriter(const std::string& path, int width, int height, int fps, const Audio* audio = nullptr);
   ~VideoWriter();  // unfinished: stops ffmpeg and removes the partial file
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
@@ -39,7 +44,7 @@ class VideoWriter {
   int width_, height_;
   int pipe_ = -1;
   pid_t child_ = -1;
-  std::thread feeder_;
+  std::thread feeder_, audioFeeder_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<std::uint8_t> pending_;

@@ -16,3 +16,7 @@ endforeach()
 add_executable(fuzz_viseme_table fuzz_viseme_table.cpp)
 target_link_libraries(fuzz_viseme_table PRIVATE kouxing_coart kouxing_warnings)
 target_link_options(fuzz_viseme_table PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_speech fuzz_speech.cpp)
+target_link_libraries(fuzz_speech PRIVATE kouxing_speech kouxing_warnings)
+target_link_options(fuzz_speech PRIVATE -fsanitize=fuzzer)

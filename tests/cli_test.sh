@@ -278,17 +278,38 @@ expect_exit "rig: a mesh with no mouth" 2 "cube.glb: findMouthLandmarks" -- "$kx
 [ ! -e "$tmp/never.yaml" ]
 check "no rig written on failure" $?
 
-# The main job: a sentence in, a video out (one frame per curves row), the same bytes twice.
-"$kx" say 八宝粥 -o "$tmp/say.mp4" --size 160x120 2>"$tmp/say.err" &&
+# The main job: a sentence in, a video out (one frame per curves row: no voice, whose timing
+# curves does not follow), the same bytes twice.
+"$kx" say 八宝粥 -o "$tmp/say.mp4" --size 160x120 --voice none 2>"$tmp/say.err" &&
   [ "$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height,codec_name \
       -of csv=p=0 "$tmp/say.mp4")" = "h264,160,120,$(("$("$kx" curves 八宝粥 | wc -l)" - 1))" ] &&
   grep -q "say.mp4: .* frames at 30 fps" "$tmp/say.err"
 check "say: an H.264 video with a frame per curves row" $?
+# Speech: espeak-ng's voice through the helper, as long as the video; none with --voice none;
+# without the helper a silent video, one warning, exit 0.
+streams() { ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$1" | tr '\n' ' '; }
+"$kx" say 中国科大 -o "$tmp/voiced.mp4" --size 160x120 2>/dev/null && [ "$(streams "$tmp/voiced.mp4")" = "h264 aac " ] &&
+  video=$(ffprobe -v error -select_streams v -show_entries stream=duration -of csv=p=0 "$tmp/voiced.mp4") &&
+  audio=$(ffprobe -v error -select_streams a -show_entries stream=duration -of csv=p=0 "$tmp/voiced.mp4") &&
+  awk -v v="$video" -v a="$audio" 'BEGIN { d = v - a; exit !(d < 0.05 && d > -0.05) }'
+check "say: H.264 and AAC, the audio as long as the video" $?
+"$kx" say 中国科大 -o "$tmp/voiced2.mp4" --size 160x120 2>/dev/null && cmp -s "$tmp/voiced.mp4" "$tmp/voiced2.mp4"
+check "say with speech is deterministic" $?
+"$kx" say 中国科大 -o "$tmp/mute.mp4" --size 160x120 --voice none 2>/dev/null && [ "$(streams "$tmp/mute.mp4")" = "h264 " ]
+check "say --voice none: no audio" $?
+KOUXING_SPEAK=/nonexistent/kouxing-speak "$kx" say 中国科大 -o "$tmp/nohelper.mp4" --size 160x120 2>"$tmp/nohelper.err" &&
+  [ "$(streams "$tmp/nohelper.mp4")" = "h264 " ] && [ "$(grep -c "warning: no speech" "$tmp/nohelper.err")" = 1 ]
+check "say without the speech helper: a silent video, one warning, exit 0" $?
+[ "$("$kx" phones 中国科大 --voice espeak | sed -n 3p | cut -f1)" != "$("$kx" phones 中国科大 | sed -n 3p | cut -f1)" ] &&
+  "$kx" phones 中国科大 --voice espeak --format textgrid | grep -q 'name = "phones"'
+check "phones --voice espeak: the phones as espeak-ng speaks them, also as a TextGrid" $?
+expect_exit "phones --voice espeak without the helper" 2 "no speech helper" -- env KOUXING_SPEAK=/nonexistent "$kx" phones 中国 --voice espeak
+expect_exit "say bad voice" 2 "--voice must be" -- "$kx" say 中国 --voice robot -o "$tmp/x.mp4"
 "$kx" say 八 -o "$tmp/timed.mp4" --size 160x120 --timings 2>"$tmp/timed.err" &&
   grep -q "x real time" "$tmp/timed.err" && grep -q "^  draw (upload, render, resolve) " "$tmp/timed.err" &&
   grep -q "^  subdivide " "$tmp/timed.err" && grep -q "^  encode " "$tmp/timed.err"
 check "say --timings: the split by stage" $?
-"$kx" say 八宝粥 -o "$tmp/say2.mp4" --size 160x120 2>/dev/null && cmp -s "$tmp/say.mp4" "$tmp/say2.mp4"
+"$kx" say 八宝粥 -o "$tmp/say2.mp4" --size 160x120 --voice none 2>/dev/null && cmp -s "$tmp/say.mp4" "$tmp/say2.mp4"
 check "say is deterministic" $?
 "$kx" say 八 -o "$tmp/frames/" --size 96x64 --view both --fps 24 2>/dev/null &&
   [ "$(ls "$tmp/frames" | grep -c '^frame_[0-9]*\.png$')" = "$(("$("$kx" curves 八 --fps 24 | wc -l)" - 1))" ]

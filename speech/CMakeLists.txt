@@ -1,0 +1,17 @@
+# kouxing_speech: the helper's output parsed, and phone tracks retimed to it (Apache-2.0, no
+# espeak-ng code).
+add_library(kouxing_speech STATIC speech.cpp)
+target_link_libraries(kouxing_speech PUBLIC kouxing_frontend PRIVATE kouxing_warnings)
+
+# kouxing-speak: the speech helper, linked with libespeak-ng (GPL-3.0-or-later, so this program
+# is distributed under the GPL; kouxing only starts it as a process). Built when Debian's
+# libespeak-ng-dev is there; without it `say` makes silent videos.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ESPEAK_NG IMPORTED_TARGET espeak-ng)
+if(ESPEAK_NG_FOUND)
+  add_executable(kouxing-speak kouxing_speak.cpp)
+  target_link_libraries(kouxing-speak PRIVATE PkgConfig::ESPEAK_NG kouxing_warnings)
+  set_target_properties(kouxing-speak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+else()
+  message(STATUS "libespeak-ng-dev not found: no speech helper, say writes silent videos")
+endif()

@@ -1,0 +1,199 @@
+// Parsing kouxing-speak's output and following its timing (speech/speech.h).
+#include "speech/speech.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace kouxing::speech {
+namespace {
+
+// The next line of `text` from `at` (without its newline); false at the end.
+bool nextLine(std::string_view text, std::size_t& at, std::string_view& line) {
+  if (at >= text.size()) return false;
+  const std::size_t end = text.find('\n', at);
+  if (end == std::string_view::npos) throw SpeechError("the helper's output ends inside a line");
+  line = text.substr(at, end - at);
+  at = end + 1;
+  return true;
+}
+
+long long number(std::string_view s, int lineNumber, long long lo, long long hi) {
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size() || value < lo || value > hi)
+    throw SpeechError("line " + std::to_string(lineNumber) + " of the helper's output: '" +
+                      std::string(s.substr(0, 40)) + "' is not a number from " + std::to_string(lo) + " to " +
+                      std::to_string(hi));
+  return value;
+}
+
+}  // namespace
+
+int Speech::durationMs() const {
+  return sampleRate > 0 ? static_cast<int>(static_cast<long long>(samples.size()) * 1000 / sampleRate) : 0;
+}
+
+Speech parseSpeech(std::string_view text) {
+  Speech speech;
+  std::size_t at = 0;
+  std::string_view line;
+  int lineNumber = 0;
+  auto need = [&](const char* what) {
+    if (!nextLine(text, at, line)) throw SpeechError(std::string("the helper's output ends before ") + what);
+    ++lineNumber;
+  };
+  need("its header");
+  if (line != "kouxing-speak 1") throw SpeechError("the helper's output does not start with 'kouxing-speak 1'");
+  need("its sample rate");
+  if (!line.starts_with("rate ")) throw SpeechError("line 2 of the helper's output is not 'rate HZ'");
+  speech.sampleRate = static_cast<int>(number(line.substr(5), lineNumber, 8000, 192000));
+  constexpr long long kMaxMs = 24LL * 3600 * 1000;
+  while (true) {
+    need("its samples");
+    if (line.starts_with("samples ")) {
+      const long long count = number(line.substr(8), lineNumber, 0, 1LL << 31);
+      if (text.size() - at != static_cast<std::size_t>(count) * 2)
+        throw SpeechError("the helper announced " + std::to_string(count) + " samples but sent " +
+                          std::to_string((text.size() - at) / 2));
+      speech.samples.resize(static_cast<std::size_t>(count));
+      for (std::size_t i = 0; i < speech.samples.size(); ++i) {
+        const auto lo = static_cast<unsigned char>(text[at + 2 * i]),
+                   hi = static_cast<unsigned char>(text[at + 2 * i + 1]);
+        speech.samples[i] = static_cast<std::int16_t>(static_cast<std::uint16_t>(lo | (hi << 8)));
+      }
+      break;
+    }
+    // event MS KIND NAME
+    if (!line.starts_with("event "))
+      throw SpeechError("line " + std::to_string(lineNumber) + " of the helper's output is not an event");
+    std::string_view rest = line.substr(6);
+    const std::size_t s1 = rest.find(' '), s2 = s1 == std::string_view::npos ? s1 : rest.find(' ', s1 + 1);
+    if (s2 == std::string_view::npos)
+      throw SpeechError("line " + std::to_string(lineNumber) + ": an event needs a time, a kind and a name");
+    SpeechEvent e;
+    e.ms = static_cast<int>(number(rest.substr(0, s1), lineNumber, 0, kMaxMs));
+    const std::string_view kind = rest.substr(s1 + 1, s2 - s1 - 1);
+    e.kind = kind == "phoneme" ? SpeechEvent::Kind::Phoneme
+             : kind == "word"  ? SpeechEvent::Kind::Word
+             : kind == "end"   ? SpeechEvent::Kind::End
+                               : throw SpeechError("line " + std::to_string(lineNumber) + ": unknown event kind");
+    e.name = std::string(rest.substr(s2 + 1));
+    if (!speech.events.empty() && e.ms < speech.events.back().ms)
+      throw SpeechError("line " + std::to_string(lineNumber) + ": events go back in time");
+    speech.events.push_back(std::move(e));
+  }
+  return speech;
+}
+
+std::vector<SpokenSyllable> spokenSyllables(const Speech& speech) {
+  std::vector<SpokenSyllable> out;
+  bool open = false;  // inside a syllable
+  for (const auto& e : speech.events) {
+    if (e.kind == SpeechEvent::Kind::Word) {
+      if (open) out.back().endMs = e.ms;  // no "_|" before the next word
+      out.push_back({e.ms, e.ms, e.ms, 0});
+      open = true;
+    } else if (e.kind == SpeechEvent::Kind::Phoneme && open) {
+      SpokenSyllable& s = out.back();
+      if (e.name.starts_with('_')) {  // a boundary or pause: the syllable ends here
+        s.endMs = e.ms;
+        open = false;
+        continue;
+      }
+      if (s.phonemes == 0) s.startMs = std::max(s.startMs, e.ms);
+      if (s.phonemes == 1) s.firstPhonemeEndMs = e.ms;
+      ++s.phonemes;
+      s.endMs = e.ms;
+    } else if (e.kind == SpeechEvent::Kind::End && open) {
+      out.back().endMs = e.ms;
+      open = false;
+    }
+  }
+  for (auto& s : out) {
+    s.endMs = std::max(s.endMs, s.startMs + 1);
+    if (s.phonemes < 2) s.firstPhonemeEndMs = s.startMs;
+    s.firstPhonemeEndMs = std::clamp(s.firstPhonemeEndMs, s.startMs, s.endMs);
+  }
+  return out;
+}
+
+frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speech& speech, int leadMs, int tailMs) {
+  const std::vector<SpokenSyllable> spoken = spokenSyllables(speech);
+  if (spoken.size() != track.syllables.size())
+    throw SpeechError("espeak-ng spoke " + std::to_string(spoken.size()) + " syllables for the track's " +
+                      std::to_string(track.syllables.size()));
+  frontend::PhoneTrack out = track;
+  if (spoken.empty()) return out;
+  for (std::size_t i = 0; i < spoken.size(); ++i) {
+    out.syllables[i].startMs = leadMs + spoken[i].startMs;
+    out.syllables[i].endMs = leadMs + spoken[i].endMs;
+  }
+  // Each syllable's phones: the initial to the end of espeak-ng's first phoneme, the others
+  // sharing the rest by their old durations.
+  for (std::size_t i = 0; i < spoken.size(); ++i) {
+    std::vector<std::size_t> phones;
+    for (std::size_t p = 0; p < track.phones.size(); ++p)
+      if (track.phones[p].syllable == static_cast<int>(i)) phones.push_back(p);
+    if (phones.empty()) continue;
+    const int start = out.syllables[i].startMs, end = out.syllables[i].endMs;
+    std::size_t first = 0;
+    int restStart = start;
+    const bool initial =
+        track.phones[phones[0]].role == frontend::PhoneRole::Initial && phones.size() > 1 && spoken[i].phonemes >= 2;
+    if (initial) {
+      restStart = leadMs + spoken[i].firstPhonemeEndMs;
+      out.phones[phones[0]].startMs = start;
+      out.phones[phones[0]].endMs = restStart;
+      first = 1;
+    }
+    double total = 0;
+    for (std::size_t k = first; k < phones.size(); ++k)
+      total += track.phones[phones[k]].endMs - track.phones[phones[k]].startMs;
+    double acc = 0;
+    for (std::size_t k = first; k < phones.size(); ++k) {
+      auto& p = out.phones[phones[k]];
+      const double share = total > 0 ? (track.phones[phones[k]].endMs - track.phones[phones[k]].startMs) / total
+                                     : 1.0 / static_cast<double>(phones.size() - first);
+      p.startMs = restStart + static_cast<int>(std::lround(acc * (end - restStart)));
+      acc += share;
+      p.endMs = k + 1 == phones.size() ? end : restStart + static_cast<int>(std::lround(acc * (end - restStart)));
+    }
+  }
+  // Pauses fill the gaps; a gap with no pause goes to the phone before it. The first phone
+  // (the leading silence) starts at 0 and the last ends tailMs after the speech.
+  for (std::size_t p = 0; p < out.phones.size(); ++p) {
+    auto& phone = out.phones[p];
+    if (phone.syllable < 0) {
+      phone.startMs = p == 0 ? 0 : out.phones[p - 1].endMs;
+      int next = -1;
+      for (std::size_t q = p + 1; q < out.phones.size() && next < 0; ++q)
+        if (out.phones[q].syllable >= 0) next = out.phones[q].startMs;
+      phone.endMs = next >= 0 ? std::max(next, phone.startMs) : leadMs + speech.durationMs() + tailMs;
+    } else if (p > 0 && phone.startMs > out.phones[p - 1].endMs) {
+      out.phones[p - 1].endMs = phone.startMs;
+    } else if (p > 0 && phone.startMs < out.phones[p - 1].endMs) {
+      phone.startMs = out.phones[p - 1].endMs;
+      phone.endMs = std::max(phone.endMs, phone.startMs);
+    }
+  }
+  if (!out.phones.empty() && out.phones.back().syllable >= 0)
+    out.phones.back().endMs = std::max(out.phones.back().endMs, leadMs + speech.durationMs() + tailMs);
+  return out;
+}
+
+std::string pcmBytes(const Speech& speech, int leadMs, int totalMs) {
+  const auto rate = static_cast<long long>(speech.sampleRate);
+  const auto lead = static_cast<std::size_t>(rate * leadMs / 1000),
+             total = static_cast<std::size_t>(rate * totalMs / 1000);
+  std::string out(std::max(total, lead + speech.samples.size()) * 2, '\0');
+  for (std::size_t i = 0; i < speech.samples.size(); ++i) {
+    const auto v = static_cast<std::uint16_t>(speech.samples[i]);
+    out[(lead + i) * 2] = static_cast<char>(v & 0xff);
+    out[(lead + i) * 2 + 1] = static_cast<char>(v >> 8);
+  }
+  out.resize(total * 2);
+  return out;
+}
+
+}  // namespace kouxing::speech
