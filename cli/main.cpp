@@ -593,7 +593,7 @@ int main(int argc, char** argv) {
     if (cmd == "say")
       return cmdSay(parseArgs(argc, argv, 2,
                               with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                    "--frame", "--background", "--subdivision", "--voice"}),
+                                    "--frame", "--background", "--subdivision", "--voice", "--audio", "--wav"}),
                               {"--timings"}));
     if (cmd == "keyframes")
       return cmdKeyframes(parseArgs(argc, argv, 2,

@@ -3,11 +3,13 @@
 // an MP4 through ffmpeg (cli/video_writer.h), or a folder of PNG frames.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 
+#include "cli/audio_file.h"
 #include "cli/common.h"
 #include "cli/speaker.h"
 #include "cli/video_writer.h"
@@ -24,7 +26,7 @@ namespace {
 const char* kSayHelp =
     "usage: kouxing say TEXT|- -o OUT.mp4|OUT_DIR/ [--fps N] [--size WxH] [--view V] [--frame F]\n"
     "                  [--subdivision N] [--background RRGGBB] [--coart METHOD] [--table F.yaml]\n"
-    "                  [--jaw A] [--lips A] [--voice espeak|none]\n"
+    "                  [--jaw A] [--lips A] [--voice espeak|none] [--audio REC.wav] [--wav OUT.wav]\n"
     "                  [--head HEAD.glb] [--rig RIG.yaml] [--timings]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
@@ -37,6 +39,11 @@ const char* kSayHelp =
     "              through the helper kouxing-speak, reading kouxing's pinyin; the phones follow\n"
     "              its timing). Without the helper or espeak-ng the video is silent, with a\n"
     "              warning. Text input only (a syllable table or TextGrid keeps its timing).\n"
+    "  --audio F   a speaker's recording (WAV, FLAC, … as libsndfile reads them) as the voice:\n"
+    "              with --textgrid (e.g. the Montreal Forced Aligner's) or --syllables its timing\n"
+    "              drives the face and must last as long; with text alone the duration model is\n"
+    "              stretched to the recording's length (approximate)\n"
+    "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
     "  --timings   where the time went (per stage, per frame)\n";
 
 using Clock = std::chrono::steady_clock;
@@ -44,15 +51,16 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 // Where the time of one `say` went, for --timings.
 struct SayTimings {
-  double curvesMs = 0, setupMs = 0, deformMs = 0, composeMs = 0, encodeMs = 0, finishMs = 0, totalMs = 0;
-  void print(const render::RenderTimings& r, std::size_t frames, double speechMs) const {
+  double speechMs = 0, curvesMs = 0, setupMs = 0, deformMs = 0, composeMs = 0, encodeMs = 0, finishMs = 0, totalMs = 0;
+  void print(const render::RenderTimings& r, std::size_t frames, double utteranceMs) const {
     const auto line = [&](const char* name, double ms) {
       std::fprintf(stderr, "  %-34s %9.1f ms %7.2f ms/frame %5.1f %%\n", name, ms, ms / static_cast<double>(frames),
                    100 * ms / totalMs);
     };
     std::fprintf(stderr, "kouxing: timings: %zu frames in %.2f s for %.2f s of speech (%.2f x real time)\n", frames,
-                 totalMs / 1000, speechMs / 1000, totalMs / speechMs);
-    line("text to control curves", curvesMs);
+                 totalMs / 1000, utteranceMs / 1000, totalMs / utteranceMs);
+    line("speech (the helper, or the recording)", speechMs);
+    line("text to control curves", curvesMs - speechMs);
     line("set-up (head, rig, GL, ffmpeg)", setupMs);
     line("deform (muscle core)", deformMs);
     line("subdivide (skin surface, normals)", r.subdivideMs);
@@ -81,33 +89,70 @@ int cmdSay(const Args& a) {
   const auto table = loadVisemeTable(a);
   const std::string voice = option(a, "--voice").value_or("espeak");
   if (voice != "espeak" && voice != "none") throw UsageError("--voice must be espeak or none");
+  const auto recording = option(a, "--audio"), wavPath = option(a, "--wav");
+  if (recording && option(a, "--voice")) throw UsageError("--audio is the voice: leave out --voice");
   frontend::PhoneTrack track = phoneTrack(a);
-  // The voice speaks kouxing's own reading (tone-numbered pinyin, sandhi applied), and the
-  // phones are retimed to its phoneme events: the face follows the audio. Only for text: a
-  // syllable table or a TextGrid already says when each phone is.
-  std::optional<speech::Speech> speech;
   const bool fromText = !option(a, "--syllables") && !option(a, "--textgrid");
-  if (video && voice == "espeak" && fromText) {
+  // The audio to put with the face, and where in the video it starts.
+  std::optional<speech::Speech> speech;
+  int audioStartMs = 0;
+  const auto speechStart = Clock::now();
+  if (recording) {
+    // A speaker's recording: its alignment (a TextGrid or syllable table) must last as long;
+    // text alone is stretched to it, approximately.
+    speech = readAudioFile(*recording);
+    const int recordingMs = speech->durationMs();
+    if (!fromText) {
+      const std::string timing = *option(a, option(a, "--textgrid") ? "--textgrid" : "--syllables");
+      // With the text too, the alignment must be of that text: the same syllables (tones aside,
+      // as aligners' dictionaries differ on them).
+      if (!a.positional.empty()) {
+        std::string name;
+        const frontend::Utterance u = makeFrontend().analyse(inputText(a, name));
+        bool same = u.syllables.size() == track.syllables.size();
+        for (std::size_t i = 0; same && i < u.syllables.size(); ++i) {
+          const auto& x = u.syllables[i].syllable;
+          const auto& y = track.syllables[i].spoken.syllable;
+          same = x.initial == y.initial && x.final == y.final;
+        }
+        if (!same)
+          throw BadInput(timing + ": its " + std::to_string(track.syllables.size()) +
+                         " syllables are not those of the text (" + std::to_string(u.syllables.size()) + ")");
+      }
+      if (std::abs(track.durationMs() - recordingMs) > 100)  // an aligner's TextGrid ends with its audio
+        throw BadInput(timing + ": lasts " + std::to_string(track.durationMs()) + " ms, but " + *recording + " lasts " +
+                       std::to_string(recordingMs) + " ms: not its alignment");
+    } else {
+      track = speech::stretchTrack(track, recordingMs);
+      std::cerr << "kouxing: note: " << *recording << ": the duration model stretched to the recording's "
+                << recordingMs << " ms; the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
+    }
+  } else if (voice == "espeak" && fromText && (video || wavPath)) {
+    // The voice speaks kouxing's own reading (tone-numbered pinyin, sandhi applied), and the
+    // phones are retimed to its phoneme events: the face follows the audio. Only for text: a
+    // syllable table or a TextGrid already says when each phone is.
     std::string why;
-    speech = speakTrack(track, loadDurations(a), why);
+    const frontend::DurationModel durations = loadDurations(a);
+    speech = speakTrack(track, durations, why);
+    audioStartMs = durations.leadMs;
     if (!speech) std::cerr << "kouxing: warning: no speech (" << why << "); the video is silent\n";
   }
+  timings.speechMs = msSince(speechStart);
+  if (wavPath && !speech) throw BadInput(*wavPath + ": no speech to write (--voice none, or no speech helper)");
   const auto curves = coart::sampleCurves(visemes::assignVisemes(track, table), table, options);
   timings.curvesMs = msSince(started);
   const auto setup = Clock::now();
   const muscle::FaceModel model = loadFaceModel(a);
   frameModel(picture, model);
 
+  const int videoMs = static_cast<int>(static_cast<long long>(curves.frames.size()) * 1000 / options.fps);
+  if (wavPath) writeWav(*wavPath, speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs));
   std::optional<VideoWriter> writer;
   if (video) {
     const fs::path folder = fs::path(*out).parent_path();
     if (!folder.empty() && !fs::is_directory(folder)) throw BadInput(*out + ": no such folder");
     std::optional<VideoWriter::Audio> audio;
-    if (speech) {
-      const int totalMs = static_cast<int>(static_cast<long long>(curves.frames.size()) * 1000 / options.fps);
-      const frontend::DurationModel durations = loadDurations(a);
-      audio = VideoWriter::Audio{speech->sampleRate, speech::pcmBytes(*speech, durations.leadMs, totalMs)};
-    }
+    if (speech) audio = VideoWriter::Audio{speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs)};
     // before the GL context starts its threads
     writer.emplace(*out, width, height, options.fps, audio ? &*audio : nullptr);
   } else {

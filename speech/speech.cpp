@@ -182,6 +182,16 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speec
   return out;
 }
 
+frontend::PhoneTrack stretchTrack(const frontend::PhoneTrack& track, int totalMs) {
+  frontend::PhoneTrack out = track;
+  const int from = track.durationMs();
+  if (from <= 0 || totalMs <= 0) return out;
+  auto scale = [&](int t) { return static_cast<int>(static_cast<long long>(t) * totalMs / from); };
+  for (auto& p : out.phones) p.startMs = scale(p.startMs), p.endMs = scale(p.endMs);
+  for (auto& s : out.syllables) s.startMs = scale(s.startMs), s.endMs = scale(s.endMs);
+  return out;
+}
+
 std::string pcmBytes(const Speech& speech, int leadMs, int totalMs) {
   const auto rate = static_cast<long long>(speech.sampleRate);
   const auto lead = static_cast<std::size_t>(rate * leadMs / 1000),

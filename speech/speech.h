@@ -55,6 +55,10 @@ std::vector<SpokenSyllable> spokenSyllables(const Speech& speech);
 // another number of syllables than the track.
 frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speech& speech, int leadMs, int tailMs);
 
+// The track with every time scaled so that it lasts `totalMs` (text spoken over a recording
+// without an alignment: approximate).
+frontend::PhoneTrack stretchTrack(const frontend::PhoneTrack& track, int totalMs);
+
 // The speech's samples after `leadMs` of silence, padded with silence to `totalMs`, as 16-bit
 // little-endian bytes (for ffmpeg's s16le input).
 std::string pcmBytes(const Speech& speech, int leadMs, int totalMs);

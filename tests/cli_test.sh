@@ -305,6 +305,28 @@ check "say without the speech helper: a silent video, one warning, exit 0" $?
 check "phones --voice espeak: the phones as espeak-ng speaks them, also as a TextGrid" $?
 expect_exit "phones --voice espeak without the helper" 2 "no speech helper" -- env KOUXING_SPEAK=/nonexistent "$kx" phones 中国 --voice espeak
 expect_exit "say bad voice" 2 "--voice must be" -- "$kx" say 中国 --voice robot -o "$tmp/x.mp4"
+# --wav: the speech alone; --audio with its alignment: a speaker's recording drives the face
+"$kx" say 中国科大 -o "$tmp/v.mp4" --wav "$tmp/v.wav" --size 160x120 2>/dev/null &&
+  "$kx" phones 中国科大 --voice espeak --format textgrid -o "$tmp/v.TextGrid" &&
+  "$kx" say --audio "$tmp/v.wav" --textgrid "$tmp/v.TextGrid" -o "$tmp/rec.mp4" --size 160x120 2>/dev/null &&
+  [ "$(streams "$tmp/rec.mp4")" = "h264 aac " ] && [ "$(head -c 4 "$tmp/v.wav")" = RIFF ]
+check "say --wav writes the speech; --audio with --textgrid muxes a recording" $?
+"$kx" say 中国科大 --audio "$tmp/v.wav" -o "$tmp/rec2.mp4" --size 160x120 2>"$tmp/rec2.err" &&
+  grep -q "approximate" "$tmp/rec2.err" && [ "$(streams "$tmp/rec2.mp4")" = "h264 aac " ]
+check "say --audio with text alone: stretched, and says it is approximate" $?
+head -c 1000 "$tmp/v.wav" >"$tmp/cut.wav"
+expect_exit "say --audio: a WAV cut short" 2 "cut.wav: cut short" -- "$kx" say 中国 --audio "$tmp/cut.wav" -o "$tmp/x.mp4"
+echo "not audio" >"$tmp/text.wav"
+expect_exit "say --audio: not audio" 2 "text.wav: cannot read it as audio" -- "$kx" say 中国 --audio "$tmp/text.wav" -o "$tmp/x.mp4"
+ffmpeg -loglevel error -y -i "$tmp/v.wav" -ar 4000 "$tmp/low.wav"
+expect_exit "say --audio: a rate AAC cannot take" 2 "4000 Hz" -- "$kx" say 中国 --audio "$tmp/low.wav" -o "$tmp/x.mp4"
+"$kx" say 中国科大 --audio "$tmp/v.wav" --textgrid "$tmp/v.TextGrid" -o "$tmp/rec3.mp4" --size 160x120 2>/dev/null
+check "say TEXT --audio --textgrid: the text and its alignment agree" $?
+expect_exit "say --audio: a TextGrid of another text" 2 "not those of the text" -- "$kx" say 中国大学 --audio "$tmp/v.wav" --textgrid "$tmp/v.TextGrid" -o "$tmp/x.mp4"
+"$kx" phones 中国科大科大 --voice espeak --format textgrid -o "$tmp/long.TextGrid"
+expect_exit "say --audio: a TextGrid of another length" 2 "not its alignment" -- "$kx" say --audio "$tmp/v.wav" --textgrid "$tmp/long.TextGrid" -o "$tmp/x.mp4"
+[ ! -e "$tmp/x.mp4" ] && [ -z "$(ls "$tmp" | grep -c 'tmp[0-9]' | grep -v '^0$')" ]
+check "say: bad audio leaves no output and no partial file" $?
 "$kx" say 八 -o "$tmp/timed.mp4" --size 160x120 --timings 2>"$tmp/timed.err" &&
   grep -q "x real time" "$tmp/timed.err" && grep -q "^  draw (upload, render, resolve) " "$tmp/timed.err" &&
   grep -q "^  subdivide " "$tmp/timed.err" && grep -q "^  encode " "$tmp/timed.err"
