@@ -115,9 +115,26 @@ int cmdSay(const Args& a) {
           const auto& y = track.syllables[i].spoken.syllable;
           same = x.initial == y.initial && x.final == y.final;
         }
-        if (!same)
-          throw BadInput(timing + ": its " + std::to_string(track.syllables.size()) +
-                         " syllables are not those of the text (" + std::to_string(u.syllables.size()) + ")");
+        if (!same) {
+          auto spelled = [](auto begin, auto end, auto syllableOf) {
+            std::string text;
+            int n = 0;
+            for (auto it = begin; it != end; ++it, ++n) {
+              if (n == 12) return text + " …";
+              const frontend::Syllable& x = syllableOf(*it);
+              text += (text.empty() ? "" : " ") + frontend::spell(x.initial, x.final);
+            }
+            return text;
+          };
+          throw BadInput(
+              timing + ": its syllables (" +
+              spelled(track.syllables.begin(), track.syllables.end(),
+                      [](const frontend::TimedSyllable& t) -> const frontend::Syllable& { return t.spoken.syllable; }) +
+              ") are not those of the text (" +
+              spelled(u.syllables.begin(), u.syllables.end(),
+                      [](const frontend::Spoken& t) -> const frontend::Syllable& { return t.syllable; }) +
+              ")");
+        }
       }
       if (std::abs(track.durationMs() - recordingMs) > 100)  // an aligner's TextGrid ends with its audio
         throw BadInput(timing + ": lasts " + std::to_string(track.durationMs()) + " ms, but " + *recording + " lasts " +
