@@ -24,8 +24,8 @@ namespace {
 // output is gamma-encoded. Skin: wrapped diffuse with a reddened band past the terminator (light
 // scattered under the skin), a faint broad specular; lips: a lip red with a tighter, brighter
 // (moist) highlight; brows and lashes are painted hair colour. Lit per vertex: the skin is
-// refined finely where it curves most (render/subdivision.h), and llvmpipe's cost is in its
-// fragments (per-pixel lighting took a third of each frame).
+// refined where it curves most (render/subdivision.h), and per-pixel lighting cost llvmpipe a
+// fifth of each frame (render_bench at 640×480: 21.5 ms, 17.3 per vertex).
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -93,8 +93,9 @@ void main() {
 }
 )";
 
-// Gamma-encoded in the vertex shader, so the fragments only copy it (pow per pixel cost llvmpipe
-// a tenth of the frame); the eyes' program encodes per pixel after mixing in the iris.
+// Gamma-encoded in the vertex shader, so the fragments only copy it (per pixel or per vertex made
+// no difference that say's timings could tell apart); the eyes' program encodes per pixel after
+// mixing in the iris.
 const char* kFragmentShader = R"(#version 330 core
 in vec3 encodedShade;
 out vec4 colour;
@@ -164,8 +165,9 @@ glm::vec3 viewDirection(View view) {
 
 // The triangles a view can show: those with a vertex whose rest normal is less than about 115°
 // from the camera. The rest are the far side of the head, which no pose brings round (the jaw
-// turns at most 12°), and skipping them saves llvmpipe a third of its work; the mouth region's
-// triangles (`always`) are kept whatever their normals, since its shapes change the most.
+// turns at most 12°); the mouth region's triangles (`always`) are kept whatever their normals,
+// since its shapes change the most. The front view keeps 94 % of the default head's skin, the side 79 % (its
+// mesh is densest in the face), so this saves little there; back faces cost llvmpipe little.
 std::vector<std::uint32_t> visibleTriangles(const std::vector<std::uint32_t>& indices,
                                             const std::vector<glm::vec3>& normals, glm::vec3 direction,
                                             const std::vector<bool>& always) {
@@ -375,7 +377,6 @@ void Renderer::update(const muscle::Head& head) {
 
 const RenderTimings& Renderer::timings() const { return state_->timings; }
 std::size_t Renderer::skinTriangleCount() const { return state_->skinSurface.indices().size() / 3; }
-int Renderer::subdivisionLevels() const { return state_->skinSurface.levels(); }
 
 Image Renderer::draw(const RenderOptions& o) {
   auto& s = *state_;

@@ -70,7 +70,6 @@ class Renderer {
 
   const RenderTimings& timings() const;
   std::size_t skinTriangleCount() const;  // as drawn, after subdivision
-  int subdivisionLevels() const;
 
  private:
   struct State;

@@ -1,5 +1,5 @@
-// Skin paint from geometry (no texture image): the vermilion between the rig's outer lip borders
-// (the vermilion borders found on the mesh, muscle/rig.h) with a soft edge, the meeting line of
+// Skin paint from geometry (no texture image): the vermilion between borders drawn from the rig's
+// inner contours and its P1/P2 heights (a Cupid's bow, a soft edge), the meeting line of
 // the lips, eyebrows as a band over each eye shaped after average adult brows (medial head,
 // arch at about two thirds of the length, thinning tail), a lash line around each eye opening,
 // and a tint of smooth noise plus the usual flush of cheeks, nose and lips and a cooler beard

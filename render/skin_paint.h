@@ -1,5 +1,5 @@
 // What the renderer paints on the skin, per vertex of the (refined) rest surface: the lips'
-// vermilion and the line where they meet (from the rig's outer borders and inner contours), the
+// vermilion and the line where they meet (from the rig's inner contours and lip heights), the
 // eyebrows and the lash line (from the eyeballs), a skin tint that varies over the face, and
 // how deep each point lies in the mouth cavity. Computed once per head from the rest pose; the
 // values ride on their vertices when the face moves, so the paint follows the lips.
