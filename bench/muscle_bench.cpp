@@ -40,7 +40,7 @@ muscle::Mesh subdivide(const muscle::Mesh& m) {
 }
 
 const muscle::Head& defaultHead() {
-  static const muscle::Head h = render::readHeadGlb(bench::readData("head.glb"));
+  static const muscle::Head h = render::readHeadGltf(bench::readData("head.glb"));
   return h;
 }
 

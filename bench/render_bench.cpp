@@ -21,7 +21,7 @@ using namespace kouxing;
 
 const muscle::FaceModel& model() {
   static const muscle::FaceModel m = [] {
-    muscle::Head head = render::readHeadGlb(bench::readData("head.glb"));
+    muscle::Head head = render::readHeadGltf(bench::readData("head.glb"));
     muscle::FaceRig rig = muscle::parseRigYaml(bench::readData("head.rig.yaml"), head.skin);
     return muscle::FaceModel(std::move(head), std::move(rig));
   }();

@@ -6,7 +6,7 @@ target_include_directories(kouxing_speaker PUBLIC ${PROJECT_SOURCE_DIR})
 # a hand-written WAV reader.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
-add_executable(kouxing main.cpp common.cpp check.cpp say.cpp calibrate.cpp keyframes.cpp video_writer.cpp
+add_executable(kouxing main.cpp common.cpp output.cpp check.cpp say.cpp calibrate.cpp keyframes.cpp video_writer.cpp
   audio_file.cpp)
 target_link_libraries(kouxing PRIVATE kouxing_frontend kouxing_visemes kouxing_coart kouxing_muscle kouxing_render
   kouxing_speech kouxing_speaker PkgConfig::SNDFILE kouxing_warnings)

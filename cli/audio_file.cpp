@@ -55,30 +55,22 @@ speech::Speech readAudioFile(const std::string& path) {
   return out;
 }
 
-void writeWav(const std::string& path, int sampleRate, const std::string& pcm) {
-  const std::string partial = path + ".tmp" + std::to_string(::getpid());
+void writeWav(Output& output, int sampleRate, const std::string& pcm) {
   SF_INFO info{};
   info.samplerate = sampleRate;
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
-  SNDFILE* file = sf_open(partial.c_str(), SFM_WRITE, &info);
-  if (!file) throw BadInput(path + ": cannot write (" + sf_strerror(nullptr) + ")");
+  SNDFILE* file = sf_open_fd(output.fd(), SFM_WRITE, &info, SF_FALSE);
+  if (!file) throw BadInput(output.path() + ": cannot write (" + sf_strerror(nullptr) + ")");
   std::vector<short> samples(pcm.size() / 2);
   for (std::size_t i = 0; i < samples.size(); ++i)
     samples[i] = static_cast<short>(static_cast<std::uint16_t>(static_cast<unsigned char>(pcm[2 * i]) |
                                                                (static_cast<unsigned char>(pcm[2 * i + 1]) << 8)));
   const sf_count_t written = sf_write_short(file, samples.data(), static_cast<sf_count_t>(samples.size()));
+  const std::string why = sf_strerror(file);
   const bool closed = sf_close(file) == 0;
-  std::error_code ec;
-  if (written != static_cast<sf_count_t>(samples.size()) || !closed) {
-    fs::remove(partial, ec);
-    throw BadInput(path + ": cannot write (disk full?)");
-  }
-  fs::rename(partial, path, ec);
-  if (ec) {
-    fs::remove(partial, ec);
-    throw BadInput(path + ": cannot write (" + ec.message() + ")");
-  }
+  if (written != static_cast<sf_count_t>(samples.size()) || !closed)
+    throw BadInput(output.path() + ": cannot write (" + why + ")");
 }
 
 }  // namespace kouxing::cli

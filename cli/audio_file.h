@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "cli/output.h"
 #include "speech/speech.h"
 
 namespace kouxing::cli {
@@ -13,7 +14,7 @@ namespace kouxing::cli {
 // for a sample rate the AAC encoder cannot take (8–96 kHz).
 speech::Speech readAudioFile(const std::string& path);
 
-// 16-bit little-endian mono samples as a WAV file, written whole (a temporary name, then renamed).
-void writeWav(const std::string& path, int sampleRate, const std::string& pcm);
+// 16-bit little-endian mono samples as a WAV file into `output` (committed with the command).
+void writeWav(Output& output, int sampleRate, const std::string& pcm);
 
 }  // namespace kouxing::cli

@@ -1,6 +1,10 @@
 // The commands' shared parts (see common.h).
 #include "cli/common.h"
 
+#include <fcntl.h>
+#include <linux/openat2.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,10 +12,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <glm/common.hpp>
 #include <iostream>
+#include <memory>
 
+#include "cli/output.h"
 #include "frontend/errors.h"
 #include "frontend/track_io.h"
 #include "muscle/landmarks.h"
@@ -52,21 +59,37 @@ Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>&
   return a;
 }
 
-std::string readAll(std::istream& in, const std::string& name) {
+// Reads a descriptor to its end, at most 16 MiB; `name` for the messages.
+std::string readAll(int fd, const std::string& name) {
   std::string data;
   char buf[65536];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    data.append(buf, static_cast<std::size_t>(in.gcount()));
+  while (true) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw BadInput(name + ": cannot read (" + std::strerror(errno) + ")");
+    if (n == 0) return data;
+    data.append(buf, static_cast<std::size_t>(n));
     if (data.size() > kMaxInputBytes) throw BadInput(name + ": input larger than 16 MiB");
   }
-  return data;
 }
 
 std::string readPath(const std::string& path) {
-  if (path == "-") return readAll(std::cin, "<stdin>");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw BadInput(path + ": cannot open");
-  return readAll(in, path);
+  if (path == "-") return readAll(0, "<stdin>");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw BadInput(path + ": cannot open (" + std::strerror(errno) + ")");
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw BadInput(path + ": is a folder, not a file");
+  }
+  try {
+    std::string data = readAll(fd, path);
+    ::close(fd);
+    return data;
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
 }
 
 // Where the data lives: $KOUXING_DATA, else assets/ beside the executable.
@@ -78,37 +101,19 @@ fs::path dataDir() {
 }
 
 std::string readData(const std::string& name) {
-  fs::path p = dataDir() / name;
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + p.string() + " (run scripts/setup, or set KOUXING_DATA)");
-  return readAll(in, p.string());
+  const fs::path p = dataDir() / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec))
+    throw BadInput(p.string() + ": missing (run scripts/setup to build kouxing's data, or set KOUXING_DATA)");
+  return readPath(p.string());
 }
 
-// Writes the output whole: to a temporary name beside the target, then renamed.
+// Into the prepared output (cli/output.h), committed with the others when the command succeeds.
 void emit(const std::optional<std::string>& path, const std::string& text) {
-  if (!path || *path == "-") {
-    std::cout << text << std::flush;
-    return;
-  }
-  fs::path target(*path);
-  fs::path tmp = target;
-  tmp += ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw BadInput(*path + ": cannot write");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw BadInput(*path + ": cannot write");
-  }
+  if (!path || *path == "-")
+    writeStdout(text);
+  else
+    outputs().prepare(*path).write(text);
 }
 
 std::optional<std::string> option(const Args& a, const std::string& key) {
@@ -122,7 +127,7 @@ std::string inputText(const Args& a, std::string& name) {
   if (a.positional.size() > 1) throw UsageError("give the text as one argument (quote it)");
   if (a.positional[0] == "-") {
     name = "<stdin>";
-    return readAll(std::cin, name);
+    return readAll(0, name);
   }
   name = "<text>";
   return a.positional[0];
@@ -177,10 +182,59 @@ PhoneTrack phoneTrack(const Args& a) {
   }
 }
 
-// A head in glTF binary; a file that is not one is bad input named by its path.
+// The files a .gltf names, by the head files' input policy: only inside the .gltf's folder
+// (openat2 with RESOLVE_BENEATH: no "..", no absolute paths, no symbolic links on the way), only
+// regular files (opened without blocking, so a FIFO cannot hang the program), and no more than
+// 16 MiB in all, checked from the size before reading.
+render::ExternalFiles filesBeside(const std::string& gltfPath) {
+  auto budget = std::make_shared<std::size_t>(kMaxInputBytes);
+  return [folder = fs::path(gltfPath).parent_path(), budget](const std::string& relative,
+                                                             std::string& why) -> std::optional<std::string> {
+    const int dir = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir < 0) return why = std::strerror(errno), std::nullopt;
+    open_how how{};
+    how.flags = O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY;
+    how.resolve = RESOLVE_BENEATH | RESOLVE_NO_SYMLINKS | RESOLVE_NO_MAGICLINKS;
+    const int fd = static_cast<int>(::syscall(SYS_openat2, dir, relative.c_str(), &how, sizeof how));
+    const int openError = errno;
+    ::close(dir);
+    if (fd < 0)
+      return why = openError == ELOOP   ? "a symbolic link (not followed)"
+                   : openError == EXDEV ? "outside the .gltf's folder"
+                                        : std::strerror(openError),
+             std::nullopt;
+    struct stat st {};
+    std::optional<std::string> bytes;
+    if (::fstat(fd, &st) != 0)
+      why = std::strerror(errno);
+    else if (!S_ISREG(st.st_mode))
+      why = "not a regular file";
+    else if (static_cast<std::uint64_t>(st.st_size) > *budget)
+      why = "larger than the 16 MiB a head's files may have in all";
+    else {
+      std::string data(static_cast<std::size_t>(st.st_size), '\0');
+      std::size_t done = 0;
+      while (done < data.size()) {
+        const ssize_t n = ::read(fd, data.data() + done, data.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        done += static_cast<std::size_t>(n);
+      }
+      if (done == data.size())
+        *budget -= data.size(), bytes = std::move(data);
+      else
+        why = "could not be read whole";
+    }
+    ::close(fd);
+    return bytes;
+  };
+}
+
+// A head in glTF (GLB, or .gltf with its buffers beside it); a file that is not one is bad
+// input named by its path.
 muscle::Head loadHead(const std::string& path) {
   try {
-    return render::readHeadGlb(readPath(path));
+    return render::readHeadGltf(readPath(path), filesBeside(path));
   } catch (const BadInput&) {
     throw;
   } catch (const std::runtime_error& e) {

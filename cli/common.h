@@ -43,7 +43,8 @@ std::optional<std::string> option(const Args& a, const std::string& key);
 std::string readPath(const std::string& path);  // "-" is standard input; at most 16 MiB
 std::filesystem::path dataDir();                // $KOUXING_DATA, else assets/ beside the executable
 std::string readData(const std::string& name);
-// Writes the output whole: to a temporary name beside the target, then renamed ("-" or none: stdout).
+// Writes an output (cli/output.h): "-" or none is standard output; a path gets its bytes when the
+// command succeeds, whole. main() prepares the outputs a command names before it starts.
 void emit(const std::optional<std::string>& path, const std::string& text);
 
 // The text argument, or standard input for "-"; `name` becomes "<text>" or "<stdin>".

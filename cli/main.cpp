@@ -3,7 +3,9 @@
 // outputs whole or not at all.
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "cli/common.h"
+#include "cli/output.h"
 #include "cli/speaker.h"
 #include "coart/blend.h"
 #include "coart/plot.h"
@@ -546,10 +549,22 @@ int cmdRig(const Args& a) {
   return 0;
 }
 
-}  // namespace
+// Prepares the outputs that the options in `keys` name (cli/output.h) before the command runs,
+// so that a missing folder or an unwritable path is found before the work; commits them all
+// when it returns.
+int run(int (*command)(const Args&), const Args& a, std::initializer_list<const char*> keys) {
+  if (!a.help)
+    for (const char* key : keys)
+      if (auto path = option(a, key); path && *path != "-" && !(std::string_view(key) == "-o" && path->ends_with('/')))
+        outputs().prepare(*path);
+  const int status = command(a);
+  std::cout.flush();
+  if (!std::cout) throw BadInput(std::string("standard output: cannot write (") + std::strerror(errno) + ")");
+  outputs().commitAll();
+  return status;
+}
 
-int main(int argc, char** argv) {
-  std::ios::sync_with_stdio(false);
+int runCommand(int argc, char** argv) {
   try {
     if (argc < 2) {
       std::cerr << kMainHelp;
@@ -559,12 +574,16 @@ int main(int argc, char** argv) {
     if (cmd == "--help" || cmd == "-h" || cmd == "help") return std::cout << kMainHelp, 0;
     if (cmd == "--version") return std::cout << kVersion << "\n", 0;
     if (cmd == "phones")
-      return cmdPhones(parseArgs(argc, argv, 2,
-                                 {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o", "--voice"}));
-    if (cmd == "pinyin") return cmdPinyin(parseArgs(argc, argv, 2, {"--tones", "-o"}));
+      return run(
+          cmdPhones,
+          parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o", "--voice"}),
+          {"-o"});
+    if (cmd == "pinyin") return run(cmdPinyin, parseArgs(argc, argv, 2, {"--tones", "-o"}), {"-o"});
     if (cmd == "pose")
-      return cmdPose(parseArgs(
-          argc, argv, 2, {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame", "--subdivision"}));
+      return run(cmdPose,
+                 parseArgs(argc, argv, 2,
+                           {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame", "--subdivision"}),
+                 {"-o"});
     const std::vector<std::string> trackOptions = {"--rate",     "--durations", "--syllables",
                                                    "--textgrid", "--table",     "-o"};
     auto with = [&](std::vector<std::string> extra) {
@@ -572,17 +591,22 @@ int main(int argc, char** argv) {
       return extra;
     };
     if (cmd == "measure")
-      return cmdMeasure(parseArgs(argc, argv, 2,
-                                  with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips", "--compare-table",
-                                        "--compare-coart", "--plot"}),
-                                  {"--centres"}));
-    if (cmd == "visemes") return cmdVisemes(parseArgs(argc, argv, 2, with({"--format"})));
+      return run(cmdMeasure,
+                 parseArgs(argc, argv, 2,
+                           with({"--head", "--rig", "--coart", "--fps", "--jaw", "--lips", "--compare-table",
+                                 "--compare-coart", "--plot"}),
+                           {"--centres"}),
+                 {"-o", "--plot"});
+    if (cmd == "visemes") return run(cmdVisemes, parseArgs(argc, argv, 2, with({"--format"})), {"-o"});
     if (cmd == "check")
-      return cmdCheck(parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit", "--head", "--rig"}));
+      return run(cmdCheck, parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit", "--head", "--rig"}),
+                 {"--json", "--junit"});
     if (cmd == "curves")
-      return cmdCurves(parseArgs(argc, argv, 2,
-                                 with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot",
-                                       "--compare-table", "--compare-coart"})));
+      return run(cmdCurves,
+                 parseArgs(argc, argv, 2,
+                           with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot",
+                                 "--compare-table", "--compare-coart"})),
+                 {"-o", "--plot"});
     if (cmd == "controls") {
       for (int i = 0; i < muscle::kControlCount; ++i) {
         const auto c = static_cast<muscle::Control>(i);
@@ -591,16 +615,22 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd == "say")
-      return cmdSay(parseArgs(argc, argv, 2,
-                              with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                    "--frame", "--background", "--subdivision", "--voice", "--audio", "--wav"}),
-                              {"--timings"}));
+      return run(cmdSay,
+                 parseArgs(argc, argv, 2,
+                           with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
+                                 "--frame", "--background", "--subdivision", "--voice", "--audio", "--wav"}),
+                           {"--timings"}),
+                 {"-o", "--wav"});
     if (cmd == "keyframes")
-      return cmdKeyframes(parseArgs(argc, argv, 2,
-                                    with({"--coart", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                          "--frame", "--background", "--subdivision"})));
+      return run(cmdKeyframes,
+                 parseArgs(argc, argv, 2,
+                           with({"--coart", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
+                                 "--background", "--subdivision"})),
+                 {"-o"});
     if (cmd == "rig")
-      return cmdRig(parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}));
+      return run(cmdRig,
+                 parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}),
+                 {"-o"});
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
     std::cerr << "kouxing: " << e.what() << "\n(kouxing --help lists the commands)\n";
@@ -612,4 +642,13 @@ int main(int argc, char** argv) {
     std::cerr << "kouxing: internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::ios::sync_with_stdio(false);
+  const int status = runCommand(argc, argv);
+  outputs().abandonAll();  // what was not committed (a failed run): its temporary files
+  return status;
 }

@@ -11,6 +11,7 @@
 
 #include "cli/audio_file.h"
 #include "cli/common.h"
+#include "cli/output.h"
 #include "cli/speaker.h"
 #include "cli/video_writer.h"
 #include "render/gl_context.h"
@@ -163,19 +164,17 @@ int cmdSay(const Args& a) {
   frameModel(picture, model);
 
   const int videoMs = static_cast<int>(static_cast<long long>(curves.frames.size()) * 1000 / options.fps);
-  if (wavPath) writeWav(*wavPath, speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs));
+  if (wavPath)
+    writeWav(outputs().prepare(*wavPath), speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs));
   std::optional<VideoWriter> writer;
+  std::optional<OutputFolder> frameFolder;
   if (video) {
-    const fs::path folder = fs::path(*out).parent_path();
-    if (!folder.empty() && !fs::is_directory(folder)) throw BadInput(*out + ": no such folder");
     std::optional<VideoWriter::Audio> audio;
     if (speech) audio = VideoWriter::Audio{speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs)};
     // before the GL context starts its threads
-    writer.emplace(*out, width, height, options.fps, audio ? &*audio : nullptr);
+    writer.emplace(outputs().prepare(*out), width, height, options.fps, audio ? &*audio : nullptr);
   } else {
-    std::error_code ec;
-    fs::create_directories(*out, ec);
-    if (!fs::is_directory(*out)) throw BadInput(*out + ": cannot make the folder");
+    frameFolder.emplace(*out);
   }
   render::EglHeadlessContext context;
   render::Renderer renderer(model.rest(), &model.rig(), picture.subdivisionLevels);  // painted and framed at rest
@@ -195,15 +194,15 @@ int cmdSay(const Args& a) {
       writer->write(image);
       timings.encodeMs += msSince(t);
     } else {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%05zu.png", i);
-      emit((fs::path(*out) / name).string(), render::encodePng(image));
+      frameFolder->write(i, render::encodePng(image));
     }
   }
   if (writer) {
     const auto t = Clock::now();
     writer->finish();
     timings.finishMs = msSince(t);
+  } else {
+    frameFolder->commit();
   }
   timings.totalMs = msSince(started);
   if (option(a, "--timings")) timings.print(renderer.timings(), curves.frames.size(), curves.timesMs.back());

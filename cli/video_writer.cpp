@@ -3,17 +3,21 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "cli/common.h"
 
 namespace kouxing::cli {
 
@@ -21,39 +25,67 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Interrupted (Ctrl-C, kill): remove the partial video and the log, then die as asked. The
-// paths live in fixed buffers because a signal handler may only call async-signal-safe code.
-char gPartialPath[4096], gLogPath[4096];
-
-void removePartialAndDie(int signal) {
-  if (gPartialPath[0]) ::unlink(gPartialPath);
-  if (gLogPath[0]) ::unlink(gLogPath);
-  std::signal(signal, SIG_DFL);
-  std::raise(signal);
-}
-
-void guard(const std::string& partial, const std::string& log) {
-  std::snprintf(gPartialPath, sizeof gPartialPath, "%s", partial.c_str());
-  std::snprintf(gLogPath, sizeof gLogPath, "%s", log.c_str());
-  std::signal(SIGINT, removePartialAndDie);
-  std::signal(SIGTERM, removePartialAndDie);
-  std::signal(SIGHUP, removePartialAndDie);
-}
-
-void unguard() {
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  std::signal(SIGHUP, SIG_DFL);
-  gPartialPath[0] = gLogPath[0] = 0;
+std::uint64_t bigEndian(const unsigned char* p, int bytes) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < bytes; ++i) v = v << 8 | p[i];
+  return v;
 }
 
 }  // namespace
 
-VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps, const Audio* audio)
-    : path_(path), width_(width), height_(height) {
+// ffmpeg can exit 0 after a failed write (a full disk): the file must be an MP4 whose top-level
+// boxes (ISO/IEC 14496-12: 32-bit size, type; size 1: a 64-bit size follows) tile it exactly,
+// starting with ftyp and holding moov and mdat.
+void checkMp4File(const std::string& path, const std::string& name) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw BadInput(name + ": ffmpeg wrote nothing readable (" + std::strerror(errno) + ")");
+  struct stat st {};
+  ::fstat(fd, &st);
+  const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
+  std::uint64_t at = 0;
+  bool ftyp = false, moov = false, mdat = false;
+  std::string problem;
+  while (at < size && problem.empty()) {
+    unsigned char head[16];
+    if (size - at < 8 || ::pread(fd, head, 16, static_cast<off_t>(at)) < 8) {
+      problem = "a box cut short at byte " + std::to_string(at);
+      break;
+    }
+    std::uint64_t boxSize = bigEndian(head, 4);
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (boxSize == 1) boxSize = size - at >= 16 ? bigEndian(head + 8, 8) : 0;
+    if (boxSize == 0 && bigEndian(head, 4) == 0) boxSize = size - at;  // to the end of the file
+    if (boxSize < 8 || boxSize > size - at)
+      problem = "box '" + type + "' at byte " + std::to_string(at) + " is cut short";
+    if (at == 0 && type != "ftyp") problem = "it does not start with an ftyp box";
+    ftyp |= type == "ftyp", moov |= type == "moov", mdat |= type == "mdat";
+    at += boxSize;
+  }
+  ::close(fd);
+  if (problem.empty() && !(ftyp && moov && mdat))
+    problem = "it lacks its " + std::string(!moov ? "moov" : "mdat") + " box";
+  if (!problem.empty())
+    throw BadInput(name + ": the video ffmpeg wrote is not whole (" + problem + "; a full disk?); nothing replaced");
+}
+
+// The path of `program` on $PATH, or empty.
+std::string onPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t at = 0;
+  while (at <= dirs.size()) {
+    const std::size_t colon = std::min(dirs.find(':', at), dirs.size());
+    const std::string candidate = (colon == at ? std::string(".") : dirs.substr(at, colon - at)) + "/" + program;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    at = colon + 1;
+  }
+  return {};
+}
+
+VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const Audio* audio)
+    : output_(output), width_(width), height_(height) {
   if (width % 2 || height % 2) throw std::invalid_argument("video frames need an even width and height");
-  partial_ = path + ".tmp" + std::to_string(::getpid());
-  log_ = (fs::temp_directory_path() / ("kouxing-ffmpeg-" + std::to_string(::getpid()) + ".log")).string();
+  if (onPath("ffmpeg").empty()) throw BadInput("ffmpeg: not found on PATH (scripts/setup installs it)");
   const std::string size = std::to_string(width) + "x" + std::to_string(height), rate = std::to_string(fps);
   // Fixed threads and bit-exact flags: the same frames give the same bytes on any machine with
   // the same ffmpeg. No metadata (encoder versions, times) goes into the file.
@@ -69,9 +101,10 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   args.insert(args.end(), {
       "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-threads", "1",
       "-movflags", "+faststart", "-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact",
-      "-f", "mp4", partial_});
+      "-f", "mp4", output.writePath()});
   // clang-format on
-  int fds[2], audioFds[2] = {-1, -1};
+  int fds[2], audioFds[2] = {-1, -1}, errFds[2];
+  if (::pipe2(errFds, O_CLOEXEC) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
   if (::pipe(fds) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
   ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);
   if (audio) {
@@ -90,14 +123,18 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
     posix_spawn_file_actions_adddup2(&actions, audioFds[0], 3);
     posix_spawn_file_actions_addclose(&actions, audioFds[0]);
   }
-  posix_spawn_file_actions_addopen(&actions, 1, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  // its messages come back on a pipe (no log file to leave behind)
+  posix_spawn_file_actions_adddup2(&actions, errFds[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, errFds[1], 2);
   std::vector<char*> argv;
   for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
   argv.push_back(nullptr);
   const int failed = ::posix_spawnp(&child_, "ffmpeg", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  ::close(errFds[1]);
+  if (!failed) listWriterProcess(child_);
   if (failed) {
+    ::close(errFds[0]);
     ::close(fds[0]), ::close(fds[1]);
     if (audio) ::close(audioFds[0]), ::close(audioFds[1]);
     child_ = -1;
@@ -105,6 +142,16 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   }
   ::close(fds[0]);
   pipe_ = fds[1];
+  messageReader_ = std::thread([this, fd = errFds[0]] {
+    char buf[4096];
+    ssize_t n;
+    while ((n = ::read(fd, buf, sizeof buf)) != 0) {
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) break;
+      if (messages_.size() < 65536) messages_.append(buf, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+  });
   if (audio) {
     ::close(audioFds[0]);
     // its own thread: ffmpeg reads the two inputs as it needs them
@@ -122,7 +169,6 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   // A pipe of a megabyte (the most an unprivileged process may ask for) holds most of a frame:
   // the renderer waited 0.6 ms a frame for ffmpeg with it, 0.95 ms with the default 64 KiB.
   ::fcntl(pipe_, F_SETPIPE_SZ, 1 << 20);
-  guard(partial_, log_);
   ::signal(SIGPIPE, SIG_IGN);  // a failed ffmpeg shows as a write error, not a dead kouxing
   feeder_ = std::thread([this] { feed(); });
 }
@@ -193,37 +239,25 @@ int VideoWriter::endChild(bool stop) {
   while (::waitpid(child_, &status, 0) < 0 && errno == EINTR) {
   }
   child_ = -1;
-  unguard();
+  listWriterProcess(0);
+  if (messageReader_.joinable()) messageReader_.join();
   return status;
 }
 
 void VideoWriter::finish() {
   if (child_ < 0) return;
   const int status = endChild(false);
-  std::ifstream logFile(log_);
-  std::stringstream message;
-  message << logFile.rdbuf();
-  std::error_code ec;
-  fs::remove(log_, ec);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    fs::remove(partial_, ec);
-    std::string text = message.str();
-    while (!text.empty() && text.back() == '\n') text.pop_back();
-    throw std::runtime_error("ffmpeg failed" + (text.empty() ? std::string() : ": " + text));
-  }
-  fs::rename(partial_, path_, ec);
-  if (ec) {
-    fs::remove(partial_, ec);
-    throw std::runtime_error(path_ + ": cannot write");
-  }
+  std::string text = messages_;
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw BadInput(output_.path() + ": ffmpeg failed" + (text.empty() ? std::string() : ": " + text));
+  output_.sync();  // ffmpeg wrote the file by its path; a write error it kept to itself shows here
+  if (!output_.throughSpecialFile()) checkMp4File(output_.writePath(), output_.path());
 }
 
 void VideoWriter::abandon() {
   if (child_ < 0) return;
   endChild(true);
-  std::error_code ec;
-  fs::remove(partial_, ec);
-  fs::remove(log_, ec);
 }
 
 }  // namespace kouxing::cli

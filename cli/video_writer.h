@@ -1,6 +1,6 @@
 // Video out through the ffmpeg program: RGBA frames fed over a pipe, encoded as H.264 in MP4
-// (yuv420p, +faststart, bit-exact headers so the same frames give the same bytes). The file
-// appears whole at its path when finish() succeeds, or not at all.
+// (yuv420p, +faststart, bit-exact headers so the same frames give the same bytes), into an
+// Output (cli/output.h): the file replaces its path only when it is whole and the command done.
 #pragma once
 
 #include <sys/types.h>
@@ -12,9 +12,14 @@
 #include <thread>
 #include <vector>
 
+#include "cli/output.h"
 #include "render/renderer.h"
 
 namespace kouxing::cli {
+
+// Throws BadInput naming `name` unless the file at `path` is an MP4 whose top-level boxes tile
+// it whole, with ftyp, moov and mdat (what ffmpeg's exit status does not promise).
+void checkMp4File(const std::string& path, const std::string& name);
 
 class VideoWriter {
  public:
@@ -23,16 +28,18 @@ class VideoWriter {
     int sampleRate = 0;
     std::string pcm;
   };
-  // Starts ffmpeg; width and height must be even. Throws std::runtime_error when it cannot.
-  VideoWriter(const std::string& path, int width, int height, int fps, const Audio* audio = nullptr);
-  ~VideoWriter();  // unfinished: stops ffmpeg and removes the partial file
+  // Starts ffmpeg writing into `output`; width and height must be even. Throws BadInput when
+  // ffmpeg is not there.
+  VideoWriter(Output& output, int width, int height, int fps, const Audio* audio = nullptr);
+  ~VideoWriter();  // unfinished: stops ffmpeg (the Output removes the partial file)
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   // The size given at construction. Returns once the frame is handed to the feeder thread (it
   // waits while the previous frame is still going into ffmpeg's pipe).
   void write(const render::Image& frame);
-  // Waits for ffmpeg and moves the file into place; throws with ffmpeg's message on failure.
+  // Waits for ffmpeg and checks what it wrote (synced, a whole MP4); throws BadInput with
+  // ffmpeg's message on failure.
   void finish();
 
  private:
@@ -40,11 +47,12 @@ class VideoWriter {
   void feed();
   int endChild(bool stop);  // stops ffmpeg if asked, ends the feeder, closes the pipe, waits; its wait status
 
-  std::string path_, partial_, log_;
+  Output& output_;
+  std::string messages_;  // ffmpeg's, read by messageReader_
   int width_, height_;
   int pipe_ = -1;
   pid_t child_ = -1;
-  std::thread feeder_, audioFeeder_;
+  std::thread feeder_, audioFeeder_, messageReader_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<std::uint8_t> pending_;

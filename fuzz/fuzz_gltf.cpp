@@ -7,7 +7,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    auto head = kouxing::render::readHeadGlb(std::string_view(reinterpret_cast<const char*>(data), size));
+    auto head = kouxing::render::readHeadGltf(std::string_view(reinterpret_cast<const char*>(data), size));
     kouxing::render::writeHeadGlb(head);
   } catch (const std::runtime_error&) {
   }

@@ -14,7 +14,7 @@ const kouxing::muscle::Mesh& skin() {
     std::ifstream in(std::string(dir ? dir : "assets") + "/head.glb", std::ios::binary);
     std::ostringstream bytes;
     bytes << in.rdbuf();
-    return kouxing::render::readHeadGlb(bytes.str()).skin;
+    return kouxing::render::readHeadGltf(bytes.str()).skin;
   }();
   return s;
 }

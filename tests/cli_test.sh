@@ -202,7 +202,7 @@ grep -q "clamped" "$tmp/err"
 check "out-of-range controls are clamped with a warning" $?
 expect_exit "pose bad value" 2 "must be a number" -- "$kx" pose jaw_open=wide -o "$tmp/x.png"
 printf 'glTF-not-really' >"$tmp/bad.glb"
-expect_exit "pose with a broken head" 2 "bad.glb: readGlbMeshes" -- "$kx" pose --head "$tmp/bad.glb" -o "$tmp/x.png"
+expect_exit "pose with a broken head" 2 "bad.glb: " -- "$kx" pose --head "$tmp/bad.glb" -o "$tmp/x.png"
 [ ! -e "$tmp/x.png" ]
 check "no image written on failure" $?
 
@@ -271,7 +271,7 @@ expect_exit "broken lip targets" 2 "badtargets.yaml:3:" -- \
 "$kx" rig --help | grep -q "usage: kouxing rig"; check "rig --help" $?
 printf 'p0_left_corner: [0.02, -0.066, 0.3]\np1_upper_lip_top: [0, -0.05, 0.094]\np2_lower_lip_bottom: [0, -0.079, 0.089]\n' >"$tmp/off.yaml"
 expect_exit "rig: landmarks off the mesh" 2 "off.yaml:1:17: p0_left_corner is" -- "$kx" rig "$assets/head.glb" --landmarks "$tmp/off.yaml" -o "$tmp/never.yaml"
-expect_exit "rig: not a glTF" 2 "not a binary glTF" -- "$kx" rig "$tmp/points.yaml" -o "$tmp/never.yaml"
+expect_exit "rig: not a glTF" 2 "neither a binary glTF" -- "$kx" rig "$tmp/points.yaml" -o "$tmp/never.yaml"
 printf 'v -0.1 -0.1 -0.1\nv 0.1 -0.1 -0.1\nv 0.1 0.1 -0.1\nv -0.1 0.1 -0.1\nv -0.1 -0.1 0.1\nv 0.1 -0.1 0.1\nv 0.1 0.1 0.1\nv -0.1 0.1 0.1\nf 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n' >"$tmp/cube.obj"
 assimp export "$tmp/cube.obj" "$tmp/cube.glb" -fglb2 >/dev/null 2>&1
 expect_exit "rig: a mesh with no mouth" 2 "cube.glb: findMouthLandmarks" -- "$kx" rig "$tmp/cube.glb" -o "$tmp/never.yaml"

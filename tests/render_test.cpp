@@ -28,7 +28,7 @@ using namespace kouxing;
 namespace {
 
 const muscle::Head& head() {
-  static const muscle::Head h = render::readHeadGlb(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+  static const muscle::Head h = render::readHeadGltf(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
   return h;
 }
 
@@ -71,17 +71,17 @@ TEST(DefaultHead, SkinClosedExceptAtTheNeck) {
 
 TEST(DefaultHead, GlbRoundTripKeepsGeometry) {
   const auto bytes = render::writeHeadGlb(head());
-  const auto back = render::readHeadGlb(bytes);
+  const auto back = render::readHeadGltf(bytes);
   EXPECT_EQ(back.skin.positions, head().skin.positions);
   EXPECT_EQ(back.skin.indices, head().skin.indices);
   EXPECT_EQ(back.eyes.positions.size(), head().eyes.positions.size());
 }
 
 TEST(DefaultHead, BrokenGlbIsRefused) {
-  EXPECT_THROW(render::readGlbMeshes("not a gltf"), std::runtime_error);
+  EXPECT_THROW(render::readGltfMeshes("not a gltf"), std::runtime_error);
   std::string bytes = render::writeHeadGlb(head());
   bytes.resize(bytes.size() / 2);  // truncated
-  EXPECT_THROW(render::readGlbMeshes(bytes), std::runtime_error);
+  EXPECT_THROW(render::readGltfMeshes(bytes), std::runtime_error);
 }
 
 // Rest-pose renders against committed images. Tolerance: llvmpipe is deterministic for one

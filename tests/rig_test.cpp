@@ -15,7 +15,7 @@ using namespace kouxing;
 
 namespace {
 const muscle::Head& head() {
-  static const muscle::Head h = render::readHeadGlb(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+  static const muscle::Head h = render::readHeadGltf(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
   return h;
 }
 const std::string& rigText() {

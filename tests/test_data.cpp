@@ -36,7 +36,7 @@ const visemes::VisemeTable& visemeTable() {
 
 const muscle::FaceModel& faceModel() {
   static const muscle::FaceModel m = [] {
-    auto head = render::readHeadGlb(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+    auto head = render::readHeadGltf(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
     auto rig = muscle::parseRigYaml(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.rig.yaml"), head.skin);
     return muscle::FaceModel(std::move(head), std::move(rig));
   }();

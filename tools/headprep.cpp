@@ -106,7 +106,7 @@ int reshape(const std::string& factors, const char* in, const char* rigIn, const
   bytes << file.rdbuf();
   Head head;
   try {
-    head = kouxing::render::readHeadGlb(bytes.str());
+    head = kouxing::render::readHeadGltf(bytes.str());
   } catch (const std::exception& e) {
     die(std::string(in) + ": " + e.what());
   }
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
   bytes << in.rdbuf();
   std::vector<Mesh> meshes;
   try {
-    meshes = kouxing::render::readGlbMeshes(bytes.str());
+    meshes = kouxing::render::readGltfMeshes(bytes.str());
   } catch (const std::exception& e) {
     die(std::string(argv[1]) + ": " + e.what());
   }
