@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,9 +16,11 @@
 #include "cli/common.h"
 #include "coart/plot.h"
 #include "frontend/errors.h"
+#include "frontend/text.h"
 #include "frontend/track_io.h"
 #include "muscle/calibrate.h"
 #include "muscle/measure.h"
+#include "support/yaml_strict.h"
 #include "visemes/assign.h"
 
 namespace kouxing::cli {
@@ -48,17 +51,112 @@ struct CaseReport {
   std::vector<std::string> failures;
 };
 
+// A JSON string: quotes, backslashes and controls escaped, ill-formed UTF-8 as U+FFFD.
 std::string jsonText(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
+  frontend::forEachCodePoint(s, [&](char32_t cp, std::string_view raw) {
+    if (cp == '"' || cp == '\\') {
+      out += '\\';
+      out += static_cast<char>(cp);
+    } else if (cp == '\n') {
       out += "\\n";
-      continue;
+    } else if (cp == frontend::kIllFormed) {
+      out += "\\ufffd";
+    } else if (cp < 0x20 || cp == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
+      out += buf;
+    } else {
+      out += raw;
     }
-    out += c;
-  }
+  });
   return out + "\"";
+}
+
+// The cases file's schema, checked whole before any case runs: every key known, every number
+// finite, every list a list. What it does not understand is an error at its place, never a pass.
+template <typename Bad>
+void validateCases(const YAML::Node& root, const Bad& bad) {
+  using Keys = std::initializer_list<const char*>;
+  auto onlyKeys = [&](const YAML::Node& map, Keys known, const std::string& part) {
+    if (!map.IsMap()) throw bad(map, part + " must be a map");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
+        std::string list;
+        for (const char* k : known) list += std::string(list.empty() ? "" : ", ") + k;
+        throw bad(kv.first, part + ": unknown key '" + key + "' (known: " + list + ")");
+      }
+    }
+  };
+  auto number = [&](const YAML::Node& n, const std::string& part, bool nullable = false) {
+    if (nullable && n.IsNull()) return;
+    double v = 0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+      throw bad(n, part + " must be a finite number" + (nullable ? " or null" : ""));
+  };
+  auto list = [&](const YAML::Node& n, const std::string& part) {
+    if (!n.IsSequence() || n.size() == 0) throw bad(n, part + " must be a non-empty list");
+    for (const auto& item : n)
+      if (!item.IsScalar()) throw bad(item, part + ": each item is a name");
+  };
+  auto numbersIn = [&](const YAML::Node& map, Keys keys, const std::string& part) {
+    for (const char* k : keys)
+      if (map[k]) number(map[k], part + " " + k);
+  };
+  onlyKeys(root, {"source", "table", "cases"}, "the cases file");
+  for (const auto& c : root["cases"]) {
+    onlyKeys(c, {"name", "text", "syllables", "textgrid", "options", "expect"}, "a case");
+    const std::string name = c["name"] ? c["name"].as<std::string>() : "a case";
+    if (const YAML::Node o = c["options"]) {
+      onlyKeys(o, {"rate", "coart", "fps", "jaw", "lips"}, name + ": options");
+      numbersIn(o, {"rate", "fps", "jaw", "lips"}, name + ": options");
+    }
+    const YAML::Node expect = c["expect"];
+    if (!expect || !expect.IsSequence() || expect.size() == 0)
+      throw bad(expect ? expect : c, name + ": 'expect' must be a non-empty list of expectations");
+    for (const auto& e : expect) {
+      if (!e.IsMap() || e.size() != 1) throw bad(e, name + ": each expectation is one key: value");
+      const std::string kind = e.begin()->first.as<std::string>();
+      const YAML::Node v = e.begin()->second;
+      const std::string part = name + ": " + kind;
+      if (kind == "visemes" || kind == "closes" || kind == "closed") {
+        list(v, part);
+      } else if (kind == "leads") {
+        onlyKeys(v, {"control", "phone", "min"}, part);
+        numbersIn(v, {"min"}, part);
+      } else if (kind == "range") {
+        onlyKeys(v, {"control", "phone", "min", "max"}, part);
+        numbersIn(v, {"min", "max"}, part);
+      } else if (kind == "lips") {
+        if (!v.IsMap()) throw bad(v, part + " must be a map");
+        for (const auto& kv : v) {
+          const std::string key = kv.first.as<std::string>();
+          if (key == "time") number(kv.second, part + " time");
+          if (key == "phone" || key == "time" || key == "unit" || key == "reference_phone") continue;
+          if (!muscle::quantityFromName(key)) throw bad(kv.first, part + ": unknown quantity '" + key + "'");
+          if (!kv.second.IsSequence() || kv.second.size() != 2) throw bad(kv.second, part + ": a range is [lo, hi]");
+          for (const auto& end : kv.second) number(end, part + " " + key + " bound", true);
+        }
+      } else if (kind == "sealed") {
+        onlyKeys(v, {"phones", "frames", "pressed"}, part);
+        numbersIn(v, {"frames", "pressed"}, part);
+      } else if (kind == "ordered") {
+        onlyKeys(v, {"quantity", "order"}, part);
+      } else if (kind == "wider") {
+        onlyKeys(v, {"at", "than"}, part);
+      } else if (kind == "rest") {
+        number(v, part);
+      } else if (kind == "golden") {
+        onlyKeys(v, {"file", "tolerance"}, part);
+        numbersIn(v, {"tolerance"}, part);
+      } else {
+        throw bad(e.begin()->first, part +
+                                        ": unknown expectation (visemes, closes, closed, leads, range, lips, "
+                                        "sealed, ordered, wider, rest, golden)");
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -81,10 +179,16 @@ int cmdCheck(const Args& a) {
   };
   if (!root.IsMap() || !root["cases"] || !root["cases"].IsSequence())
     throw bad(root, "a cases file has a list 'cases'");
+  if (const auto twice = support::firstDuplicateKey(root)) {
+    const auto& [mark, key] = *twice;
+    throw BadInput(casesPath + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": '" +
+                   key + "' given twice");
+  }
   auto need = [&](const YAML::Node& map, const char* key) {
     if (!map.IsMap() || !map[key]) throw bad(map, std::string("missing '") + key + "'");
     return map[key];
   };
+  validateCases(root, bad);
   const bool update = a.options.count("--update") > 0;
   Args tableArgs;
   if (auto t = option(a, "--table"))

@@ -20,6 +20,7 @@
 
 #include "cli/output.h"
 #include "frontend/errors.h"
+#include "frontend/text.h"
 #include "frontend/track_io.h"
 #include "muscle/landmarks.h"
 #include "render/gltf_io.h"
@@ -36,12 +37,20 @@ constexpr std::size_t kMaxInputBytes = 16 * 1024 * 1024;
 Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& valued,
                const std::vector<std::string>& flags) {
   Args a;
+  bool optionsEnded = false;  // after "--", everything is an argument (text may start with '-')
+  auto set = [&](const std::string& key, std::string value) {
+    if (!a.options.emplace(key, std::move(value)).second) throw UsageError("option '" + key + "' given twice");
+  };
   for (int i = first; i < argc; ++i) {
     std::string s = argv[i];
-    if (s == "--help" || s == "-h") {
+    if (optionsEnded) {
+      a.positional.push_back(s);
+    } else if (s == "--") {
+      optionsEnded = true;
+    } else if (s == "--help" || s == "-h") {
       a.help = true;
     } else if (s == "--update" || std::find(flags.begin(), flags.end(), s) != flags.end()) {  // flags
-      a.options[s] = "1";
+      set(s, "1");
     } else if (s.size() > 1 && s[0] == '-' && s != "-") {
       std::string key = s, value;
       if (auto eq = s.find('='); eq != std::string::npos) key = s.substr(0, eq), value = s.substr(eq + 1);
@@ -51,7 +60,7 @@ Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>&
         if (i + 1 >= argc) throw UsageError("option '" + key + "' needs a value");
         value = argv[++i];
       }
-      a.options[key] = value;
+      set(key, value);
     } else {
       a.positional.push_back(s);
     }
@@ -116,6 +125,14 @@ void emit(const std::optional<std::string>& path, const std::string& text) {
     outputs().prepare(*path).write(text);
 }
 
+void requirePng(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".png" && path != "-")
+    throw UsageError("-o: kouxing writes PNG images; name the file .png (not '" + fs::path(path).extension().string() +
+                     "')");
+}
+
 std::optional<std::string> option(const Args& a, const std::string& key) {
   auto it = a.options.find(key);
   if (it == a.options.end()) return std::nullopt;
@@ -135,7 +152,9 @@ std::string inputText(const Args& a, std::string& name) {
 
 void printWarnings(const std::string& name, const Utterance& u) {
   for (const auto& w : u.warnings)
-    std::cerr << "kouxing: " << name << ":" << w.line << ":" << w.column << ": warning: " << w.message << "\n";
+    std::cerr << "kouxing: "
+              << shown(name + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": warning: " + w.message)
+              << "\n";
 }
 
 Frontend makeFrontend() { return Frontend(Lexicon::fromBytes(readData("lexicon.bin"))); }
@@ -151,6 +170,28 @@ DurationModel loadDurations(const Args& a) {
   }
 }
 
+namespace {
+
+// The most speech one run takes, checked from the timed phones before any frame is made: an
+// hour is 108,000 frames at 30 fps (about 40 minutes of rendering here); 24 hours of text took
+// 900 MB in curves and ended past the sampler's range.
+constexpr long long kMaxSpeechMs = 3600LL * 1000;
+constexpr long long kMaxFrames = 360'000;  // an hour at 100 fps
+
+PhoneTrack withinLimits(PhoneTrack track, const std::string& name, const Args& a) {
+  const long long ms = track.durationMs();
+  if (ms > kMaxSpeechMs)
+    throw BadInput(name + ": " + std::to_string(ms / 60000) +
+                   " minutes of speech; kouxing takes at most 60 minutes in one run (split the text)");
+  const long long frames = ms * coartOptions(a).fps / 1000;
+  if (frames > kMaxFrames)
+    throw BadInput(name + ": " + std::to_string(frames) + " frames at --fps " + std::to_string(coartOptions(a).fps) +
+                   "; at most " + std::to_string(kMaxFrames) + " in one run");
+  return track;
+}
+
+}  // namespace
+
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
 PhoneTrack phoneTrack(const Args& a) {
   double rate = 4.5;
@@ -162,21 +203,24 @@ PhoneTrack phoneTrack(const Args& a) {
   }
   const DurationModel model = loadDurations(a);
   std::string name;
+  if ((option(a, "--syllables") || option(a, "--textgrid")) && !a.positional.empty() && !option(a, "--audio"))
+    throw UsageError("give the text, or --syllables / --textgrid, not both (the table or TextGrid has the syllables)");
+  if (option(a, "--syllables") && option(a, "--textgrid")) throw UsageError("give --syllables or --textgrid, not both");
   try {
     if (auto table = option(a, "--syllables")) {
       name = *table == "-" ? "<stdin>" : *table;
-      return timeGivenSyllables(readSyllableTable(readPath(*table)), model);
+      return withinLimits(timeGivenSyllables(readSyllableTable(readPath(*table)), model), name, a);
     }
     if (auto grid = option(a, "--textgrid")) {
       name = *grid == "-" ? "<stdin>" : *grid;
-      return readTextGrid(readPath(*grid), model);
+      return withinLimits(readTextGrid(readPath(*grid), model), name, a);
     }
     std::string text = inputText(a, name);
     Frontend fe = makeFrontend();
     Utterance u = fe.analyse(text);
     printWarnings(name, u);
     if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");
-    return timePhones(u, model, rate);
+    return withinLimits(timePhones(u, model, rate), name, a);
   } catch (const InputError& e) {
     throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
   }
@@ -269,6 +313,7 @@ muscle::FaceModel loadFaceModel(const Args& a) {
 // CONTROL=VALUE arguments into a control vector.
 muscle::Controls parseControls(const std::vector<std::string>& assignments) {
   muscle::Controls controls{};
+  std::vector<bool> given(muscle::kControlCount, false);
   for (const auto& assignment : assignments) {
     const auto eq = assignment.find('=');
     const auto control = muscle::controlFromName(assignment.substr(0, eq));
@@ -279,9 +324,37 @@ muscle::Controls parseControls(const std::vector<std::string>& assignments) {
     const float v = std::strtof(value.c_str(), &end);
     if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v))
       throw UsageError("'" + assignment + "': the value must be a number");
+    if (given[static_cast<std::size_t>(*control)]) throw UsageError("'" + assignment.substr(0, eq) + "' given twice");
+    given[static_cast<std::size_t>(*control)] = true;
     controls[static_cast<int>(*control)] = v;
   }
   return controls;
+}
+
+// What a message may show of the input: controls (NUL, ESC, BEL, bidi overrides, …) and
+// ill-formed bytes escaped as \xNN or \u{…}; runs of more than 200 characters without a space cut.
+std::string shown(std::string_view message) {
+  constexpr int kLongestRun = 200;
+  std::string out;
+  int run = 0;
+  frontend::forEachCodePoint(message, [&](char32_t cp, std::string_view raw) {
+    run = (cp == ' ' || cp == '\n') ? 0 : run + 1;
+    if (run > kLongestRun) {
+      if (run == kLongestRun + 1) out += "…";
+      return;
+    }
+    char buf[16];
+    if (cp == frontend::kIllFormed || (cp < 0x80 && cp != '\n' && frontend::isControl(cp))) {
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(raw[0])));
+      out += buf;
+    } else if (cp != '\n' && frontend::isControl(cp)) {
+      std::snprintf(buf, sizeof buf, "\\u{%04X}", static_cast<unsigned>(cp));
+      out += buf;
+    } else {
+      out += raw;
+    }
+  });
+  return out;
 }
 
 std::string fixed3(float v) {

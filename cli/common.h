@@ -47,6 +47,9 @@ std::string readData(const std::string& name);
 // command succeeds, whole. main() prepares the outputs a command names before it starts.
 void emit(const std::optional<std::string>& path, const std::string& text);
 
+// A UsageError unless `path` ends in .png (any case) or is "-": pose and keyframes write PNG only.
+void requirePng(const std::string& path);
+
 // The text argument, or standard input for "-"; `name` becomes "<text>" or "<stdin>".
 std::string inputText(const Args& a, std::string& name);
 // The frontend's warnings, each at NAME:LINE:COLUMN.
@@ -87,6 +90,9 @@ visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path);
 visemes::VisemeTable loadVisemeTable(const Args& a);
 // The coarticulation options; `method` names the method instead of --coart.
 coart::Options coartOptions(const Args& a, const std::optional<std::string>& method = std::nullopt);
+
+// A message made safe for a terminal: controls and ill-formed bytes escaped, long runs cut.
+std::string shown(std::string_view message);
 
 std::string fixed3(float v);    // "%.3f", never "-0.000"
 std::string shortest(float v);  // the shortest form that reads back

@@ -35,6 +35,7 @@ int cmdKeyframes(const Args& a) {
   if (a.help) return std::cout << kKeyframesHelp, 0;
   const auto out = option(a, "-o");
   if (!out) throw UsageError("keyframes needs -o SHEET.png");
+  requirePng(*out);
   if (option(a, "--view")) throw UsageError("keyframes always shows the front view above the side view");
   Args withSize = a;
   if (!option(a, "--size")) withSize.options["--size"] = "240x180";
@@ -109,7 +110,7 @@ int cmdKeyframes(const Args& a) {
     text->draw(sheet, x + (w - text->measure(under, small)) / 2, 2 * h + big + small + 10, under, small, grey);
   }
   emit(out, render::encodePng(sheet));
-  std::cerr << "kouxing: " << *out << ": " << keys.size() << " key frames\n";
+  std::cerr << "kouxing: " << shown(*out) << ": " << keys.size() << " key frames\n";
   return 0;
 }
 

@@ -59,7 +59,8 @@ const char* kMainHelp =
     "  controls        the Controls schema: names and ranges\n"
     "\n"
     "  kouxing COMMAND --help   options of one command\n"
-    "  kouxing --version\n";
+    "  kouxing --version\n"
+    "  kouxing COMMAND [OPTIONS] -- TEXT   text that starts with '-' (e.g. -5度)\n";
 
 const char* kPhonesHelp =
     "usage: kouxing phones TEXT|- [--rate S] [--format tsv|json|textgrid|syllables] [--voice espeak]\n"
@@ -194,6 +195,7 @@ int cmdPose(const Args& a) {
   if (a.help) return std::cout << kPoseHelp, 0;
   auto out = option(a, "-o");
   if (!out) throw UsageError("pose needs -o FILE.png");
+  requirePng(*out);
   Picture picture = pictureOptions(a);
   muscle::Controls controls = parseControls(a.positional);
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
@@ -329,10 +331,10 @@ void reportDifferences(const std::string& against, const std::vector<std::string
       ++unchanged;
       continue;
     }
-    std::cerr << "kouxing: against " << against << ": " << names[q] << " differs by up to " << fixed3(largest) << unit
-              << " (at " << at << " ms)\n";
+    std::cerr << "kouxing: against " << shown(against) << ": " << names[q] << " differs by up to " << fixed3(largest)
+              << unit << " (at " << at << " ms)\n";
   }
-  std::cerr << "kouxing: against " << against << ": " << unchanged << " of " << names.size() << " unchanged\n";
+  std::cerr << "kouxing: against " << shown(against) << ": " << unchanged << " of " << names.size() << " unchanged\n";
 }
 
 // "0,125,250": whole milliseconds, sorted ascending.
@@ -633,14 +635,18 @@ int runCommand(int argc, char** argv) {
                  {"-o"});
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const UsageError& e) {
-    std::cerr << "kouxing: " << e.what() << "\n(kouxing --help lists the commands)\n";
+    std::cerr << "kouxing: " << shown(e.what()) << "\n(kouxing --help lists the commands)\n";
     return 2;
   } catch (const BadInput& e) {
-    std::cerr << "kouxing: " << e.what() << "\n";
+    std::cerr << "kouxing: " << shown(e.what()) << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kouxing: out of memory\n";
+    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "kouxing: internal error: " << e.what() << "\n";
-    return 1;
+    // a fault of kouxing's, not of the input: 3, so that check's 1 (a case failed) stays apart
+    std::cerr << "kouxing: internal error: " << shown(e.what()) << "\n";
+    return 3;
   }
 }
 

@@ -142,7 +142,7 @@ int cmdSay(const Args& a) {
                        std::to_string(recordingMs) + " ms: not its alignment");
     } else {
       track = speech::stretchTrack(track, recordingMs);
-      std::cerr << "kouxing: note: " << *recording << ": the duration model stretched to the recording's "
+      std::cerr << "kouxing: note: " << shown(*recording) << ": the duration model stretched to the recording's "
                 << recordingMs << " ms; the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
     }
   } else if (voice == "espeak" && fromText && (video || wavPath)) {
@@ -153,7 +153,7 @@ int cmdSay(const Args& a) {
     const frontend::DurationModel durations = loadDurations(a);
     speech = speakTrack(track, durations, why);
     audioStartMs = durations.leadMs;
-    if (!speech) std::cerr << "kouxing: warning: no speech (" << why << "); the video is silent\n";
+    if (!speech) std::cerr << "kouxing: warning: no speech (" << shown(why) << "); the video is silent\n";
   }
   timings.speechMs = msSince(speechStart);
   if (wavPath && !speech) throw BadInput(*wavPath + ": no speech to write (--voice none, or no speech helper)");
@@ -206,7 +206,7 @@ int cmdSay(const Args& a) {
   }
   timings.totalMs = msSince(started);
   if (option(a, "--timings")) timings.print(renderer.timings(), curves.frames.size(), curves.timesMs.back());
-  std::cerr << "kouxing: " << *out << ": " << curves.frames.size() << " frames at " << options.fps << " fps ("
+  std::cerr << "kouxing: " << shown(*out) << ": " << curves.frames.size() << " frames at " << options.fps << " fps ("
             << curves.timesMs.back() << " ms)\n";
   return 0;
 }

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "frontend/text.h"
+
 namespace kouxing::coart {
 namespace {
 
@@ -18,18 +20,24 @@ std::string fmt(double v) {
 
 std::string escapeXml(const std::string& s) {
   std::string out;
-  for (char c : s) {
-    if (c == '<')
+  frontend::forEachCodePoint(s, [&](char32_t cp, std::string_view raw) {
+    if (cp == '<')
       out += "&lt;";
-    else if (c == '>')
+    else if (cp == '>')
       out += "&gt;";
-    else if (c == '&')
+    else if (cp == '&')
       out += "&amp;";
-    else if (c == '"')
+    else if (cp == '"')
       out += "&quot;";
+    else if (cp == '\n')
+      out += "&#10;";
+    else if (cp == '\t')
+      out += "&#9;";
+    else if (cp == frontend::kIllFormed || (cp < 0x20 && cp != '\r') || cp == 0xFFFE || cp == 0xFFFF)
+      out += "\uFFFD";  // not allowed in XML 1.0, even as a character reference
     else
-      out += c;
-  }
+      out += raw;
+  });
   return out;
 }
 

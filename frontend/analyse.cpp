@@ -356,15 +356,24 @@ class Analyser {
       static const std::u32string kDigits = U"〇一二三四五六七八九";
       for (char d : digits) spoken += kDigits[static_cast<std::size_t>(d - '0')];
     } else {
-      std::string value = digits + (fraction.empty() ? "" : "." + fraction);
       const char* rules = year                                             ? "%spellout-numbering-year"
                           : (afterOrdinal || percent || !fraction.empty()) ? "%spellout-cardinal"
                                                                            : "%spellout-cardinal-alternate2";
       // A bare 2 that counts nothing is 二, not 两.
-      if (value == "2" && !(j < chars.size() && isHan(chars[j].cp))) rules = "%spellout-cardinal";
-      spoken = spell(value, rules);
+      if (digits == "2" && fraction.empty() && !(j < chars.size() && isHan(chars[j].cp))) rules = "%spellout-cardinal";
+      spoken = spell(digits, rules);
+      // The fraction is read digit by digit (3.14 三点一四), from its digits: no precision is lost.
+      if (!fraction.empty()) {
+        static const std::u32string kDigits = U"零一二三四五六七八九";
+        spoken += U"点";
+        for (char d : fraction) spoken += kDigits[static_cast<std::size_t>(d - '0')];
+      }
       if (percent) spoken = U"百分之" + spoken;
     }
+    // A minus sign before the number, not between two words or numbers (-5度 负五度, but 3-5 三五)
+    if (i > 0 && (chars[i - 1].cp == '-' || chars[i - 1].cp == 0x2212) &&
+        (i == 1 || !(isDigit(chars[i - 2].cp) || isLatinLetter(chars[i - 2].cp) || isHan(chars[i - 2].cp))))
+      spoken = U"负" + spoken;
     if (percent) ++j;
     std::vector<Char> run;
     for (char32_t c : spoken) run.push_back({c, chars[i].line, chars[i].column});
@@ -383,10 +392,7 @@ class Analyser {
     icu::UnicodeString text;
     icu::FieldPosition pos;
     status = U_ZERO_ERROR;
-    if (value.find('.') == std::string::npos)
-      sv_.spellout->format(static_cast<int64_t>(std::stoll(value)), icu::UnicodeString(ruleSet), text, pos, status);
-    else
-      sv_.spellout->format(std::stod(value), icu::UnicodeString(ruleSet), text, pos, status);
+    sv_.spellout->format(static_cast<int64_t>(std::stoll(value)), icu::UnicodeString(ruleSet), text, pos, status);
     if (U_FAILURE(status)) return out;
     for (int32_t k = 0; k < text.length(); k = text.moveIndex32(k, 1)) out += static_cast<char32_t>(text.char32At(k));
     return out;

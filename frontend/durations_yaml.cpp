@@ -6,6 +6,7 @@
 
 #include "frontend/errors.h"
 #include "frontend/track.h"
+#include "support/yaml_strict.h"
 
 namespace kouxing::frontend {
 namespace {
@@ -50,6 +51,7 @@ DurationModel parseDurationModel(std::string_view text) {
 namespace {
 DurationModel parseChecked(std::string_view text) {
   YAML::Node root = YAML::Load(std::string(text));
+  if (const auto twice = support::firstDuplicateKey(root)) fail(twice->first, "'" + twice->second + "' given twice");
   if (!root.IsMap()) fail(root.Mark(), "a duration table is a map (see docs/formats.md)");
   static const std::set<std::string> kKnown = {
       "source",   "reference_rate",         "phone_ms",          "tone_factor",      "phrase_final_factor",
@@ -83,6 +85,12 @@ DurationModel parseChecked(std::string_view text) {
       fail(phones.Mark(), "phone_ms lacks '" + std::string(phoneClassName(static_cast<PhoneClass>(c))) + "'");
 
   const YAML::Node tones = require(root, "tone_factor");
+  if (!tones.IsMap()) fail(tones.Mark(), "tone_factor maps tones 1 to 5 to factors");
+  for (const auto& kv : tones) {
+    const std::string key = kv.first.as<std::string>();
+    if (key.size() != 1 || key[0] < '1' || key[0] > '5')
+      fail(kv.first.Mark(), "tone_factor: unknown tone '" + key + "' (tones are 1 to 5)");
+  }
   for (int tone = 1; tone <= 5; ++tone) {
     YAML::Node f = tones[tone];
     if (!f) fail(tones.Mark(), "tone_factor lacks tone " + std::to_string(tone));
@@ -92,6 +100,13 @@ DurationModel parseChecked(std::string_view text) {
   m.phraseFinalFactor = positive(require(root, "phrase_final_factor"), "phrase_final_factor", 10);
 
   const YAML::Node pauses = require(root, "pause_ms");
+  if (!pauses.IsMap()) fail(pauses.Mark(), "pause_ms maps pause kinds to milliseconds");
+  for (const auto& kv : pauses) {
+    const std::string key = kv.first.as<std::string>();
+    bool known = false;
+    for (int p = 1; p < static_cast<int>(Pause::Count); ++p) known |= key == pauseName(static_cast<Pause>(p));
+    if (!known) fail(kv.first.Mark(), "pause_ms: unknown pause '" + key + "'");
+  }
   for (int p = 1; p < static_cast<int>(Pause::Count); ++p) {
     const std::string name(pauseName(static_cast<Pause>(p)));
     YAML::Node v = pauses[name];

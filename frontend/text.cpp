@@ -2,6 +2,11 @@
 
 #include <unicode/normalizer2.h>
 #include <unicode/uscript.h>
+#include <unicode/utf8.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 
 #include "frontend/errors.h"
 
@@ -101,6 +106,29 @@ bool isHan(char32_t cp) {
   UErrorCode status = U_ZERO_ERROR;
   return uscript_getScript(static_cast<UChar32>(cp), &status) == USCRIPT_HAN && U_SUCCESS(status) &&
          !(cp >= 0x3000 && cp <= 0x303F && cp != 0x3005);
+}
+
+void forEachCodePoint(std::string_view bytes, const std::function<void(char32_t cp, std::string_view raw)>& visit) {
+  const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
+  const auto length = static_cast<std::int32_t>(std::min<std::size_t>(bytes.size(), INT32_MAX));
+  std::int32_t i = 0;
+  while (i < length) {
+    const std::int32_t start = i;
+    UChar32 c;
+    U8_NEXT(data, i, length, c);  // ICU: c < 0 for an ill-formed sequence, i past its bytes
+    if (c < 0) {
+      i = start + 1;
+      visit(kIllFormed, bytes.substr(static_cast<std::size_t>(start), 1));
+    } else {
+      visit(static_cast<char32_t>(c),
+            bytes.substr(static_cast<std::size_t>(start), static_cast<std::size_t>(i - start)));
+    }
+  }
+}
+
+bool isControl(char32_t cp) {
+  return cp < 0x20 || (cp >= 0x7F && cp <= 0x9F) || cp == 0x061C || cp == 0x200E || cp == 0x200F ||
+         (cp >= 0x202A && cp <= 0x202E) || (cp >= 0x2066 && cp <= 0x2069);
 }
 
 }  // namespace kouxing::frontend

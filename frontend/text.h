@@ -2,6 +2,7 @@
 // normalisation (NFKC: full-width forms → ASCII) that keeps each character's column.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,5 +26,14 @@ std::string encodeUtf8(std::u32string_view cps);
 void appendUtf8(std::string& out, char32_t cp);
 
 bool isHan(char32_t cp);
+
+// Each code point of `bytes` in order with its bytes, or kIllFormed with the one byte of an
+// ill-formed sequence (for showing any bytes safely: messages, reports).
+constexpr char32_t kIllFormed = 0xFFFFFFFF;
+void forEachCodePoint(std::string_view bytes, const std::function<void(char32_t cp, std::string_view raw)>& visit);
+
+// Controls that reorder or hide text on a terminal: C0 and C1 controls, DEL, and the
+// bidirectional formatting characters (U+061C, U+200E–U+200F, U+202A–U+202E, U+2066–U+2069).
+bool isControl(char32_t cp);
 
 }  // namespace kouxing::frontend

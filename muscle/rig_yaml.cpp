@@ -13,6 +13,7 @@
 #include "muscle/calibrate.h"
 #include "muscle/controls.h"
 #include "muscle/rig.h"
+#include "support/yaml_strict.h"
 
 namespace kouxing::muscle {
 namespace {
@@ -95,6 +96,22 @@ namespace {
                  what);
 }
 
+// A number that is not NaN or infinite (yaml-cpp reads ".nan" and ".inf" as floats).
+float finiteNumber(const YAML::Node& n, const std::string& part) {
+  const float v = n.as<float>();
+  if (!std::isfinite(v)) fail(n, part + " must be a finite number");
+  return v;
+}
+
+// The document, with no key given twice in any map.
+YAML::Node loadStrict(std::string_view text) {
+  YAML::Node root = YAML::Load(std::string(text));
+  if (const auto twice = support::firstDuplicateKey(root))
+    throw RigError("rig: " + std::to_string(twice->first.line + 1) + ":" + std::to_string(twice->first.column + 1) +
+                   ": '" + twice->second + "' given twice");
+  return root;
+}
+
 YAML::Node need(const YAML::Node& map, const char* key, const std::string& part) {
   if (!map.IsMap()) fail(map, part + " must be a map");
   YAML::Node n = map[key];
@@ -118,7 +135,7 @@ std::vector<std::uint32_t> vertices(const YAML::Node& n, std::size_t count, cons
 
 glm::vec3 point(const YAML::Node& n, const std::string& part) {
   if (!n.IsSequence() || n.size() != 3) fail(n, part + " must be [x, y, z]");
-  glm::vec3 p(n[0].as<float>(), n[1].as<float>(), n[2].as<float>());
+  glm::vec3 p(finiteNumber(n[0], part), finiteNumber(n[1], part), finiteNumber(n[2], part));
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || glm::length(p) > 100.0f)
     fail(n, part + " is not a point near the head");
   return p;
@@ -131,7 +148,7 @@ float positive(const YAML::Node& n, const std::string& part) {
 }
 
 FaceRig parseChecked(std::string_view text, const Mesh& skin) {
-  const YAML::Node root = YAML::Load(std::string(text));
+  const YAML::Node root = loadStrict(text);
   if (!root.IsMap() || !root["kouxing_rig"]) fail(root, "not a kouxing rig (no 'kouxing_rig: 1')");
   FaceRig r;
   const std::size_t n = skin.positions.size();
@@ -154,6 +171,10 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
   if (!(P(r.mouth.p1UpperLipTop).y > r.mouth.p3Centre.y && r.mouth.p3Centre.y > P(r.mouth.p2LowerLipBottom).y))
     fail(lm, "landmarks: P1 must lie above P3, and P3 above P2");
   r.mouthWidth = glm::distance(P(r.mouth.p0LeftCorner), P(r.mouth.p4RightCorner));
+  // written for the reader; when given it must agree with the corners it was measured between
+  if (const YAML::Node w = root["mouth_width_m"])
+    if (!(std::fabs(finiteNumber(w, "mouth_width_m") - r.mouthWidth) <= 0.01f * r.mouthWidth))
+      fail(w, "mouth_width_m is not the distance between the rig's corners (" + std::to_string(r.mouthWidth) + ")");
   if (!(r.mouthWidth > glm::distance(P(r.mouth.p1UpperLipTop), P(r.mouth.p2LowerLipBottom))))
     fail(lm, "landmarks: the corners must be farther apart than the lip heights");
   const YAML::Node c = need(root, "contours", "the rig");
@@ -190,16 +211,16 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
     lm2.tail = point(need(m, "tail", part), part + " tail");
     if (glm::distance(lm2.head, skin.positions[lm2.headVertex]) > 0.003f)
       fail(m["head"], part + ": the head point is off the mesh (more than 3 mm from its vertex)");
-    lm2.zoneDegrees = need(m, "zone_deg", part).as<float>();
+    lm2.zoneDegrees = finiteNumber(need(m, "zone_deg", part), part + " zone_deg");
     if (!(lm2.zoneDegrees > 0 && lm2.zoneDegrees < 90))
       fail(m["zone_deg"], part + ": zone_deg must be between 0 and 90");
-    lm2.falloffStart = need(m, "falloff_start_m", part).as<float>();
+    lm2.falloffStart = finiteNumber(need(m, "falloff_start_m", part), part + " falloff_start_m");
     lm2.falloffEnd = positive(need(m, "falloff_end_m", part), part + " falloff_end_m");
     if (!(lm2.falloffStart >= 0 && lm2.falloffStart < lm2.falloffEnd))
       fail(m["falloff_start_m"], part + ": falloff_start_m must be at least 0 and below falloff_end_m");
     if (glm::distance(lm2.head, lm2.tail) < 1e-4f) fail(m, part + ": head and tail coincide");
     if (const YAML::Node k = m["contraction_w"]) {
-      lm2.contraction = k.as<float>();
+      lm2.contraction = finiteNumber(k, part + " contraction_w");
       if (!(lm2.contraction >= 0 && lm2.contraction <= 2)) fail(k, part + ": contraction_w must be between 0 and 2");
       hasOwnContraction.push_back(true);
     } else {
@@ -215,7 +236,7 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
   const YAML::Node amplitudes = need(root, "amplitudes", "the rig");
   for (const auto& f : kAmplitudeFields) {
     const YAML::Node v = need(amplitudes, f.name, "amplitudes");
-    const float x = v.as<float>();
+    const float x = finiteNumber(v, std::string("amplitudes: ") + f.name);
     if (!(x >= 0 && x <= 2)) fail(v, std::string("amplitudes: ") + f.name + " must be between 0 and 2");
     r.amplitudes.*f.member = x;
   }
@@ -229,11 +250,11 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
     for (const auto& e : residuals) {
       CalibrationResidual item;
       item.name = need(e, "name", "a calibration residual").as<std::string>();
-      item.measured = need(e, "measured", "a calibration residual").as<float>();
-      item.target = need(e, "target", "a calibration residual").as<float>();
+      item.measured = finiteNumber(need(e, "measured", "a calibration residual"), "a calibration residual");
+      item.target = finiteNumber(need(e, "target", "a calibration residual"), "a calibration residual");
       const YAML::Node range = need(e, "range", "a calibration residual");
       if (!range.IsSequence() || range.size() != 2) fail(range, "a calibration range is [lo, hi]");
-      item.lo = range[0].as<float>();
+      item.lo = range[0].as<float>();  // .nan: open, as written
       item.hi = range[1].as<float>();
       if (e["fitted"]) item.fitted = e["fitted"].as<std::string>();
       r.calibration.push_back(item);
@@ -259,7 +280,7 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
 }
 
 MarkedMouthPoints parseMarkedChecked(std::string_view text, const Mesh& skin) {
-  const YAML::Node root = YAML::Load(std::string(text));
+  const YAML::Node root = loadStrict(text);
   if (!root.IsMap())
     fail(root, "a landmarks file maps p0_left_corner, p1_upper_lip_top, p2_lower_lip_bottom to points");
   static const std::set<std::string> kKnown = {"p0_left_corner", "p1_upper_lip_top", "p2_lower_lip_bottom", "source"};
@@ -329,12 +350,12 @@ void onlyKeys(const YAML::Node& map, std::initializer_list<std::string_view> kno
 }
 
 LipTargets parseTargetsChecked(std::string_view text) {
-  const YAML::Node root = YAML::Load(std::string(text));
+  const YAML::Node root = loadStrict(text);
   if (!root.IsMap()) fail(root, "lip targets: a map with source, rate, targets, fits and orderings");
   onlyKeys(root, {"source", "rate", "targets", "fits", "orderings"}, "lip targets", false);
   LipTargets t;
   t.source = need(root, "source", "lip targets").as<std::string>();
-  t.rate = need(root, "rate", "lip targets").as<float>();
+  t.rate = finiteNumber(need(root, "rate", "lip targets"), "lip targets: rate");
   if (!(t.rate >= 0.5f && t.rate <= 10)) fail(root["rate"], "rate must be between 0.5 and 10 syllables per second");
   const YAML::Node targets = need(root, "targets", "lip targets");
   if (!targets.IsSequence() || targets.size() == 0) fail(targets, "targets must be a list");
@@ -369,7 +390,7 @@ LipTargets parseTargetsChecked(std::string_view text) {
     f.target = need(e, "target", "a fit").as<std::string>();
     if (!names.count(f.target)) fail(e["target"], "a fit names the target '" + f.target + "', which is not listed");
     f.quantity = quantity(need(e, "quantity", "a fit"));
-    f.value = need(e, "value", "a fit").as<float>();
+    f.value = finiteNumber(need(e, "value", "a fit"), "a fit's value");
     if (!std::isfinite(f.value)) fail(e["value"], "a fit's value must be a number");
     f.bounds = range(need(e, "search", "a fit"), "a fit's search");
     if (!(f.bounds.lo >= 0 && f.bounds.hi <= 2 && f.bounds.lo < f.bounds.hi))

@@ -351,12 +351,17 @@ wait $sayPid
 [ $? = 143 ] && ! ls "$tmp"/stopped.mp4* >/dev/null 2>&1
 check "say stopped half-way leaves no partial video" $?
 
-# A megabyte of text: no crash, a full track.
+# A megabyte of text (about 20 hours of speech): refused at once, before any sampling, with
+# the limit named; 30 kB (about 40 minutes) gives a full track.
 yes '我们在银行门口等了一会儿，然后一起去长城。' | head -c 1000000 >"$tmp/big.txt"
-"$kx" phones - <"$tmp/big.txt" >"$tmp/big.tsv" 2>"$tmp/big.err"
+expect_exit "1 MB of text is over the hour" 2 "at most 60 minutes in one run" -- "$kx" curves - -o "$tmp/big.csv" <"$tmp/big.txt"
+[ ! -e "$tmp/big.csv" ]
+check "1 MB of text: no output" $?
+head -c 30000 "$tmp/big.txt" >"$tmp/mid.txt"
+"$kx" phones - <"$tmp/mid.txt" >"$tmp/big.tsv" 2>"$tmp/big.err"
 rc=$?
-[ $rc = 0 ] && [ "$(wc -l <"$tmp/big.tsv")" -gt 500000 ]
-check "1 MB of text" $?
+[ $rc = 0 ] && [ "$(wc -l <"$tmp/big.tsv")" -gt 15000 ]
+check "30 kB of text" $?
 
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -3,6 +3,7 @@
 
 #include <set>
 
+#include "support/yaml_strict.h"
 #include "visemes/table.h"
 
 namespace kouxing::visemes {
@@ -48,6 +49,8 @@ VisemeClass classNamed(const YAML::Node& n) {
 
 VisemeTable parseChecked(std::string_view text) {
   const YAML::Node root = YAML::Load(std::string(text));
+  if (const auto twice = support::firstDuplicateKey(root))
+    throw InputError(twice->first.line + 1, twice->first.column + 1, "'" + twice->second + "' given twice");
   if (!root.IsMap()) fail(root, "a viseme table is a map (docs/formats.md)");
   static const std::set<std::string> kKnown = {"source",        "exponent", "minimum_hold_ms",
                                                "rest_pause_ms", "phones",   "classes"};
