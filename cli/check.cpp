@@ -107,6 +107,9 @@ void validateCases(const YAML::Node& root, const Bad& bad) {
   onlyKeys(root, {"source", "table", "cases"}, "the cases file");
   for (const auto& c : root["cases"]) {
     onlyKeys(c, {"name", "text", "syllables", "textgrid", "options", "expect"}, "a case");
+    if (c["name"] && !c["name"].IsScalar()) throw bad(c["name"], "a case's name is a text");
+    for (const char* input : {"text", "syllables", "textgrid"})
+      if (c[input] && !c[input].IsScalar()) throw bad(c[input], std::string("a case's ") + input + " is a text");
     const std::string name = c["name"] ? c["name"].as<std::string>() : "a case";
     if (const YAML::Node o = c["options"]) {
       onlyKeys(o, {"rate", "coart", "fps", "jaw", "lips"}, name + ": options");
@@ -170,8 +173,8 @@ int cmdCheck(const Args& a) {
   try {
     root = YAML::Load(readPath(casesPath));
   } catch (const YAML::Exception& e) {
-    throw BadInput(casesPath + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " +
-                   e.msg);
+    throw BadInput(casesPath + ":" + std::to_string(support::yamlLine(e)) + ":" +
+                   std::to_string(support::yamlColumn(e)) + ": " + support::yamlMessage(e));
   }
   auto bad = [&](const YAML::Node& n, const std::string& what) {
     return BadInput(casesPath + ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1) +
@@ -188,7 +191,15 @@ int cmdCheck(const Args& a) {
     if (!map.IsMap() || !map[key]) throw bad(map, std::string("missing '") + key + "'");
     return map[key];
   };
-  validateCases(root, bad);
+  auto yamlError = [&](const YAML::Exception& e) {
+    return BadInput(casesPath + ":" + std::to_string(support::yamlLine(e)) + ":" +
+                    std::to_string(support::yamlColumn(e)) + ": " + support::yamlMessage(e));
+  };
+  try {
+    validateCases(root, bad);
+  } catch (const YAML::Exception& e) {
+    throw yamlError(e);
+  }
   const bool update = a.options.count("--update") > 0;
   Args tableArgs;
   if (auto t = option(a, "--table"))
@@ -482,8 +493,7 @@ int cmdCheck(const Args& a) {
         }
       }
     } catch (const YAML::Exception& e) {
-      throw BadInput(casesPath + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": " + e.msg);
+      throw yamlError(e);
     }
     reports.push_back(std::move(report));
   }

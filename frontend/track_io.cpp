@@ -160,7 +160,8 @@ Spoken spokenFromPinyin(const std::string& token, int line, int column) {
 }  // namespace
 
 std::vector<GivenSyllable> readSyllableTable(std::string_view text) {
-  decodeUtf8(text);  // reject invalid UTF-8 with its position
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a BOM, as TextGrids and YAML allow
+  decodeUtf8(text);                                                // reject invalid UTF-8 with its position
   std::vector<GivenSyllable> out;
   int line = 0;
   std::size_t pos = 0;
@@ -375,6 +376,12 @@ std::vector<Tier> parseTiers(std::string_view raw) {
       if (!points && (bm < am || am < 0 || (prevEnd >= 0 && am < prevEnd)))
         throw InputError(at.line, at.column,
                          "interval " + std::to_string(j + 1) + " of tier '" + tier.name + "' is out of order");
+      // Praat's interval tiers tile the time: each interval starts where the one before ends.
+      if (!points && prevEnd >= 0 && am != prevEnd)
+        throw InputError(at.line, at.column,
+                         "interval " + std::to_string(j + 1) + " of tier '" + tier.name + "' starts at " +
+                             std::to_string(am) + " ms, but the one before ends at " + std::to_string(prevEnd) +
+                             " ms (a TextGrid's intervals leave no gaps)");
       prevEnd = bm;
       tier.intervals.push_back({am, bm, std::move(label), at.line, at.column});
     }
@@ -513,6 +520,29 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
         stripTone(label);
         match = ipa(expected[k].phone) == label;
       }
+      // The phones tier, where every label inside is a known phone, must say the same syllable:
+      // a syllable tier that contradicts it is an error, not a silent winner.
+      std::vector<Phone> said;
+      bool known = !inside.empty();
+      for (std::size_t k = 0; known && k < inside.size(); ++k) {
+        std::string label = inside[k].label;
+        stripTone(label);
+        if (auto mfa = mfaLabels().find(label); mfa != mfaLabels().end())
+          said.insert(said.end(), mfa->second.begin(), mfa->second.end());
+        else if (Phone p = phoneFromIpa(label); p != Phone::Count)
+          said.push_back(p);
+        else
+          known = false;
+      }
+      auto consonant = [](Phone p) {
+        const PhoneClass c = phoneClass(p, PhoneRole::Initial);
+        return c >= PhoneClass::UnaspiratedStop && c <= PhoneClass::Sonorant;
+      };
+      if (known && !match && !said.empty() && !expected.empty() && expected.front().role == PhoneRole::Initial &&
+          said.front() != expected.front().phone && consonant(said.front()))
+        throw InputError(spoken.line, spoken.column,
+                         "the syllable tier says '" + spoken.text + "' where the phones tier has '" +
+                             std::string(ipa(said.front())) + "' (" + std::to_string(iv.startMs) + " ms)");
       if (match && !inside.empty() && inside.front().startMs == iv.startMs && inside.back().endMs == iv.endMs) {
         for (std::size_t k = 0; k < inside.size(); ++k)
           track.phones.push_back(

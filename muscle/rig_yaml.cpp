@@ -312,7 +312,8 @@ MarkedMouthPoints parseMarkedPoints(std::string_view text, const Mesh& skin) {
   try {
     return parseMarkedChecked(text, skin);
   } catch (const YAML::Exception& e) {
-    throw RigError("rig: " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw RigError("rig: " + std::to_string(support::yamlLine(e)) + ":" + std::to_string(support::yamlColumn(e)) +
+                   ": " + support::yamlMessage(e));
   }
 }
 
@@ -425,7 +426,8 @@ LipTargets parseLipTargetsYaml(std::string_view text) {
   try {
     return parseTargetsChecked(text);
   } catch (const YAML::Exception& e) {
-    throw RigError("rig: " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw RigError("rig: " + std::to_string(support::yamlLine(e)) + ":" + std::to_string(support::yamlColumn(e)) +
+                   ": " + support::yamlMessage(e));
   }
 }
 
@@ -433,7 +435,8 @@ FaceRig parseRigYaml(std::string_view text, const Mesh& skin) {
   try {
     return parseChecked(text, skin);
   } catch (const YAML::Exception& e) {
-    throw RigError("rig: " + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw RigError("rig: " + std::to_string(support::yamlLine(e)) + ":" + std::to_string(support::yamlColumn(e)) +
+                   ": " + support::yamlMessage(e));
   }
 }
 

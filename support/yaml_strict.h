@@ -36,4 +36,14 @@ inline std::optional<std::pair<YAML::Mark, std::string>> firstDuplicateKey(const
   return found;
 }
 
+// yaml-cpp's message in words a table's author can act on ("bad conversion" says nothing), and
+// its place, 1-based (a mark yaml-cpp left unset reads as line 1, column 1, never 0:0).
+inline std::string yamlMessage(const YAML::Exception& e) {
+  if (e.msg.rfind("bad conversion", 0) == 0)
+    return "the value here has the wrong type (a text, a number, a list or a map, as docs/formats.md says)";
+  return e.msg;
+}
+inline int yamlLine(const YAML::Exception& e) { return e.mark.line >= 0 ? e.mark.line + 1 : 1; }
+inline int yamlColumn(const YAML::Exception& e) { return e.mark.column >= 0 ? e.mark.column + 1 : 1; }
+
 }  // namespace kouxing::support

@@ -131,7 +131,7 @@ VisemeTable parseVisemeTable(std::string_view text) {
   try {
     return parseChecked(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(e.mark.line + 1, e.mark.column + 1, e.msg);
+    throw InputError(support::yamlLine(e), support::yamlColumn(e), support::yamlMessage(e));
   }
 }
 
