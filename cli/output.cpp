@@ -28,7 +28,8 @@ namespace {
 struct TemporarySlot {
   char path[PATH_MAX];
   volatile std::sig_atomic_t used;
-  volatile std::sig_atomic_t frames;  // -1: a file; else a staging folder holding frames 0…frames
+  volatile std::sig_atomic_t frames;      // -1: a file; else a staging folder holding frames 0…frames
+  volatile std::sig_atomic_t madeParent;  // a staging folder's parent was made by this run: remove it too
 };
 constexpr int kSlots = 16;
 TemporarySlot gSlots[kSlots];
@@ -61,6 +62,16 @@ void removeTemporary(TemporarySlot& slot) {
     ::unlink(name);
   }
   ::rmdir(slot.path);
+  if (slot.madeParent) {  // the parent is the path up to its last '/'
+    std::size_t n = 0;
+    for (std::size_t i = 0; slot.path[i]; ++i)
+      if (slot.path[i] == '/') n = i;
+    if (n > 0 && n < sizeof name) {
+      for (std::size_t i = 0; i < n; ++i) name[i] = slot.path[i];
+      name[n] = 0;
+      ::rmdir(name);  // only if empty
+    }
+  }
 }
 
 volatile std::sig_atomic_t gWriterProcess = 0;  // a program writing an output by its path (ffmpeg)
@@ -101,6 +112,7 @@ int listTemporary(const std::string& path, long frames) {
     if (!gSlots[i].used) {
       std::memcpy(gSlots[i].path, path.c_str(), path.size() + 1);
       gSlots[i].frames = static_cast<std::sig_atomic_t>(frames);
+      gSlots[i].madeParent = 0;
       gSlots[i].used = 1;
       return i;
     }
@@ -156,7 +168,7 @@ Output::Output(std::string path) : path_(std::move(path)) {
     if (!real) throw BadInput(path_ + ": " + reason());
     target_ = real;
     std::free(real);
-  } else if (errno == ENOENT) {
+  } else if (errno == ENOENT || errno == ENOTDIR) {
     struct stat link {};
     if (::lstat(path_.c_str(), &link) == 0 && S_ISLNK(link.st_mode))
       throw BadInput(path_ + ": a symbolic link to a missing file (kouxing follows links to files only)");
@@ -266,12 +278,13 @@ OutputFolder::OutputFolder(const std::string& folder) : folder_(folder) {
   }
   staging_ = staging;
   slot_ = listTemporary(staging_, 0);
+  if (slot_ >= 0) gSlots[slot_].madeParent = made_;
 }
 
 OutputFolder::~OutputFolder() {
   if (committed_) return;
   if (slot_ >= 0) {
-    removeTemporary(gSlots[slot_]);
+    removeTemporary(gSlots[slot_]);  // and the folder, if this run made it and it is empty
     unlist(slot_);
   } else {
     std::error_code ec;

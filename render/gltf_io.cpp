@@ -165,6 +165,7 @@ std::string_view glbJson(std::string_view bytes) {
 // tinygltf's file access, routed through ExternalFiles: a GLB gets none, a .gltf only relative
 // paths without "..", and no textures (kouxing paints its own skin).
 struct FileAccess {
+  bool binary = false;
   const ExternalFiles* files = nullptr;
   std::string refused;  // why the last path was refused
 };
@@ -175,7 +176,7 @@ std::optional<std::string> checkedRelativePath(std::string path, FileAccess& acc
     access.refused = "'" + path.substr(0, 200) + "': " + why;
     return std::nullopt;
   };
-  if (!access.files || !*access.files) return refuse("a GLB's buffers must be inside it (no external files)");
+  if (access.binary) return refuse("a GLB's buffers must be inside it (no external files)");
   if (path.empty() || path.front() == '/' || path.find('\\') != std::string::npos ||
       path.find(':') != std::string::npos)
     return refuse("only a relative path to a file beside the .gltf");
@@ -187,6 +188,7 @@ std::optional<std::string> checkedRelativePath(std::string path, FileAccess& acc
   }
   for (const char* image : {".png", ".jpg", ".jpeg", ".ktx2", ".webp", ".PNG", ".JPG", ".JPEG"})
     if (path.ends_with(image)) return refuse("textures are not read");
+  if (!access.files || !*access.files) return refuse("no external files can be read here");
   return path;
 }
 
@@ -229,7 +231,7 @@ std::vector<muscle::Mesh> readGltfMeshes(std::string_view bytes, const ExternalF
     fail("neither a binary glTF (GLB) nor a glTF JSON file");
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) fail("larger than 4 GiB");
   checkJsonDepth(binary ? glbJson(bytes) : bytes);
-  FileAccess access{binary ? nullptr : &files, {}};
+  FileAccess access{binary, &files, {}};
   loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &refuseWrite, &access});
   loader.SetImageLoader(&skipImage, nullptr);
   bool loaded = false;

@@ -4,7 +4,7 @@ include(GoogleTest)
 add_executable(kouxing_tests
   frontend_syllable_test.cpp frontend_pinyin_text_test.cpp frontend_han_test.cpp
   frontend_timing_test.cpp frontend_io_test.cpp modules_test.cpp render_test.cpp rig_test.cpp muscle_test.cpp coart_test.cpp
-  lips_test.cpp subdivision_test.cpp speech_test.cpp sync_test.cpp test_data.cpp)
+  lips_test.cpp subdivision_test.cpp speech_test.cpp sync_test.cpp gltf_hostile_test.cpp test_data.cpp)
 target_link_libraries(kouxing_tests PRIVATE kouxing_frontend kouxing_visemes kouxing_coart kouxing_muscle kouxing_speech kouxing_speaker
                       kouxing_render yaml-cpp GTest::gtest GTest::gtest_main kouxing_warnings)
 target_compile_definitions(kouxing_tests PRIVATE KOUXING_TEST_DATA_DIR="${KOUXING_DATA_DIR}"
@@ -15,6 +15,14 @@ if(TARGET kouxing-speak)
 endif()
 add_dependencies(kouxing_tests kouxing_data kouxing_rig)
 gtest_discover_tests(kouxing_tests DISCOVERY_TIMEOUT 60)
+
+# Writes the crafted glTF files of crafted_gltf.h for hostile_test.sh.
+add_executable(craft_glb craft_glb.cpp)
+target_include_directories(craft_glb PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(craft_glb PRIVATE kouxing_warnings)
+
+add_test(NAME cli_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh $<TARGET_FILE:kouxing>
+         $<TARGET_FILE:craft_glb> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:kouxing>
          ${CMAKE_CURRENT_SOURCE_DIR})

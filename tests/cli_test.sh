@@ -6,22 +6,7 @@ kx=$1
 here=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check NAME CONDITION-RESULT
-  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
-}
-expect_exit() {  # expect_exit NAME CODE STDERR-PATTERN -- command…
-  local name=$1 code=$2 pattern=$3
-  shift 4
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local rc=$?
-  if [ "$rc" != "$code" ]; then echo "FAIL: $name: exit $rc, wanted $code"; cat "$tmp/err"; fail=$((fail + 1)); return; fi
-  if [ -n "$pattern" ] && ! grep -q -- "$pattern" "$tmp/err"; then
-    echo "FAIL: $name: stderr lacks '$pattern':"; cat "$tmp/err"; fail=$((fail + 1)); return
-  fi
-  pass=$((pass + 1))
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # The main job's golden output.
 "$kx" phones 中国科大 >"$tmp/zgkd.tsv"

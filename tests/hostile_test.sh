@@ -1,0 +1,191 @@
+#!/usr/bin/env bash
+# Hostile inputs and honest failures (issue 12), one block per group: crafted heads, write
+# errors, outputs that must not be replaced, leftovers after signals, user mistakes that must be
+# exit 2 before the work, checks that must not pass what they do not understand, data that must
+# be refused, and messages that must be safe to print. Each case asserts the exit status, the
+# message and the files left behind.
+#   hostile_test.sh KOUXING CRAFT_GLB SOURCE_DIR
+kx=$1
+craft=$2
+src=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+grep_mode=-F  # the patterns below are fixed strings (escapes, brackets)
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+no_temporaries() {  # no_temporaries DIR: nothing of kouxing's half-written output left in DIR
+  [ -z "$(find "$1" -maxdepth 2 -name '.kouxing-*' -o -maxdepth 2 -name '*.tmp[0-9]*' | head -1)" ]
+}
+
+# -- 1. crafted heads: refused with their reason, never a crash or a hang ----------------------
+mkdir -p "$tmp/heads"
+"$craft" "$tmp/heads" || { echo "FAIL: craft_glb"; exit 1; }
+while IFS=$'\t' read -r name reason; do
+  expect_exit "head $name" 2 "$reason" -- timeout 20 "$kx" rig "$tmp/heads/$name" -o "$tmp/heads/rig.yaml"
+  expect_exit "pose --head $name" 2 "$name: " -- timeout 20 "$kx" pose --head "$tmp/heads/$name" -o "$tmp/heads/p.png"
+done <"$tmp/heads/crafted.tsv"
+[ ! -e "$tmp/heads/rig.yaml" ] && [ ! -e "$tmp/heads/p.png" ] && no_temporaries "$tmp/heads"
+check "crafted heads: no output, no temporaries" $?
+expect_exit "tinygltf's std::out_of_range is an error, exit 2" 2 "tinygltf could not read it" -- \
+  "$kx" rig "$src/tests/hostile/tinygltf-out-of-range.glb" -o "$tmp/heads/rig.yaml"
+# a .gltf's buffer: a FIFO (must not hang), a symbolic link (not followed), a good file (read)
+mkfifo "$tmp/heads/fifo"
+sed 's/triangle.bin/fifo/' "$tmp/heads/triangle.gltf" >"$tmp/heads/fifo.gltf"
+expect_exit "a FIFO as a buffer" 2 "'fifo': not a regular file" -- timeout 20 "$kx" rig "$tmp/heads/fifo.gltf" -o "$tmp/r.yaml"
+ln -s /etc/passwd "$tmp/heads/link.bin"
+sed 's/triangle.bin/link.bin/' "$tmp/heads/triangle.gltf" >"$tmp/heads/link.gltf"
+expect_exit "a symbolic link as a buffer" 2 "a symbolic link (not followed)" -- "$kx" rig "$tmp/heads/link.gltf" -o "$tmp/r.yaml"
+mkdir -p "$tmp/heads/sub" && ln -s .. "$tmp/heads/sub/up"
+sed 's#triangle.bin#sub/up/triangle.bin#' "$tmp/heads/triangle.gltf" >"$tmp/heads/updir.gltf"
+expect_exit "a linked folder on the way" 2 "a symbolic link (not followed)" -- "$kx" rig "$tmp/heads/updir.gltf" -o "$tmp/r.yaml"
+# the triangle is read (its buffer beside it): what stops it is that it has no mouth
+expect_exit "a .gltf with its buffer beside it is read" 2 "no mouth opening" -- "$kx" rig "$tmp/heads/triangle.gltf" -o "$tmp/r.yaml"
+
+# -- 2. write errors are errors ----------------------------------------------------------------
+expect_exit "standard output on a full disk" 2 "standard output: cannot write (No space left on device)" -- \
+  sh -c "'$kx' phones 中国科大 >/dev/full"
+expect_exit "-o /dev/full" 2 "/dev/full: cannot write (No space left on device)" -- "$kx" phones 中国科大 -o /dev/full
+# A small full disk (a 16 kB tmpfs in a mount namespace of its own; needs root, as CI has): the
+# video ffmpeg cannot finish is found out, and the earlier file is kept.
+mkdir -p "$tmp/small"
+if unshare -m true 2>/dev/null; then
+  unshare -m sh -c "mount -t tmpfs -o size=16k kouxing-test '$tmp/small' &&
+    echo earlier >'$tmp/small/v.mp4' && echo earlier >'$tmp/small/p.tsv' &&
+    { '$kx' say 你好，我们是中国科大的学生。 --voice none -o '$tmp/small/v.mp4' 2>'$tmp/small-say.err'; echo \$? >'$tmp/small-say.rc'; } ;
+    { yes 中国科大 | head -c 30000 | '$kx' phones - -o '$tmp/small/p.tsv' 2>'$tmp/small-phones.err'; echo \$? >'$tmp/small-phones.rc'; } ;
+    cat '$tmp/small/v.mp4' '$tmp/small/p.tsv' >'$tmp/small-kept'; ls -A '$tmp/small' >'$tmp/small-ls'"
+  [ "$(cat "$tmp/small-say.rc")" = 2 ] && grep -qE "not whole|cannot write|ffmpeg failed" "$tmp/small-say.err"
+  check "say on a full disk: exit 2 with the reason" $?
+  [ "$(cat "$tmp/small-phones.rc")" = 2 ] && grep -q "No space left on device" "$tmp/small-phones.err"
+  check "phones -o on a full disk: exit 2 with the reason" $?
+  [ "$(cat "$tmp/small-kept")" = "$(printf 'earlier\nearlier')" ] && [ "$(cat "$tmp/small-ls")" = "$(printf 'p.tsv\nv.mp4')" ]
+  check "full disk: the earlier files kept, no temporaries" $?
+else
+  echo "note: no mount namespaces here (not root?): the full-disk cases did not run"
+fi
+
+# -- 3. outputs replace only what they should ---------------------------------------------------
+"$kx" phones 中国科大 -o /dev/null && [ -c /dev/null ]
+check "-o /dev/null is written through and stays a device" $?
+echo earlier >"$tmp/target.tsv" && chmod 600 "$tmp/target.tsv" && ln -s target.tsv "$tmp/link.tsv"
+"$kx" phones 中国科大 -o "$tmp/link.tsv" && [ -L "$tmp/link.tsv" ] && grep -q zh "$tmp/target.tsv" &&
+  [ "$(stat -c %a "$tmp/target.tsv")" = 600 ]
+check "a link is followed (the link stays, its file replaced), the mode 600 kept" $?
+ln -s missing.tsv "$tmp/dangling.tsv"
+expect_exit "a link to nothing" 2 "a symbolic link to a missing file" -- "$kx" phones 中国科大 -o "$tmp/dangling.tsv"
+echo earlier >"$tmp/A.svg"
+expect_exit "two outputs, the second impossible" 2 "no such folder" -- \
+  "$kx" curves 中国 --plot "$tmp/A.svg" -o "$tmp/missing/dir/c.csv"
+[ "$(cat "$tmp/A.svg")" = earlier ] && no_temporaries "$tmp"
+check "two outputs: the first is not replaced when the second fails" $?
+long="$tmp/$(printf 'a%.0s' $(seq 250)).tsv"
+"$kx" phones 中国 -o "$long" && [ -s "$long" ]
+check "a 254-character output name" $?
+mkdir -p "$tmp/x.mp4"
+expect_exit "an existing folder named x.mp4, found before the work" 2 "x.mp4: is a folder" -- \
+  "$kx" say 你好 --voice none -o "$tmp/x.mp4"
+
+# -- 4. no leftovers -----------------------------------------------------------------------------
+mkdir -p "$tmp/sig"
+for delay in 0 0.05 0.1 0.2 0.3 0.5 1 2; do
+  "$kx" say 你好，我们是中国科大的学生。我们在银行门口等了一会儿，然后一起去长城。 -o "$tmp/sig/v.mp4" 2>/dev/null &
+  pid=$!
+  sleep "$delay"
+  kill -TERM "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+done
+sleep 1  # an ffmpeg left running would write now
+[ -z "$(ls -A "$tmp/sig")" ]
+check "SIGTERM at 0…2 s into say: nothing left behind" $?
+"$kx" say 你好，我们是中国科大的学生。 --voice none -o "$tmp/frames/" 2>/dev/null &
+pid=$!
+sleep 3
+kill -INT "$pid"
+wait "$pid" 2>/dev/null
+[ ! -e "$tmp/frames" ]
+check "SIGINT while writing frames: no frames, no folder it made" $?
+mkdir -p "$tmp/used" && echo mine >"$tmp/used/notes.txt"
+"$kx" say 你好，我们是中国科大的学生。 --voice none -o "$tmp/used/" 2>/dev/null &&
+  "$kx" say 你好 --voice none -o "$tmp/used/" 2>/dev/null &&
+  [ "$(ls "$tmp/used" | grep -c '^frame_')" = 30 ] && [ -e "$tmp/used/frame_00029.png" ] &&
+  [ ! -e "$tmp/used/frame_00030.png" ] && [ -e "$tmp/used/notes.txt" ] && no_temporaries "$tmp/used"
+check "a shorter run into a used folder: its own 30 frames, the other files kept" $?
+mkdir -p "$tmp/t"
+expect_exit "no ffmpeg: exit 2 before the work" 2 "ffmpeg: not found on PATH" -- \
+  env PATH=/nonexistent TMPDIR="$tmp/t" "$kx" say 你好 --voice none -o "$tmp/noff.mp4"
+[ -z "$(ls -A "$tmp/t")" ] && [ ! -e "$tmp/noff.mp4" ] && no_temporaries "$tmp"
+check "no ffmpeg: no log, no output" $?
+
+# -- 5. the user's mistakes are exit 2, found before the work --------------------------------------
+printf 'cases:\n  - name: x\n    text: 你好\n    options: {rate: .nan}\n    expect: [{visemes: [a]}]\n' >"$tmp/nan-rate.yaml"
+expect_exit "check: rate .nan" 2 "nan-rate.yaml:4:" -- "$kx" check "$tmp/nan-rate.yaml"
+expect_exit "an output under a file" 2 "no such folder" -- "$kx" pose -o "$tmp/target.tsv/x.png"
+expect_exit "a huge --fps times a long text" 2 "frames at --fps 1000" -- \
+  sh -c "yes 中国科大 | head -n 1200 | '$kx' curves - --fps 1000"
+
+# -- 6. checks check something ----------------------------------------------------------------------
+case_file() {  # case_file NAME EXPECT-YAML [OPTIONS-YAML]
+  printf 'cases:\n  - name: "%s"\n    text: 八\n%s    expect: %s\n' "$1" "${3:+    options: $3
+}" "$2" >"$tmp/case.yaml"
+}
+case_file a "hello"
+expect_exit "check: expect: hello" 2 "'expect' must be a non-empty list" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{range: {control: lip_close, phone: p, min: .nan}}]"
+expect_exit "check: a NaN bound" 2 "must be a finite number" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{golden: {file: g.csv, tolerance: .nan}}]"
+expect_exit "check: a NaN tolerance" 2 "tolerance must be a finite number" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{visemes: [BPM, A]}]" "{rate: 4, speed: 9}"
+expect_exit "check: an unknown option key" 2 "unknown key 'speed'" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{visemes: [BPM, A]}, {range: {control: lip_close, phone: p, mni: 1}}]"
+expect_exit "check: an unknown field" 2 "unknown key 'mni'" -- "$kx" check "$tmp/case.yaml"
+case_file 'bell\a esc\e[2J nul-ish\x01 \"quoted\" <tag>' "[{visemes: [BPM, A]}]"
+"$kx" check "$tmp/case.yaml" --json "$tmp/r.json" --junit "$tmp/r.xml" >/dev/null
+! LC_ALL=C grep -q "$(printf '[\001-\010\013\014\016-\037]')" "$tmp/r.json" "$tmp/r.xml" &&
+  grep -qF '\u001b' "$tmp/r.json" && grep -qF '\"quoted\"' "$tmp/r.json" && grep -qF '&lt;tag&gt;' "$tmp/r.xml"
+check "control characters in a case name: valid JSON and XML reports" $?
+
+# -- 7. data that must be refused -------------------------------------------------------------------
+grid() {  # grid XMIN2: a phones tier of two intervals, the second starting at XMIN2
+  printf 'File type = "ooTextFile"\nObject class = "TextGrid"\n0\n1\n<exists>\n1\n"IntervalTier"\n"phones"\n0\n1\n2\n0\n0.5\n"p"\n%s\n1\n"a"\n' "$1"
+}
+grid 0.5 >"$tmp/ok.TextGrid" && grid 0.6 >"$tmp/gap.TextGrid"
+"$kx" phones --textgrid "$tmp/ok.TextGrid" >/dev/null
+check "a tiling TextGrid is read" $?
+expect_exit "a TextGrid with a gap" 2 "leave no gaps" -- "$kx" phones --textgrid "$tmp/gap.TextGrid"
+printf 'File type = "ooTextFile"\nObject class = "TextGrid"\n0\n1\n<exists>\n2\n"IntervalTier"\n"phones"\n0\n1\n2\n0\n0.5\n"p"\n0.5\n1\n"a"\n"IntervalTier"\n"syllables"\n0\n1\n1\n0\n1\n"ma1"\n' >"$tmp/contra.TextGrid"
+expect_exit "a syllable tier that contradicts the phones" 2 "the syllable tier says 'ma1'" -- \
+  "$kx" phones --textgrid "$tmp/contra.TextGrid"
+sed 's/^exponent:/exponent: 2\nexponent:/' "$src/assets/visemes.yaml" >"$tmp/twice.yaml"
+expect_exit "a viseme table with a key twice" 2 "'exponent' given twice" -- "$kx" visemes 八 --table "$tmp/twice.yaml"
+sed 's/^tone_factor: {1: /tone_factor: {7: 1.0, 1: /' "$src/assets/durations.yaml" >"$tmp/tone7.yaml"
+expect_exit "an unknown tone in tone_factor" 2 "unknown tone '7'" -- "$kx" phones 八 --durations "$tmp/tone7.yaml"
+rig="$(dirname "$kx")/assets/head.rig.yaml"
+sed 's/^mouth_width_m: .*/mouth_width_m: .nan/' "$rig" >"$tmp/nan.rig.yaml"
+expect_exit "a rig's mouth_width_m: .nan" 2 "mouth_width_m must be a finite number" -- \
+  "$kx" pose --rig "$tmp/nan.rig.yaml" -o "$tmp/n.png"
+expect_exit "a control given twice" 2 "'jaw_open' given twice" -- "$kx" pose jaw_open=1 jaw_open=0 -o "$tmp/n.png"
+expect_exit "an option given twice" 2 "option '--rate' given twice" -- "$kx" phones --rate 2 --rate 3 八
+printf 'ba1 200\n' >"$tmp/s.txt"
+expect_exit "text with --syllables" 2 "not both" -- "$kx" phones 你好 --syllables "$tmp/s.txt"
+expect_exit "pose -o x.jpg" 2 "name the file .png" -- "$kx" pose -o "$tmp/x.jpg"
+[ "$("$kx" pinyin -- -5度)" = "fu4 wu3 du4" ]
+check "-- before text that starts with '-'; the minus read" $?
+[ "$("$kx" pinyin 3.14159265358979323846)" = \
+  "san1 dian3 yi1 si4 yi1 wu3 jiu3 er4 liu4 wu3 san1 wu3 ba1 jiu3 qi1 jiu3 san1 er4 san1 ba1 si4 liu4" ]
+check "decimals beyond double precision read digit by digit" $?
+
+# -- 8. messages are safe to print -------------------------------------------------------------------
+printf 'ba\033[2J\a1 200\n' >"$tmp/esc.txt"
+expect_exit "ESC and BEL in a bad syllable" 2 'ba\x1b[2J\x07' -- "$kx" phones --syllables "$tmp/esc.txt"
+! grep -q "$(printf '\033')" "$tmp/err"
+check "no raw ESC on the terminal" $?
+printf '%s 200\n' "$(head -c 20000 /dev/zero | tr '\0' b)" >"$tmp/long.txt"
+"$kx" phones --syllables "$tmp/long.txt" 2>"$tmp/err" >/dev/null
+[ "$(wc -c <"$tmp/err")" -lt 600 ]
+check "a 20,000-character token is cut in the message" $?
+expect_exit "a folder read as a file" 2 "is a folder, not a file" -- "$kx" phones --syllables "$tmp"
+printf '\357\273\277ba1 200\n' >"$tmp/bom.txt"
+"$kx" phones --syllables "$tmp/bom.txt" | grep -q "	p	"
+check "a syllable table with a BOM" $?
+
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
