@@ -63,7 +63,7 @@ std::string jsonText(const std::string& s) {
     } else if (cp == frontend::kIllFormed) {
       out += "\\ufffd";
     } else if (cp < 0x20 || cp == 0x7F) {
-      char buf[8];
+      char buf[16];
       std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
       out += buf;
     } else {

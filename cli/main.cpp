@@ -102,14 +102,14 @@ const char* kPoseHelp =
     "  --frame F   head (default), face (the head filling the frame) or mouth (the lips)\n"
     "  --subdivision N  Catmull–Clark levels of the skin around the mouth, 0–3 (default 1; the\n"
     "              rest of the face gets one less); 0 draws the muscle core's mesh as it is\n"
-    "  --head F    a head in glTF binary instead of the default assets/head.glb\n"
+    "  --head F    a head in glTF (.glb, or .gltf with its buffers beside it) instead of assets/head.glb\n"
     "  --rig F     its rig (kouxing rig makes one; found from the geometry when left out)\n";
 
 const char* kRigHelp =
     "usage: kouxing rig HEAD.glb [--landmarks POINTS.yaml | --rig RIG.yaml] [--calibrate]\n"
     "                   [--targets TARGETS.yaml] [--table F.yaml] -o RIG.yaml\n"
     "\n"
-    "Rigs a head in glTF binary: finds the mouth (or starts from the points you marked, as the\n"
+    "Rigs a head in glTF (.glb or .gltf): finds the mouth (or starts from the points you marked, as the\n"
     "paper does: p0_left_corner, p1_upper_lip_top, p2_lower_lip_bottom, each [x, y, z] in\n"
     "metres or a vertex index), then derives the lip contours and tags, the jaw joints,\n"
     "Waters' muscles for each side, the sphincter and the weight regions. The head must look\n"

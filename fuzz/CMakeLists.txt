@@ -6,7 +6,7 @@ foreach(target fuzz_syllable fuzz_analyse fuzz_textgrid fuzz_syllable_table fuzz
   add_dependencies(${target} kouxing_data kouxing_rig)
 endforeach()
 
-foreach(target fuzz_gltf fuzz_rig fuzz_lip_targets)
+foreach(target fuzz_gltf fuzz_gltf_json fuzz_rig fuzz_lip_targets)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE kouxing_render kouxing_muscle kouxing_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
