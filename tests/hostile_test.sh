@@ -41,13 +41,17 @@ expect_exit "a linked folder on the way" 2 "a symbolic link (not followed)" -- "
 expect_exit "a .gltf with its buffer beside it is read" 2 "no mouth opening" -- "$kx" rig "$tmp/heads/triangle.gltf" -o "$tmp/r.yaml"
 
 # -- 2. write errors are errors ----------------------------------------------------------------
-expect_exit "standard output on a full disk" 2 "standard output: cannot write (No space left on device)" -- \
-  sh -c "'$kx' phones 中国科大 >/dev/full"
-expect_exit "-o /dev/full" 2 "/dev/full: cannot write (No space left on device)" -- "$kx" phones 中国科大 -o /dev/full
+if [ -c /dev/full ]; then
+  expect_exit "standard output on a full disk" 2 "standard output: cannot write (No space left on device)" -- \
+    sh -c "'$kx' phones 中国科大 >/dev/full"
+  expect_exit "-o /dev/full" 2 "/dev/full: cannot write (No space left on device)" -- "$kx" phones 中国科大 -o /dev/full
+else
+  echo "note: no /dev/full here: its cases did not run"
+fi
 # A small full disk (a 16 kB tmpfs in a mount namespace of its own; needs root, as CI has): the
 # video ffmpeg cannot finish is found out, and the earlier file is kept.
 mkdir -p "$tmp/small"
-if unshare -m true 2>/dev/null; then
+if unshare -m sh -c "mount -t tmpfs -o size=16k kouxing-test '$tmp/small'" 2>/dev/null; then
   unshare -m sh -c "mount -t tmpfs -o size=16k kouxing-test '$tmp/small' &&
     echo earlier >'$tmp/small/v.mp4' && echo earlier >'$tmp/small/p.tsv' &&
     { '$kx' say 你好，我们是中国科大的学生。 --voice none -o '$tmp/small/v.mp4' 2>'$tmp/small-say.err'; echo \$? >'$tmp/small-say.rc'; } ;
@@ -60,7 +64,7 @@ if unshare -m true 2>/dev/null; then
   [ "$(cat "$tmp/small-kept")" = "$(printf 'earlier\nearlier')" ] && [ "$(cat "$tmp/small-ls")" = "$(printf 'p.tsv\nv.mp4')" ]
   check "full disk: the earlier files kept, no temporaries" $?
 else
-  echo "note: no mount namespaces here (not root?): the full-disk cases did not run"
+  echo "note: no tmpfs in a mount namespace here (not root?): the full-disk cases did not run"
 fi
 
 # -- 3. outputs replace only what they should ---------------------------------------------------
