@@ -164,6 +164,8 @@ Output::Output(std::string path) : path_(std::move(path)) {
       return;
     }
     if (!S_ISREG(st.st_mode)) throw BadInput(path_ + ": a block device or socket, not a file kouxing writes");
+    if (::access(path_.c_str(), W_OK) != 0)  // as a shell's > would refuse it
+      throw BadInput(path_ + ": cannot write (" + reason() + "); kouxing does not replace a file you cannot write");
     char* real = ::realpath(path_.c_str(), nullptr);  // through symbolic links: the file they point to
     if (!real) throw BadInput(path_ + ": " + reason());
     target_ = real;
@@ -232,7 +234,6 @@ void Output::commit() {
     committed_ = true;
     return;
   }
-  if (check_) check_(writePath_);
   if (::rename(writePath_.c_str(), target_.c_str()) != 0)
     throw BadInput(path_ + ": cannot replace it (" + reason() + ")");
   committed_ = true;

@@ -1,9 +1,10 @@
 // Every file kouxing writes goes through here: the output appears whole at its path, or the
 // path keeps what it had. The rules (docs/formats.md, "Outputs"):
 //  - a regular file (new or existing) is written to a temporary name in its own folder
-//    (".kouxing-XXXXXX", so any name that fits the folder fits), synced, checked, and renamed
-//    over the target only when the whole command has succeeded; an existing file keeps its
-//    permissions (and, for root, its owner);
+//    (".kouxing-XXXXXX", so any name that fits the folder fits), synced, checked by its writer
+//    (a video: cli/video_writer.h), and renamed over the target only when the whole command has
+//    succeeded; an existing file keeps its permissions (and, for root, its owner), and one the
+//    user may not write is refused;
 //  - a symbolic link is followed: the file it points to is replaced and the link stays (a link
 //    to nothing is refused);
 //  - a character device or FIFO (/dev/null, a terminal, a pipe) is written through; a folder,
@@ -17,7 +18,6 @@
 
 #include <sys/types.h>
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -41,18 +41,14 @@ class Output {
   bool throughSpecialFile() const { return special_; }
 
   void write(std::string_view bytes);  // throws BadInput with the system's reason
-  // Run by commit() on the written bytes before the rename (e.g. "is the MP4 whole?"); it
-  // throws BadInput when they are not good.
-  void setCheck(std::function<void(const std::string& writtenPath)> check) { check_ = std::move(check); }
   void sync();    // fsync and close: every write error shows here at the latest
-  void commit();  // sync(), the check, then the rename over the target
+  void commit();  // sync(), then the rename over the target
 
  private:
   std::string path_, target_, writePath_;
   int fd_ = -1;
   bool special_ = false, stdout_ = false, synced_ = false, committed_ = false;
   int slot_ = -1;  // in the signal handler's list of temporary files
-  std::function<void(const std::string&)> check_;
 };
 
 // The outputs of one command run, committed together when it succeeds (a failed run with two
