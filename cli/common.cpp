@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <glm/common.hpp>
 #include <iostream>
 #include <memory>
@@ -173,8 +172,8 @@ DurationModel loadDurations(const Args& a) {
 namespace {
 
 // The most speech one run takes, checked from the timed phones before any frame is made: an
-// hour is 108,000 frames at 30 fps (about 40 minutes of rendering here); 24 hours of text took
-// 900 MB in curves and ended past the sampler's range.
+// hour is 108,000 frames at 30 fps (say renders at 0.37-0.45× real time here, bench/say-rtf);
+// 24 hours of text took 907 MB in curves and ended past the sampler's range.
 constexpr long long kMaxSpeechMs = 3600LL * 1000;
 constexpr long long kMaxFrames = 360'000;  // an hour at 100 fps
 

@@ -9,19 +9,15 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "cli/common.h"
 
 namespace kouxing::cli {
-
-namespace fs = std::filesystem;
 
 namespace {
 
