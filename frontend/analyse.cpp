@@ -198,6 +198,9 @@ class Analyser {
   void hanRun(std::vector<Char> run, bool numeral) {
     std::u32string cps;
     for (const Char& c : run) cps += c.cp;
+    // The iteration marks 々 and 〻 repeat the character before them (人々 = 人人), and read as it.
+    for (std::size_t k = 1; k < cps.size(); ++k)
+      if (cps[k] == 0x3005 || cps[k] == 0x303B) cps[k] = cps[k - 1];
     if (std::any_of(cps.begin(), cps.end(), [&](char32_t c) { return lex_.isTraditionalOnly(c); })) {
       cps = simplify(cps);
     }

@@ -1,6 +1,7 @@
 // Tone sandhi of Standard Mandarin (Chao 1968; Duanmu 2007, ch. 11):
 //  - 一 yī: yí before a fourth tone, yì before tones 1–3; unchanged at the end of a phrase, in
-//    ordinals and digit strings (第一, 一〇〇八, 十一), neutral between reduplicated verbs (看一看).
+//    ordinals and digit strings (第一, 一〇〇八, 十一) and before the heads of ordinal names
+//    (一号, 一楼, 一年级), neutral between reduplicated verbs (看一看).
 //  - 不 bù: bú before a fourth tone; neutral in A-not-A questions (是不是).
 //  - 3 + 3 → 2 + 3 within a prosodic group; a run of third tones becomes 2 … 2 3. Groups follow
 //    the foot formation of Chen (2000, ch. 9) in simplified form: lexical words, with
@@ -21,6 +22,25 @@ bool isNumeralChar(std::string_view t) {
 }
 bool isNumeralUnit(std::string_view t) { return t == "百" || t == "千" || t == "万" || t == "亿"; }
 
+// Morphemes after which 一 names a place in an order — a number, not a count — and keeps yī
+// (Chao 1968, §7.2: yī stays in ordinals and numbers used as names): 一号 No. 1, 一楼 the
+// first floor, 一中 School No. 1, 一线 Line 1 / the front line, 一班 Class 1, 一期 phase one,
+// 一等 first-class, 一级 grade one, 一审 first instance, 一环 the first ring road, 一月
+// January, 一年级 the first year (一年 alone is a year, yì nián).
+// The head must stand alone or end its word, unless the word holds the 一 too (一等奖): the start
+// of another word is not a head (一中午 a whole noon, 一期间, 一环境).
+bool namesAnOrdinal(const std::vector<Spoken>& s, std::size_t next) {
+  static constexpr std::string_view kHeads[] = {"号", "楼", "中", "线", "班", "期", "等", "级", "审", "环", "月"};
+  const bool continues = next + 1 < s.size() && s[next].pauseAfter == Pause::None;
+  if (s[next].text == "年") return continues && s[next + 1].text == "级";
+  if (s[next].text == "月" && continues && s[next + 1].text == "份") return true;  // 一月份 January
+  const bool startsAnotherWord = continues && s[next + 1].word == s[next].word && s[next].word != s[next - 1].word;
+  if (startsAnotherWord) return false;
+  for (auto h : kHeads)
+    if (s[next].text == h) return true;
+  return false;
+}
+
 }  // namespace
 
 void applyToneSandhi(std::vector<Spoken>& s) {
@@ -35,6 +55,7 @@ void applyToneSandhi(std::vector<Spoken>& s) {
       if (hasPrev && (s[i - 1].text == "第" || (isNumeralChar(s[i - 1].text) && !isNumeralUnit(next.text)))) continue;
       if (isNumeralChar(next.text) && !isNumeralUnit(next.text)) continue;
       if (s[i].numeral && !isNumeralUnit(next.text)) continue;
+      if (namesAnOrdinal(s, i + 1)) continue;
       if (hasPrev && s[i - 1].text == next.text && s[i - 1].syllable.tone != 5) {
         s[i].writtenTone = 5;  // 看一看
         continue;

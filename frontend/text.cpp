@@ -105,7 +105,7 @@ bool isHan(char32_t cp) {
   if (cp < 0x2E80) return false;
   UErrorCode status = U_ZERO_ERROR;
   return uscript_getScript(static_cast<UChar32>(cp), &status) == USCRIPT_HAN && U_SUCCESS(status) &&
-         !(cp >= 0x3000 && cp <= 0x303F && cp != 0x3005);
+         !(cp >= 0x3000 && cp <= 0x303F && cp != 0x3005 && cp != 0x303B);  // 々 〻: iteration marks
 }
 
 void forEachCodePoint(std::string_view bytes, const std::function<void(char32_t cp, std::string_view raw)>& visit) {

@@ -105,6 +105,27 @@ TEST(Han, SandhiOfYiAndBu) {
   EXPECT_EQ(pinyin("不是", ToneKind::Citation), "bu4 shi4");
 }
 
+TEST(Han, YiAsAnOrdinalNameKeepsItsTone) {
+  // a number naming a place in an order: yī (sentences of our own)
+  EXPECT_EQ(pinyin("他在上海一中读书"), "ta1 zai4 shang4 hai3 yi1 zhong1 du2 shu1");
+  EXPECT_EQ(pinyin("一月三号"), "yi1 yue4 san1 hao4");
+  EXPECT_EQ(pinyin("一月份很冷"), "yi1 yue4 fen4 hen3 leng3");
+  EXPECT_EQ(pinyin("坐一号线"), "zuo4 yi1 hao4 xian4");
+  EXPECT_EQ(pinyin("一楼有商店"), "yi1 lou2 you3 shang1 dian4");
+  EXPECT_EQ(pinyin("他上一年级"), "ta1 shang4 yi1 nian2 ji2");
+  EXPECT_EQ(pinyin("一审判决"), "yi1 shen3 pan4 jue2");
+  // a count keeps its sandhi, also before a word that starts with a head's character
+  EXPECT_EQ(pinyin("一年"), "yi4 nian2");
+  EXPECT_EQ(pinyin("等了一中午"), "deng3 le5 yi4 zhong1 wu3");
+  EXPECT_EQ(pinyin("一个月"), "yi2 ge4 yue4");
+}
+
+TEST(Han, IterationMarksRepeatTheCharacterBefore) {
+  EXPECT_EQ(pinyin("人々"), "ren2 ren2");
+  EXPECT_EQ(pinyin("时々刻刻"), "shi2 shi2 ke4 ke4");
+  EXPECT_EQ(pinyin("年〻"), "nian2 nian2");
+}
+
 TEST(Han, ThirdToneSandhiOnTheSurface) {
   EXPECT_EQ(pinyin("你好", ToneKind::Surface), "ni2 hao3");
   EXPECT_EQ(pinyin("你好", ToneKind::Written), "ni3 hao3");
