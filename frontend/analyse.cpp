@@ -453,6 +453,7 @@ class Analyser {
     if (pieces.back().letters.empty() && pieces.size() > 1) pieces.pop_back();
 
     std::vector<Spoken> syllables;
+    bool toned = false;  // some syllable has a tone mark or number
     for (const PinyinPiece& piece : pieces) {
       if (piece.letters.empty()) continue;
       const std::string ascii = asciiOf(piece.letters, 0, piece.letters.size());
@@ -501,6 +502,7 @@ class Analyser {
           }
           tone = piece.digitTone;
         }
+        toned |= tone != 0;
         Spoken sp;
         sp.syllable = Syllable{base->initial, base->final, static_cast<std::uint8_t>(tone ? tone : 5),
                                erhua || (last && piece.erhuaAfterDigit)};
@@ -510,6 +512,12 @@ class Analyser {
         syllables.push_back(std::move(sp));
         start = end;
       }
+    }
+    // In Han text, a Latin word without any tone is a word of another language that happens to
+    // spell pinyin (china, mama, bus): pinyin among Han characters must carry its tones.
+    if (!pinyinOnly_ && !toned && !syllables.empty()) {
+      notPinyin(first, cps, "toneless Latin among Han characters is a word, not pinyin; write pinyin with its tones");
+      return j;
     }
     const int word = b_.nextWord++;
     for (auto& s : syllables) {

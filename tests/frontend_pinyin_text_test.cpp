@@ -103,4 +103,17 @@ TEST(PinyinText, LatinWordsInHanTextAreSkippedWithAWarning) {
   EXPECT_NE(u.warnings[0].message.find("dna"), std::string::npos);
 }
 
-TEST(PinyinText, MixedHanAndPinyin) { EXPECT_EQ(pinyin("我爱Běijīng"), "wo3 ai4 bei3 jing1"); }
+TEST(PinyinText, MixedHanAndPinyin) {
+  EXPECT_EQ(pinyin("我爱Běijīng"), "wo3 ai4 bei3 jing1");
+  EXPECT_EQ(pinyin("我爱bei3jing1"), "wo3 ai4 bei3 jing1");
+}
+
+TEST(PinyinText, ToneLessLatinThatSpellsPinyinIsAWordInHanText) {
+  // English words that happen to spell pinyin (sentences of our own): skipped with a warning,
+  // so that the syllable count does not depend on the spelling
+  auto u = frontend().analyse("他喜欢banana和mango");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written), "ta1 xi3 huan5 he2");
+  EXPECT_EQ(u.warnings.size(), 2u);
+  // without Han characters the same letters are toneless pinyin
+  EXPECT_EQ(pinyin("banana"), "ba5 na5 na5");
+}
