@@ -177,19 +177,19 @@ namespace {
 constexpr long long kMaxSpeechMs = 3600LL * 1000;
 constexpr long long kMaxFrames = 360'000;  // an hour at 100 fps
 
-PhoneTrack withinLimits(PhoneTrack track, const std::string& name, const Args& a) {
+}  // namespace
+
+PhoneTrack withinLimits(PhoneTrack track, const std::string& name, int fps) {
   const long long ms = track.durationMs();
   if (ms > kMaxSpeechMs)
     throw BadInput(name + ": " + std::to_string(ms / 60000) +
                    " minutes of speech; kouxing takes at most 60 minutes in one run (split the text)");
-  const long long frames = ms * coartOptions(a).fps / 1000;
+  const long long frames = ms * fps / 1000;
   if (frames > kMaxFrames)
-    throw BadInput(name + ": " + std::to_string(frames) + " frames at --fps " + std::to_string(coartOptions(a).fps) +
-                   "; at most " + std::to_string(kMaxFrames) + " in one run");
+    throw BadInput(name + ": " + std::to_string(frames) + " frames at --fps " + std::to_string(fps) + "; at most " +
+                   std::to_string(kMaxFrames) + " in one run");
   return track;
 }
-
-}  // namespace
 
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
 PhoneTrack phoneTrack(const Args& a) {
@@ -201,6 +201,7 @@ PhoneTrack phoneTrack(const Args& a) {
       throw UsageError("--rate must be a number from 0.5 to 20 (syllables per second)");
   }
   const DurationModel model = loadDurations(a);
+  const int fps = coartOptions(a).fps;
   std::string name;
   if ((option(a, "--syllables") || option(a, "--textgrid")) && !a.positional.empty() && !option(a, "--audio"))
     throw UsageError("give the text, or --syllables / --textgrid, not both (the table or TextGrid has the syllables)");
@@ -208,18 +209,18 @@ PhoneTrack phoneTrack(const Args& a) {
   try {
     if (auto table = option(a, "--syllables")) {
       name = *table == "-" ? "<stdin>" : *table;
-      return withinLimits(timeGivenSyllables(readSyllableTable(readPath(*table)), model), name, a);
+      return withinLimits(timeGivenSyllables(readSyllableTable(readPath(*table)), model), name, fps);
     }
     if (auto grid = option(a, "--textgrid")) {
       name = *grid == "-" ? "<stdin>" : *grid;
-      return withinLimits(readTextGrid(readPath(*grid), model), name, a);
+      return withinLimits(readTextGrid(readPath(*grid), model), name, fps);
     }
     std::string text = inputText(a, name);
     Frontend fe = makeFrontend();
     Utterance u = fe.analyse(text);
     printWarnings(name, u);
     if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");
-    return withinLimits(timePhones(u, model, rate), name, a);
+    return withinLimits(timePhones(u, model, rate), name, fps);
   } catch (const InputError& e) {
     throw BadInput(name + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.what());
   }

@@ -56,6 +56,9 @@ std::string inputText(const Args& a, std::string& name);
 void printWarnings(const std::string& name, const frontend::Utterance& u);
 frontend::Frontend makeFrontend();
 frontend::DurationModel loadDurations(const Args& a);
+// `track` unless it is more than one run takes (an hour of speech, 360,000 frames at `fps`):
+// BadInput naming `name`, found before any frame is made.
+frontend::PhoneTrack withinLimits(frontend::PhoneTrack track, const std::string& name, int fps);
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
 frontend::PhoneTrack phoneTrack(const Args& a);
 

@@ -41,8 +41,8 @@ class Output {
   bool throughSpecialFile() const { return special_; }
 
   void write(std::string_view bytes);  // throws BadInput with the system's reason
-  void sync();    // fsync and close: every write error shows here at the latest
-  void commit();  // sync(), then the rename over the target
+  void sync();                         // fsync and close: every write error shows here at the latest
+  void commit();                       // sync(), then the rename over the target
 
  private:
   std::string path_, target_, writePath_;
