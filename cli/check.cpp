@@ -114,6 +114,19 @@ void validateCases(const YAML::Node& root, const Bad& bad) {
     if (const YAML::Node o = c["options"]) {
       onlyKeys(o, {"rate", "coart", "fps", "jaw", "lips"}, name + ": options");
       numbersIn(o, {"rate", "fps", "jaw", "lips"}, name + ": options");
+      // the same ranges as the command line's --rate, --fps, --jaw and --lips, at their place here
+      auto within = [&](const char* key, double lo, double hi, bool whole) {
+        if (!o[key]) return;
+        const double v = o[key].as<double>();
+        if (v < lo || v > hi || (whole && v != std::floor(v)))
+          throw bad(o[key], name + ": options " + key + " must be " + (whole ? "a whole number" : "a number") +
+                                " from " + shortest(static_cast<float>(lo)) + " to " +
+                                shortest(static_cast<float>(hi)));
+      };
+      within("rate", kMinRate, kMaxRate, false);
+      within("fps", 1, 1000, true);
+      within("jaw", 0, 1.5, false);
+      within("lips", 0, 1.5, false);
     }
     const YAML::Node expect = c["expect"];
     if (!expect || !expect.IsSequence() || expect.size() == 0)
@@ -242,7 +255,13 @@ int cmdCheck(const Args& a) {
       Args coartArgs;
       for (const char* key : {"coart", "fps", "jaw", "lips"})
         if (opts && opts[key]) coartArgs.options[std::string("--") + key] = opts[key].as<std::string>();
-      const auto options = coartOptions(coartArgs);
+      coart::Options options;
+      try {
+        options = coartOptions(coartArgs);
+      } catch (const UsageError& e) {  // a coart method it does not know, at its place
+        throw bad(opts, report.name + ": options: " + e.what());
+      }
+      phones = withinLimits(std::move(phones), casesPath + ": " + report.name, options.fps);
       const auto segments = visemes::assignVisemes(phones, table);
       const coart::Sampler sampler(segments, table, options);
       const auto curves = sampler.sample();

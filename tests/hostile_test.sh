@@ -122,6 +122,12 @@ check "no ffmpeg: no log, no output" $?
 # -- 5. the user's mistakes are exit 2, found before the work --------------------------------------
 printf 'cases:\n  - name: x\n    text: 你好\n    options: {rate: .nan}\n    expect: [{visemes: [a]}]\n' >"$tmp/nan-rate.yaml"
 expect_exit "check: rate .nan" 2 "nan-rate.yaml:4:" -- "$kx" check "$tmp/nan-rate.yaml"
+sed 's/rate: .nan/rate: 100/' "$tmp/nan-rate.yaml" >"$tmp/rate100.yaml"
+expect_exit "check: rate 100" 2 "rate100.yaml:4:21: x: options rate must be a number from 0.5 to 20" -- \
+  "$kx" check "$tmp/rate100.yaml"
+sed 's/rate: .nan/fps: 0/' "$tmp/nan-rate.yaml" >"$tmp/fps0.yaml"
+expect_exit "check: fps 0" 2 "fps0.yaml:4:20: x: options fps must be a whole number from 1 to 1000" -- \
+  "$kx" check "$tmp/fps0.yaml"
 expect_exit "an output under a file" 2 "no such folder" -- "$kx" pose -o "$tmp/target.tsv/x.png"
 expect_exit "a huge --fps times a long text" 2 "frames at --fps 1000" -- \
   sh -c "yes 中国科大 | head -n 1200 | '$kx' curves - --fps 1000"
