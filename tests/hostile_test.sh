@@ -108,11 +108,14 @@ wait "$pid" 2>/dev/null
 [ ! -e "$tmp/frames" ]
 check "SIGINT while writing frames: no frames, no folder it made" $?
 mkdir -p "$tmp/used" && echo mine >"$tmp/used/notes.txt"
-"$kx" say 你好，我们是中国科大的学生。 --voice none -o "$tmp/used/" 2>/dev/null &&
-  "$kx" say 你好 --voice none -o "$tmp/used/" 2>/dev/null &&
+"$kx" say 你好，我们是中国科大的学生。 --voice none -o "$tmp/used/" 2>"$tmp/used-long.err" &&
+  "$kx" say 你好 --voice none -o "$tmp/used/" 2>"$tmp/used-short.err" &&
   [ "$(ls "$tmp/used" | grep -c '^frame_')" = 30 ] && [ -e "$tmp/used/frame_00029.png" ] &&
   [ ! -e "$tmp/used/frame_00030.png" ] && [ -e "$tmp/used/notes.txt" ] && no_temporaries "$tmp/used"
-check "a shorter run into a used folder: its own 30 frames, the other files kept" $?
+if ! check "a shorter run into a used folder: its own 30 frames, the other files kept" $?; then
+  cat "$tmp/used-long.err" "$tmp/used-short.err"  # what the two runs said, and what they left
+  ls -A "$tmp/used" | sed -n '1p;29,32p;$p'
+fi
 mkdir -p "$tmp/t"
 expect_exit "no ffmpeg: exit 2 before the work" 2 "ffmpeg: not found on PATH" -- \
   env PATH=/nonexistent TMPDIR="$tmp/t" "$kx" say 你好 --voice none -o "$tmp/noff.mp4"

@@ -3,7 +3,7 @@
 pass=0
 fail=0
 check() {  # check NAME CONDITION-RESULT
-  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
+  if [ "$2" = 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; return 1; fi
 }
 # expect_exit NAME CODE STDERR-PATTERN -- command…   (the pattern is a grep regex; with
 # grep_mode=-F set by the caller, a fixed string)
