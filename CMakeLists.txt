@@ -51,7 +51,7 @@ add_subdirectory(cli)
 # Data next to the executable: build/assets/ holds the tables and the generated lexicon.
 set(KOUXING_DATA_DIR ${CMAKE_BINARY_DIR}/assets)
 set(UNIHAN_DIR /usr/share/unicode CACHE PATH "Where unicode-data keeps Unihan")
-set(RIME_DIR /usr/share/rime-data CACHE PATH "Where rime-data-luna-pinyin and rime-essay live")
+set(RIME_DIR /usr/share/rime-data CACHE PATH "Where rime-data-luna-pinyin, rime-data-terra-pinyin and rime-essay live")
 foreach(part Readings Variants)
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/data/Unihan_${part}.txt
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/data
@@ -63,10 +63,11 @@ endforeach()
 add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/lexicon.bin
   COMMAND ${CMAKE_COMMAND} -E make_directory ${KOUXING_DATA_DIR}
   COMMAND lexgen ${CMAKE_BINARY_DIR}/data/Unihan_Readings.txt ${CMAKE_BINARY_DIR}/data/Unihan_Variants.txt
-          ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/essay.txt
+          ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/terra_pinyin.dict.yaml ${RIME_DIR}/essay.txt
           ${CMAKE_SOURCE_DIR}/assets/lexicon.yaml ${KOUXING_DATA_DIR}/lexicon.bin
   DEPENDS lexgen ${CMAKE_BINARY_DIR}/data/Unihan_Readings.txt ${CMAKE_BINARY_DIR}/data/Unihan_Variants.txt
-          ${CMAKE_SOURCE_DIR}/assets/lexicon.yaml ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/essay.txt
+          ${CMAKE_SOURCE_DIR}/assets/lexicon.yaml ${RIME_DIR}/luna_pinyin.dict.yaml ${RIME_DIR}/terra_pinyin.dict.yaml
+          ${RIME_DIR}/essay.txt
   COMMENT "Building the pronunciation lexicon"
   VERBATIM)
 # The default head (tools/headprep.cpp) from Debian's assimp-testmodels, converted by assimp;

@@ -8,6 +8,42 @@ source: >
   cases that the derived data gets wrong (found by tests/frontend_han_test.cpp and
   bench/pinyin_eval), not copied from any other converter.
 
+# The letters' names as Mandarin speakers say them when they spell a Latin word (kouxing
+# --latin spell: DNA → di4 en1 ei1). Written by the kouxing developers after the common
+# approximations of the English letter names (F ài fu, W dà bu liu, Z zèi), each in syllables
+# that Mandarin has.
+letters:
+  A: ei1
+  B: bi4
+  C: xi1
+  D: di4
+  E: yi4
+  F: ai2 fu5
+  G: ji4
+  H: ai1 qi5
+  I: ai4
+  J: jie4
+  K: kai4
+  L: ai2 lu5
+  M: ai2 mu5
+  N: en1
+  O: ou1
+  P: pi4
+  Q: qiu1
+  R: a4 er5
+  S: ai2 si5
+  T: ti4
+  U: you1
+  V: wei1
+  W: da1 bu5 liu5
+  X: ai2 ke4 si5
+  Y: wai4
+  Z: zei4
+
+# Neutral syllables (5) in words are light: spoken neutral, written (--tones written) with the
+# character's own tone for that syllable (知道 zhi1 dao5 → dao4). Where that tone is not the
+# character's most frequent one, the word says it after a middle dot: 头发 tou2 ·fa4.
+
 # Single characters whose default reading is the neutral-tone particle.
 particles: [的, 了, 着, 么, 们, 吗, 呢, 吧, 啊, 呀, 嘛, 啦, 哇, 咯, 喽, 哦]
 
@@ -104,7 +140,7 @@ words:
   空调: kong1 tiao2
   角色: jue2 se4
   发现: fa1 xian4
-  头发: tou2 fa5
+  头发: tou2 ·fa4
   理发: li3 fa4
   干净: gan1 jing5
   干部: gan4 bu4
@@ -120,6 +156,13 @@ words:
   高兴: gao1 xing4
   似的: shi4 de5
   模样: mu2 yang4
+  # 模 is mó (模范, 模型) except in the mould words, mú (luna and terra list both for 一模一样)
+  模子: mu2 zi5
+  模具: mu2 ju4
+  模板: mu2 ban3
+  一模一样: yi1 mu2 yi1 yang4
+  装模作样: zhuang1 mu2 zuo4 yang4
+  人模狗样: ren2 mu2 gou3 yang4
   一样: yi1 yang4
   喜欢: xi3 huan5
   觉悟: jue2 wu4
@@ -153,7 +196,7 @@ words:
   热闹: re4 nao5
   打扮: da3 ban5
   打算: da3 suan5
-  商量: shang1 liang5
+  商量: shang1 ·liang2
   尾巴: wei3 ba5
   嘴巴: zui3 ba5
   葡萄: pu2 tao5

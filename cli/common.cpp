@@ -158,6 +158,12 @@ void printWarnings(const std::string& name, const Utterance& u) {
 
 Frontend makeFrontend() { return Frontend(Lexicon::fromBytes(readData("lexicon.bin"))); }
 
+Frontend makeFrontend(const Args& a) {
+  const std::string latin = option(a, "--latin").value_or("skip");
+  if (latin != "skip" && latin != "spell") throw UsageError("--latin must be skip or spell");
+  return Frontend(Lexicon::fromBytes(readData("lexicon.bin")), latin == "spell" ? LatinWords::Spell : LatinWords::Skip);
+}
+
 DurationModel loadDurations(const Args& a) {
   auto path = option(a, "--durations");
   std::string name = path ? *path : (dataDir() / "durations.yaml").string();
@@ -216,7 +222,7 @@ PhoneTrack phoneTrack(const Args& a) {
       return withinLimits(readTextGrid(readPath(*grid), model), name, fps);
     }
     std::string text = inputText(a, name);
-    Frontend fe = makeFrontend();
+    Frontend fe = makeFrontend(a);
     Utterance u = fe.analyse(text);
     printWarnings(name, u);
     if (u.syllables.empty()) throw BadInput(name + ": nothing to say (no Mandarin syllables in the input)");

@@ -55,6 +55,8 @@ std::string inputText(const Args& a, std::string& name);
 // The frontend's warnings, each at NAME:LINE:COLUMN.
 void printWarnings(const std::string& name, const frontend::Utterance& u);
 frontend::Frontend makeFrontend();
+// With --latin skip|spell from the command line.
+frontend::Frontend makeFrontend(const Args& a);
 frontend::DurationModel loadDurations(const Args& a);
 // `track` unless it is more than one run takes (an hour of speech, 360,000 frames at `fps`):
 // BadInput naming `name`, found before any frame is made.

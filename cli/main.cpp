@@ -80,12 +80,15 @@ const char* kPhonesHelp =
     "  -o FILE           write to FILE (whole or not at all) instead of standard output\n";
 
 const char* kPinyinHelp =
-    "usage: kouxing pinyin TEXT|- [--tones written|citation|surface]\n"
+    "usage: kouxing pinyin TEXT|- [--tones written|neutral|citation|surface] [--latin skip|spell]\n"
     "\n"
     "Tone-numbered pinyin (neutral tone 5, ü as v), one line per input line.\n"
-    "  --tones written   (default) as dictionaries write it: the 一 and 不 changes, no 3-3 sandhi\n"
+    "  --tones written   (default) as pinyin-pro and python-pinyin print it: the 一 and 不 changes,\n"
+    "                    a lightly read syllable in its full tone (知道 zhi1 dao4), no 3-3 sandhi\n"
+    "  --tones neutral   as written, a lightly read syllable neutral (zhi1 dao5), as the\n"
+    "                    Xiandai Hanyu Cidian marks it\n"
     "  --tones citation  every syllable in its dictionary tone\n"
-    "  --tones surface   as spoken: also third-tone sandhi\n"
+    "  --tones surface   as spoken: light syllables neutral, third-tone sandhi\n"
     "  -o FILE           write to FILE instead of standard output\n";
 
 const char* kPoseHelp =
@@ -158,13 +161,15 @@ int cmdPinyin(const Args& a) {
     kind = ToneKind::Written;
   else if (tones == "citation")
     kind = ToneKind::Citation;
+  else if (tones == "neutral")
+    kind = ToneKind::Neutral;
   else if (tones == "surface")
     kind = ToneKind::Surface;
   else
-    throw UsageError("--tones must be written, citation or surface");
+    throw UsageError("--tones must be written, neutral, citation or surface");
   std::string name;
   std::string text = inputText(a, name);
-  Frontend fe = makeFrontend();
+  Frontend fe = makeFrontend(a);
   std::string out;
   std::size_t pos = 0;
   int line = 0;
@@ -578,16 +583,17 @@ int runCommand(int argc, char** argv) {
     if (cmd == "phones")
       return run(
           cmdPhones,
-          parseArgs(argc, argv, 2, {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o", "--voice"}),
+          parseArgs(argc, argv, 2,
+                    {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o", "--voice", "--latin"}),
           {"-o"});
-    if (cmd == "pinyin") return run(cmdPinyin, parseArgs(argc, argv, 2, {"--tones", "-o"}), {"-o"});
+    if (cmd == "pinyin") return run(cmdPinyin, parseArgs(argc, argv, 2, {"--tones", "--latin", "-o"}), {"-o"});
     if (cmd == "pose")
       return run(cmdPose,
                  parseArgs(argc, argv, 2,
                            {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame", "--subdivision"}),
                  {"-o"});
-    const std::vector<std::string> trackOptions = {"--rate",     "--durations", "--syllables",
-                                                   "--textgrid", "--table",     "-o"};
+    const std::vector<std::string> trackOptions = {"--rate",  "--durations", "--syllables", "--textgrid",
+                                                   "--table", "--latin",     "-o"};
     auto with = [&](std::vector<std::string> extra) {
       extra.insert(extra.end(), trackOptions.begin(), trackOptions.end());
       return extra;

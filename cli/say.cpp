@@ -109,7 +109,7 @@ int cmdSay(const Args& a) {
       // as aligners' dictionaries differ on them).
       if (!a.positional.empty()) {
         std::string name;
-        const frontend::Utterance u = makeFrontend().analyse(inputText(a, name));
+        const frontend::Utterance u = makeFrontend(a).analyse(inputText(a, name));
         bool same = u.syllables.size() == track.syllables.size();
         for (std::size_t i = 0; same && i < u.syllables.size(); ++i) {
           const auto& x = u.syllables[i].syllable;

@@ -17,18 +17,20 @@
 #include <limits>
 
 #include "frontend/errors.h"
+#include "frontend/simplify.h"
 #include "frontend/text.h"
 #include "frontend/utterance.h"
 
 namespace kouxing::frontend {
 
 struct Frontend::Services {
-  std::unique_ptr<icu::Transliterator> toSimplified;
+  Simplifier toSimplified;
   std::unique_ptr<icu::BreakIterator> wordBreaker;
   std::unique_ptr<icu::RuleBasedNumberFormat> spellout;
 };
 
-Frontend::Frontend(Lexicon lexicon) : lexicon_(std::move(lexicon)), services_(std::make_unique<Services>()) {}
+Frontend::Frontend(Lexicon lexicon, LatinWords latin)
+    : lexicon_(std::move(lexicon)), latin_(latin), services_(std::make_unique<Services>()) {}
 Frontend::~Frontend() = default;
 Frontend::Frontend(Frontend&&) noexcept = default;
 Frontend& Frontend::operator=(Frontend&&) noexcept = default;
@@ -156,7 +158,8 @@ namespace {
 
 class Analyser {
  public:
-  Analyser(const Lexicon& lex, Frontend::Services& services) : lex_(lex), sv_(services) {}
+  Analyser(const Lexicon& lex, LatinWords latin, Frontend::Services& services)
+      : lex_(lex), sv_(services), latin_(latin) {}
 
   Utterance run(std::string_view utf8) {
     const std::vector<Char> chars = normaliseWidth(decodeUtf8(utf8));
@@ -263,6 +266,7 @@ class Analyser {
         const std::size_t width = (s.erhua && z - c > syllables - k) ? 2 : 1;
         Spoken sp;
         sp.syllable = s;
+        sp.light = isLightReading(e->readings[k]);
         sp.text = encodeUtf8(cps.substr(c, width));
         sp.line = run[c].line;
         sp.column = run[c].column;
@@ -297,17 +301,8 @@ class Analyser {
   }
 
   std::u32string simplify(const std::u32string& cps) {
-    if (!sv_.toSimplified) {
-      UErrorCode status = U_ZERO_ERROR;
-      sv_.toSimplified.reset(icu::Transliterator::createInstance("Hant-Hans", UTRANS_FORWARD, status));
-      if (U_FAILURE(status)) sv_.toSimplified.reset();
-    }
-    if (!sv_.toSimplified) return cps;
-    icu::UnicodeString u;
-    for (char32_t c : cps) u.append(static_cast<UChar32>(c));
-    sv_.toSimplified->transliterate(u);
     std::u32string out;
-    for (int32_t k = 0; k < u.length(); k = u.moveIndex32(k, 1)) out += static_cast<char32_t>(u.char32At(k));
+    forEachCodePoint(sv_.toSimplified(encodeUtf8(cps)), [&](char32_t c, std::string_view) { out += c; });
     return out.size() == cps.size() ? out : cps;  // keep positions aligned
   }
 
@@ -424,6 +419,7 @@ class Analyser {
       ++j;
     }
     const Char& first = chars[i];
+    word_ = {cps, cols, first.line};
     std::basic_string<detail::PinyinLetter> letters;
     std::size_t bad = 0;
     if (!detail::toPinyinLetters(cps, cols, letters, &bad)) {
@@ -465,7 +461,7 @@ class Analyser {
         else if (!b_.out.syllables.empty())
           b_.out.syllables.back().syllable.erhua = true;
         else
-          notPinyin(at, U"r", "an erhua r needs a syllable before it");
+          notPinyin(at, U"r", "an erhua r needs a syllable before it", false);
         continue;
       }
       auto ends = segmentLetters(piece.letters);
@@ -527,15 +523,57 @@ class Analyser {
     return j;
   }
 
-  // A Latin word that is not pinyin: an error in pinyin text, a skipped word with a warning
-  // in Han text (where it is most likely a name or an abbreviation).
-  void notPinyin(const Char& at, std::u32string_view word, const std::string& why) {
+  // A Latin word that is not pinyin: an error in pinyin text; in Han text (where it is most
+  // likely a name or an abbreviation) skipped with a warning, or spelled (LatinWords::Spell).
+  void notPinyin(const Char& at, std::u32string_view word, const std::string& why, bool wholeWord = true) {
     if (pinyinOnly_) throw InputError(at.line, at.column, "unknown syllable " + quoted(word) + ": " + why);
+    if (latin_ == LatinWords::Spell && wholeWord) return spellWord();
     b_.warn(at, "skipped Latin word " + quoted(word) + " (" + why + ")");
   }
 
+  // The current Latin word letter by letter, each letter a word of its own (its Mandarin name
+  // from the lexicon's letter entries, A: ei1), a digit as its Han numeral.
+  void spellWord() {
+    static constexpr std::u32string_view kDigits = U"零一二三四五六七八九";
+    for (std::size_t k = 0; k < word_.cps.size(); ++k) {
+      const char32_t c = word_.cps[k];
+      std::u32string key;
+      if (c < 0x80 && std::isalpha(static_cast<int>(c)))
+        key = static_cast<char32_t>(std::toupper(static_cast<int>(c)));
+      else if (c >= '0' && c <= '9')
+        key = kDigits[c - '0'];
+      else
+        continue;  // apostrophes, hyphens, letters with diacritics
+      auto e = lex_.find(encodeUtf8(key));
+      if (!e) {
+        b_.warn({0, word_.line, word_.cols[k]},
+                "skipped " + quoted(word_.cps.substr(k, 1)) + " (no letter name known)");
+        continue;
+      }
+      const int word = b_.nextWord++;
+      for (PackedReading r : e->readings) {
+        Spoken sp;
+        sp.syllable = *unpackReading(r);
+        sp.light = isLightReading(r);
+        sp.text = encodeUtf8(word_.cps.substr(k, 1));
+        sp.line = word_.line;
+        sp.column = word_.cols[k];
+        sp.word = word;
+        b_.out.syllables.push_back(std::move(sp));
+      }
+    }
+  }
+
+  struct LatinWord {
+    std::u32string cps;
+    std::vector<int> cols;
+    int line = 1;
+  };
+
   const Lexicon& lex_;
   Frontend::Services& sv_;
+  LatinWords latin_;
+  LatinWord word_;  // the Latin word being read
   Builder b_;
   bool pinyinOnly_ = false;
   std::size_t lastWordChars_ = 0;
@@ -543,7 +581,7 @@ class Analyser {
 
 }  // namespace
 
-Utterance Frontend::analyse(std::string_view utf8) const { return Analyser(lexicon_, *services_).run(utf8); }
+Utterance Frontend::analyse(std::string_view utf8) const { return Analyser(lexicon_, latin_, *services_).run(utf8); }
 
 std::string formatPinyin(const std::vector<Spoken>& syllables, ToneKind kind) {
   std::string out;

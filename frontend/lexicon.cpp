@@ -31,14 +31,15 @@ int utf8Length(std::string_view s) {
 }
 }  // namespace
 
-PackedReading packReading(const Syllable& s) {
+PackedReading packReading(const Syllable& s, bool light) {
   int base = baseIndex(s.initial, s.final);
-  return static_cast<PackedReading>((base << 4) | (s.tone << 1) | (s.erhua ? 1 : 0));
+  return static_cast<PackedReading>((light ? 0x8000 : 0) | (base << 4) | (s.tone << 1) | (s.erhua ? 1 : 0));
 }
 
 std::optional<Syllable> unpackReading(PackedReading p) {
-  int base = p >> 4;
-  int tone = (p >> 1) & 7;
+  int base = readingBase(p);
+  int tone = readingTone(p);
+  if (isLightReading(p) && tone == 5) return std::nullopt;  // light is a full tone spoken neutral
   auto inv = syllableInventory();
   if (base >= static_cast<int>(inv.size()) || tone < 1 || tone > 5) return std::nullopt;
   return Syllable{inv[base].initial, inv[base].final, static_cast<std::uint8_t>(tone), (p & 1) != 0};

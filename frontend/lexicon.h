@@ -15,10 +15,15 @@
 
 namespace kouxing::frontend {
 
-// One syllable of a reading, packed: base index (inventory) << 4 | tone << 1 | erhua.
+// One syllable of a reading, packed: light << 15 | base index (inventory) << 4 | tone << 1 | erhua.
+// A light syllable is written with its full tone and spoken in the neutral tone (知道 zhi1 dao4,
+// said zhi1 dao5; Xiandai Hanyu Cidian's "zhī·dào").
 using PackedReading = std::uint16_t;
-PackedReading packReading(const Syllable& syllable);
+PackedReading packReading(const Syllable& syllable, bool light = false);
 std::optional<Syllable> unpackReading(PackedReading packed);
+inline bool isLightReading(PackedReading packed) { return (packed & 0x8000) != 0; }
+inline int readingBase(PackedReading packed) { return (packed & 0x7FFF) >> 4; }
+inline int readingTone(PackedReading packed) { return (packed >> 1) & 7; }
 
 struct LexiconEntry {
   std::string_view word;

@@ -68,7 +68,7 @@ void applyToneSandhi(std::vector<Spoken>& s) {
         s[i].writtenTone = 2;
     }
   }
-  for (auto& x : s) x.surfaceTone = x.writtenTone;
+  for (auto& x : s) x.surfaceTone = x.light ? 5 : x.writtenTone;
   // Third-tone sandhi inside prosodic groups: a run of third tones becomes 2 … 2 3.
   // Groups: each lexical word; adjacent monosyllabic words pair into feet left to right
   // (我想|买五), and a monosyllable left over joins the word after it (把|雨伞 → 把雨伞).
@@ -104,6 +104,7 @@ std::uint8_t toneOf(const Spoken& s, ToneKind kind) {
   switch (kind) {
     case ToneKind::Citation: return s.syllable.tone;
     case ToneKind::Written: return s.writtenTone;
+    case ToneKind::Neutral: return s.light ? 5 : s.writtenTone;
     case ToneKind::Surface: return s.surfaceTone;
   }
   return s.syllable.tone;

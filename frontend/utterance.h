@@ -27,6 +27,7 @@ std::string_view pauseName(Pause p);
 
 struct Spoken {
   Syllable syllable;             // syllable.tone is the citation (dictionary) tone
+  bool light = false;            // spoken in the neutral tone, written with its own (知道 dao4)
   std::uint8_t writtenTone = 5;  // with the 一 and 不 changes, as dictionaries write them
   std::uint8_t surfaceTone = 5;  // also with third-tone sandhi: what is pronounced
   std::string text;              // the source characters (Han, digits or pinyin letters)
@@ -47,15 +48,23 @@ struct Utterance {
   std::vector<Warning> warnings;
 };
 
-enum class ToneKind { Citation, Written, Surface };
+// Citation: each syllable's own tone. Written: with the 一 and 不 changes, light syllables in their
+// full tone (what pinyin-pro and python-pinyin print). Neutral: as written, light syllables in the
+// neutral tone (Xiandai Hanyu Cidian's ·dao). Surface: as spoken, also third-tone sandhi.
+enum class ToneKind { Citation, Written, Neutral, Surface };
 std::uint8_t toneOf(const Spoken& s, ToneKind kind);
 
 // Text → Utterance. Holds the lexicon and ICU services (built lazily: the transliterator,
 // number formatter and word breaker each cost milliseconds to create). Not thread-safe;
 // use one Frontend per thread.
+// What becomes of a Latin word in Han text that is not pinyin (a name, an abbreviation, a word of
+// another language that may spell pinyin by chance: china): skipped with a warning, or spelled
+// letter by letter with the lexicon's Mandarin letter names (DNA → di4 en1 ei1).
+enum class LatinWords { Skip, Spell };
+
 class Frontend {
  public:
-  explicit Frontend(Lexicon lexicon);
+  explicit Frontend(Lexicon lexicon, LatinWords latin = LatinWords::Skip);
   ~Frontend();
   Frontend(Frontend&&) noexcept;
   Frontend& operator=(Frontend&&) noexcept;
@@ -70,10 +79,12 @@ class Frontend {
 
  private:
   Lexicon lexicon_;
+  LatinWords latin_ = LatinWords::Skip;
   std::unique_ptr<Services> services_;
 };
 
-// Applies the 一 and 不 rules (writtenTone) and third-tone sandhi (surfaceTone) in place.
+// Applies the 一 and 不 rules (writtenTone), light syllables' neutral tone and third-tone sandhi
+// (surfaceTone) in place.
 void applyToneSandhi(std::vector<Spoken>& syllables);
 
 // Joins syllables as tone-numbered pinyin, ü as v, a space between syllables and the

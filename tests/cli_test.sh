@@ -324,16 +324,17 @@ check "say into a folder of PNG frames" $?
 expect_exit "say: odd video size" 2 "even" -- "$kx" say 八 -o "$tmp/odd.mp4" --size 161x120
 expect_exit "say: no such folder" 2 "no such folder" -- "$kx" say 八 -o "$tmp/nowhere/x.mp4"
 expect_exit "say: not a video name" 2 ".mp4" -- "$kx" say 八 -o "$tmp/x.avi"
-[ ! -e "$tmp/odd.mp4" ] && [ ! -e "$tmp/x.avi" ] && ! ls "$tmp"/*.tmp* >/dev/null 2>&1
+[ ! -e "$tmp/odd.mp4" ] && [ ! -e "$tmp/x.avi" ] && ! ls -A "$tmp" | grep -q '^\.kouxing-'
 check "say leaves no partial files" $?
 
 # Stopped half-way (kill, Ctrl-C), say leaves nothing behind.
 "$kx" say "$(printf '我们在银行门口等了一会儿，然后一起去长城。%.0s' 1 2 3 4 5 6)" -o "$tmp/stopped.mp4" 2>/dev/null &
 sayPid=$!
-for _ in $(seq 100); do ls "$tmp"/stopped.mp4.tmp* >/dev/null 2>&1 && break; sleep 0.1; done
+# the output's temporary (cli/output.cpp: .kouxing-XXXXXX beside it) shows the video has begun
+for _ in $(seq 100); do ls -A "$tmp" | grep -q '^\.kouxing-' && break; sleep 0.1; done
 kill -TERM $sayPid 2>/dev/null
 wait $sayPid
-[ $? = 143 ] && ! ls "$tmp"/stopped.mp4* >/dev/null 2>&1
+[ $? = 143 ] && ! ls "$tmp"/stopped.mp4* >/dev/null 2>&1 && ! ls -A "$tmp" | grep -q '^\.kouxing-'
 check "say stopped half-way leaves no partial video" $?
 
 # A megabyte of text (about 20 hours of speech): refused at once, before any sampling, with

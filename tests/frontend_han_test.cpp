@@ -168,3 +168,36 @@ TEST(Han, EmptyAndLargeInput) {
   auto u = frontend().analyse(big);
   EXPECT_GT(u.syllables.size(), 250'000u);
 }
+
+TEST(Han, WordTonesComeFromTheWordNotTheCharacterAlone) {
+  // terra pinyin's toned words settle tone-only polyphones (sentences of our own)
+  EXPECT_EQ(pinyin("这件事让他很为难"), "zhe4 jian4 shi4 rang4 ta1 hen3 wei2 nan2");
+  EXPECT_EQ(pinyin("请先更新软件"), "qing3 xian1 geng1 xin1 ruan3 jian4");
+  EXPECT_EQ(pinyin("她获得了奖学金"), "ta1 huo4 de2 le5 jiang3 xue2 jin1");
+  EXPECT_EQ(pinyin("他把书当作枕头"), "ta1 ba3 shu1 dang4 zuo4 zhen3 tou2");
+  EXPECT_EQ(pinyin("这种行为不对"), "zhe4 zhong3 xing2 wei2 bu2 dui4");
+  // a word listed with two syllables for a character, weighed by the characters' shares
+  EXPECT_EQ(pinyin("把它写在括号里"), "ba3 ta1 xie3 zai4 kuo4 hao4 li3");
+  EXPECT_EQ(pinyin("她喜欢这个颜色"), "ta1 xi3 huan5 zhe4 ge4 yan2 se4");
+  // 模 mú in the mould words, mó elsewhere
+  EXPECT_EQ(pinyin("两张照片一模一样"), "liang3 zhang1 zhao4 pian4 yi4 mu2 yi2 yang4");
+  EXPECT_EQ(pinyin("工厂做了新模具"), "gong1 chang3 zuo4 le5 xin1 mu2 ju4");
+  EXPECT_EQ(pinyin("他是劳动模范"), "ta1 shi4 lao2 dong4 mo2 fan4");
+}
+
+TEST(Han, WrittenTonesKeepALightSyllablesOwnTone) {
+  // --tones written prints what pinyin-pro and python-pinyin print; neutral and surface say it light
+  EXPECT_EQ(pinyin("我知道那个地方", ToneKind::Written), "wo3 zhi1 dao4 na4 ge4 di4 fang1");
+  EXPECT_EQ(pinyin("我知道那个地方", ToneKind::Neutral), "wo3 zhi1 dao5 na4 ge4 di4 fang5");
+  EXPECT_EQ(pinyin("我知道那个地方", ToneKind::Surface), "wo3 zhi1 dao5 na4 ge4 di4 fang5");
+  EXPECT_EQ(pinyin("孩子们都回来了", ToneKind::Written), "hai2 zi5 men5 dou1 hui2 lai2 le5");
+  EXPECT_EQ(pinyin("这是什么东西", ToneKind::Written), "zhe4 shi4 shen2 me5 dong1 xi1");
+  // particles and a final neutral suffix have no full tone to write
+  EXPECT_EQ(pinyin("桌子上的书", ToneKind::Written), "zhuo1 zi5 shang4 de5 shu1");
+  const auto u = kouxing::test::frontend().analyse("你知道");
+  ASSERT_EQ(u.syllables.size(), 3u);
+  EXPECT_TRUE(u.syllables[2].light);
+  EXPECT_EQ(u.syllables[2].syllable.tone, 4);
+  EXPECT_EQ(u.syllables[2].writtenTone, 4);
+  EXPECT_EQ(u.syllables[2].surfaceTone, 5);  // what the duration model shortens
+}

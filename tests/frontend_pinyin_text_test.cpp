@@ -112,8 +112,35 @@ TEST(PinyinText, ToneLessLatinThatSpellsPinyinIsAWordInHanText) {
   // English words that happen to spell pinyin (sentences of our own): skipped with a warning,
   // so that the syllable count does not depend on the spelling
   auto u = frontend().analyse("他喜欢banana和mango");
-  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written), "ta1 xi3 huan5 he2");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Neutral), "ta1 xi3 huan5 he2");
   EXPECT_EQ(u.warnings.size(), 2u);
   // without Han characters the same letters are toneless pinyin
   EXPECT_EQ(pinyin("banana"), "ba5 na5 na5");
+}
+
+TEST(PinyinText, LatinWordsInHanTextCanBeSpelled) {
+  // --latin spell: each letter by its Mandarin name, a digit as its numeral (sentences of our own)
+  using kouxing::frontend::Frontend;
+  using kouxing::frontend::LatinWords;
+  const Frontend speller(kouxing::frontend::Lexicon::fromBytes(
+                             kouxing::test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/lexicon.bin")),
+                         LatinWords::Spell);
+  auto u = speller.analyse("他的USB坏了");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written),
+            "ta1 de5 you1 ai2 si5 bi4 huai4 le5");
+  EXPECT_TRUE(u.warnings.empty());
+  EXPECT_EQ(u.syllables[2].text, "U");
+  EXPECT_EQ(u.syllables[2].column, 3);
+  // a Latin word that spells pinyin is spelled too: it is not pinyin in Han text
+  u = speller.analyse("我买了mango和mp4");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written),
+            "wo3 mai3 le5 ai2 mu5 ei1 en1 ji4 ou1 he2 ai2 mu5 pi4 si4");
+  // skipping (the default) drops the same words with a warning each
+  u = frontend().analyse("他的USB坏了");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written), "ta1 de5 huai4 le5");
+  EXPECT_EQ(u.warnings.size(), 1u);
+  // pinyin input is still pinyin, never spelled
+  EXPECT_EQ(
+      kouxing::frontend::formatPinyin(speller.analyse("ni3 hao3").syllables, kouxing::frontend::ToneKind::Written),
+      "ni3 hao3");
 }

@@ -15,7 +15,9 @@ const frontend::Frontend& frontend();
 const frontend::DurationModel& durations();
 const visemes::VisemeTable& visemeTable();  // assets/visemes.yaml
 const muscle::FaceModel& faceModel();       // the default head with its calibrated rig
-// Tone-numbered pinyin of a text (written tones unless asked otherwise).
-std::string pinyin(const std::string& text, frontend::ToneKind kind = frontend::ToneKind::Written);
+// Tone-numbered pinyin of a text: unless asked otherwise, written tones with light syllables
+// neutral (ToneKind::Neutral, Xiandai Hanyu Cidian's convention, in which the readings of these
+// tests are written: 知道 zhi1 dao5).
+std::string pinyin(const std::string& text, frontend::ToneKind kind = frontend::ToneKind::Neutral);
 
 }  // namespace kouxing::test

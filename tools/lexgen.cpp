@@ -1,6 +1,7 @@
 // lexgen: builds kouxing's pronunciation lexicon from dictionary data that Debian ships.
 //
-//   lexgen UNIHAN_READINGS.txt UNIHAN_VARIANTS.txt LUNA_PINYIN.dict.yaml ESSAY.txt CURATED.yaml OUT.bin
+//   lexgen UNIHAN_READINGS.txt UNIHAN_VARIANTS.txt LUNA_PINYIN.dict.yaml TERRA_PINYIN.dict.yaml ESSAY.txt
+//          CURATED.yaml OUT.bin
 //
 // Sources (read as data, nothing copied into the repository):
 //   - Unihan_Readings.txt (package unicode-data): every reading of every character with its tone;
@@ -8,12 +9,15 @@
 //   - Unihan_Variants.txt: kSimplifiedVariant marks the traditional forms to normalise.
 //   - luna_pinyin.dict.yaml (rime-data-luna-pinyin, LGPL-3): ~70,000 traditional-character words
 //     with toneless readings and weights.
+//   - terra_pinyin.dict.yaml (rime-data-terra-pinyin, LGPL-3; its words refined from CC-CEDICT):
+//     toned readings of the words whose tones the characters' defaults would get wrong (更新
+//     geng1 xin1, 获得 huo4 de2, 当作 dang4 zuo4).
 //   - essay.txt (rime-essay): word frequencies.
 //   - assets/lexicon.yaml: our own curated readings (neutral tones, particles, erhua, polyphones).
-// Tones for luna's toneless readings come from Unihan: the candidate tone of that character
-// with the same toneless syllable, preferring the most frequent (kHanyuPinlu), then kMandarin.
-// Words are converted to simplified characters with ICU's Hant-Hans transliterator.
-#include <unicode/translit.h>
+// Tones for luna's toneless readings come from terra's reading of the same word when it lists
+// one with the same syllables; otherwise from Unihan: the candidate tone of each character with
+// the same toneless syllable, preferring the most frequent (kHanyuPinlu), then kMandarin.
+// Words are converted to simplified characters with OpenCC's t2s, as the frontend converts text.
 #include <unicode/unistr.h>
 #include <yaml-cpp/yaml.h>
 
@@ -21,6 +25,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -28,6 +33,7 @@
 #include <unordered_map>
 
 #include "frontend/lexicon.h"
+#include "frontend/simplify.h"
 #include "frontend/syllable.h"
 
 using namespace kouxing::frontend;
@@ -60,6 +66,7 @@ bool isHan(char32_t cp) {
 // Toned readings of one character with a score each: higher is more customary.
 struct CharReadings {
   std::map<PackedReading, double> score;
+  std::set<PackedReading> mainland;  // attested by a mainland source: not only a Taiwan reading
 };
 
 std::unordered_map<char32_t, CharReadings> readUnihan(const std::string& path) {
@@ -108,6 +115,7 @@ std::unordered_map<char32_t, CharReadings> readUnihan(const std::string& path) {
         auto syl = parseSyllable(reading);
         if (!syl) continue;
         chars[cp].score[packReading(*syl)] += w;
+        if (key != "kHanyuPinyin" && !(key == "kMandarin" && !first)) chars[cp].mainland.insert(packReading(*syl));
       }
       first = false;
     }
@@ -117,7 +125,8 @@ std::unordered_map<char32_t, CharReadings> readUnihan(const std::string& path) {
 
 struct Curated {
   std::map<std::string, std::vector<PackedReading>> words;
-  std::set<std::u32string> particles;  // characters whose default reading is neutral
+  std::map<std::string, std::vector<PackedReading>> letters;  // A → ei1: for --latin spell
+  std::set<std::u32string> particles;                         // characters whose default reading is neutral
   std::set<std::u32string> neutralSuffixes;
   std::set<std::string> neutralSuffixExceptions;
 };
@@ -127,12 +136,18 @@ std::vector<PackedReading> parseReading(const std::string& text, const YAML::Mar
   std::istringstream ss(text);
   std::string token;
   while (ss >> token) {
+    // "·fa4": light, with the tone to write (头发 tou2 ·fa4, where 发's own most frequent tone
+    // would be fa1), Xiandai Hanyu Cidian's middle dot
+    const bool light = token.starts_with("·");
+    if (light) token.erase(0, std::string_view("·").size());
     std::string why;
     auto syl = parseSyllable(token, &why);
     if (!syl)
       die(file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1) + ": '" + token +
           "': " + why);
-    out.push_back(packReading(*syl));
+    if (light && syl->tone == 5)
+      die(file + ":" + std::to_string(mark.line + 1) + ": '·" + token + "': a light syllable has a full tone to write");
+    out.push_back(packReading(*syl, light));
   }
   return out;
 }
@@ -149,6 +164,12 @@ Curated readCurated(const std::string& path) {
   for (const auto& kv : root["words"]) {
     c.words[kv.first.as<std::string>()] = parseReading(kv.second.as<std::string>(), kv.second.Mark(), path);
   }
+  for (const auto& kv : root["letters"]) {
+    const std::string letter = kv.first.as<std::string>();
+    if (letter.size() != 1 || letter[0] < 'A' || letter[0] > 'Z')
+      die(path + ": letters are A to Z, not '" + letter + "'");
+    c.letters[letter] = parseReading(kv.second.as<std::string>(), kv.second.Mark(), path);
+  }
   for (const auto& n : root["particles"]) c.particles.insert(toU32(n.as<std::string>()));
   for (const auto& n : root["neutral_suffixes"]) c.neutralSuffixes.insert(toU32(n.as<std::string>()));
   for (const auto& n : root["neutral_suffix_exceptions"]) c.neutralSuffixExceptions.insert(n.as<std::string>());
@@ -164,8 +185,8 @@ std::optional<PackedReading> toneFor(const std::unordered_map<char32_t, CharRead
   std::optional<PackedReading> best;
   double bestScore = -1;
   for (auto [r, score] : it->second.score) {
-    if ((r >> 4) != base) continue;
-    int tone = (r >> 1) & 7;
+    if (readingBase(r) != base) continue;
+    int tone = readingTone(r);
     if (tone == 5 && !allowNeutral) continue;
     if (tone == 5 && allowNeutral) score += 1e12;  // a particle takes its neutral reading when it has one
     if (score > bestScore) best = r, bestScore = score;
@@ -174,12 +195,116 @@ std::optional<PackedReading> toneFor(const std::unordered_map<char32_t, CharRead
   return best;
 }
 
+// Terra pinyin's toned word readings (traditional keys, as luna's), several per word at times
+// (知道 zhi1 dao4 and zhi1 dao5), in the file's order. Single characters are left out: their
+// tones come from Unihan.
+std::unordered_map<std::string, std::vector<std::vector<PackedReading>>> readTerra(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) die("cannot read " + path);
+  std::unordered_map<std::string, std::vector<std::vector<PackedReading>>> words;
+  std::string line;
+  bool body = false;
+  while (std::getline(in, line)) {
+    if (!body) {
+      body = line == "...";
+      continue;
+    }
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string word, pinyin;
+    std::getline(ls, word, '\t');
+    std::getline(ls, pinyin, '\t');
+    std::vector<PackedReading> reading;
+    std::istringstream ps(pinyin);
+    for (std::string token; ps >> token;) {
+      auto syl = parseSyllable(token);
+      if (!syl) break;
+      reading.push_back(packReading(*syl));
+    }
+    if (toU32(word).size() >= 2 && reading.size() == toU32(word).size()) words[word].push_back(std::move(reading));
+  }
+  return words;
+}
+
+// Terra's reading of a word with these toneless syllables: the one with the fewest neutral
+// tones (the written form; a light reading is the curated table's to give), then the one closest
+// to the characters' own tones (不好 bu4 hao3 before bu2 hao4, "to dislike"), the first on ties.
+std::optional<std::vector<PackedReading>> terraReading(
+    const std::unordered_map<std::string, std::vector<std::vector<PackedReading>>>& terra,
+    const std::unordered_map<char32_t, CharReadings>& chars, const std::string& word, const std::vector<int>& bases) {
+  auto it = terra.find(word);
+  if (it == terra.end()) return std::nullopt;
+  const std::u32string cps = toU32(word);
+  std::optional<std::vector<PackedReading>> best;
+  long bestScore = std::numeric_limits<long>::min();
+  for (const auto& r : it->second) {
+    bool match = r.size() == bases.size() && r.size() == cps.size();
+    long score = 0;
+    for (std::size_t i = 0; match && i < r.size(); ++i) {
+      match = readingBase(r[i]) == bases[i];
+      if (readingTone(r[i]) == 5) score -= 100;
+      auto own = toneFor(chars, cps[i], bases[i], false);
+      if (own && readingTone(*own) == readingTone(r[i])) score += 1;
+    }
+    if (match && score > bestScore) best = r, bestScore = score;
+  }
+  return best;
+}
+
+// A terra reading made mainland and written: terra follows Taiwan's readings in places (信息
+// xin4 xi2, 星期 xing1 qi2) and writes light syllables neutral (一個 yi2 ge5). A tone that no
+// mainland source gives the character, and a neutral tone, become the character's own tone for
+// that syllable (a particle's stays neutral: 爲了 wei4 le5). A syllable that no mainland source
+// gives the character at all (括號 gua1 hao4, Taiwan's 括) leaves the word to the other sources:
+// no reading. Terra writes the tone changes of
+// 一 and 不 (一定 yi2 ding4); the lexicon keeps their citation tones, frontend/sandhi.cpp changes them.
+std::optional<std::vector<PackedReading>> mainlandWritten(const std::unordered_map<char32_t, CharReadings>& chars,
+                                                          const std::u32string& word,
+                                                          std::vector<PackedReading> reading) {
+  for (std::size_t i = 0; i < reading.size(); ++i) {
+    auto it = chars.find(word[i]);
+    if (it == chars.end()) return std::nullopt;
+    const auto& mainland = it->second.mainland;
+    const bool attested = mainland.count(reading[i]) > 0;
+    const bool mainlandSyllable = std::any_of(
+        mainland.begin(), mainland.end(), [&](PackedReading r) { return readingBase(r) == readingBase(reading[i]); });
+    if (!mainlandSyllable && !mainland.empty()) return std::nullopt;
+    const bool changesTone = word[i] == U'一' || word[i] == U'不';
+    if (readingTone(reading[i]) != 5 && attested && !changesTone) continue;
+    if (auto own = toneFor(chars, word[i], readingBase(reading[i]), false)) reading[i] = *own;
+  }
+  return reading;
+}
+
+// The curated table writes a word's neutral syllables as 5. One whose character has a full tone
+// for that syllable (道 dao4 in 知道, 方 fang1 in 地方) becomes light: written with that tone,
+// spoken neutral. Particles (了 le5) and a word's final neutral suffix (桌子 zi5) stay neutral.
+void lightenNeutralSyllables(const std::unordered_map<char32_t, CharReadings>& chars, Curated& curated) {
+  for (auto& [word, reading] : curated.words) {
+    const std::u32string cps = toU32(word);
+    if (cps.size() < 2 || cps.size() != reading.size()) continue;
+    for (std::size_t i = 0; i < cps.size(); ++i) {
+      const std::u32string c(1, cps[i]);
+      if (readingTone(reading[i]) != 5 || curated.particles.count(c)) continue;
+      if (i + 1 == cps.size() && curated.neutralSuffixes.count(c)) continue;
+      auto full = toneFor(chars, cps[i], readingBase(reading[i]), false);
+      if (!full || readingTone(*full) == 5) continue;
+      auto syllable = *unpackReading(*full);
+      syllable.erhua = (reading[i] & 1) != 0;
+      reading[i] = packReading(syllable, true);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 7) die("usage: lexgen UNIHAN_READINGS UNIHAN_VARIANTS LUNA_DICT ESSAY CURATED.yaml OUT.bin");
+  if (argc != 8) die("usage: lexgen UNIHAN_READINGS UNIHAN_VARIANTS LUNA_DICT TERRA_DICT ESSAY CURATED.yaml OUT.bin");
   const auto chars = readUnihan(argv[1]);
-  const Curated curated = readCurated(argv[5]);
+  const auto terra = readTerra(argv[4]);
+  Curated curated = readCurated(argv[6]);
+  lightenNeutralSyllables(chars, curated);
+  std::size_t fromTerra = 0;
 
   // Traditional-only characters: those whose kSimplifiedVariant names only other characters.
   std::vector<char32_t> traditional;
@@ -198,17 +323,15 @@ int main(int argc, char** argv) {
 
   std::unordered_map<std::string, double> essay;
   {
-    std::ifstream in(argv[4]);
-    if (!in) die(std::string("cannot read ") + argv[4]);
+    std::ifstream in(argv[5]);
+    if (!in) die(std::string("cannot read ") + argv[5]);
     std::string word;
     double freq;
     while (in >> word >> freq) essay[word] += freq;
   }
 
-  UErrorCode status = U_ZERO_ERROR;
-  std::unique_ptr<icu::Transliterator> toSimplified(
-      icu::Transliterator::createInstance("Hant-Hans", UTRANS_FORWARD, status));
-  if (U_FAILURE(status)) die("ICU has no Hant-Hans transliterator");
+  Simplifier toSimplified;
+  if (toSimplified("與") != "与") die("OpenCC cannot convert to simplified (is /usr/share/opencc/t2s.json there?)");
 
   // simplified word → reading → weight; and word frequencies.
   std::map<std::string, std::map<std::vector<PackedReading>, double>> readings;
@@ -217,10 +340,32 @@ int main(int argc, char** argv) {
   {
     std::ifstream in(argv[3]);
     if (!in) die(std::string("cannot read ") + argv[3]);
-    std::string line;
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    // A character's share of each of its syllables (括 kuo 99.49 %, gua 0.51 %): a word that luna
+    // lists with several readings and no weights (括號 gua hao, kuo hao) weighs each reading by
+    // the product of its characters' shares.
+    std::map<std::pair<std::string, std::string>, double> charShare;
+    for (const auto& line : lines) {
+      std::istringstream ls(line);
+      std::string c, syllable, weightText;
+      std::getline(ls, c, '\t');
+      std::getline(ls, syllable, '\t');
+      std::getline(ls, weightText);
+      if (toU32(c).size() == 1 && weightText.find('%') != std::string::npos)
+        charShare[{c, syllable}] = std::atof(weightText.c_str()) / 100.0;
+    }
+    auto wordShare = [&](const std::u32string& cps, const std::vector<std::string>& syllables) {
+      double share = 1;
+      for (std::size_t i = 0; i < cps.size(); ++i) {
+        auto it = charShare.find({toUtf8(cps[i]), syllables[i]});
+        if (it != charShare.end()) share *= it->second;
+      }
+      return share;
+    };
     bool body = false;
     std::set<std::string> counted;
-    while (std::getline(in, line)) {
+    for (const auto& line : lines) {
       if (!body) {
         body = line == "...";
         continue;
@@ -240,30 +385,38 @@ int main(int argc, char** argv) {
         ++skipped;
         continue;
       }
-      std::vector<PackedReading> reading;
+      std::vector<int> bases;
       for (std::size_t i = 0; i < cps.size(); ++i) {
         std::string spelling = syllables[i];
         if (auto u = spelling.find("ü"); u != std::string::npos) spelling.replace(u, std::string("ü").size(), "v");
         auto base = lookupSpelling(spelling);
         if (!base) break;
-        bool particle = curated.particles.count(std::u32string(1, cps[i])) > 0 && cps.size() == 1;
-        auto r = toneFor(chars, cps[i], baseIndex(base->initial, base->final), particle);
-        if (!r) break;
-        reading.push_back(*r);
+        bases.push_back(baseIndex(base->initial, base->final));
+      }
+      std::vector<PackedReading> reading;
+      auto fromWord = bases.size() == cps.size() ? terraReading(terra, chars, trad, bases) : std::nullopt;
+      if (fromWord) fromWord = mainlandWritten(chars, cps, *fromWord);
+      if (fromWord) {
+        reading = *fromWord;
+        ++fromTerra;
+      } else {
+        for (std::size_t i = 0; i < bases.size(); ++i) {
+          bool particle = curated.particles.count(std::u32string(1, cps[i])) > 0 && cps.size() == 1;
+          auto r = toneFor(chars, cps[i], bases[i], particle);
+          if (!r) break;
+          reading.push_back(*r);
+        }
       }
       if (reading.size() != cps.size()) {
         ++skipped;
         continue;
       }
-      icu::UnicodeString u = icu::UnicodeString::fromUTF8(trad);
-      toSimplified->transliterate(u);
-      std::string simp;
-      u.toUTF8String(simp);
+      const std::string simp = toSimplified(trad);
       if (toU32(simp).size() != cps.size()) {
         ++skipped;
         continue;
       }
-      double share = weightText.empty() ? 1.0 : std::atof(weightText.c_str());
+      double share = weightText.empty() ? wordShare(cps, syllables) : std::atof(weightText.c_str());
       if (weightText.find('%') != std::string::npos) share /= 100.0;
       double freq = essay.count(trad) ? essay[trad] : 1.0;
       readings[simp][reading] += std::max(share, 1e-4) * freq;
@@ -276,7 +429,7 @@ int main(int argc, char** argv) {
     auto it = chars.find(particle[0]);
     if (it == chars.end()) continue;
     for (auto [r, score] : it->second.score)
-      if (((r >> 1) & 7) == 5) {
+      if (readingTone(r) == 5) {
         readings[toUtf8(particle[0])] = {{{r}, 1.0}};
         break;
       }
@@ -290,7 +443,7 @@ int main(int argc, char** argv) {
     PackedReading best = 0;
     double bestScore = -1;
     for (auto [p, s] : r.score)
-      if (((p >> 1) & 7) != 5 || particle)
+      if (readingTone(p) != 5 || particle)
         if (s > bestScore) best = p, bestScore = s;
     if (bestScore < 0) best = r.score.begin()->first;
     readings[key][{best}] = 1;
@@ -312,17 +465,27 @@ int main(int argc, char** argv) {
     double total = 0;
     for (const auto& [w, rf] : known) total += rf.second;
     std::map<std::string, double> essaySimplified;
+    std::map<std::string, std::vector<PackedReading>> toned;  // terra's reading of an essay word
     for (const auto& [trad, freq] : essay) {
       std::u32string cps = toU32(trad);
       if (cps.size() < 2 || cps.size() > 8 || !std::all_of(cps.begin(), cps.end(), isHan)) continue;
-      icu::UnicodeString u = icu::UnicodeString::fromUTF8(trad);
-      toSimplified->transliterate(u);
-      std::string simp;
-      u.toUTF8String(simp);
+      const std::string simp = toSimplified(trad);
       essaySimplified[simp] += freq;
+      auto it = terra.find(trad);
+      if (it != terra.end() && toU32(simp).size() == cps.size()) {
+        std::vector<int> bases;
+        for (PackedReading r : it->second.front()) bases.push_back(readingBase(r));
+        if (auto r = mainlandWritten(chars, cps, *terraReading(terra, chars, trad, bases))) toned.emplace(simp, *r);
+      }
     }
     for (const auto& [simp, freq] : essaySimplified) {
       if (readings.count(simp) || curated.words.count(simp)) continue;
+      if (auto it = toned.find(simp); it != toned.end()) {
+        readings[simp][it->second] = freq;
+        frequency[simp] = freq;
+        ++essayWords, ++fromTerra;
+        continue;
+      }
       std::u32string cps = toU32(simp);
       const std::size_t n = cps.size();
       std::vector<double> best(n + 1, -1e300);
@@ -381,7 +544,7 @@ int main(int argc, char** argv) {
     }
     if (cps.size() > 1 && curated.neutralSuffixes.count(std::u32string(1, cps.back())) &&
         !curated.neutralSuffixExceptions.count(word)) {
-      r.back() = static_cast<PackedReading>((r.back() & ~0xE) | (5 << 1));
+      r.back() = static_cast<PackedReading>((r.back() & ~0x800E) | (5 << 1));  // neutral, not light
       ++neutralised;
     }
     push(word, std::move(r), frequency[word]);
@@ -390,16 +553,17 @@ int main(int argc, char** argv) {
     double f = frequency.count(word) ? frequency[word] : 0;
     push(word, r, std::max(f, 2000.0));  // curated words must win segmentation against chance splits
   }
+  for (const auto& [letter, r] : curated.letters) push(letter, r, 1.0);
   std::string bytes = Lexicon::toBytes(std::move(words), freqs, traditional);
   Lexicon::fromBytes(bytes);  // validate what we are about to write
-  std::string tmp = std::string(argv[6]) + ".tmp";
+  std::string tmp = std::string(argv[7]) + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary);
     out << bytes;
     if (!out) die(std::string("cannot write ") + tmp);
   }
-  if (std::rename(tmp.c_str(), argv[6]) != 0) die(std::string("cannot rename to ") + argv[6]);
+  if (std::rename(tmp.c_str(), argv[7]) != 0) die(std::string("cannot rename to ") + argv[7]);
   std::cerr << "lexgen: " << freqs.size() << " entries (" << lunaEntries << " luna lines, " << skipped << " skipped, "
-            << essayWords << " from essay, " << curated.words.size() << " curated, " << neutralised
-            << " neutral suffixes, " << traditional.size() << " traditional-only characters)\n";
+            << fromTerra << " toned by terra, " << essayWords << " from essay, " << curated.words.size() << " curated, "
+            << neutralised << " neutral suffixes, " << traditional.size() << " traditional-only characters)\n";
 }
