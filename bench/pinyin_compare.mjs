@@ -79,6 +79,7 @@ const bump = (key, ok) => {
   agree[key][1] += 1;
 };
 const oddOneOut = [];  // kouxing differs from both peers
+const candidates = [];  // now or before differs from both peers: where the sample was drawn
 sentences.forEach((s, i) => {
   if (!usable[i]) return;
   hanOf(s).forEach((c, k) => {
@@ -93,8 +94,9 @@ sentences.forEach((s, i) => {
     }
     bump('pinyin-pro|pinyin|tone', same(c, pp, ho, { hotooSide: true }));
     bump('pinyin-pro|pinyin|toneless', same(c, pp, ho, { ignoreTone: true }));
-    if (!same(c, ko, pp) && !same(c, ko, ho, { hotooSide: true }))
-      oddOneOut.push({ i, k, c, ko, pp, ho, group: groupOf(c, [ko, pp, ho]) });
+    const odd = (r) => !same(c, r, pp) && !same(c, r, ho, { hotooSide: true });
+    if (odd(ko)) oddOneOut.push({ i, k, c, ko, pp, ho, group: groupOf(c, [ko, pp, ho]) });
+    if (odd(ko) || (before && odd(before[i][k]))) candidates.push([s, k, c, ko, before ? before[i][k] : '', pp, ho]);
   });
 });
 
@@ -116,10 +118,12 @@ const context = (i, k) => {
 };
 writeFileSync(`${outDir}/disagreements.tsv`, '# group\tcharacter\tkouxing\tpinyin-pro\tpinyin\tsentence\n' +
   oddOneOut.map((d) => [d.group, d.c, d.ko, d.pp, d.ho, context(d.i, d.k)].join('\t')).join('\n') + '\n');
-console.log(`listed in ${outDir}/disagreements.tsv`);
+writeFileSync(`${outDir}/candidates.tsv`, '# sentence\tplace\tcharacter\tkouxing\tbefore\tpinyin-pro\tpinyin\n' +
+  candidates.map((c) => c.join('\t')).join('\n') + '\n');
+console.log(`listed in ${outDir}/disagreements.tsv (and, with the earlier kouxing's, in candidates.tsv)`);
 
 // The adjudicated sample: sentence, the character's place among its Han characters (from 0),
-// the character, and the reading the dictionary gives (written tones, as in bench/pinyin_corpus.tsv).
+// the character, and the reading the dictionary gives (written tones; a|b when it gives both).
 const sample = readFileSync(adjudicatedPath, 'utf8').split('\n').filter((l) => l && !l.startsWith('#')).map((l) => l.split('\t'));
 if (sample.length) {
   const index = new Map(sentences.map((s, i) => [s, i]));
@@ -133,25 +137,30 @@ if (sample.length) {
       continue;
     }
     placed += 1;
-    const group = groupOf(c, [gold, ...[now, fromPinyinPro, fromHotoo].map((r) => r[i]?.[k]).filter(Boolean)]);
+    const golds = gold.split('|');  // the dictionary gives each
+    const group = groupOf(c, [golds[0], ...[now, fromPinyinPro, fromHotoo].map((r) => r[i]?.[k]).filter(Boolean)]);
     const systems = [['kouxing', now], ...(before ? [['before', before]] : []), ['pinyin-pro', fromPinyinPro], ['pinyin', fromHotoo]];
     for (const [name, readings] of systems) {
       const r = readings[i]?.[k] ?? '?';
-      const tone = same(c, r, gold, { hotooSide: name === 'pinyin' });
-      const base = same(c, r, gold, { ignoreTone: true });
+      const tone = golds.some((g) => same(c, r, g, { hotooSide: name === 'pinyin' }));
+      const base = golds.some((g) => same(c, r, g, { ignoreTone: true }));
+      // a neutral tone where the dictionary writes a light syllable's full one (or the other way)
+      // is the convention of `--tones neutral`, not a misreading
+      const lenient = tone || (base && golds.some((g) => r.endsWith('5') !== g.endsWith('5')));
       for (const g of ['all', group]) {
-        scores[`${name}|${g}`] ??= [0, 0, 0];
+        scores[`${name}|${g}`] ??= [0, 0, 0, 0];
         const s = scores[`${name}|${g}`];
-        s[0] += tone; s[1] += base; s[2] += 1;
+        s[0] += tone; s[1] += lenient; s[2] += base; s[3] += 1;
       }
+      if (!tone && name === 'kouxing' && process.env.SHOW_ERRORS) console.log(`  wrong: ${c} ${r} (${gold}) ${sentence}`);
     }
   }
   console.log(`\nadjudicated sample: ${placed} syllables where kouxing${before ? ' (now or before)' : ''} differs from both peers`);
-  console.log('  group       system       right (tones)  right (toneless)');
+  console.log('  group       system       right (tones)   (neutral = full)  (toneless)');
   const groups = ['all', ...new Set(Object.keys(scores).map((k) => k.split('|')[1]).filter((g) => g !== 'all'))].sort((a, b) => (a === 'all' ? -1 : b === 'all' ? 1 : a < b ? -1 : 1));
   for (const g of groups)
     for (const name of ['kouxing', ...(before ? ['before'] : []), 'pinyin-pro', 'pinyin']) {
       const s = scores[`${name}|${g}`];
-      if (s) console.log(`  ${g.padEnd(10)}  ${name.padEnd(11)}  ${pct(s[0], s[2])} of ${String(s[2]).padStart(3)}   ${pct(s[1], s[2])}`);
+      if (s) console.log(`  ${g.padEnd(10)}  ${name.padEnd(11)}  ${pct(s[0], s[3])} of ${String(s[3]).padStart(3)}   ${pct(s[1], s[3])}    ${pct(s[2], s[3])}`);
     }
 }

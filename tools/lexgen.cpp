@@ -58,6 +58,12 @@ std::string toUtf8(char32_t cp) {
   return s;
 }
 
+std::string toUtf8(const std::u32string& cps) {
+  std::string s;
+  for (char32_t cp : cps) s += toUtf8(cp);
+  return s;
+}
+
 bool isHan(char32_t cp) {
   return (cp >= 0x3400 && cp <= 0x9FFF) || (cp >= 0xF900 && cp <= 0xFAFF) || (cp >= 0x20000 && cp <= 0x3FFFF) ||
          cp == 0x3007;
@@ -67,6 +73,11 @@ bool isHan(char32_t cp) {
 struct CharReadings {
   std::map<PackedReading, double> score;
   std::set<PackedReading> mainland;  // attested by a mainland source: not only a Taiwan reading
+  std::set<PackedReading> modern;    // kTGHZ2013, the mainland's 2013 standard, where it lists the character
+  std::set<PackedReading> xhc;       // kXHC1983, which lists traditional characters apart (盡 jìn, 儘 jǐn)
+  // The readings a mainland reader uses: the 2013 standard's when it has the character (迹 jì,
+  // not the 1983 dictionary's jī), else those of any mainland source.
+  const std::set<PackedReading>& current() const { return modern.empty() ? mainland : modern; }
 };
 
 std::unordered_map<char32_t, CharReadings> readUnihan(const std::string& path) {
@@ -116,6 +127,8 @@ std::unordered_map<char32_t, CharReadings> readUnihan(const std::string& path) {
         if (!syl) continue;
         chars[cp].score[packReading(*syl)] += w;
         if (key != "kHanyuPinyin" && !(key == "kMandarin" && !first)) chars[cp].mainland.insert(packReading(*syl));
+        if (key == "kTGHZ2013") chars[cp].modern.insert(packReading(*syl));
+        if (key == "kXHC1983") chars[cp].xhc.insert(packReading(*syl));
       }
       first = false;
     }
@@ -176,23 +189,46 @@ Curated readCurated(const std::string& path) {
   return c;
 }
 
-// The best toned reading of `cp` whose toneless base is `base`. Particles (allowNeutral) prefer
-// their neutral reading; other characters take a neutral one only when nothing else fits.
+// The best toned reading of `cp` whose toneless base is `base`: among the current mainland
+// readings when one has that syllable (迹 ji4, though older counts favour ji1). Particles
+// (allowNeutral) prefer their neutral reading; other characters take a neutral one only when
+// nothing else fits.
 std::optional<PackedReading> toneFor(const std::unordered_map<char32_t, CharReadings>& chars, char32_t cp, int base,
-                                     bool allowNeutral) {
+                                     bool allowNeutral, bool currentOnly = true) {
   auto it = chars.find(cp);
   if (it == chars.end()) return std::nullopt;
   std::optional<PackedReading> best;
   double bestScore = -1;
+  const auto& current = it->second.current();
   for (auto [r, score] : it->second.score) {
     if (readingBase(r) != base) continue;
     int tone = readingTone(r);
+    if (currentOnly && tone != 5 && !current.empty() && !current.count(r)) continue;
     if (tone == 5 && !allowNeutral) continue;
     if (tone == 5 && allowNeutral) score += 1e12;  // a particle takes its neutral reading when it has one
     if (score > bestScore) best = r, bestScore = score;
   }
+  if (!best && currentOnly)  // a current reading that the character's own counts lack (跡 has 迹's ji4)
+    for (PackedReading r : current)
+      if (readingBase(r) == base && readingTone(r) != 5) return r;
+  if (!best && currentOnly) return toneFor(chars, cp, base, allowNeutral, false);
   if (!best && !allowNeutral) return toneFor(chars, cp, base, true);
   return best;
+}
+
+// A traditional character's own reading of a syllable when the current readings settle it: one
+// tone only (儘 jin3, 盡 jin4, both 尽 when simplified), else nothing.
+std::optional<PackedReading> ownReading(const std::unordered_map<char32_t, CharReadings>& chars, char32_t cp,
+                                        int base) {
+  auto it = chars.find(cp);
+  if (it == chars.end()) return std::nullopt;
+  std::optional<PackedReading> only;
+  for (PackedReading r : it->second.current()) {
+    if (readingBase(r) != base || readingTone(r) == 5) continue;
+    if (only) return std::nullopt;
+    only = r;
+  }
+  return only;
 }
 
 // Terra pinyin's toned word readings (traditional keys, as luna's), several per word at times
@@ -264,7 +300,7 @@ std::optional<std::vector<PackedReading>> mainlandWritten(const std::unordered_m
   for (std::size_t i = 0; i < reading.size(); ++i) {
     auto it = chars.find(word[i]);
     if (it == chars.end()) return std::nullopt;
-    const auto& mainland = it->second.mainland;
+    const auto& mainland = it->second.current();
     const bool attested = mainland.count(reading[i]) > 0;
     const bool mainlandSyllable = std::any_of(
         mainland.begin(), mainland.end(), [&](PackedReading r) { return readingBase(r) == readingBase(reading[i]); });
@@ -300,7 +336,7 @@ void lightenNeutralSyllables(const std::unordered_map<char32_t, CharReadings>& c
 
 int main(int argc, char** argv) {
   if (argc != 8) die("usage: lexgen UNIHAN_READINGS UNIHAN_VARIANTS LUNA_DICT TERRA_DICT ESSAY CURATED.yaml OUT.bin");
-  const auto chars = readUnihan(argv[1]);
+  auto chars = readUnihan(argv[1]);
   const auto terra = readTerra(argv[4]);
   Curated curated = readCurated(argv[6]);
   lightenNeutralSyllables(chars, curated);
@@ -332,6 +368,22 @@ int main(int argc, char** argv) {
 
   Simplifier toSimplified;
   if (toSimplified("與") != "与") die("OpenCC cannot convert to simplified (is /usr/share/opencc/t2s.json there?)");
+  // and those that OpenCC simplifies, though Unihan names no simplified variant (爲 → 为). A
+  // traditional character, which the 2013 standard does not list, has its simplified form's
+  // current readings (跡 as 迹: ji4, not the older ji1), those of them that the 1983 dictionary
+  // gives that character where it gives any (盡 jìn and 儘 jǐn, both 尽).
+  for (auto& [cp, r] : chars) {
+    const std::u32string simplified = toU32(toSimplified(toUtf8(cp)));
+    if (simplified.size() != 1 || simplified[0] == cp) continue;
+    traditional.push_back(cp);
+    auto it = chars.find(simplified[0]);
+    if (!r.modern.empty() || it == chars.end()) continue;
+    for (PackedReading p : it->second.modern)
+      if (r.xhc.count(p)) r.modern.insert(p);
+    if (r.modern.empty()) r.modern = it->second.modern;
+  }
+  std::sort(traditional.begin(), traditional.end());
+  traditional.erase(std::unique(traditional.begin(), traditional.end()), traditional.end());
 
   // simplified word → reading → weight; and word frequencies.
   std::map<std::string, std::map<std::vector<PackedReading>, double>> readings;
@@ -393,20 +445,34 @@ int main(int argc, char** argv) {
         if (!base) break;
         bases.push_back(baseIndex(base->initial, base->final));
       }
+      // terra's reading of the word, or of the longest words inside it (違法行爲 from 行爲), else
+      // each character's own tone
+      auto fromTerraWord = [&](std::size_t at, std::size_t len) -> std::optional<std::vector<PackedReading>> {
+        const std::u32string part = cps.substr(at, len);
+        std::vector<int> partBases(bases.begin() + static_cast<std::ptrdiff_t>(at),
+                                   bases.begin() + static_cast<std::ptrdiff_t>(at + len));
+        auto r = terraReading(terra, chars, toUtf8(part), partBases);
+        return r ? mainlandWritten(chars, part, *r) : std::nullopt;
+      };
       std::vector<PackedReading> reading;
-      auto fromWord = bases.size() == cps.size() ? terraReading(terra, chars, trad, bases) : std::nullopt;
-      if (fromWord) fromWord = mainlandWritten(chars, cps, *fromWord);
-      if (fromWord) {
-        reading = *fromWord;
-        ++fromTerra;
-      } else {
-        for (std::size_t i = 0; i < bases.size(); ++i) {
-          bool particle = curated.particles.count(std::u32string(1, cps[i])) > 0 && cps.size() == 1;
-          auto r = toneFor(chars, cps[i], bases[i], particle);
-          if (!r) break;
-          reading.push_back(*r);
+      bool toned = false;
+      for (std::size_t i = 0; bases.size() == cps.size() && i < bases.size();) {
+        std::size_t len = bases.size() - i;
+        std::optional<std::vector<PackedReading>> part;
+        for (; len >= 2 && !part; --len) part = fromTerraWord(i, len);
+        if (part) {
+          reading.insert(reading.end(), part->begin(), part->end());
+          i += part->size();
+          toned = true;
+          continue;
         }
+        bool particle = curated.particles.count(std::u32string(1, cps[i])) > 0 && cps.size() == 1;
+        auto r = toneFor(chars, cps[i], bases[i], particle);
+        if (!r) break;
+        reading.push_back(*r);
+        ++i;
       }
+      fromTerra += toned;
       if (reading.size() != cps.size()) {
         ++skipped;
         continue;
@@ -465,18 +531,25 @@ int main(int argc, char** argv) {
     double total = 0;
     for (const auto& [w, rf] : known) total += rf.second;
     std::map<std::string, double> essaySimplified;
-    std::map<std::string, std::vector<PackedReading>> toned;  // terra's reading of an essay word
+    std::map<std::string, std::pair<std::u32string, double>> spelledMost;  // its most frequent traditional form
+    std::map<std::string, std::vector<PackedReading>> toned;               // terra's reading of an essay word
     for (const auto& [trad, freq] : essay) {
       std::u32string cps = toU32(trad);
       if (cps.size() < 2 || cps.size() > 8 || !std::all_of(cps.begin(), cps.end(), isHan)) continue;
       const std::string simp = toSimplified(trad);
       essaySimplified[simp] += freq;
+      if (auto& most = spelledMost[simp]; freq > most.second) most = {cps, freq};
       auto it = terra.find(trad);
       if (it != terra.end() && toU32(simp).size() == cps.size()) {
         std::vector<int> bases;
         for (PackedReading r : it->second.front()) bases.push_back(readingBase(r));
         if (auto r = mainlandWritten(chars, cps, *terraReading(terra, chars, trad, bases))) toned.emplace(simp, *r);
       }
+    }
+    // terra's words are parts too (絕大部分 from 部分, not 大部 + 分)
+    for (const auto& [simp, r] : toned) {
+      auto& entry = known[toU32(simp)];
+      if (entry.first.empty()) entry = {r, std::max(essaySimplified[simp], 1.0)};
     }
     for (const auto& [simp, freq] : essaySimplified) {
       if (readings.count(simp) || curated.words.count(simp)) continue;
@@ -500,8 +573,13 @@ int main(int argc, char** argv) {
         }
       if (best[n] <= -1e299) continue;
       std::vector<PackedReading> r;
+      const std::u32string& spelled = spelledMost[simp].first;
       for (std::size_t j = n; j > 0; j = from[j]) {
-        const auto& part = known[cps.substr(from[j], j - from[j])].first;
+        std::vector<PackedReading> part = known[cps.substr(from[j], j - from[j])].first;
+        // a character alone reads as its traditional form does (儘管: 儘 jin3, though 尽 alone,
+        // mostly 盡, is jin4)
+        if (j - from[j] == 1 && spelled.size() == n && spelled[from[j]] != cps[from[j]])
+          if (auto own = ownReading(chars, spelled[from[j]], readingBase(part[0]))) part = {*own};
         r.insert(r.begin(), part.begin(), part.end());
       }
       // These are phrases: a final 得 / 着 / 地 is the particle (跑得, 看着, 慢慢地).
