@@ -296,8 +296,23 @@ class Analyser {
       if ((sp.text == "地" && lastWordChars_ >= 2) || sp.text == "得" || sp.text == "着") {
         sp.syllable = Syllable{sp.text == "着" ? Initial::ZH : Initial::D, Final::E, 5, false};
       }
+      // 以 X 为 Y, "take X as Y": 为 is wéi (以服务为本), not the preposition wèi
+      if (sp.text == "为" && followsLoneYi(list)) sp.syllable.tone = 2;
     }
     list.push_back(std::move(sp));
+  }
+
+  // A word 以 (not 可以, 所以) among the last few syllables of the phrase.
+  static bool followsLoneYi(const std::vector<Spoken>& list) {
+    for (std::size_t back = 1; back <= 8 && back <= list.size(); ++back) {
+      const std::size_t k = list.size() - back;
+      if (list[k].pauseAfter != Pause::None) return false;
+      const bool alone = (k == 0 || list[k - 1].word != list[k].word) &&
+                         (k + 1 == list.size() || list[k + 1].word != list[k].word);
+      if (list[k].text == "以" && alone) return true;
+      if (list[k].text == "为") return false;
+    }
+    return false;
   }
 
   std::u32string simplify(const std::u32string& cps) {

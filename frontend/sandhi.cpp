@@ -26,13 +26,25 @@ bool isNumeralUnit(std::string_view t) { return t == "百" || t == "千" || t ==
 // (Chao 1968, §7.2: yī stays in ordinals and numbers used as names): 一号 No. 1, 一楼 the
 // first floor, 一中 School No. 1, 一线 Line 1 / the front line, 一班 Class 1, 一期 phase one,
 // 一等 first-class, 一级 grade one, 一审 first instance, 一环 the first ring road, 一月
-// January, 一年级 the first year (一年 alone is a year, yì nián).
+// January, 一年级 the first year (一年 alone is a year, yì nián), 一频道 channel 1, 一单元
+// entrance 1, and a broadcaster's channel (中央一台, 央视一套; 一台电脑 is a count).
 // The head must stand alone or end its word, unless the word holds the 一 too (一等奖): the start
 // of another word is not a head (一中午 a whole noon, 一期间, 一环境).
 bool namesAnOrdinal(const std::vector<Spoken>& s, std::size_t next) {
   static constexpr std::string_view kHeads[] = {"号", "楼", "中", "线", "班", "期", "等", "级", "审", "环", "月"};
   const bool continues = next + 1 < s.size() && s[next].pauseAfter == Pause::None;
   if (s[next].text == "年") return continues && s[next + 1].text == "级";
+  if (s[next].text == "频") return continues && s[next + 1].text == "道";
+  if (s[next].text == "单") {  // not after a demonstrative: 这一单元 is this unit, a count
+    const bool demonstrative =
+        next >= 2 && (s[next - 2].text == "这" || s[next - 2].text == "那" || s[next - 2].text == "每");
+    return continues && s[next + 1].text == "元" && !demonstrative;
+  }
+  if (s[next].text == "台" || s[next].text == "套") {
+    const bool afterBroadcaster =
+        next >= 2 && s[next - 2].pauseAfter == Pause::None && (s[next - 2].text == "央" || s[next - 2].text == "视");
+    return afterBroadcaster;
+  }
   if (s[next].text == "月" && continues && s[next + 1].text == "份") return true;  // 一月份 January
   const bool startsAnotherWord = continues && s[next + 1].word == s[next].word && s[next].word != s[next - 1].word;
   if (startsAnotherWord) return false;

@@ -54,14 +54,14 @@ struct Utterance {
 enum class ToneKind { Citation, Written, Neutral, Surface };
 std::uint8_t toneOf(const Spoken& s, ToneKind kind);
 
-// Text → Utterance. Holds the lexicon and ICU services (built lazily: the transliterator,
-// number formatter and word breaker each cost milliseconds to create). Not thread-safe;
-// use one Frontend per thread.
 // What becomes of a Latin word in Han text that is not pinyin (a name, an abbreviation, a word of
 // another language that may spell pinyin by chance: china): skipped with a warning, or spelled
 // letter by letter with the lexicon's Mandarin letter names (DNA → di4 en1 ei1).
 enum class LatinWords { Skip, Spell };
 
+// Text → Utterance. Holds the lexicon, ICU services and OpenCC (built lazily: the converter,
+// number formatter and word breaker each cost milliseconds to create). Not thread-safe;
+// use one Frontend per thread.
 class Frontend {
  public:
   explicit Frontend(Lexicon lexicon, LatinWords latin = LatinWords::Skip);

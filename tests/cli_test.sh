@@ -30,6 +30,13 @@ check "empty lines stay" $?
 check "--tones surface" $?
 [ "$("$kx" pinyin --tones citation 一个)" = "yi1 ge4" ]
 check "--tones citation" $?
+[ "$("$kx" pinyin 他们回来了)" = "ta1 men5 hui2 lai2 le5" ] && [ "$("$kx" pinyin --tones neutral 他们回来了)" = "ta1 men5 hui2 lai5 le5" ]
+check "--tones written keeps a light syllable's tone, --tones neutral says it light" $?
+[ "$("$kx" pinyin --latin spell 买了PS5吗 2>/dev/null)" = "mai3 le5 pi4 ai2 si5 wu3 ma5" ] &&
+  [ "$("$kx" pinyin 买了PS5吗 2>/dev/null)" = "mai3 le5 ma5" ] &&
+  "$kx" phones --latin spell 买了PS5吗 | grep -q "$(printf '\tai2\t')"
+check "--latin spell spells a Latin word letter by letter (pinyin, phones); skip drops it" $?
+expect_exit "--latin with another value" 2 "--latin must be skip or spell" -- "$kx" pinyin --latin read 你好
 
 # Formats round-trip through the CLI.
 "$kx" phones --format textgrid 银行行长 -o "$tmp/x.TextGrid"

@@ -78,6 +78,19 @@ TEST(Han, TraditionalAndFullWidthAreNormalised) {
   EXPECT_EQ(pinyin("你好，世界！"), "ni3 hao3, shi4 jie4.");
 }
 
+TEST(Han, TraditionalTextIsReadAsItsOwnCharactersSay) {
+  // OpenCC's phrases (與時俱進, not ICU's 与时具进) and characters (爲, which Unihan gives no
+  // simplified variant); a character that simplification merges keeps its own reading (sentences
+  // of our own)
+  EXPECT_EQ(pinyin("我們要與時俱進"), "wo3 men5 yao4 yu3 shi2 ju4 jin4");
+  EXPECT_EQ(pinyin("他們以服務爲本"), "ta1 men5 yi3 fu2 wu4 wei2 ben3");
+  EXPECT_EQ(pinyin("儘管下雨，他還是盡力了"), "jin3 guan3 xia4 yu3, ta1 hai2 shi4 jin4 li4 le5");
+  EXPECT_EQ(pinyin("她的頭髮很長"), "ta1 de5 tou2 fa5 hen3 chang2");
+  // readings of the 2013 standard, not older ones (迹 ji4, not the 1983 dictionary's ji1)
+  EXPECT_EQ(pinyin("紙上的筆跡"), "zhi3 shang4 de5 bi3 ji4");
+  EXPECT_EQ(pinyin("他甚至不知道"), "ta1 shen4 zhi4 bu4 zhi1 dao5");
+}
+
 TEST(Han, NumbersThroughIcuSpellOut) {
   EXPECT_EQ(pinyin("2008年"), "er4 ling2 ling2 ba1 nian2");
   EXPECT_EQ(pinyin("2008"), "liang3 qian1 ling2 ba1");
@@ -118,6 +131,11 @@ TEST(Han, YiAsAnOrdinalNameKeepsItsTone) {
   EXPECT_EQ(pinyin("一年"), "yi4 nian2");
   EXPECT_EQ(pinyin("等了一中午"), "deng3 le5 yi4 zhong1 wu3");
   EXPECT_EQ(pinyin("一个月"), "yi2 ge4 yue4");
+  // channels and entrances (sentences of our own)
+  EXPECT_EQ(pinyin("晚上看中央一台"), "wan3 shang5 kan4 zhong1 yang1 yi1 tai2");
+  EXPECT_EQ(pinyin("家里有一台电视"), "jia1 li3 you3 yi4 tai2 dian4 shi4");
+  EXPECT_EQ(pinyin("换到一频道"), "huan4 dao4 yi1 pin2 dao4");
+  EXPECT_EQ(pinyin("我家在一单元"), "wo3 jia1 zai4 yi1 dan1 yuan2");
 }
 
 TEST(Han, IterationMarksRepeatTheCharacterBefore) {
