@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <linux/openat2.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -68,10 +69,24 @@ Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>&
 }
 
 // Reads a descriptor to its end, at most 16 MiB; `name` for the messages.
-std::string readAll(int fd, const std::string& name) {
+// sizeHint: a regular file's size, read straight into one buffer (the 9.6 MB lexicon: growing
+// the string by appends touched twice the memory, a third of kouxing's start-up)
+std::string readAll(int fd, const std::string& name, std::size_t sizeHint = 0) {
   std::string data;
+  if (sizeHint > 0 && sizeHint <= kMaxInputBytes) {
+    data.resize(sizeHint);
+    std::size_t got = 0;
+    while (got < sizeHint) {
+      const ssize_t n = ::read(fd, data.data() + got, sizeHint - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw BadInput(name + ": cannot read (" + std::strerror(errno) + ")");
+      if (n == 0) break;  // the file shrank
+      got += static_cast<std::size_t>(n);
+    }
+    data.resize(got);
+  }
   char buf[65536];
-  while (true) {
+  while (true) {  // the rest, if the file grew, or all of a pipe
     const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw BadInput(name + ": cannot read (" + std::strerror(errno) + ")");
@@ -91,7 +106,7 @@ std::string readPath(const std::string& path) {
     throw BadInput(path + ": is a folder, not a file");
   }
   try {
-    std::string data = readAll(fd, path);
+    std::string data = readAll(fd, path, S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : 0);
     ::close(fd);
     return data;
   } catch (...) {
@@ -156,12 +171,34 @@ void printWarnings(const std::string& name, const Utterance& u) {
               << "\n";
 }
 
-Frontend makeFrontend() { return Frontend(Lexicon::fromBytes(readData("lexicon.bin"))); }
+namespace {
+// The lexicon mapped, not read: its 9.6 MB copied into fresh memory cost half of a short
+// command's start-up. Read instead where mapping fails.
+Lexicon loadLexicon() {
+  const fs::path p = dataDir() / "lexicon.bin";
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat st {};
+  if (fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    const auto size = static_cast<std::size_t>(st.st_size);
+    void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    ::close(fd);
+    if (mapped != MAP_FAILED) {
+      std::shared_ptr<const void> owner(mapped, [size](const void* m) { ::munmap(const_cast<void*>(m), size); });
+      return Lexicon::fromView(std::string_view(static_cast<const char*>(mapped), size), std::move(owner));
+    }
+  } else if (fd >= 0) {
+    ::close(fd);
+  }
+  return Lexicon::fromBytes(readData("lexicon.bin"));
+}
+}  // namespace
+
+Frontend makeFrontend() { return Frontend(loadLexicon()); }
 
 Frontend makeFrontend(const Args& a) {
   const std::string latin = option(a, "--latin").value_or("skip");
   if (latin != "skip" && latin != "spell") throw UsageError("--latin must be skip or spell");
-  return Frontend(Lexicon::fromBytes(readData("lexicon.bin")), latin == "spell" ? LatinWords::Spell : LatinWords::Skip);
+  return Frontend(loadLexicon(), latin == "spell" ? LatinWords::Spell : LatinWords::Skip);
 }
 
 DurationModel loadDurations(const Args& a) {

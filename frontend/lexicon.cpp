@@ -86,6 +86,11 @@ std::string Lexicon::toBytes(std::vector<std::pair<std::string, std::vector<Pack
 }
 
 Lexicon Lexicon::fromBytes(std::string bytes) {
+  auto owned = std::make_shared<const std::string>(std::move(bytes));
+  return fromView(*owned, owned);
+}
+
+Lexicon Lexicon::fromView(std::string_view bytes, std::shared_ptr<const void> owner) {
   auto bad = [](const std::string& why) { return std::runtime_error("Lexicon::fromBytes: " + why); };
   if (bytes.size() < sizeof(Header)) throw bad("file too short for a kouxing lexicon");
   Header h;
@@ -97,7 +102,8 @@ Lexicon Lexicon::fromBytes(std::string bytes) {
   const std::uint64_t tradEnd = readingsEnd + std::uint64_t(h.tradCount) * 4;
   const std::uint64_t stringsEnd = tradEnd + h.stringBytes;
   if (stringsEnd != bytes.size()) throw bad("section sizes do not match the file size");
-  lex.bytes_ = std::move(bytes);
+  lex.bytes_ = bytes;
+  lex.owner_ = std::move(owner);
   lex.entryCount_ = h.entryCount;
   lex.readingsOffset_ = entriesEnd;
   lex.tradOffset_ = readingsEnd;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -36,6 +37,9 @@ class Lexicon {
   Lexicon() = default;
   // Takes the bytes of a lexicon file. Throws std::runtime_error naming what is wrong.
   static Lexicon fromBytes(std::string bytes);
+  // The same over bytes that `owner` keeps alive (a mapped file: the CLI maps the 9.6 MB
+  // lexicon rather than copy it, a fifth of its start-up).
+  static Lexicon fromView(std::string_view bytes, std::shared_ptr<const void> owner);
   // Serialises entries (any order; words must be unique) and the traditional-only code points.
   static std::string toBytes(std::vector<std::pair<std::string, std::vector<PackedReading>>> words,
                              const std::vector<std::uint32_t>& frequencies, std::vector<char32_t> traditionalOnly);
@@ -51,7 +55,8 @@ class Lexicon {
  private:
   struct RawEntry;
   const RawEntry* entries() const;
-  std::string bytes_;
+  std::shared_ptr<const void> owner_;  // keeps bytes_ alive; shared by copies
+  std::string_view bytes_;
   std::size_t entryCount_ = 0;
   std::size_t readingsOffset_ = 0, stringsOffset_ = 0, tradOffset_ = 0, tradCount_ = 0;
   int maxWordChars_ = 1;

@@ -1,4 +1,5 @@
-// Fuzz target: the whole frontend on arbitrary bytes — analysis, timing and every writer.
+// Fuzz target: the whole frontend on arbitrary bytes — analysis (Latin words skipped, and
+// spelled when the first byte is odd), timing and every writer.
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -17,12 +18,16 @@ std::string slurp(const std::string& path) {
 }
 struct Setup {
   kouxing::frontend::Frontend frontend;
+  kouxing::frontend::Frontend speller;
   kouxing::frontend::DurationModel durations;
 };
 Setup& setup() {
   const char* dir = std::getenv("KOUXING_DATA");
   std::string base = dir ? dir : "assets";
-  static Setup s{kouxing::frontend::Frontend(kouxing::frontend::Lexicon::fromBytes(slurp(base + "/lexicon.bin"))),
+  using kouxing::frontend::Frontend;
+  using kouxing::frontend::Lexicon;
+  static Setup s{Frontend(Lexicon::fromBytes(slurp(base + "/lexicon.bin"))),
+                 Frontend(Lexicon::fromBytes(slurp(base + "/lexicon.bin")), kouxing::frontend::LatinWords::Spell),
                  kouxing::frontend::parseDurationModel(slurp(base + "/durations.yaml"))};
   return s;
 }
@@ -32,8 +37,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace kouxing::frontend;
   Setup& s = setup();
   try {
-    Utterance u = s.frontend.analyse(std::string_view(reinterpret_cast<const char*>(data), size));
+    const Frontend& fe = size > 0 && (data[0] & 1) ? s.speller : s.frontend;
+    Utterance u = fe.analyse(std::string_view(reinterpret_cast<const char*>(data), size));
     formatPinyin(u.syllables, ToneKind::Surface);
+    formatPinyin(u.syllables, ToneKind::Neutral);
     if (u.syllables.empty()) return 0;
     PhoneTrack t = timePhones(u, s.durations, 4.5);
     if (t.speechMs() <= 0) std::abort();
