@@ -553,12 +553,15 @@ int main(int argc, char** argv) {
     }
     for (const auto& [simp, freq] : essaySimplified) {
       if (readings.count(simp) || curated.words.count(simp)) continue;
-      if (auto it = toned.find(simp); it != toned.end()) {
-        readings[simp][it->second] = freq;
+      // An essay word that luna lacks is often a phrase (都會 "all will", 的是): terra's reading of
+      // it as a word (dū huì "metropolis", dí shì) may give it its tones (獲得 huo4 de2), never
+      // other syllables than its parts have.
+      const auto terraIt = toned.find(simp);
+      auto useTerra = [&] {
+        readings[simp][terraIt->second] = freq;
         frequency[simp] = freq;
         ++essayWords, ++fromTerra;
-        continue;
-      }
+      };
       std::u32string cps = toU32(simp);
       const std::size_t n = cps.size();
       std::vector<double> best(n + 1, -1e300);
@@ -571,7 +574,10 @@ int main(int argc, char** argv) {
           double score = best[i] + std::log(it->second.second / total);
           if (score > best[i + len]) best[i + len] = score, from[i + len] = i;
         }
-      if (best[n] <= -1e299) continue;
+      if (best[n] <= -1e299) {
+        if (terraIt != toned.end()) useTerra();
+        continue;
+      }
       std::vector<PackedReading> r;
       const std::u32string& spelled = spelledMost[simp].first;
       for (std::size_t j = n; j > 0; j = from[j]) {
@@ -581,6 +587,12 @@ int main(int argc, char** argv) {
         if (j - from[j] == 1 && spelled.size() == n && spelled[from[j]] != cps[from[j]])
           if (auto own = ownReading(chars, spelled[from[j]], readingBase(part[0]))) part = {*own};
         r.insert(r.begin(), part.begin(), part.end());
+      }
+      if (terraIt != toned.end() &&
+          std::equal(r.begin(), r.end(), terraIt->second.begin(), terraIt->second.end(),
+                     [](PackedReading a, PackedReading b) { return readingBase(a) == readingBase(b); })) {
+        useTerra();
+        continue;
       }
       // These are phrases: a final 得 / 着 / 地 is the particle (跑得, 看着, 慢慢地).
       if (cps.back() == U'得' || cps.back() == U'地')
