@@ -194,6 +194,8 @@ TEST(Han, WordTonesComeFromTheWordNotTheCharacterAlone) {
   EXPECT_EQ(pinyin("她获得了奖学金"), "ta1 huo4 de2 le5 jiang3 xue2 jin1");
   EXPECT_EQ(pinyin("他把书当作枕头"), "ta1 ba3 shu1 dang4 zuo4 zhen3 tou2");
   EXPECT_EQ(pinyin("这种行为不对"), "zhe4 zhong3 xing2 wei2 bu2 dui4");
+  // terra's word reading of an essay phrase keeps its parts' syllables (都会 all will, not dū huì)
+  EXPECT_EQ(pinyin("明天大家都会来"), "ming2 tian1 da4 jia1 dou1 hui4 lai2");
   // a word listed with two syllables for a character, weighed by the characters' shares
   EXPECT_EQ(pinyin("把它写在括号里"), "ba3 ta1 xie3 zai4 kuo4 hao4 li3");
   EXPECT_EQ(pinyin("她喜欢这个颜色"), "ta1 xi3 huan5 zhe4 ge4 yan2 se4");
