@@ -8,7 +8,6 @@
 #include <unicode/brkiter.h>
 #include <unicode/locid.h>
 #include <unicode/rbnf.h>
-#include <unicode/translit.h>
 #include <unicode/uchar.h>
 #include <unicode/uscript.h>
 
