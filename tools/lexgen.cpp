@@ -557,9 +557,9 @@ int main(int argc, char** argv) {
       // it as a word (dū huì "metropolis", dí shì) may give it its tones (獲得 huo4 de2), never
       // other syllables than its parts have.
       const auto terraIt = toned.find(simp);
-      auto useTerra = [&] {
-        readings[simp][terraIt->second] = freq;
-        frequency[simp] = freq;
+      auto useTerra = [&, &word = simp, weight = freq] {  // (clang 14 cannot capture bindings)
+        readings[word][terraIt->second] = weight;
+        frequency[word] = weight;
         ++essayWords, ++fromTerra;
       };
       std::u32string cps = toU32(simp);
