@@ -1,6 +1,7 @@
 // A read-only pronunciation lexicon: words (simplified Han) → readings (syllables with citation
 // tones), with a frequency for segmentation. Built at set-up by tools/lexgen from Debian's
-// dictionary data (Unihan readings, Rime's luna_pinyin and essay) and assets/lexicon.yaml.
+// dictionary data (Unihan readings, Rime's luna_pinyin, terra_pinyin and essay) and
+// assets/lexicon.yaml.
 // The binary layout is in docs/formats.md; it is validated on load and never trusted.
 #pragma once
 
