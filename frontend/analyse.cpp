@@ -306,8 +306,8 @@ class Analyser {
     for (std::size_t back = 1; back <= 8 && back <= list.size(); ++back) {
       const std::size_t k = list.size() - back;
       if (list[k].pauseAfter != Pause::None) return false;
-      const bool alone = (k == 0 || list[k - 1].word != list[k].word) &&
-                         (k + 1 == list.size() || list[k + 1].word != list[k].word);
+      const bool alone =
+          (k == 0 || list[k - 1].word != list[k].word) && (k + 1 == list.size() || list[k + 1].word != list[k].word);
       if (list[k].text == "以" && alone) return true;
       if (list[k].text == "为") return false;
     }

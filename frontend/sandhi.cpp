@@ -33,19 +33,21 @@ bool isNumeralUnit(std::string_view t) { return t == "百" || t == "千" || t ==
 bool namesAnOrdinal(const std::vector<Spoken>& s, std::size_t next) {
   static constexpr std::string_view kHeads[] = {"号", "楼", "中", "线", "班", "期", "等", "级", "审", "环", "月"};
   const bool continues = next + 1 < s.size() && s[next].pauseAfter == Pause::None;
-  if (s[next].text == "年") return continues && s[next + 1].text == "级";
-  if (s[next].text == "频") return continues && s[next + 1].text == "道";
-  if (s[next].text == "单") {  // not after a demonstrative: 这一单元 is this unit, a count
-    const bool demonstrative =
-        next >= 2 && (s[next - 2].text == "这" || s[next - 2].text == "那" || s[next - 2].text == "每");
-    return continues && s[next + 1].text == "元" && !demonstrative;
-  }
-  if (s[next].text == "台" || s[next].text == "套") {
-    const bool afterBroadcaster =
-        next >= 2 && s[next - 2].pauseAfter == Pause::None && (s[next - 2].text == "央" || s[next - 2].text == "视");
-    return afterBroadcaster;
-  }
-  if (s[next].text == "月" && continues && s[next + 1].text == "份") return true;  // 一月份 January
+  // Two-character heads; after a demonstrative 这一单元 is this unit, a count.
+  struct TwoCharacterHead {
+    std::string_view first, second;
+    bool countAfterDemonstrative;
+  };
+  static constexpr TwoCharacterHead kTwoCharacterHeads[] = {
+      {"年", "级", false}, {"频", "道", false}, {"单", "元", true}, {"月", "份", false}};
+  const bool demonstrative =
+      next >= 2 && (s[next - 2].text == "这" || s[next - 2].text == "那" || s[next - 2].text == "每");
+  for (const auto& h : kTwoCharacterHeads)
+    if (s[next].text == h.first && continues && s[next + 1].text == h.second)
+      return !(h.countAfterDemonstrative && demonstrative);
+  if (s[next].text == "台" || s[next].text == "套")  // a broadcaster's channel: 中央一台, 央视一套
+    return next >= 2 && s[next - 2].pauseAfter == Pause::None && (s[next - 2].text == "央" || s[next - 2].text == "视");
+  if (s[next].text == "年") return false;  // 一年 a year
   const bool startsAnotherWord = continues && s[next + 1].word == s[next].word && s[next].word != s[next - 1].word;
   if (startsAnotherWord) return false;
   for (auto h : kHeads)

@@ -78,8 +78,8 @@ void writeJson(std::ostream& out, const PhoneTrack& t) {
         << ", \"initial\": " << jsonString(initialName(s.spoken.syllable.initial))
         << ", \"final\": " << jsonString(finalName(s.spoken.syllable.final))
         << ", \"erhua\": " << (s.spoken.syllable.erhua ? "true" : "false")
-        << ", \"citation_tone\": " << int(s.spoken.syllable.tone) << ", \"light\": " << (s.spoken.light ? "true" : "false")
-        << ", \"written_tone\": " << int(s.spoken.writtenTone)
+        << ", \"citation_tone\": " << int(s.spoken.syllable.tone)
+        << ", \"light\": " << (s.spoken.light ? "true" : "false") << ", \"written_tone\": " << int(s.spoken.writtenTone)
         << ", \"surface_tone\": " << int(s.spoken.surfaceTone) << ", \"word\": " << s.spoken.word
         << ", \"line\": " << s.spoken.line << ", \"column\": " << s.spoken.column
         << ", \"pause_after_ms\": " << s.pauseAfterMs << "}";

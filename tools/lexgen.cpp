@@ -292,24 +292,33 @@ std::optional<std::vector<PackedReading>> terraReading(
 // mainland source gives the character, and a neutral tone, become the character's own tone for
 // that syllable (a particle's stays neutral: 爲了 wei4 le5). A syllable that no mainland source
 // gives the character at all (括號 gua1 hao4, Taiwan's 括) leaves the word to the other sources:
-// no reading. Terra writes the tone changes of
-// 一 and 不 (一定 yi2 ding4); the lexicon keeps their citation tones, frontend/sandhi.cpp changes them.
+// no reading. Terra writes the tone changes of 一 and 不 (一定 yi2 ding4); the lexicon keeps
+// their citation tones, frontend/sandhi.cpp changes them.
 std::optional<std::vector<PackedReading>> mainlandWritten(const std::unordered_map<char32_t, CharReadings>& chars,
                                                           const std::u32string& word,
                                                           std::vector<PackedReading> reading) {
   for (std::size_t i = 0; i < reading.size(); ++i) {
     auto it = chars.find(word[i]);
     if (it == chars.end()) return std::nullopt;
-    const auto& mainland = it->second.current();
-    const bool attested = mainland.count(reading[i]) > 0;
+    const auto& current = it->second.current();
+    const bool attested = current.count(reading[i]) > 0;
     const bool mainlandSyllable = std::any_of(
-        mainland.begin(), mainland.end(), [&](PackedReading r) { return readingBase(r) == readingBase(reading[i]); });
-    if (!mainlandSyllable && !mainland.empty()) return std::nullopt;
+        current.begin(), current.end(), [&](PackedReading r) { return readingBase(r) == readingBase(reading[i]); });
+    if (!mainlandSyllable && !current.empty()) return std::nullopt;
     const bool changesTone = word[i] == U'一' || word[i] == U'不';
     if (readingTone(reading[i]) != 5 && attested && !changesTone) continue;
     if (auto own = toneFor(chars, word[i], readingBase(reading[i]), false)) reading[i] = *own;
   }
   return reading;
+}
+
+// Terra's reading of a traditional word with these syllables, made mainland and written.
+std::optional<std::vector<PackedReading>> terraWritten(
+    const std::unordered_map<std::string, std::vector<std::vector<PackedReading>>>& terra,
+    const std::unordered_map<char32_t, CharReadings>& chars, const std::u32string& word,
+    const std::vector<int>& bases) {
+  auto r = terraReading(terra, chars, toUtf8(word), bases);
+  return r ? mainlandWritten(chars, word, *r) : std::nullopt;
 }
 
 // The curated table writes a word's neutral syllables as 5. One whose character has a full tone
@@ -447,12 +456,10 @@ int main(int argc, char** argv) {
       }
       // terra's reading of the word, or of the longest words inside it (違法行爲 from 行爲), else
       // each character's own tone
-      auto fromTerraWord = [&](std::size_t at, std::size_t len) -> std::optional<std::vector<PackedReading>> {
-        const std::u32string part = cps.substr(at, len);
-        std::vector<int> partBases(bases.begin() + static_cast<std::ptrdiff_t>(at),
-                                   bases.begin() + static_cast<std::ptrdiff_t>(at + len));
-        auto r = terraReading(terra, chars, toUtf8(part), partBases);
-        return r ? mainlandWritten(chars, part, *r) : std::nullopt;
+      auto fromTerraWord = [&](std::size_t at, std::size_t len) {
+        return terraWritten(terra, chars, cps.substr(at, len),
+                            std::vector<int>(bases.begin() + static_cast<std::ptrdiff_t>(at),
+                                             bases.begin() + static_cast<std::ptrdiff_t>(at + len)));
       };
       std::vector<PackedReading> reading;
       bool toned = false;
@@ -543,7 +550,7 @@ int main(int argc, char** argv) {
       if (it != terra.end() && toU32(simp).size() == cps.size()) {
         std::vector<int> bases;
         for (PackedReading r : it->second.front()) bases.push_back(readingBase(r));
-        if (auto r = mainlandWritten(chars, cps, *terraReading(terra, chars, trad, bases))) toned.emplace(simp, *r);
+        if (auto r = terraWritten(terra, chars, cps, bases)) toned.emplace(simp, *r);
       }
     }
     // terra's words are parts too (絕大部分 from 部分, not 大部 + 分)
@@ -634,7 +641,9 @@ int main(int argc, char** argv) {
     }
     if (cps.size() > 1 && curated.neutralSuffixes.count(std::u32string(1, cps.back())) &&
         !curated.neutralSuffixExceptions.count(word)) {
-      r.back() = static_cast<PackedReading>((r.back() & ~0x800E) | (5 << 1));  // neutral, not light
+      Syllable last = *unpackReading(r.back());  // neutral, not light
+      last.tone = 5;
+      r.back() = packReading(last);
       ++neutralised;
     }
     push(word, std::move(r), frequency[word]);
