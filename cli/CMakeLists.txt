@@ -1,7 +1,3 @@
-# Running the speech helper as a process: an edge of its own, so the tests can speak too.
-add_library(kouxing_speaker STATIC speaker.cpp)
-target_link_libraries(kouxing_speaker PUBLIC kouxing_speech kouxing_frontend PRIVATE kouxing_warnings)
-target_include_directories(kouxing_speaker PUBLIC ${PROJECT_SOURCE_DIR})
 # Audio files (a speaker's recording in, the speech alone out): libsndfile, Debian's, rather than
 # a hand-written WAV reader.
 find_package(PkgConfig REQUIRED)
@@ -9,7 +5,7 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 add_executable(kouxing main.cpp common.cpp output.cpp check.cpp say.cpp calibrate.cpp keyframes.cpp video_writer.cpp
   audio_file.cpp)
 target_link_libraries(kouxing PRIVATE kouxing_frontend kouxing_visemes kouxing_coart kouxing_muscle kouxing_render
-  kouxing_speech kouxing_speaker PkgConfig::SNDFILE kouxing_warnings)
+  kouxing_speech kouxing_voice PkgConfig::SNDFILE kouxing_warnings)
 add_dependencies(kouxing kouxing_data)
 set_target_properties(kouxing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(TARGET kouxing-speak)

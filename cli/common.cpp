@@ -269,6 +269,44 @@ PhoneTrack phoneTrack(const Args& a) {
   }
 }
 
+std::string inputName(const Args& a) { return !a.positional.empty() && a.positional[0] == "-" ? "<stdin>" : "<text>"; }
+
+std::optional<speech::VoiceOptions> voiceOptions(const Args& a, const std::string& fallback) {
+  const std::string voice = option(a, "--voice").value_or(fallback);
+  if (voice == "none") {
+    if (option(a, "--pitch")) throw UsageError("--pitch sets the voice's pitch: not with --voice none");
+    return std::nullopt;
+  }
+  speech::VoiceOptions options;
+  if (voice != "espeak") {
+    if (!voice.starts_with("espeak+") || voice.size() == 7)
+      throw UsageError("--voice must be espeak, espeak+VARIANT (one of espeak-ng's variants, e.g. espeak+f2) or none");
+    options.variant = voice.substr(7);
+  }
+  if (auto pitch = option(a, "--pitch")) {
+    char* end = nullptr;
+    const long value = std::strtol(pitch->c_str(), &end, 10);
+    if (pitch->empty() || end != pitch->c_str() + pitch->size() || value < 0 || value > 100)
+      throw UsageError("--pitch must be a whole number from 0 to 100 (espeak-ng's pitch; 50 is the voice's own)");
+    options.pitch = static_cast<int>(value);
+  }
+  if (auto rate = option(a, "--rate")) options.rate = std::strtod(rate->c_str(), nullptr);  // checked by phoneTrack
+  return options;
+}
+
+std::optional<speech::Speech> speakInput(const Args& a, PhoneTrack& track, const speech::VoiceOptions& options,
+                                         std::string& notInstalled) {
+  try {
+    return speech::speakTrack(track, loadDurations(a), options, notInstalled);
+  } catch (const speech::UnknownVoice& e) {
+    throw UsageError(std::string("--voice: ") + e.what());
+  } catch (const speech::VoiceError& e) {
+    const std::string place =
+        e.line > 0 ? inputName(a) + ":" + std::to_string(e.line) + ":" + std::to_string(e.column) + ": " : "";
+    throw VoiceFailed(place + "the voice failed: " + e.what());
+  }
+}
+
 // The files a .gltf names, by the head files' input policy: only inside the .gltf's folder
 // (openat2 with RESOLVE_BENEATH: no "..", no absolute paths, no symbolic links on the way), only
 // regular files (opened without blocking, so a FIFO cannot hang the program), and no more than

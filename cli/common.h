@@ -16,6 +16,7 @@
 #include "muscle/face_model.h"
 #include "muscle/rig.h"
 #include "render/renderer.h"
+#include "speech/voice.h"
 #include "visemes/table.h"
 
 namespace kouxing::cli {
@@ -25,6 +26,11 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// The voice was asked for and could not speak (exit 4): neither the user's input nor a fault of
+// kouxing's own, and no output is written.
+struct VoiceFailed : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
@@ -63,6 +69,16 @@ frontend::DurationModel loadDurations(const Args& a);
 frontend::PhoneTrack withinLimits(frontend::PhoneTrack track, const std::string& name, int fps);
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
 frontend::PhoneTrack phoneTrack(const Args& a);
+// The name messages give the text: "<text>", or "<stdin>" for -.
+std::string inputName(const Args& a);
+
+// The voice from --voice espeak[+VARIANT]|none (`fallback` when not given), --pitch 0-100 and
+// --rate (the voice's pace, when given); nothing for none.
+std::optional<speech::VoiceOptions> voiceOptions(const Args& a, const std::string& fallback);
+// speech::speakTrack with the voice's failures as VoiceFailed naming the place in the input, and
+// an unknown variant as a UsageError. Nothing, with `notInstalled`, as speakTrack.
+std::optional<speech::Speech> speakInput(const Args& a, frontend::PhoneTrack& track,
+                                         const speech::VoiceOptions& options, std::string& notInstalled);
 
 // A head in glTF binary; a file that is not one is bad input named by its path.
 muscle::Head loadHead(const std::string& path);

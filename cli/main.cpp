@@ -14,7 +14,6 @@
 
 #include "cli/common.h"
 #include "cli/output.h"
-#include "cli/speaker.h"
 #include "coart/blend.h"
 #include "coart/plot.h"
 #include "coart/rhythm.h"
@@ -30,6 +29,7 @@
 #include "render/gltf_io.h"
 #include "render/png.h"
 #include "render/renderer.h"
+#include "speech/voice.h"
 #include "visemes/assign.h"
 #include "visemes/standards.h"
 #include "visemes/table.h"
@@ -63,7 +63,8 @@ const char* kMainHelp =
     "  kouxing COMMAND [OPTIONS] -- TEXT   text that starts with '-' (e.g. -5度)\n";
 
 const char* kPhonesHelp =
-    "usage: kouxing phones TEXT|- [--rate S] [--format tsv|json|textgrid|syllables] [--voice espeak]\n"
+    "usage: kouxing phones TEXT|- [--rate S] [--format tsv|json|textgrid|syllables]\n"
+    "                      [--voice espeak[+VARIANT]] [--pitch P]\n"
     "       kouxing phones --syllables FILE|- [--format …]\n"
     "       kouxing phones --textgrid FILE|- [--format …]\n"
     "\n"
@@ -76,7 +77,11 @@ const char* kPhonesHelp =
     "  --format F        tsv (default): start_ms end_ms phone initial final syllable tone\n"
     "                    json, textgrid (Praat), syllables (a syllable table)\n"
     "  --durations FILE  duration table instead of the default assets/durations.yaml\n"
-    "  --voice espeak    time the phones as espeak-ng speaks them (kouxing-speak; what say uses)\n"
+    "  --voice espeak    time the phones as espeak-ng speaks them (kouxing-speak; what say uses):\n"
+    "                    its phonemes aligned to the syllables; with --rate the voice speaks at\n"
+    "                    about that pace. espeak+VARIANT: one of espeak-ng's voice variants\n"
+    "                    (f1-f5, m1-m8, klatt, …); --pitch P its pitch, 0-100 (50 its own).\n"
+    "                    Exit 4 when the voice fails or what it spoke does not align to the text\n"
     "  -o FILE           write to FILE (whole or not at all) instead of standard output\n";
 
 const char* kPinyinHelp =
@@ -132,13 +137,11 @@ int cmdPhones(const Args& a) {
   if (format != "tsv" && format != "json" && format != "textgrid" && format != "syllables")
     throw UsageError("--format must be tsv, json, textgrid or syllables");
   PhoneTrack track = phoneTrack(a);
-  const std::string voice = option(a, "--voice").value_or("none");
-  if (voice != "espeak" && voice != "none") throw UsageError("--voice must be espeak or none");
-  if (voice == "espeak") {
+  if (const auto voice = voiceOptions(a, "none")) {
     if (option(a, "--syllables") || option(a, "--textgrid"))
       throw UsageError("--voice espeak times text; a syllable table or TextGrid has its own timing");
-    std::string why;
-    if (!speakTrack(track, loadDurations(a), why)) throw BadInput("--voice espeak: " + why);
+    std::string notInstalled;
+    if (!speakInput(a, track, *voice, notInstalled)) throw BadInput("--voice espeak: " + notInstalled);
   }
   std::ostringstream out;
   if (format == "tsv")
@@ -581,11 +584,11 @@ int runCommand(int argc, char** argv) {
     if (cmd == "--help" || cmd == "-h" || cmd == "help") return std::cout << kMainHelp, 0;
     if (cmd == "--version") return std::cout << kVersion << "\n", 0;
     if (cmd == "phones")
-      return run(
-          cmdPhones,
-          parseArgs(argc, argv, 2,
-                    {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o", "--voice", "--latin"}),
-          {"-o"});
+      return run(cmdPhones,
+                 parseArgs(argc, argv, 2,
+                           {"--rate", "--format", "--durations", "--syllables", "--textgrid", "-o", "--voice",
+                            "--pitch", "--latin"}),
+                 {"-o"});
     if (cmd == "pinyin") return run(cmdPinyin, parseArgs(argc, argv, 2, {"--tones", "--latin", "-o"}), {"-o"});
     if (cmd == "pose")
       return run(cmdPose,
@@ -623,12 +626,13 @@ int runCommand(int argc, char** argv) {
       return 0;
     }
     if (cmd == "say")
-      return run(cmdSay,
-                 parseArgs(argc, argv, 2,
-                           with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                 "--frame", "--background", "--subdivision", "--voice", "--audio", "--wav"}),
-                           {"--timings"}),
-                 {"-o", "--wav"});
+      return run(
+          cmdSay,
+          parseArgs(argc, argv, 2,
+                    with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
+                          "--background", "--subdivision", "--voice", "--pitch", "--audio", "--wav", "--textgrid-out"}),
+                    {"--timings"}),
+          {"-o", "--wav", "--textgrid-out"});
     if (cmd == "keyframes")
       return run(cmdKeyframes,
                  parseArgs(argc, argv, 2,
@@ -646,6 +650,9 @@ int runCommand(int argc, char** argv) {
   } catch (const BadInput& e) {
     std::cerr << "kouxing: " << shown(e.what()) << "\n";
     return 2;
+  } catch (const VoiceFailed& e) {
+    std::cerr << "kouxing: " << shown(e.what()) << "\n";
+    return 4;
   } catch (const std::bad_alloc&) {
     std::cerr << "kouxing: out of memory\n";
     return 3;

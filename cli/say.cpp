@@ -7,15 +7,17 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "cli/audio_file.h"
 #include "cli/common.h"
 #include "cli/output.h"
-#include "cli/speaker.h"
 #include "cli/video_writer.h"
+#include "frontend/track_io.h"
 #include "render/gl_context.h"
 #include "render/png.h"
+#include "speech/voice.h"
 #include "visemes/assign.h"
 
 namespace kouxing::cli {
@@ -27,7 +29,8 @@ namespace {
 const char* kSayHelp =
     "usage: kouxing say TEXT|- -o OUT.mp4|OUT_DIR/ [--fps N] [--size WxH] [--view V] [--frame F]\n"
     "                  [--subdivision N] [--background RRGGBB] [--coart METHOD] [--table F.yaml]\n"
-    "                  [--jaw A] [--lips A] [--voice espeak|none] [--audio REC.wav] [--wav OUT.wav]\n"
+    "                  [--jaw A] [--lips A] [--voice espeak[+VARIANT]|none] [--pitch P]\n"
+    "                  [--audio REC.wav] [--wav OUT.wav] [--textgrid-out OUT.TextGrid]\n"
     "                  [--head HEAD.glb] [--rig RIG.yaml] [--timings]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
@@ -36,15 +39,23 @@ const char* kSayHelp =
     "frame_00000.png, frame_00001.png, … (made if missing). Views (--view all: front,\n"
     "three-quarter and side), framing and subdivision as for pose, but framed on the face by\n"
     "default (--frame face); coarticulation options as for curves.\n"
-    "  --voice espeak|none  speech in the video (default espeak: espeak-ng's Mandarin voice,\n"
-    "              through the helper kouxing-speak, reading kouxing's pinyin; the phones follow\n"
-    "              its timing). Without the helper or espeak-ng the video is silent, with a\n"
-    "              warning. Text input only (a syllable table or TextGrid keeps its timing).\n"
+    "  --voice espeak[+VARIANT]|none  speech in the video (default espeak: espeak-ng's Mandarin\n"
+    "              voice, through the helper kouxing-speak, reading kouxing's pinyin; its phonemes\n"
+    "              are aligned to the syllables and the phones follow its timing; VARIANT is one\n"
+    "              of espeak-ng's voice variants, e.g. f2, m3). With --rate S the voice speaks about\n"
+    "              S syllables a second; --pitch P sets its pitch (0-100, 50 its own). When the\n"
+    "              voice fails, or what it spoke does not align to the text, say fails (exit 4);\n"
+    "              the video is silent only with --voice none or when kouxing was installed\n"
+    "              without the helper (one warning). Text input only (a syllable table or\n"
+    "              TextGrid keeps its timing).\n"
     "  --audio F   a speaker's recording (WAV, FLAC, … as libsndfile reads them) as the voice:\n"
     "              with --textgrid (e.g. the Montreal Forced Aligner's) or --syllables its timing\n"
-    "              drives the face and must last as long; with text alone the duration model is\n"
-    "              stretched to the recording's length (approximate)\n"
+    "              drives the face and must last as long; with text alone the voice speaks the\n"
+    "              text and dynamic time warping of the two signals' MFCCs maps its syllables onto\n"
+    "              the recording (approximate: measured voice against voice, docs/speech.md)\n"
     "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
+    "  --textgrid-out F  the phones and syllables as spoken (the timing the face follows), as a\n"
+    "              Praat TextGrid\n"
     "  --timings   where the time went (per stage, per frame)\n";
 
 using Clock = std::chrono::steady_clock;
@@ -88,10 +99,10 @@ int cmdSay(const Args& a) {
   if (video && (width % 2 || height % 2)) throw UsageError("video needs an even width and height (--size)");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
-  const std::string voice = option(a, "--voice").value_or("espeak");
-  if (voice != "espeak" && voice != "none") throw UsageError("--voice must be espeak or none");
   const auto recording = option(a, "--audio"), wavPath = option(a, "--wav");
-  if (recording && option(a, "--voice")) throw UsageError("--audio is the voice: leave out --voice");
+  if (recording && (option(a, "--voice") || option(a, "--pitch")))
+    throw UsageError("--audio is the voice: leave out --voice and --pitch");
+  const auto voice = voiceOptions(a, recording ? "none" : "espeak");
   frontend::PhoneTrack track = phoneTrack(a);
   const bool fromText = !option(a, "--syllables") && !option(a, "--textgrid");
   // The audio to put with the face, and where in the video it starts.
@@ -145,17 +156,28 @@ int cmdSay(const Args& a) {
       std::cerr << "kouxing: note: " << shown(*recording) << ": the duration model stretched to the recording's "
                 << recordingMs << " ms; the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
     }
-  } else if (voice == "espeak" && fromText && (video || wavPath)) {
+  } else if (voice && fromText) {
     // The voice speaks kouxing's own reading (tone-numbered pinyin, sandhi applied), and the
     // phones are retimed to its phoneme events: the face follows the audio. Only for text: a
     // syllable table or a TextGrid already says when each phone is.
-    std::string why;
-    const frontend::DurationModel durations = loadDurations(a);
-    speech = speakTrack(track, durations, why);
-    audioStartMs = durations.leadMs;
-    if (!speech) std::cerr << "kouxing: warning: no speech (" << shown(why) << "); the video is silent\n";
+    std::string notInstalled;
+    speech = speakInput(a, track, *voice, notInstalled);
+    audioStartMs = loadDurations(a).leadMs;
+    if (!speech) std::cerr << "kouxing: warning: no speech (" << shown(notInstalled) << "); the video is silent\n";
   }
   timings.speechMs = msSince(speechStart);
+  if (auto grid = option(a, "--textgrid-out")) {
+    std::ostringstream text;
+    frontend::writeTextGrid(text, track);
+    emit(grid, text.str());
+  }
+  // Who speaks, for the video's metadata.
+  std::string voiceName = recording ? "a recording" : "";
+  if (speech && voice) {
+    voiceName = "espeak-ng cmn-latn-pinyin" + (voice->variant.empty() ? "" : "+" + voice->variant);
+    if (voice->pitch >= 0) voiceName += ", pitch " + std::to_string(voice->pitch);
+    if (voice->rate > 0) voiceName += ", rate " + std::to_string(speech::espeakRate(voice->rate)) + " words a minute";
+  }
   if (wavPath && !speech) throw BadInput(*wavPath + ": no speech to write (--voice none, or no speech helper)");
   const auto curves = coart::sampleCurves(visemes::assignVisemes(track, table), table, options);
   timings.curvesMs = msSince(started);
@@ -170,7 +192,8 @@ int cmdSay(const Args& a) {
   std::optional<OutputFolder> frameFolder;
   if (video) {
     std::optional<VideoWriter::Audio> audio;
-    if (speech) audio = VideoWriter::Audio{speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs)};
+    if (speech)
+      audio = VideoWriter::Audio{speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs), voiceName};
     // before the GL context starts its threads
     writer.emplace(outputs().prepare(*out), width, height, options.fps, audio ? &*audio : nullptr);
   } else {

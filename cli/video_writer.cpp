@@ -94,6 +94,8 @@ VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const A
   if (audio)
     args.insert(args.end(), {"-f", "s16le", "-ar", std::to_string(audio->sampleRate), "-ac", "1", "-i", "pipe:3",
                              "-c:a", "aac", "-b:a", "96k", "-flags:a", "+bitexact"});
+  // The voice, named without version strings (the same options give the same bytes).
+  if (audio && !audio->voice.empty()) args.insert(args.end(), {"-metadata", "comment=kouxing voice: " + audio->voice});
   args.insert(args.end(), {
       "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-threads", "1",
       "-movflags", "+faststart", "-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact",

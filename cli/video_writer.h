@@ -27,6 +27,7 @@ class VideoWriter {
   struct Audio {
     int sampleRate = 0;
     std::string pcm;
+    std::string voice;  // who speaks, written as the file's comment ("kouxing voice: …"); none when empty
   };
   // Starts ffmpeg writing into `output`; width and height must be even. Throws BadInput when
   // ffmpeg is not there.

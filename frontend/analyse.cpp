@@ -604,16 +604,20 @@ std::string formatPinyin(const std::vector<Spoken>& syllables, ToneKind kind) {
     s.tone = toneOf(syllables[i], kind);
     if (i > 0) out += ' ';
     out += toNumbered(s, true);
-    switch (syllables[i].pauseAfter) {
-      case Pause::Short:
-      case Pause::Comma: out += ','; break;
-      case Pause::Clause: out += ';'; break;
-      case Pause::Sentence: out += '.'; break;
-      case Pause::Long: out += "..."; break;
-      default: break;
-    }
+    out += pausePunctuation(syllables[i].pauseAfter);
   }
   return out;
+}
+
+std::string_view pausePunctuation(Pause pause) {
+  switch (pause) {
+    case Pause::Short:
+    case Pause::Comma: return ",";
+    case Pause::Clause: return ";";
+    case Pause::Sentence: return ".";
+    case Pause::Long: return "...";
+    default: return "";
+  }
 }
 
 }  // namespace kouxing::frontend

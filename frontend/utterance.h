@@ -90,5 +90,7 @@ void applyToneSandhi(std::vector<Spoken>& syllables);
 // Joins syllables as tone-numbered pinyin, ü as v, a space between syllables and the
 // punctuation of pauses attached ("ni3 hao3, shi4 jie4.").
 std::string formatPinyin(const std::vector<Spoken>& syllables, ToneKind kind);
+// The punctuation formatPinyin writes after a syllable with this pause ("" for none).
+std::string_view pausePunctuation(Pause pause);
 
 }  // namespace kouxing::frontend

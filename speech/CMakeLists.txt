@@ -1,7 +1,12 @@
-# kouxing_speech: the helper's output parsed, and phone tracks retimed to it (Apache-2.0, no
-# espeak-ng code).
-add_library(kouxing_speech STATIC speech.cpp)
+# kouxing_speech: the helper's output parsed, aligned to the script and phone tracks retimed to
+# it (Apache-2.0, no espeak-ng code).
+add_library(kouxing_speech STATIC speech.cpp align.cpp)
 target_link_libraries(kouxing_speech PUBLIC kouxing_frontend PRIVATE kouxing_warnings)
+
+# kouxing_voice: running the speech helper as a process (an edge of its own, so that tests and
+# other programs can speak too).
+add_library(kouxing_voice STATIC voice.cpp)
+target_link_libraries(kouxing_voice PUBLIC kouxing_speech kouxing_frontend PRIVATE kouxing_warnings)
 
 # kouxing-speak: the speech helper, linked with libespeak-ng (GPL-3.0-or-later, so this program
 # is distributed under the GPL; kouxing only starts it as a process). Built when Debian's

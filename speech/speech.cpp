@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "speech/align.h"
+
 namespace kouxing::speech {
 namespace {
 
@@ -86,42 +88,11 @@ Speech parseSpeech(std::string_view text) {
   return speech;
 }
 
-std::vector<SpokenSyllable> spokenSyllables(const Speech& speech) {
-  std::vector<SpokenSyllable> out;
-  bool open = false;  // inside a syllable
-  for (const auto& e : speech.events) {
-    if (e.kind == SpeechEvent::Kind::Word) {
-      if (open) out.back().endMs = e.ms;  // no "_|" before the next word
-      out.push_back({e.ms, e.ms, e.ms, 0});
-      open = true;
-    } else if (e.kind == SpeechEvent::Kind::Phoneme && open) {
-      SpokenSyllable& s = out.back();
-      if (e.name.starts_with('_')) {  // a boundary or pause: the syllable ends here
-        s.endMs = e.ms;
-        open = false;
-        continue;
-      }
-      if (s.phonemes == 0) s.startMs = std::max(s.startMs, e.ms);
-      if (s.phonemes == 1) s.firstPhonemeEndMs = e.ms;
-      ++s.phonemes;
-      s.endMs = e.ms;
-    } else if (e.kind == SpeechEvent::Kind::End && open) {
-      out.back().endMs = e.ms;
-      open = false;
-    }
-  }
-  for (auto& s : out) {
-    s.endMs = std::max(s.endMs, s.startMs + 1);
-    if (s.phonemes < 2) s.firstPhonemeEndMs = s.startMs;
-    s.firstPhonemeEndMs = std::clamp(s.firstPhonemeEndMs, s.startMs, s.endMs);
-  }
-  return out;
-}
-
-frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speech& speech, int leadMs, int tailMs) {
-  const std::vector<SpokenSyllable> spoken = spokenSyllables(speech);
+frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Alignment& alignment, int speechMs,
+                                  int leadMs, int tailMs) {
+  const std::vector<AlignedSyllable>& spoken = alignment.syllables;
   if (spoken.size() != track.syllables.size())
-    throw SpeechError("espeak-ng spoke " + std::to_string(spoken.size()) + " syllables for the track's " +
+    throw SpeechError("the alignment has " + std::to_string(spoken.size()) + " syllables for the track's " +
                       std::to_string(track.syllables.size()));
   frontend::PhoneTrack out = track;
   if (spoken.empty()) return out;
@@ -131,10 +102,12 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speec
   }
   // Each syllable's phones: the initial to the end of espeak-ng's first phoneme, the others
   // sharing the rest by their old durations.
+  std::vector<std::vector<std::size_t>> phonesOf(spoken.size());
+  for (std::size_t p = 0; p < track.phones.size(); ++p)
+    if (const int s = track.phones[p].syllable; s >= 0 && static_cast<std::size_t>(s) < spoken.size())
+      phonesOf[static_cast<std::size_t>(s)].push_back(p);
   for (std::size_t i = 0; i < spoken.size(); ++i) {
-    std::vector<std::size_t> phones;
-    for (std::size_t p = 0; p < track.phones.size(); ++p)
-      if (track.phones[p].syllable == static_cast<int>(i)) phones.push_back(p);
+    const std::vector<std::size_t>& phones = phonesOf[i];
     if (phones.empty()) continue;
     const int start = out.syllables[i].startMs, end = out.syllables[i].endMs;
     std::size_t first = 0;
@@ -169,7 +142,7 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speec
       int next = -1;
       for (std::size_t q = p + 1; q < out.phones.size() && next < 0; ++q)
         if (out.phones[q].syllable >= 0) next = out.phones[q].startMs;
-      phone.endMs = next >= 0 ? std::max(next, phone.startMs) : leadMs + speech.durationMs() + tailMs;
+      phone.endMs = next >= 0 ? std::max(next, phone.startMs) : leadMs + speechMs + tailMs;
     } else if (p > 0 && phone.startMs > out.phones[p - 1].endMs) {
       out.phones[p - 1].endMs = phone.startMs;
     } else if (p > 0 && phone.startMs < out.phones[p - 1].endMs) {
@@ -178,7 +151,7 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speec
     }
   }
   if (!out.phones.empty() && out.phones.back().syllable >= 0)
-    out.phones.back().endMs = std::max(out.phones.back().endMs, leadMs + speech.durationMs() + tailMs);
+    out.phones.back().endMs = std::max(out.phones.back().endMs, leadMs + speechMs + tailMs);
   return out;
 }
 

@@ -40,20 +40,15 @@ struct Speech {
 // Throws SpeechError saying what is wrong (and where) for anything but the format above.
 Speech parseSpeech(std::string_view helperOutput);
 
-// A syllable of the speech: from its word event to its "_|", the end of its first phoneme (the
-// initial, when it has one: the second phoneme's start), and how many phonemes it has.
-struct SpokenSyllable {
-  int startMs = 0, firstPhonemeEndMs = 0, endMs = 0;
-  int phonemes = 0;
-};
-std::vector<SpokenSyllable> spokenSyllables(const Speech& speech);
+struct Alignment;
 
-// `track` (with its leading silence of `leadMs`) retimed to the speech placed after that
-// silence: each syllable spans its spoken span, its initial ends where espeak-ng's first
-// phoneme does, its other phones share the rest in their old proportions, the pauses fill the
-// gaps, and the track ends `tailMs` after the speech. Throws SpeechError when the speech has
-// another number of syllables than the track.
-frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Speech& speech, int leadMs, int tailMs);
+// `track` (with its leading silence of `leadMs`) retimed to speech aligned to its syllables
+// (speech/align.h) and placed after that silence: each syllable spans its spoken span, its
+// initial ends where espeak-ng's first phoneme does, its other phones share the rest in their
+// old proportions, the pauses fill the gaps, and the track ends `tailMs` after the speech's
+// `speechMs`. Throws SpeechError when the alignment has another number of syllables.
+frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Alignment& alignment, int speechMs,
+                                  int leadMs, int tailMs);
 
 // The track with every time scaled so that it lasts `totalMs` (text spoken over a recording
 // without an alignment: approximate).

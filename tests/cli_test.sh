@@ -278,7 +278,7 @@ check "no rig written on failure" $?
   grep -q "say.mp4: .* frames at 30 fps" "$tmp/say.err"
 check "say: an H.264 video with a frame per curves row" $?
 # Speech: espeak-ng's voice through the helper, as long as the video; none with --voice none;
-# without the helper a silent video, one warning, exit 0.
+# a silent video only when kouxing was installed without the helper; a voice that fails: exit 4.
 streams() { ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$1" | tr '\n' ' '; }
 "$kx" say 中国科大 -o "$tmp/voiced.mp4" --size 160x120 2>/dev/null && [ "$(streams "$tmp/voiced.mp4")" = "h264 aac " ] &&
   video=$(ffprobe -v error -select_streams v -show_entries stream=duration -of csv=p=0 "$tmp/voiced.mp4") &&
@@ -289,14 +289,53 @@ check "say: H.264 and AAC, the audio as long as the video" $?
 check "say with speech is deterministic" $?
 "$kx" say 中国科大 -o "$tmp/mute.mp4" --size 160x120 --voice none 2>/dev/null && [ "$(streams "$tmp/mute.mp4")" = "h264 " ]
 check "say --voice none: no audio" $?
-KOUXING_SPEAK=/nonexistent/kouxing-speak "$kx" say 中国科大 -o "$tmp/nohelper.mp4" --size 160x120 2>"$tmp/nohelper.err" &&
+# Sentences whose clauses made espeak-ng send a word event with no sound (once counted as a
+# syllable: the video came out silent).
+for text in 然后回家吃饭，晚上看书 今天天气很好，我们一起去公园散步吧。然后回家吃饭，晚上看书，写一封长信给远方的朋友。; do
+  "$kx" say "$text" -o "$tmp/clauses.mp4" --size 96x64 2>"$tmp/clauses.err" &&
+    [ "$(streams "$tmp/clauses.mp4")" = "h264 aac " ] && ! grep -q warning "$tmp/clauses.err"
+  check "say $text: spoken, with an audio stream" $?
+done
+# kouxing installed without the helper: the executable alone in a folder, its data elsewhere
+mkdir -p "$tmp/alone" && cp "$kx" "$tmp/alone/kouxing"
+KOUXING_DATA=$(dirname "$kx")/assets "$tmp/alone/kouxing" say 中国科大 -o "$tmp/nohelper.mp4" --size 160x120 2>"$tmp/nohelper.err" &&
   [ "$(streams "$tmp/nohelper.mp4")" = "h264 " ] && [ "$(grep -c "warning: no speech" "$tmp/nohelper.err")" = 1 ]
-check "say without the speech helper: a silent video, one warning, exit 0" $?
+check "say installed without the speech helper: a silent video, one warning, exit 0" $?
+expect_exit "phones --voice espeak installed without the helper" 2 "no speech helper" -- \
+  env KOUXING_DATA="$(dirname "$kx")/assets" "$tmp/alone/kouxing" phones 中国 --voice espeak
+expect_exit "say with KOUXING_SPEAK naming no program" 4 "KOUXING_SPEAK names /nonexistent" -- \
+  env KOUXING_SPEAK=/nonexistent "$kx" say 中国 -o "$tmp/misconfigured.mp4"
+[ ! -e "$tmp/misconfigured.mp4" ]
+check "a failed voice leaves no video" $?
+# A broken voice: a helper that speaks only the first syllable, and one that fails
+printf '#!/bin/sh\ncat >/dev/null\nprintf "kouxing-speak 1\\nrate 22050\\nevent 0 word 1\\nevent 5 phoneme ts.\\nevent 80 phoneme ong\\nevent 200 phoneme _|\\nevent 200 end -\\nsamples 0\\n"\n' >"$tmp/mumble"
+printf '#!/bin/sh\necho "espeak-ng fell over" >&2\nexit 2\n' >"$tmp/broken"
+chmod +x "$tmp/mumble" "$tmp/broken"
+expect_exit "say: a voice that stops after one syllable" 4 "<text>:1:2: the voice failed: the voice did not speak 3 of the text's 4 syllables (from '国', read guo2)" -- \
+  env KOUXING_SPEAK="$tmp/mumble" "$kx" say 中国科大 -o "$tmp/x.mp4"
+expect_exit "phones --voice espeak: a voice that fails" 4 "the voice failed: espeak-ng fell over" -- \
+  env KOUXING_SPEAK="$tmp/broken" "$kx" phones 中国 --voice espeak
+"$kx" say 中国 --voice none -o "$tmp/none.mp4" --size 96x64 2>"$tmp/none.err" && ! grep -q warning "$tmp/none.err"
+check "say --voice none: silent without a word" $?
 [ "$("$kx" phones 中国科大 --voice espeak | sed -n 3p | cut -f1)" != "$("$kx" phones 中国科大 | sed -n 3p | cut -f1)" ] &&
   "$kx" phones 中国科大 --voice espeak --format textgrid | grep -q 'name = "phones"'
 check "phones --voice espeak: the phones as espeak-ng speaks them, also as a TextGrid" $?
-expect_exit "phones --voice espeak without the helper" 2 "no speech helper" -- env KOUXING_SPEAK=/nonexistent "$kx" phones 中国 --voice espeak
 expect_exit "say bad voice" 2 "--voice must be" -- "$kx" say 中国 --voice robot -o "$tmp/x.mp4"
+expect_exit "say: a voice variant espeak-ng lacks" 2 "espeak-ng has no voice 'cmn-latn-pinyin+nope'" -- "$kx" say 中国 --voice espeak+nope -o "$tmp/x.mp4"
+expect_exit "say: a pitch out of range" 2 "--pitch must be" -- "$kx" say 中国 --pitch 101 -o "$tmp/x.mp4"
+# The voice as an option: a variant and a pitch, written in the video's metadata; --rate sets its pace
+"$kx" say 然后回家吃饭 --voice espeak+f2 --pitch 70 -o "$tmp/f2.mp4" --size 96x64 2>/dev/null &&
+  ffprobe -v error -show_entries format_tags=comment -of default=nw=1:nk=1 "$tmp/f2.mp4" | grep -qx "kouxing voice: espeak-ng cmn-latn-pinyin+f2, pitch 70" &&
+  ffprobe -v error -show_entries format_tags=comment -of default=nw=1:nk=1 "$tmp/voiced.mp4" | grep -qx "kouxing voice: espeak-ng cmn-latn-pinyin"
+check "say --voice espeak+f2 --pitch 70: the voice named in the MP4" $?
+slow=$("$kx" phones 然后回家吃饭，晚上看书 --voice espeak --rate 2 | tail -1 | cut -f2)
+fast=$("$kx" phones 然后回家吃饭，晚上看书 --voice espeak --rate 6 | tail -1 | cut -f2)
+# 10 syllables and a comma's pause, 200 + 300 ms of silence around them: about 5.5 s and 2.4 s
+[ "$slow" -gt 4500 ] && [ "$slow" -lt 7000 ] && [ "$fast" -gt 1800 ] && [ "$fast" -lt 3000 ]
+check "phones --voice espeak --rate: the voice's pace follows (2 syll/s: $slow ms, 6: $fast ms)" $?
+"$kx" say 中国科大 -o "$tmp/spoken.mp4" --size 96x64 --textgrid-out "$tmp/spoken.TextGrid" 2>/dev/null &&
+  "$kx" phones 中国科大 --voice espeak --format textgrid | cmp -s - "$tmp/spoken.TextGrid"
+check "say --textgrid-out: what was spoken, as phones --voice espeak times it" $?
 # --wav: the speech alone; --audio with its alignment: a speaker's recording drives the face
 "$kx" say 中国科大 -o "$tmp/v.mp4" --wav "$tmp/v.wav" --size 160x120 2>/dev/null &&
   "$kx" phones 中国科大 --voice espeak --format textgrid -o "$tmp/v.TextGrid" &&

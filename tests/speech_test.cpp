@@ -1,11 +1,12 @@
 // Speech from the helper (speech/speech.h): its output parsed or refused with a reason, its
-// syllables found from espeak-ng's events, and kouxing's phones retimed to follow them.
+// sounds aligned to the script's syllables (speech/align.h), and kouxing's phones retimed to follow them.
 #include "speech/speech.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "speech/align.h"
 #include "test_data.h"
 
 using namespace kouxing;
@@ -65,24 +66,126 @@ TEST(Speech, RefusesOutputThatIsNotTheHelpers) {
   refused("kouxing-speak 1\nrate 22050\nevent 1 word", "a line without its end");
 }
 
-TEST(Speech, FindsTheSpokenSyllables) {
-  const auto syllables = speech::spokenSyllables(speech::parseSpeech(helperOutput()));
-  ASSERT_EQ(syllables.size(), 4u);
-  EXPECT_EQ(syllables[0].startMs, 11);  // the first phoneme, not the word event at 0
-  EXPECT_EQ(syllables[0].firstPhonemeEndMs, 125);
-  EXPECT_EQ(syllables[0].endMs, 392);
-  EXPECT_EQ(syllables[1].startMs, 431);
-  EXPECT_EQ(syllables[3].firstPhonemeEndMs, 921);
-  EXPECT_EQ(syllables[3].endMs, 1083);
+TEST(Speech, FindsTheSpokenUnits) {
+  const auto units = speech::spokenUnits(speech::parseSpeech(helperOutput()));
+  ASSERT_EQ(units.size(), 4u);
+  EXPECT_EQ(units[0].startMs, 11);  // the first phoneme, not the word event at 0
+  EXPECT_EQ(units[0].firstPhonemeEndMs, 125);
+  EXPECT_EQ(units[0].endMs, 392);
+  EXPECT_EQ(units[0].textPosition, 1);
+  EXPECT_EQ(units[0].phonemes, (std::vector<std::string>{"ts.", "ong"}));
+  EXPECT_EQ(units[1].startMs, 431);
+  EXPECT_EQ(units[3].textPosition, 17);
+  EXPECT_EQ(units[3].firstPhonemeEndMs, 921);
+  EXPECT_EQ(units[3].endMs, 1083);
+}
+
+TEST(Speech, ScriptsTheSurfacePinyinWithItsPlaces) {
+  const auto script = speech::makeScript(test::frontend().analyse("你好，中国。").syllables);
+  EXPECT_EQ(script.text, "ni2 hao3, zhong1 guo2.");
+  ASSERT_EQ(script.syllables.size(), 4u);
+  EXPECT_EQ(script.syllables[0].textPosition, 1);
+  EXPECT_EQ(script.syllables[1].textPosition, 5);
+  EXPECT_EQ(script.syllables[2].textPosition, 11);
+  EXPECT_EQ(script.syllables[3].textPosition, 18);
+  EXPECT_EQ(script.syllables[0].syllable.tone, 2);  // third-tone sandhi
+}
+
+namespace {
+
+// espeak-ng 1.51's events for 然后回家吃饭，晚上看书 (ran2 hou4 hui2 jia1 chi1 fan4, wan3 shang5
+// kan4 shu1): after the clause's end it sends a word event (at 31, the space after the comma)
+// that sounds nothing. Counting word events found 11 syllables for 10.
+const char* kClauseEvents =
+    "event 0 word 1\nevent 11 phoneme z.\nevent 72 phoneme a\nevent 200 phoneme n\nevent 293 phoneme _|\n"
+    "event 293 word 6\nevent 305 phoneme X\nevent 410 phoneme ou\nevent 561 phoneme _|\n"
+    "event 561 word 11\nevent 573 phoneme X\nevent 678 phoneme uei\nevent 821 phoneme _|\n"
+    "event 821 word 16\nevent 860 phoneme tS;\nevent 940 phoneme iA\nevent 1073 phoneme _|\n"
+    "event 1073 word 21\nevent 1085 phoneme ts.h\nevent 1208 phoneme i.\nevent 1352 phoneme _|\n"
+    "event 1352 word 26\nevent 1364 phoneme f\nevent 1440 phoneme a\nevent 1576 phoneme n\nevent 1671 phoneme _|\n"
+    "event 1671 phoneme _:\nevent 1821 phoneme _\nevent 1821 end -\n"
+    "event 1821 word 32\nevent 1821 phoneme w\nevent 1908 phoneme A\nevent 2000 phoneme n\nevent 2090 phoneme _|\n"
+    "event 2090 word 37\nevent 2102 phoneme s.\nevent 2194 phoneme a\nevent 2342 phoneme N\nevent 2424 phoneme _|\n"
+    "event 2424 word 44\nevent 2463 phoneme kh\nevent 2530 phoneme a\nevent 2652 phoneme n\nevent 2750 phoneme _|\n"
+    "event 2750 word 49\nevent 2762 phoneme s.\nevent 2854 phoneme u\nevent 3018 phoneme _|\n"
+    "event 3018 phoneme _:\nevent 3025 word 31\nevent 3037 phoneme _\nevent 3037 end -\n";
+
+speech::Speech speechOf(const std::string& events, int ms = 3037) {
+  const int samples = ms * 22050 / 1000 + 1;
+  return speech::parseSpeech("kouxing-speak 1\nrate 22050\n" + events + "samples " + std::to_string(samples) + "\n" +
+                             std::string(static_cast<std::size_t>(samples) * 2, '\0'));
+}
+
+// The events with the unit of the word event at `position` (up to its "_|") left out.
+std::string without(const std::string& events, int position) {
+  const std::string word = " word " + std::to_string(position) + "\n";
+  const std::size_t at = events.find(word), lineStart = events.rfind('\n', at) + 1;
+  const std::size_t end = events.find("_|\n", at) + 3;
+  return events.substr(0, lineStart) + events.substr(end);
+}
+
+}  // namespace
+
+TEST(SpeechAlignment, AWordEventWithNoSoundShiftsNothing) {
+  const auto script = speech::makeScript(test::frontend().analyse("然后回家吃饭，晚上看书").syllables);
+  ASSERT_EQ(script.text, "ran2 hou4 hui2 jia1 chi1 fan4, wan3 shang5 kan4 shu1");
+  const auto aligned = speech::alignSpeech(speechOf(kClauseEvents), script);
+  ASSERT_EQ(aligned.syllables.size(), 10u);
+  EXPECT_EQ(aligned.unsounded, 0);
+  EXPECT_EQ(aligned.extraUnits, 0);
+  const int starts[] = {11, 305, 573, 860, 1085, 1364, 1821, 2102, 2463, 2762};
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(aligned.syllables[i].startMs, starts[i]) << i;
+    EXPECT_TRUE(aligned.syllables[i].sounded) << i;
+  }
+  EXPECT_EQ(aligned.syllables[5].endMs, 1671);  // 饭 ends at its "_|", before the comma's pause
+  EXPECT_EQ(aligned.syllables[9].firstPhonemeEndMs, 2854);
+}
+
+// espeak-ng said one syllable fewer (回 merged away) or one more: the alignment absorbs it where
+// it happened, and every other syllable keeps the time it was spoken at.
+TEST(SpeechAlignment, AMergedOrAddedSyllableStaysLocal) {
+  const auto script = speech::makeScript(test::frontend().analyse("然后回家吃饭，晚上看书").syllables);
+  const auto full = speech::alignSpeech(speechOf(kClauseEvents), script);
+  const auto merged = speech::alignSpeech(speechOf(without(kClauseEvents, 11)), script);
+  EXPECT_EQ(merged.unsounded, 1);
+  EXPECT_FALSE(merged.syllables[2].sounded);
+  EXPECT_GE(merged.syllables[2].startMs, merged.syllables[1].startMs);
+  EXPECT_LE(merged.syllables[2].endMs, merged.syllables[3].startMs);
+  for (std::size_t i : {0u, 3u, 4u, 5u, 6u, 7u, 8u, 9u})
+    EXPECT_EQ(merged.syllables[i].startMs, full.syllables[i].startMs) << i;
+
+  std::string added = kClauseEvents;  // an "a" after 家, sounded with no word event of its own
+  added.insert(added.find("event 1073 word 21"), "event 1073 phoneme a\nevent 1073 phoneme _|\n");
+  const auto extra = speech::alignSpeech(speechOf(added), script);
+  EXPECT_EQ(extra.unsounded, 0);
+  EXPECT_EQ(extra.extraUnits, 1);
+  for (std::size_t i = 0; i < 10; ++i) EXPECT_EQ(extra.syllables[i].startMs, full.syllables[i].startMs) << i;
+  for (std::size_t i = 1; i < 10; ++i) EXPECT_GE(extra.syllables[i].startMs, extra.syllables[i - 1].endMs) << i;
+}
+
+TEST(SpeechAlignment, SpeechThatIsNotTheTextIsRefusedWithThePlace) {
+  const auto script = speech::makeScript(test::frontend().analyse("然后回家吃饭，晚上看书").syllables);
+  EXPECT_THROW(speech::alignSpeech(speechOf("event 0 end -\n", 10), script), speech::AlignmentError);
+  // the voice stopped after 然后回: the first syllable not spoken is 家
+  const std::string events = kClauseEvents;
+  try {
+    speech::alignSpeech(speechOf(events.substr(0, events.find("event 821 word 16"))), script);
+    ADD_FAILURE() << "accepted";
+  } catch (const speech::AlignmentError& e) {
+    EXPECT_EQ(e.syllable, 3);
+  }
 }
 
 // The phones follow the voice: each syllable where espeak-ng said it (after the leading
 // silence), its initial ending with espeak-ng's first phoneme, the track gap-free from 0 to the
 // speech's end plus the tail.
 TEST(Speech, PhonesFollowTheSpeech) {
-  const auto track = frontend::timePhones(test::frontend().analyse("中国科大"), test::durations(), 4.5);
+  const auto u = test::frontend().analyse("中国科大");
+  const auto track = frontend::timePhones(u, test::durations(), 4.5);
   const auto s = speech::parseSpeech(helperOutput());
-  const auto followed = speech::followSpeech(track, s, 200, 300);
+  const auto aligned = speech::alignSpeech(s, speech::makeScript(u.syllables));
+  const auto followed = speech::followSpeech(track, aligned, s.durationMs(), 200, 300);
   ASSERT_EQ(followed.syllables.size(), 4u);
   EXPECT_EQ(followed.syllables[0].startMs, 211);
   EXPECT_EQ(followed.syllables[2].startMs, 200 + 651);
@@ -99,9 +202,9 @@ TEST(Speech, PhonesFollowTheSpeech) {
       EXPECT_EQ(p.startMs, 200 + 651);
       EXPECT_EQ(p.endMs, 200 + 718);
     }
-  // another number of syllables: refused
+  // an alignment of another number of syllables: refused
   const auto three = frontend::timePhones(test::frontend().analyse("中国科"), test::durations(), 4.5);
-  EXPECT_THROW(speech::followSpeech(three, s, 200, 300), speech::SpeechError);
+  EXPECT_THROW(speech::followSpeech(three, aligned, s.durationMs(), 200, 300), speech::SpeechError);
 }
 
 TEST(Speech, AudioStartsAfterTheLeadAndLastsTheVideo) {

@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "cli/speaker.h"
+#include "speech/voice.h"
 #include "coart/blend.h"
 #include "muscle/measure.h"
 #include "test_data.h"
@@ -62,7 +62,7 @@ TEST(Sync, BilabialReleasesMeetTheirBursts) {
        {"爸爸不怕麻烦。", "爸爸不怕麻烦，每天帮妈妈搬东西，朋友们都夸他是个好宝宝，别人碰到困难他也马上帮忙。"}) {
     frontend::PhoneTrack track = frontend::timePhones(test::frontend().analyse(text), test::durations(), 4.5);
     std::string why;
-    const auto speech = cli::speakTrack(track, test::durations(), why);
+    const auto speech = speech::speakTrack(track, test::durations(), {}, why);
     ASSERT_TRUE(speech) << why;
     const auto curves =
         coart::sampleCurves(visemes::assignVisemes(track, test::visemeTable()), test::visemeTable(), coart::Options{});
