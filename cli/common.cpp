@@ -24,6 +24,7 @@
 #include "frontend/track_io.h"
 #include "muscle/landmarks.h"
 #include "render/gltf_io.h"
+#include "speech/align.h"
 
 namespace kouxing::cli {
 
@@ -297,7 +298,20 @@ std::optional<speech::VoiceOptions> voiceOptions(const Args& a, const std::strin
 std::optional<speech::Speech> speakInput(const Args& a, PhoneTrack& track, const speech::VoiceOptions& options,
                                          std::string& notInstalled) {
   try {
-    return speech::speakTrack(track, loadDurations(a), options, notInstalled);
+    speech::Alignment alignment;
+    auto spoken = speech::speakTrack(track, loadDurations(a), options, notInstalled, &alignment);
+    // Where the voice ran syllables together, say so: their phones share a neighbour's time.
+    const auto first = std::find_if(alignment.syllables.begin(), alignment.syllables.end(),
+                                    [](const speech::AlignedSyllable& s) { return !s.sounded; });
+    if (first != alignment.syllables.end()) {
+      const auto& at = track.syllables[static_cast<std::size_t>(first - alignment.syllables.begin())].spoken;
+      std::cerr << "kouxing: "
+                << shown(inputName(a) + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                         ": note: the voice did not sound " + std::to_string(alignment.unsounded) +
+                         " syllable(s) on their own (the first from '" + at.text + "'); they share a neighbour's time")
+                << "\n";
+    }
+    return spoken;
   } catch (const speech::UnknownVoice& e) {
     throw UsageError(std::string("--voice: ") + e.what());
   } catch (const speech::VoiceError& e) {

@@ -151,7 +151,7 @@ std::optional<Speech> speak(const std::string& text, const VoiceOptions& options
 }
 
 std::optional<Speech> speakTrack(frontend::PhoneTrack& track, const frontend::DurationModel& durations,
-                                 const VoiceOptions& options, std::string& notInstalled) {
+                                 const VoiceOptions& options, std::string& notInstalled, Alignment* aligned) {
   std::vector<frontend::Spoken> spoken;
   for (const auto& s : track.syllables) spoken.push_back(s.spoken);
   const Script script = makeScript(spoken);
@@ -167,6 +167,7 @@ std::optional<Speech> speakTrack(frontend::PhoneTrack& track, const frontend::Du
                      at.line, at.column);
   }
   track = followSpeech(track, alignment, speech->durationMs(), durations.leadMs, durations.tailMs);
+  if (aligned) *aligned = std::move(alignment);
   return speech;
 }
 

@@ -40,9 +40,12 @@ std::optional<Speech> speak(const std::string& text, const VoiceOptions& options
 
 // Speaks the track's syllables (their surface tones, so that sandhi, polyphones and erhua are
 // read as kouxing reads them), aligns the speech to them and retimes the track to it, keeping
-// the duration model's leading and trailing silence. Nothing only as for speak().
+// the duration model's leading and trailing silence. Nothing only as for speak(). `alignment`,
+// when given, gets how the speech was aligned (speech/align.h).
+struct Alignment;
 std::optional<Speech> speakTrack(frontend::PhoneTrack& track, const frontend::DurationModel& durations,
-                                 const VoiceOptions& options, std::string& notInstalled);
+                                 const VoiceOptions& options, std::string& notInstalled,
+                                 Alignment* alignment = nullptr);
 
 // espeak-ng's rate (words a minute; for cmn-latn-pinyin every syllable is a word) that speaks
 // about `syllablesPerSecond` (pauses excluded), from a measured table: 80 to 400.

@@ -30,3 +30,17 @@ add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.s
 # The scripted regression over the phoneme case corpus (every viseme class and rule).
 add_test(NAME check_regression COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}/cases/regression.yaml
          --junit ${CMAKE_CURRENT_BINARY_DIR}/check-regression.xml)
+
+# Sentences from Debian's fortunes-zh (read at test time, never committed) for the voice's
+# corpus test: the full 3,000 in the release build, 200 under the sanitizers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OPENCC REQUIRED IMPORTED_TARGET opencc)
+add_executable(corpus-sentences corpus_sentences.cpp)
+target_link_libraries(corpus-sentences PRIVATE PkgConfig::OPENCC kouxing_warnings)
+if(KOUXING_SANITIZE)
+  set(KOUXING_VOICE_CORPUS 200 2)
+else()
+  set(KOUXING_VOICE_CORPUS 3000 12)
+endif()
+add_test(NAME voice_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/voice_corpus.sh $<TARGET_FILE:kouxing>
+         $<TARGET_FILE:corpus-sentences> /usr/share/games/fortunes ${KOUXING_VOICE_CORPUS})
