@@ -19,3 +19,14 @@ add_executable(coart_bench coart_bench.cpp)
 target_link_libraries(coart_bench PRIVATE kouxing_coart kouxing_visemes kouxing_frontend benchmark::benchmark kouxing_warnings)
 target_compile_definitions(coart_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}")
 add_dependencies(coart_bench kouxing_data kouxing_rig)
+
+# Accuracy, not speed: a recording aligned without an aligner (speech/warp.h), voice against
+# voice (bench/recording-align runs it on fortunes-zh sentences).
+add_executable(recording_align recording_align.cpp)
+target_link_libraries(recording_align PRIVATE kouxing_voice kouxing_speech kouxing_frontend kouxing_warnings)
+target_compile_definitions(recording_align PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}"
+                           KOUXING_SPEAK_PATH="${CMAKE_BINARY_DIR}/kouxing-speak")
+add_dependencies(recording_align kouxing_data)
+if(TARGET kouxing-speak)
+  add_dependencies(recording_align kouxing-speak)
+endif()

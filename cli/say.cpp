@@ -52,7 +52,9 @@ const char* kSayHelp =
     "              with --textgrid (e.g. the Montreal Forced Aligner's) or --syllables its timing\n"
     "              drives the face and must last as long; with text alone the voice speaks the\n"
     "              text and dynamic time warping of the two signals' MFCCs maps its syllables onto\n"
-    "              the recording (approximate: measured voice against voice, docs/speech.md)\n"
+    "              the recording. Approximate: measured voice against voice (median 3 ms, 95th\n"
+    "              percentile 38 ms, bench/recording-align), which overstates its accuracy on a\n"
+    "              human speaker; without the helper the duration model is stretched instead\n"
     "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
     "  --textgrid-out F  the phones and syllables as spoken (the timing the face follows), as a\n"
     "              Praat TextGrid\n"
@@ -152,9 +154,29 @@ int cmdSay(const Args& a) {
         throw BadInput(timing + ": lasts " + std::to_string(track.durationMs()) + " ms, but " + *recording + " lasts " +
                        std::to_string(recordingMs) + " ms: not its alignment");
     } else {
-      track = speech::stretchTrack(track, recordingMs);
-      std::cerr << "kouxing: note: " << shown(*recording) << ": the duration model stretched to the recording's "
-                << recordingMs << " ms; the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
+      // The voice reads the text and its syllables are warped onto the recording (MFCCs and
+      // dynamic time warping); without the voice, the duration model is stretched to it.
+      std::string notInstalled;
+      const frontend::DurationModel durations = loadDurations(a);
+      bool warped = false;
+      try {
+        warped = speech::followRecording(track, durations, *speech, notInstalled);
+      } catch (const speech::VoiceError& e) {
+        throw VoiceFailed("the voice failed (it reads the text to align the recording to): " + std::string(e.what()));
+      } catch (const speech::SpeechError& e) {
+        throw BadInput(*recording + ": " + e.what() + " (give its alignment with --textgrid)");
+      }
+      if (warped) {
+        audioStartMs = durations.leadMs;
+        std::cerr << "kouxing: note: " << shown(*recording)
+                  << ": aligned to the text by warping the voice's reading onto it (MFCCs, dynamic time warping);"
+                     " the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
+      } else {
+        track = speech::stretchTrack(track, recordingMs);
+        std::cerr << "kouxing: note: " << shown(*recording) << ": the duration model stretched to the recording's "
+                  << recordingMs << " ms (" << shown(notInstalled)
+                  << "); the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
+      }
     }
   } else if (voice && fromText) {
     // The voice speaks kouxing's own reading (tone-numbered pinyin, sandhi applied), and the

@@ -1,7 +1,11 @@
 # kouxing_speech: the helper's output parsed, aligned to the script and phone tracks retimed to
 # it (Apache-2.0, no espeak-ng code).
-add_library(kouxing_speech STATIC speech.cpp align.cpp)
-target_link_libraries(kouxing_speech PUBLIC kouxing_frontend PRIVATE kouxing_warnings)
+# FFTW (Debian's libfftw3-dev) for the spectra of the MFCCs that warp a recording onto the
+# voice's reading (warp.cpp): a well-kept FFT rather than a hand-written one.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
+add_library(kouxing_speech STATIC speech.cpp align.cpp warp.cpp)
+target_link_libraries(kouxing_speech PUBLIC kouxing_frontend PRIVATE PkgConfig::FFTW3F kouxing_warnings)
 
 # kouxing_voice: running the speech helper as a process (an edge of its own, so that tests and
 # other programs can speak too).
@@ -11,7 +15,6 @@ target_link_libraries(kouxing_voice PUBLIC kouxing_speech kouxing_frontend PRIVA
 # kouxing-speak: the speech helper, linked with libespeak-ng (GPL-3.0-or-later, so this program
 # is distributed under the GPL; kouxing only starts it as a process). Built when Debian's
 # libespeak-ng-dev is there; without it `say` makes silent videos.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(ESPEAK_NG IMPORTED_TARGET espeak-ng)
 if(ESPEAK_NG_FOUND)
   add_executable(kouxing-speak kouxing_speak.cpp)

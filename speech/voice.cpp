@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "speech/align.h"
+#include "speech/warp.h"
 
 extern char** environ;
 
@@ -150,22 +151,46 @@ std::optional<Speech> speak(const std::string& text, const VoiceOptions& options
   }
 }
 
-std::optional<Speech> speakTrack(frontend::PhoneTrack& track, const frontend::DurationModel& durations,
-                                 const VoiceOptions& options, std::string& notInstalled, Alignment* aligned) {
-  std::vector<frontend::Spoken> spoken;
-  for (const auto& s : track.syllables) spoken.push_back(s.spoken);
-  const Script script = makeScript(spoken);
-  auto speech = speak(script.text, options, notInstalled);
-  if (!speech) return std::nullopt;
-  Alignment alignment;
+namespace {
+
+// The track's script aligned to the voice's reading of it; VoiceError naming the syllable when
+// the reading does not align.
+Alignment alignReading(const frontend::PhoneTrack& track, const Script& script, const Speech& speech) {
   try {
-    alignment = alignSpeech(*speech, script);
+    return alignSpeech(speech, script);
   } catch (const AlignmentError& e) {
     const auto& at = track.syllables[static_cast<std::size_t>(e.syllable)].spoken;
     throw VoiceError(std::string(e.what()) + " (from '" + at.text + "', read " +
                          frontend::toNumbered(script.syllables[static_cast<std::size_t>(e.syllable)].syllable) + ")",
                      at.line, at.column);
   }
+}
+
+std::vector<frontend::Spoken> syllablesOf(const frontend::PhoneTrack& track) {
+  std::vector<frontend::Spoken> spoken;
+  for (const auto& s : track.syllables) spoken.push_back(s.spoken);
+  return spoken;
+}
+
+}  // namespace
+
+bool followRecording(frontend::PhoneTrack& track, const frontend::DurationModel& durations, const Speech& recording,
+                     std::string& notInstalled) {
+  const Script script = makeScript(syllablesOf(track));
+  const auto reading = speak(script.text, {}, notInstalled);
+  if (!reading) return false;
+  const Alignment spoken = alignReading(track, script, *reading);
+  const TimeWarp warp(mfcc(reading->samples, reading->sampleRate), mfcc(recording.samples, recording.sampleRate));
+  track = followSpeech(track, warpAlignment(spoken, warp), recording.durationMs(), durations.leadMs, durations.tailMs);
+  return true;
+}
+
+std::optional<Speech> speakTrack(frontend::PhoneTrack& track, const frontend::DurationModel& durations,
+                                 const VoiceOptions& options, std::string& notInstalled, Alignment* aligned) {
+  const Script script = makeScript(syllablesOf(track));
+  auto speech = speak(script.text, options, notInstalled);
+  if (!speech) return std::nullopt;
+  Alignment alignment = alignReading(track, script, *speech);
   track = followSpeech(track, alignment, speech->durationMs(), durations.leadMs, durations.tailMs);
   if (aligned) *aligned = std::move(alignment);
   return speech;

@@ -47,6 +47,14 @@ std::optional<Speech> speakTrack(frontend::PhoneTrack& track, const frontend::Du
                                  const VoiceOptions& options, std::string& notInstalled,
                                  Alignment* alignment = nullptr);
 
+// The track retimed to a recording of its text without a forced aligner: the voice speaks the
+// text, and dynamic time warping of the two signals' MFCCs maps the voice's syllable times onto
+// the recording (speech/warp.h; approximate). The recording is placed after the duration model's
+// leading silence, as the voice is. False, with `notInstalled`, as speak(); throws VoiceError as
+// speakTrack, and SpeechError for a recording that cannot be warped (too long, no sound).
+bool followRecording(frontend::PhoneTrack& track, const frontend::DurationModel& durations, const Speech& recording,
+                     std::string& notInstalled);
+
 // espeak-ng's rate (words a minute; for cmn-latn-pinyin every syllable is a word) that speaks
 // about `syllablesPerSecond` (pauses excluded), from a measured table: 80 to 400.
 int espeakRate(double syllablesPerSecond);

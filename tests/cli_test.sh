@@ -342,9 +342,18 @@ check "say --textgrid-out: what was spoken, as phones --voice espeak times it" $
   "$kx" say --audio "$tmp/v.wav" --textgrid "$tmp/v.TextGrid" -o "$tmp/rec.mp4" --size 160x120 2>/dev/null &&
   [ "$(streams "$tmp/rec.mp4")" = "h264 aac " ] && [ "$(head -c 4 "$tmp/v.wav")" = RIFF ]
 check "say --wav writes the speech; --audio with --textgrid muxes a recording" $?
-"$kx" say 中国科大 --audio "$tmp/v.wav" -o "$tmp/rec2.mp4" --size 160x120 2>"$tmp/rec2.err" &&
-  grep -q "approximate" "$tmp/rec2.err" && [ "$(streams "$tmp/rec2.mp4")" = "h264 aac " ]
-check "say --audio with text alone: stretched, and says it is approximate" $?
+"$kx" say 中国科大 --audio "$tmp/v.wav" -o "$tmp/rec2.mp4" --size 160x120 --textgrid-out "$tmp/rec2.TextGrid" 2>"$tmp/rec2.err" &&
+  grep -q "aligned to the text by warping the voice's reading onto it" "$tmp/rec2.err" && grep -q "approximate" "$tmp/rec2.err" &&
+  [ "$(streams "$tmp/rec2.mp4")" = "h264 aac " ]
+check "say --audio with text alone: warped onto the recording, and says it is approximate" $?
+# The recording was the voice itself, placed after the lead: the warped phones are the voice's
+"$kx" phones 中国科大 --voice espeak --format syllables >"$tmp/voice.syl" &&
+  "$kx" phones --textgrid "$tmp/rec2.TextGrid" --format syllables >"$tmp/warped.syl" &&
+  paste "$tmp/voice.syl" "$tmp/warped.syl" | awk -F'\t' 'NR > 1 { d = $2 - $5; if (d < -30 || d > 30) bad = 1 } END { exit bad }'
+check "say --audio: the warped syllables last as the voice's (within 30 ms)" $?
+KOUXING_DATA=$(dirname "$kx")/assets "$tmp/alone/kouxing" say 中国科大 --audio "$tmp/v.wav" -o "$tmp/rec4.mp4" --size 96x64 2>"$tmp/rec4.err" &&
+  grep -q "stretched to the recording" "$tmp/rec4.err"
+check "say --audio with text alone, installed without the voice: stretched, approximate" $?
 head -c 1000 "$tmp/v.wav" >"$tmp/cut.wav"
 expect_exit "say --audio: a WAV cut short" 2 "cut.wav: cut short" -- "$kx" say 中国 --audio "$tmp/cut.wav" -o "$tmp/x.mp4"
 echo "not audio" >"$tmp/text.wav"

@@ -3,10 +3,15 @@
 #include "speech/speech.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "speech/align.h"
+#include "speech/voice.h"
+#include "speech/warp.h"
 #include "test_data.h"
 
 using namespace kouxing;
@@ -214,4 +219,81 @@ TEST(Speech, AudioStartsAfterTheLeadAndLastsTheVideo) {
   EXPECT_EQ(pcm[4409 * 2], 0);                                 // still silence just before 200 ms
   EXPECT_EQ(static_cast<unsigned char>(pcm[4410 * 2]), 0x9c);  // −100, the first sample
   EXPECT_EQ(pcm[(4410 + 441) * 2 + 1], 0);                     // silence after the speech
+}
+
+// The recording warp (speech/warp.h) on signals whose truth is known.
+namespace {
+
+std::vector<std::int16_t> tone(int ms, double hz, int rate = 16000, double amplitude = 8000) {
+  std::vector<std::int16_t> out(static_cast<std::size_t>(rate * ms / 1000));
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] =
+        static_cast<std::int16_t>(amplitude * std::sin(2 * 3.141592653589793 * hz * static_cast<double>(i) / rate));
+  return out;
+}
+
+std::vector<std::int16_t> joined(std::initializer_list<std::vector<std::int16_t>> parts) {
+  std::vector<std::int16_t> out;
+  for (const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(RecordingWarp, FramesEveryTenMilliseconds) {
+  EXPECT_EQ(speech::mfcc(tone(1000, 440), 16000).size(), 98u);  // (1000 - 25) / 10 + 1
+  EXPECT_EQ(speech::mfcc(tone(1000, 440, 22050), 22050).size(), 98u);
+  EXPECT_TRUE(speech::mfcc(tone(20, 440), 16000).empty());
+  EXPECT_TRUE(speech::mfcc({}, 16000).empty());
+  // another pitch, another spectrum
+  const auto low = speech::mfcc(tone(100, 300), 16000), high = speech::mfcc(tone(100, 3000), 16000);
+  double d = 0;
+  for (std::size_t q = 1; q < speech::kMfccCount; ++q) d += std::abs(low[3][q] - high[3][q]);
+  EXPECT_GT(d, 1.0);
+}
+
+// Sounds of three pitches; the recording has them longer, shorter, after silence and quieter:
+// each change of sound maps to its place in the recording.
+TEST(RecordingWarp, MapsEachSoundToItsPlaceInTheRecording) {
+  const auto reference = joined({tone(300, 400), tone(200, 1500), tone(400, 3000)});
+  const auto recording =
+      joined({std::vector<std::int16_t>(16000 * 700 / 1000, 0), tone(450, 400, 16000, 3000),
+              tone(120, 1500, 16000, 3000), tone(400, 3000, 16000, 3000), std::vector<std::int16_t>(16000 / 2, 0)});
+  const speech::TimeWarp warp(speech::mfcc(reference, 16000), speech::mfcc(recording, 16000));
+  EXPECT_NEAR(warp.map(300), 700 + 450, 20);
+  EXPECT_NEAR(warp.map(500), 700 + 450 + 120, 20);
+  for (int t = 10; t < 900; t += 10) EXPECT_GE(warp.map(t), warp.map(t - 10)) << t;
+  const auto same = speech::TimeWarp(speech::mfcc(reference, 16000), speech::mfcc(reference, 16000));
+  for (int t : {0, 300, 500, 850}) EXPECT_NEAR(same.map(t), t, 10) << t;
+  EXPECT_THROW(speech::TimeWarp({}, speech::mfcc(reference, 16000)), speech::SpeechError);
+}
+
+// Voice against voice (bench/recording-align measures more): the voice at 6 syllables a second
+// as a female variant, after half a second of silence, warped against its default reading; the
+// syllable boundaries within the goal (median 30 ms, 95th percentile 80 ms).
+TEST(RecordingWarp, AlignsTheVoiceAtAnotherPaceAndVariant) {
+  if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
+  if (::access(std::getenv("KOUXING_SPEAK"), X_OK) != 0) GTEST_SKIP() << "no speech helper (libespeak-ng-dev)";
+  std::vector<double> errors;
+  for (const char* text :
+       {"今天天气很好，我们一起去公园散步吧。", "春眠不觉晓，处处闻啼鸟。", "写一封长信给远方的朋友。"}) {
+    const auto script = speech::makeScript(test::frontend().analyse(text).syllables);
+    std::string notInstalled;
+    const auto reading = speech::speak(script.text, {}, notInstalled);
+    auto recording = speech::speak(script.text, {"f2", -1, 6.0}, notInstalled);
+    ASSERT_TRUE(reading && recording) << notInstalled;
+    const auto truth = speech::alignSpeech(*recording, script);
+    const std::size_t lead = static_cast<std::size_t>(recording->sampleRate) / 2;
+    recording->samples.insert(recording->samples.begin(), lead, 0);
+    const speech::TimeWarp warp(speech::mfcc(reading->samples, reading->sampleRate),
+                                speech::mfcc(recording->samples, recording->sampleRate));
+    const auto warped = speech::warpAlignment(speech::alignSpeech(*reading, script), warp);
+    for (std::size_t i = 0; i < truth.syllables.size(); ++i) {
+      errors.push_back(std::abs(warped.syllables[i].startMs - (truth.syllables[i].startMs + 500)));
+      errors.push_back(std::abs(warped.syllables[i].endMs - (truth.syllables[i].endMs + 500)));
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LE(errors[errors.size() / 2], 30);
+  EXPECT_LE(errors[errors.size() * 95 / 100], 80);
 }
