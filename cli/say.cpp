@@ -53,7 +53,7 @@ const char* kSayHelp =
     "              drives the face and must last as long; with text alone the voice speaks the\n"
     "              text and dynamic time warping of the two signals' MFCCs maps its syllables onto\n"
     "              the recording. Approximate: measured voice against voice (median 3 ms, 95th\n"
-    "              percentile 38 ms, bench/recording-align), which overstates its accuracy on a\n"
+    "              percentile 40 ms, bench/recording-align), which overstates its accuracy on a\n"
     "              human speaker; without the helper the duration model is stretched instead\n"
     "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
     "  --textgrid-out F  the phones and syllables as spoken (the timing the face follows), as a\n"

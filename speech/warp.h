@@ -4,7 +4,8 @@
 // voice's known syllable times onto the recording.
 //
 // Voice against voice (the voice at other paces, pitches and variants, with noise and silence
-// added) the syllable boundaries land within a median of about 10 ms (bench/recording-align);
+// added) the syllable boundaries land within a median of 3 ms, 95 % within 40 ms
+// (bench/recording-align, docs/speech.md);
 // that overstates the accuracy on a human speaker, whose voice differs from espeak-ng's far more,
 // so kouxing calls the result approximate.
 #pragma once
