@@ -19,6 +19,21 @@ source: >
 exponent: 1                 # c in D = alpha * exp(-theta * |tau|^c)
 minimum_hold_ms: 60         # a segment's dominance has a plateau at least this long
 rest_pause_ms: 300          # pauses at least this long return the mouth to rest
+# Running speech (LIPS.md section 3 as docs/lips.md gives it): people keep their articulation at
+# normal rates, vowels undershooting only moderately (Lindblom 1963) because the articulators
+# speed up, and bilabial closure is obligatory (lips in contact 60-120 ms per stop or nasal),
+# the seal ending at the burst. A syllable shorter than the calibration's (2 syllables a second)
+# scales its segments' dominance distances and minimum hold by reference / its length; a
+# bilabial seals for 0.3 of its syllable (45-100 ms: a frame at 24 fps and more; two at 30 fps
+# up to 3 syllables a second) up to its phone's end, closing over 80 ms at the calibration's pace
+# and parting within 20 ms (under a frame at 30 fps).
+running_speech:
+  reference_syllable_ms: 500
+  closure_share: 0.3
+  closure_minimum_ms: 45
+  closure_maximum_ms: 100
+  onset_ms: 80
+  release_ms: 20
 phones:
   sil: SIL
   p: BPM

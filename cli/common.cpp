@@ -270,6 +270,17 @@ PhoneTrack phoneTrack(const Args& a) {
   }
 }
 
+PhoneTrack voicedTrack(const Args& a) {
+  PhoneTrack track = phoneTrack(a);
+  if (const auto voice = voiceOptions(a, "none")) {
+    if (option(a, "--syllables") || option(a, "--textgrid"))
+      throw UsageError("--voice espeak times text; a syllable table or TextGrid has its own timing");
+    std::string notInstalled;
+    if (!speakInput(a, track, *voice, notInstalled)) throw BadInput("--voice espeak: " + notInstalled);
+  }
+  return track;
+}
+
 std::string inputName(const Args& a) { return !a.positional.empty() && a.positional[0] == "-" ? "<stdin>" : "<text>"; }
 
 std::optional<speech::VoiceOptions> voiceOptions(const Args& a, const std::string& fallback) {

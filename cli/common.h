@@ -69,6 +69,10 @@ frontend::DurationModel loadDurations(const Args& a);
 frontend::PhoneTrack withinLimits(frontend::PhoneTrack track, const std::string& name, int fps);
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
 frontend::PhoneTrack phoneTrack(const Args& a);
+// phoneTrack, timed as the voice speaks it with --voice espeak[+VARIANT] (--pitch, --rate): what
+// say shows, for curves, visemes, measure and keyframes. The voice is asked for, so a missing
+// helper is an error (exit 2).
+frontend::PhoneTrack voicedTrack(const Args& a);
 // The name messages give the text: "<text>", or "<stdin>" for -.
 std::string inputName(const Args& a);
 

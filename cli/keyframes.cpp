@@ -42,7 +42,7 @@ int cmdKeyframes(const Args& a) {
   Picture picture = pictureOptions(withSize, "mouth");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
-  const auto phones = phoneTrack(a);
+  const auto phones = voicedTrack(a);
   if (phones.syllables.empty()) throw BadInput("keyframes: the input has no syllable");
   const coart::Sampler sampler(visemes::assignVisemes(phones, table), table, options);
   const muscle::FaceModel model = loadFaceModel(a);

@@ -136,13 +136,7 @@ int cmdPhones(const Args& a) {
   const std::string format = option(a, "--format").value_or("tsv");
   if (format != "tsv" && format != "json" && format != "textgrid" && format != "syllables")
     throw UsageError("--format must be tsv, json, textgrid or syllables");
-  PhoneTrack track = phoneTrack(a);
-  if (const auto voice = voiceOptions(a, "none")) {
-    if (option(a, "--syllables") || option(a, "--textgrid"))
-      throw UsageError("--voice espeak times text; a syllable table or TextGrid has its own timing");
-    std::string notInstalled;
-    if (!speakInput(a, track, *voice, notInstalled)) throw BadInput("--voice espeak: " + notInstalled);
-  }
+  PhoneTrack track = voicedTrack(a);
   std::ostringstream out;
   if (format == "tsv")
     writeTsv(out, track);
@@ -260,7 +254,7 @@ int cmdVisemes(const Args& a) {
   if (format != "tsv" && format != "json" && format != "oculus" && format != "azure" && format != "arkit")
     throw UsageError("--format must be tsv, json, oculus, azure or arkit");
   const auto table = loadVisemeTable(a);
-  const auto track = visemes::assignVisemes(phoneTrack(a), table);
+  const auto track = visemes::assignVisemes(voicedTrack(a), table);
   std::ostringstream o;
   if (format == "tsv") {
     o << "start_ms\tend_ms\tviseme\tphone\n";
@@ -372,7 +366,7 @@ int cmdCurves(const Args& a) {
   if (format != "csv" && format != "json") throw UsageError("--format must be csv or json");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
-  const auto phones = phoneTrack(a);
+  const auto phones = voicedTrack(a);
   const coart::Sampler sampler(visemes::assignVisemes(phones, table), table, options);
   coart::ControlCurves curves;
   if (auto times = option(a, "--times")) {
@@ -447,7 +441,7 @@ int cmdMeasure(const Args& a) {
     frames.push_back(controls);
   } else {
     const auto table = loadVisemeTable(a);
-    const auto phones = phoneTrack(a);
+    const auto phones = voicedTrack(a);
     const auto track = visemes::assignVisemes(phones, table);
     const coart::Sampler sampler(track, table, coartOptions(a));
     if (centres) {  // one row per phone, at its centre
@@ -479,7 +473,7 @@ int cmdMeasure(const Args& a) {
                       rows, measureAll(compared->curves.frames), " mm");
   if (auto plot = option(a, "--plot")) {
     if (pose) throw UsageError("--plot draws the tracks of a sentence, not of one pose");
-    const auto phones = phoneTrack(a);
+    const auto phones = voicedTrack(a);
     std::vector<float> aperture;
     for (const auto& r : rows) aperture.push_back(r[0]);
     const auto peaks = coart::nucleusPeaks(phones, timesMs, aperture, 0.5f);
@@ -595,8 +589,8 @@ int runCommand(int argc, char** argv) {
                  parseArgs(argc, argv, 2,
                            {"-o", "--view", "--size", "--head", "--rig", "--background", "--frame", "--subdivision"}),
                  {"-o"});
-    const std::vector<std::string> trackOptions = {"--rate",  "--durations", "--syllables", "--textgrid",
-                                                   "--table", "--latin",     "-o"};
+    const std::vector<std::string> trackOptions = {"--rate",  "--durations", "--syllables", "--textgrid", "--table",
+                                                   "--latin", "--voice",     "--pitch",     "-o"};
     auto with = [&](std::vector<std::string> extra) {
       extra.insert(extra.end(), trackOptions.begin(), trackOptions.end());
       return extra;
@@ -626,13 +620,12 @@ int runCommand(int argc, char** argv) {
       return 0;
     }
     if (cmd == "say")
-      return run(
-          cmdSay,
-          parseArgs(argc, argv, 2,
-                    with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
-                          "--background", "--subdivision", "--voice", "--pitch", "--audio", "--wav", "--textgrid-out"}),
-                    {"--timings"}),
-          {"-o", "--wav", "--textgrid-out"});
+      return run(cmdSay,
+                 parseArgs(argc, argv, 2,
+                           with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
+                                 "--frame", "--background", "--subdivision", "--audio", "--wav", "--textgrid-out"}),
+                           {"--timings"}),
+                 {"-o", "--wav", "--textgrid-out"});
     if (cmd == "keyframes")
       return run(cmdKeyframes,
                  parseArgs(argc, argv, 2,

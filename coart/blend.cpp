@@ -27,17 +27,21 @@ constexpr double kNegligible = 1e-6;       // a dominance this far below its pea
 constexpr int kMaxReachMs = 3000;          // binds only for exponents below 1: θ ≥ 0.005 falls to 1e-6 within 2.8 s
 constexpr int kMaxTimeMs = 1'000'000'000;  // twice this still fits an int (times count in half ms)
 constexpr float kRestingPauseAlpha = 3;    // > any class's α ≤ 1: a long pause outweighs its neighbours
-constexpr int kRuleRampMs = 25;            // the closure and labiodental envelopes ramp over this
+constexpr int kRuleRampMs = 25;            // the labiodental envelope ramps over this
+constexpr float kShortestOnsetMs = 30;     // lips close in no less, at any pace
+// lip_close comes from the closure rule alone (blend.h), never from the blend
+constexpr int kLipClose = static_cast<int>(Control::LipClose);
 
 float smoothstep(float edge0, float edge1, float x) {
   const float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
   return t * t * (3 - 2 * t);
 }
 
-// A hold of full value over [centre − h, centre + h], falling linearly to 0 over `ramp` ms.
-float envelope(float t, float c, float h, float ramp) {
-  const float d = std::fabs(t - c) - h;
-  return d <= 0 ? 1.0f : std::max(0.0f, 1 - d / ramp);
+// 0 before `from`, rising smoothly to 1 at `holdStart`, 1 to `holdEnd`, falling linearly to 0 at `to`.
+float envelope(float t, float from, float holdStart, float holdEnd, float to) {
+  if (t < holdStart) return t <= from ? 0.0f : smoothstep(from, holdStart, t);
+  if (t <= holdEnd) return 1.0f;
+  return t >= to ? 0.0f : 1 - (t - holdEnd) / (to - holdEnd);
 }
 
 }  // namespace
@@ -63,7 +67,7 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
     auto& c = classes_[v];
     c.target = entry.target;
     for (int k = 0; k < muscle::kControlCount; ++k)
-      if (entry.target[k] != 0) c.terms[c.termCount++] = {k, groupOfControl_[k], entry.target[k]};
+      if (entry.target[k] != 0 && k != kLipClose) c.terms[c.termCount++] = {k, groupOfControl_[k], entry.target[k]};
     for (int g = 0; g < visemes::kGroupCount; ++g) {
       c.alpha[g] = entry.dominance[g].alpha;
       c.kernel[0][g] = kernelIndex(entry.dominance[g].thetaBefore);
@@ -119,6 +123,38 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
       }
     }
   }
+  // Each syllable's length, for the pace of its segments; a pause takes the pace of the
+  // syllable before it (or after, at the start).
+  const visemes::RunningSpeech& running = table.runningSpeech;
+  std::vector<std::pair<int, int>> syllableSpan;
+  for (const auto& s : track) {
+    if (s.syllable < 0 || static_cast<std::size_t>(s.syllable) >= track.size()) continue;  // a track's own indices
+    const auto k = static_cast<std::size_t>(s.syllable);
+    if (k >= syllableSpan.size()) syllableSpan.resize(k + 1, {s.startMs, s.endMs});
+    syllableSpan[k].first = std::min(syllableSpan[k].first, s.startMs);
+    syllableSpan[k].second = std::max(syllableSpan[k].second, s.endMs);
+  }
+  auto syllableMs = [&](int syllable) {
+    const auto& [start, end] = syllableSpan[static_cast<std::size_t>(syllable)];
+    return std::max(end - start, 1);
+  };
+  std::vector<float> paces(track.size(), 1.0f);
+  for (std::size_t i = 0; i < track.size(); ++i)
+    if (track[i].syllable >= 0 && static_cast<std::size_t>(track[i].syllable) < syllableSpan.size())
+      paces[i] = std::max(
+          1.0f, static_cast<float>(running.referenceSyllableMs) / static_cast<float>(syllableMs(track[i].syllable)));
+  for (std::size_t i = 0; i < track.size(); ++i)
+    if (track[i].syllable < 0) {
+      std::size_t j = i;
+      while (j > 0 && track[j].syllable < 0) --j;
+      if (track[j].syllable < 0)
+        for (j = i; j + 1 < track.size() && track[j].syllable < 0;) ++j;
+      paces[i] = paces[j];
+    }
+  if (!track.empty() && track.front().viseme == VisemeClass::SIL)
+    leadStartMs_ = track.front().startMs, leadEndMs_ = track.front().endMs;
+  if (track.size() > 1 && track.back().viseme == VisemeClass::SIL)
+    tailStartMs_ = track.back().startMs, tailEndMs_ = track.back().endMs;
   spans_.reserve(track.size());
   for (const auto& s : track) {
     if (s.startMs < -kMaxTimeMs || s.endMs > kMaxTimeMs || s.endMs < s.startMs)
@@ -136,37 +172,76 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
     span.restingPause = s.viseme == VisemeClass::SIL && duration >= table.restPauseMs && !edge;
     span.alpha = classes_[span.viseme].alpha;
     if (span.restingPause) span.alpha.fill(kRestingPauseAlpha);
-    // plateau: the segment, widened symmetrically to the minimum hold (in half ms, exact)
-    const int widen = std::max(0, table.minimumHoldMs - duration);
+    span.pace = paces[static_cast<std::size_t>(&s - track.data())];
+    // plateau: the segment, widened symmetrically to the minimum hold (in half ms, exact), the
+    // hold shortened with the pace
+    const int hold = static_cast<int>(std::lround(static_cast<float>(table.minimumHoldMs) / span.pace));
+    const int widen = std::max(0, hold - duration);
     span.plateauStart2 = 2 * s.startMs - widen;
     span.plateauEnd2 = 2 * s.endMs + widen;
-    span.reachStart2 = span.plateauStart2 - classes_[span.viseme].reachBefore2;
-    span.reachEnd2 = span.plateauEnd2 + classes_[span.viseme].reachAfter2;
+    // how far the dominance reaches, counting the paced distance (pacedDistance2)
+    auto reach = [&](int kernel2, int plateauEdge2, int silenceEdge2, bool silence, int direction) {
+      const int paced = direction * (plateauEdge2 - silenceEdge2);  // the paced stretch up to the silence
+      const float scaled = static_cast<float>(paced) * span.pace;
+      if (!silence || paced < 0 || static_cast<float>(kernel2) <= scaled)
+        return plateauEdge2 - direction * static_cast<int>(std::ceil(static_cast<float>(kernel2) / span.pace));
+      return silenceEdge2 - direction * (kernel2 - static_cast<int>(std::floor(scaled)));
+    };
+    span.reachStart2 =
+        reach(classes_[span.viseme].reachBefore2, span.plateauStart2, 2 * leadEndMs_, leadEndMs_ > leadStartMs_, 1);
+    span.reachEnd2 =
+        reach(classes_[span.viseme].reachAfter2, span.plateauEnd2, 2 * tailStartMs_, tailEndMs_ > tailStartMs_, -1);
     reachBackMs_ = std::max(reachBackMs_, span.reachEnd2 / 2 + 1 - s.endMs);
     reachAheadMs_ = std::max(reachAheadMs_, s.startMs - span.reachStart2 / 2 + 1);
     spans_.push_back(span);
   }
-  // Bilabials close fully, held at least a frame period either side of the centre, so that two
-  // frames fall inside at any frame rate and speech rate (LIPS.md §2: the seal on ≥ 2 frames); f
-  // brings the lower lip in under the upper teeth.
+  // Bilabials seal up to the end of their phone (a stop's burst, a nasal's release into the
+  // vowel) for a share of their syllable, at least the minimum (a frame at 24 fps and more), at
+  // most the maximum, or for the whole phone when it is longer; the lips close over the onset
+  // time and part within the release time (LIPS.md §3). f brings the lower lip in under the upper
+  // teeth, held at least a frame period either side of its centre.
   const float frameHoldMs = 1000.0f / static_cast<float>(std::max(options.fps, 1)) + 1;
   const float labiodentalAdduct =
       table.classes[static_cast<int>(VisemeClass::F)].target[static_cast<int>(Control::LipAdduct)];
+  const float sealValue = table.classes[static_cast<int>(VisemeClass::BPM)].target[kLipClose];
   for (const auto& s : track) {
     if (s.viseme != VisemeClass::BPM && s.viseme != VisemeClass::F) continue;
     Rule r;
-    r.centreMs = (s.startMs + s.endMs) * 0.5f;
-    r.holdMs = std::max((s.endMs - s.startMs) * 0.5f, frameHoldMs);
-    r.control = s.viseme == VisemeClass::BPM ? Control::LipClose : Control::LipAdduct;
-    r.value = s.viseme == VisemeClass::BPM ? 1.0f : labiodentalAdduct;
-    ruleReachMs_ = std::max(ruleReachMs_, r.holdMs + kRuleRampMs);
+    const float start = static_cast<float>(s.startMs), end = static_cast<float>(s.endMs);
+    if (s.viseme == VisemeClass::BPM) {
+      const float syllable = s.syllable >= 0 && static_cast<std::size_t>(s.syllable) < syllableSpan.size()
+                                 ? static_cast<float>(syllableMs(s.syllable))
+                                 : end - start;
+      const float closure = std::max(
+          end - start, std::clamp(running.closureShare * syllable, static_cast<float>(running.closureMinimumMs),
+                                  static_cast<float>(running.closureMaximumMs)));
+      r.holdStartMs = end - closure;
+      r.holdEndMs = end;
+      // the lips close over the onset time at the syllable's pace (at least kShortestOnsetMs);
+      // out of the opening silence, from 40 % of the way through it (the face leads the voice
+      // by 100 ms and more at any rate; the edge fade lets it move from 25 %)
+      const float pace = paces[static_cast<std::size_t>(&s - track.data())];
+      r.fromMs = r.holdStartMs - std::max(static_cast<float>(running.onsetMs) / pace,
+                                          std::min(kShortestOnsetMs, static_cast<float>(running.onsetMs)));
+      if (leadEndMs_ > leadStartMs_ && r.fromMs < static_cast<float>(leadEndMs_))
+        r.fromMs = std::min(r.holdStartMs - static_cast<float>(running.onsetMs),
+                            static_cast<float>(leadStartMs_) + 0.4f * static_cast<float>(leadEndMs_ - leadStartMs_));
+      r.toMs = end + static_cast<float>(running.releaseMs);
+      r.control = Control::LipClose;
+      r.value = sealValue;
+    } else {
+      const float centre = (start + end) * 0.5f, hold = std::max((end - start) * 0.5f, frameHoldMs);
+      r.holdStartMs = centre - hold;
+      r.holdEndMs = centre + hold;
+      r.fromMs = r.holdStartMs - kRuleRampMs;
+      r.toMs = r.holdEndMs + kRuleRampMs;
+      r.control = Control::LipAdduct;
+      r.value = labiodentalAdduct;
+    }
     rules_.push_back(r);
   }
+  std::stable_sort(rules_.begin(), rules_.end(), [](const Rule& a, const Rule& b) { return a.fromMs < b.fromMs; });
   for (const auto& c : classes_) anyPerControl_ = anyPerControl_ || c.perControl;
-  if (!spans_.empty() && spans_.front().viseme == static_cast<int>(VisemeClass::SIL))
-    leadStartMs_ = spans_.front().startMs, leadEndMs_ = spans_.front().endMs;
-  if (spans_.size() > 1 && spans_.back().viseme == static_cast<int>(VisemeClass::SIL))
-    tailStartMs_ = spans_.back().startMs, tailEndMs_ = spans_.back().endMs;
 }
 
 // An utterance starts and ends at rest (LIPS.md §3): every control is 0 in the first quarter of
@@ -203,6 +278,33 @@ muscle::Controls Sampler::linearAt(float t) const {
   return out;
 }
 
+// The distance of t (in half ms) from the span's plateau, counted at the span's pace, except
+// inside the utterance's opening and closing silences, where time counts as at the calibration's
+// pace: the face starts moving as far ahead of the voice at any rate (LIPS.md §3).
+float Sampler::pacedDistance2(const Span& s, int side, int t2) const {
+  if (side == 0) {
+    const int lead2 = 2 * leadEndMs_;
+    if (leadEndMs_ > leadStartMs_ && t2 < lead2 && s.plateauStart2 >= lead2)
+      return static_cast<float>(s.plateauStart2 - lead2) * s.pace + static_cast<float>(lead2 - t2);
+    return static_cast<float>(s.plateauStart2 - t2) * s.pace;
+  }
+  const int tail2 = 2 * tailStartMs_;
+  if (tailEndMs_ > tailStartMs_ && t2 > tail2 && s.plateauEnd2 <= tail2)
+    return static_cast<float>(tail2 - s.plateauEnd2) * s.pace + static_cast<float>(t2 - tail2);
+  return static_cast<float>(std::max(0, t2 - s.plateauEnd2)) * s.pace;
+}
+
+// The tabulated dominance function at `offset` (a kernel's start) and a distance of d2 half ms,
+// interpolated between its half-millisecond values (a paced distance falls between them).
+float Sampler::kernelAt(int offset, float d2) const {
+  const float clamped = std::min(d2, static_cast<float>(kernelSize_ - 1));
+  const int i = std::min(static_cast<int>(clamped), kernelSize_ - 2 < 0 ? 0 : kernelSize_ - 2);
+  const float f = clamped - static_cast<float>(i);
+  const float a = kernels_[static_cast<std::size_t>(offset + i)];
+  const float b = i + 1 < kernelSize_ ? kernels_[static_cast<std::size_t>(offset + i + 1)] : 0.0f;
+  return a + (b - a) * f;
+}
+
 // Σ D·T and Σ D, span by span over the times each reaches (each span's class and side are
 // fixed through its loop), then the weighted average.
 void Sampler::blend(std::span<const int> times, std::vector<muscle::Controls>& out) const {
@@ -223,10 +325,11 @@ void Sampler::blend(std::span<const int> times, std::vector<muscle::Controls>& o
         // distance from the plateau in half ms; before it the anticipation side counts
         const int t2 = 2 * times[i];
         const int side = t2 < s.plateauStart2 ? 0 : 1;
-        const int d2 = std::min(side == 0 ? s.plateauStart2 - t2 : std::max(0, t2 - s.plateauEnd2), kernelSize_ - 1);
+        const float d2 = pacedDistance2(s, side, t2);
         for (int k = 0; k < muscle::kControlCount; ++k) {
-          const float D = (s.restingPause ? kRestingPauseAlpha : c.controlAlpha[k]) *
-                          kernels_[static_cast<std::size_t>(c.controlKernel[side][k] + d2)];
+          if (k == kLipClose) continue;
+          const float D =
+              (s.restingPause ? kRestingPauseAlpha : c.controlAlpha[k]) * kernelAt(c.controlKernel[side][k], d2);
           out[i][k] += D * c.target[k];
           controlWeight[i][k] += D;
         }
@@ -239,15 +342,14 @@ void Sampler::blend(std::span<const int> times, std::vector<muscle::Controls>& o
       for (int g = 0; g < visemes::kGroupCount; ++g) groupWeight[frame][g] += D[g];
       for (int j = 0; j < c.termCount; ++j) out[frame][c.terms[j].control] += D[c.terms[j].group] * c.terms[j].value;
     };
-    auto fromKernels = [&](int side, int d2) {
-      d2 = std::min(d2, kernelSize_ - 1);
-      for (int g = 0; g < visemes::kGroupCount; ++g)
-        D[g] = s.alpha[g] * kernels_[static_cast<std::size_t>(c.kernel[side][g] + d2)];
+    auto fromKernels = [&](int side, int t2) {
+      const float d2 = pacedDistance2(s, side, t2);
+      for (int g = 0; g < visemes::kGroupCount; ++g) D[g] = s.alpha[g] * kernelAt(c.kernel[side][g], d2);
     };
-    for (; i < n && 2 * times[i] < s.plateauStart2; ++i) fromKernels(0, s.plateauStart2 - 2 * times[i]), add(i);
+    for (; i < n && 2 * times[i] < s.plateauStart2; ++i) fromKernels(0, 2 * times[i]), add(i);
     D = s.alpha;
     for (; i < n && 2 * times[i] <= s.plateauEnd2; ++i) add(i);
-    for (; i < n && 2 * times[i] < s.reachEnd2; ++i) fromKernels(1, 2 * times[i] - s.plateauEnd2), add(i);
+    for (; i < n && 2 * times[i] < s.reachEnd2; ++i) fromKernels(1, 2 * times[i]), add(i);
   }
   for (std::size_t i = 0; i < times.size(); ++i) {
     muscle::Controls weight;
@@ -261,17 +363,14 @@ void Sampler::blend(std::span<const int> times, std::vector<muscle::Controls>& o
 
 // Rules that take precedence over the blend (raise a control to at least the rule's value).
 void Sampler::applyRules(std::span<const int> times, std::vector<muscle::Controls>& out) const {
-  const auto first = std::lower_bound(rules_.begin(), rules_.end(), static_cast<float>(times.front()) - ruleReachMs_,
-                                      [](const Rule& r, float t) { return r.centreMs < t; });
-  std::size_t earliest = 0;  // the first time a rule could reach; rules come by centre
-  for (auto r = first; r != rules_.end() && r->centreMs <= static_cast<float>(times.back()) + ruleReachMs_; ++r) {
-    const float from = r->centreMs - r->holdMs - kRuleRampMs, to = r->centreMs + r->holdMs + kRuleRampMs;
-    while (earliest < times.size() && static_cast<float>(times[earliest]) < r->centreMs - ruleReachMs_) ++earliest;
-    std::size_t i = earliest;
-    while (i < times.size() && static_cast<float>(times[i]) <= from) ++i;
-    for (; i < times.size() && static_cast<float>(times[i]) < to; ++i) {
-      float& v = out[i][static_cast<int>(r->control)];
-      v = std::max(v, r->value * envelope(static_cast<float>(times[i]), r->centreMs, r->holdMs, kRuleRampMs));
+  for (const Rule& r : rules_) {
+    if (r.toMs < static_cast<float>(times.front()) || r.fromMs > static_cast<float>(times.back())) continue;
+    auto i = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), r.fromMs,
+                                                       [](float t, int x) { return t < static_cast<float>(x); }) -
+                                      times.begin());
+    for (; i < times.size() && static_cast<float>(times[i]) < r.toMs; ++i) {
+      float& v = out[i][static_cast<int>(r.control)];
+      v = std::max(v, r.value * envelope(static_cast<float>(times[i]), r.fromMs, r.holdStartMs, r.holdEndMs, r.toMs));
     }
   }
 }

@@ -4,9 +4,11 @@
 //  - cohen-massaro (default): dominance functions per segment and articulator group,
 //    D = α·exp(−θ·d^c) with d the distance from the segment's plateau (at least the minimum
 //    hold long), and the weighted average F = Σ D·T / Σ D (Cohen & Massaro 1993), with rules
-//    that take precedence: bilabials close fully for at least one frame at any rate, f brings the
-//    lower lip to the upper teeth, long pauses return the mouth to rest; jaw and lip strength
-//    scale the two parts (JA and LI of JALI, Edwards et al. 2016).
+//    that take precedence: bilabials seal up to their release (the closure is a rule alone: a
+//    seal is all or nothing), f brings the lower lip to the upper teeth, long pauses return the
+//    mouth to rest; jaw and lip strength scale the two parts (JA and LI of JALI, Edwards et al.
+//    2016). In running speech d (and the minimum hold) scale with the syllable's length, so that
+//    short syllables reach their targets as people's do (Lindblom 1963; LIPS.md §3).
 #pragma once
 
 #include <array>
@@ -83,16 +85,21 @@ class Sampler {
     int viseme = 0;
     bool restingPause = false;
     std::array<float, visemes::kGroupCount> alpha{};  // the class's, or the resting pause's
+    // Distances from the plateau count this many times over: the reference syllable over the
+    // segment's syllable when that is shorter (running speech keeps the dominance's shape).
+    float pace = 1;
   };
-  // A bilabial's closure or an f's lower lip: `value` on `control`, held `holdMs` either side of
-  // the centre, ramping out over kRuleRampMs.
+  // A bilabial's closure or an f's lower lip: `value` on `control`, rising from `fromMs` to full
+  // at `holdStartMs`, held to `holdEndMs`, gone at `toMs`.
   struct Rule {
-    float centreMs = 0, holdMs = 0;
+    float fromMs = 0, holdStartMs = 0, holdEndMs = 0, toMs = 0;
     muscle::Control control{};
     float value = 0;
   };
 
   int kernelIndex(float theta);
+  float pacedDistance2(const Span& s, int side, int t2) const;
+  float kernelAt(int offset, float d2) const;
   void blend(std::span<const int> timesMs, std::vector<muscle::Controls>& out) const;
   void applyRules(std::span<const int> timesMs, std::vector<muscle::Controls>& out) const;
   muscle::Controls linearAt(float timeMs) const;
@@ -100,8 +107,7 @@ class Sampler {
 
   Options options_;
   std::vector<Span> spans_;
-  std::vector<Rule> rules_;  // by centre
-  float ruleReachMs_ = 0;    // the widest rule, from its centre
+  std::vector<Rule> rules_;  // by fromMs
   bool anyPerControl_ = false;
   std::vector<ClassDominance> classes_;
   // Dominance functions exp(−θ·(i/2)^c) for the distance i in half ms, one per distinct θ, each

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -86,7 +87,8 @@ TEST(Coarticulation, CurvesAreContinuous) {
     const auto values = coart::Sampler(t, table(), o).at(everyMs);
     for (int k = 0; k < muscle::kControlCount; ++k)
       for (std::size_t ms = 0; ms + 1 < values.size(); ++ms)
-        EXPECT_LT(std::fabs(values[ms + 1][k] - values[ms][k]), 0.05f)
+        // the fastest movement is a bilabial's release: the whole seal within 20 ms
+        EXPECT_LE(std::fabs(values[ms + 1][k] - values[ms][k]), 0.05f + 1e-5f)
             << muscle::controlName(static_cast<Control>(k)) << " jumps at " << ms;
   }
 }
@@ -94,15 +96,44 @@ TEST(Coarticulation, CurvesAreContinuous) {
 namespace {
 // Cohen & Massaro's weighted average written out directly, in double, over every segment: what
 // the sampler's tabulated, windowed sum must reproduce.
+// In running speech the distances (and the minimum hold) scale by the reference syllable over
+// the segment's syllable when that is shorter; a pause takes the pace of the syllable before it.
 float directBlend(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, int timeMs, int k) {
-  double weighted = 0, weight = 0;
+  std::map<int, std::pair<int, int>> syllables;
+  for (const auto& s : track)
+    if (s.syllable >= 0) {
+      auto [it, added] = syllables.try_emplace(s.syllable, s.startMs, s.endMs);
+      it->second.first = std::min(it->second.first, s.startMs),
+      it->second.second = std::max(it->second.second, s.endMs);
+    }
+  double weighted = 0, weight = 0, pace = 1;
   for (const auto& s : track) {
+    if (s.syllable >= 0) {
+      const auto [start, end] = syllables[s.syllable];
+      pace = std::max(1.0, table.runningSpeech.referenceSyllableMs / static_cast<double>(end - start));
+    } else if (&s == &track.front()) {
+      pace = 1;
+      for (const auto& n : track)
+        if (n.syllable >= 0) {
+          const auto [start, end] = syllables[n.syllable];
+          pace = std::max(1.0, table.runningSpeech.referenceSyllableMs / static_cast<double>(end - start));
+          break;
+        }
+    }
     const bool edge = &s == &track.front() || &s == &track.back();
     const auto& entry = table.classes[static_cast<int>(s.viseme)];
     const double duration = s.endMs - s.startMs;
-    const double half = std::max(duration, static_cast<double>(table.minimumHoldMs)) / 2;
+    const double hold = std::round(table.minimumHoldMs / pace);
+    const double half = std::max(duration, hold) / 2;
     const double tau = (s.startMs + s.endMs) / 2.0 - timeMs;
-    const double d = std::max(0.0, std::fabs(tau) - half);
+    double d = std::max(0.0, std::fabs(tau) - half) * pace;
+    // inside the opening and closing silences time counts at the calibration's pace
+    const double plateauStart = (s.startMs + s.endMs) / 2.0 - half, plateauEnd = (s.startMs + s.endMs) / 2.0 + half;
+    const double leadEnd = track.front().endMs, tailStart = track.back().startMs;
+    if (tau > 0 && timeMs < leadEnd && plateauStart >= leadEnd)
+      d = (plateauStart - leadEnd) * pace + (leadEnd - timeMs);
+    if (tau < 0 && timeMs > tailStart && plateauEnd <= tailStart)
+      d = (tailStart - plateauEnd) * pace + (timeMs - tailStart);
     const auto& dominance = entry.controlDominance[k];
     const bool resting = s.viseme == visemes::VisemeClass::SIL && duration >= table.restPauseMs && !edge;
     const double D = (resting ? 3.0 : dominance.alpha) *
@@ -145,7 +176,8 @@ TEST(Coarticulation, SamplerMatchesTheFormula) {
     for (std::size_t i = 0; i < curves.frames.size(); ++i)
       for (int k = 0; k < muscle::kControlCount; ++k) {
         if (k == static_cast<int>(Control::LipClose) || k == static_cast<int>(Control::LipAdduct)) continue;  // rules
-        ASSERT_NEAR(curves.frames[i][k], directBlend(t, tb, curves.timesMs[i], k), 2e-5f)
+        // (the sampler interpolates its tables between half milliseconds)
+        ASSERT_NEAR(curves.frames[i][k], directBlend(t, tb, curves.timesMs[i], k), 1e-4f)
             << muscle::controlName(static_cast<Control>(k)) << " at " << curves.timesMs[i] << " ms, exponent "
             << tb.exponent;
       }
@@ -219,6 +251,44 @@ TEST(Coarticulation, BilabialsCloseOnAFrameAtAnyRate) {
         EXPECT_GE(best, 0.999f) << "rate " << rate << " fps " << fps << " at " << s.startMs;
       }
     }
+}
+
+// A stop as the voice times it (espeak-ng's p is the last 30 ms of the closure, the burst at its
+// end): the seal holds up to the burst, for 0.3 of the syllable (at least 45 ms), and is gone
+// 20 ms after it; the vowel before keeps its opening; lip_close never comes from the blend.
+TEST(Coarticulation, TheSealEndsAtTheBurst) {
+  using visemes::VisemeClass;
+  const visemes::VisemeTrack t = {{0, 200, VisemeClass::SIL, frontend::Phone::Silence, -1},
+                                  {200, 350, VisemeClass::A, frontend::Phone::A, 0},
+                                  {350, 380, VisemeClass::BPM, frontend::Phone::P, 1},
+                                  {380, 530, VisemeClass::A, frontend::Phone::A, 1},
+                                  {530, 830, VisemeClass::SIL, frontend::Phone::Silence, -1}};
+  // the second syllable lasts 180 ms: the seal 54 ms, from 326 to 380
+  for (int ms : {328, 350, 365, 380}) EXPECT_FLOAT_EQ(at(t, ms, Control::LipClose), 1.0f) << ms;
+  EXPECT_LT(at(t, 390, Control::LipClose), 0.55f);
+  EXPECT_EQ(at(t, 400, Control::LipClose), 0.0f);
+  EXPECT_EQ(at(t, 280, Control::LipClose), 0.0f);  // the vowel before: no closing yet
+  EXPECT_GT(at(t, 280, Control::JawOpen), 0.6f);
+  // a track without bilabials never closes the lips
+  const visemes::VisemeTrack open = {{0, 200, VisemeClass::SIL, frontend::Phone::Silence, -1},
+                                     {200, 400, VisemeClass::A, frontend::Phone::A, 0},
+                                     {400, 700, VisemeClass::SIL, frontend::Phone::Silence, -1}};
+  for (int ms = 0; ms < 700; ms += 10) EXPECT_EQ(at(open, ms, Control::LipClose), 0.0f) << ms;
+}
+
+// Short syllables reach their targets (LIPS.md §3): /a/ between bilabials keeps at least 90 %
+// of its jaw target at 4.5 and 7 syllables a second, as at 2.
+TEST(Coarticulation, RunningSpeechReachesItsTargets) {
+  const float target =
+      table().classes[static_cast<int>(visemes::VisemeClass::A)].target[static_cast<int>(Control::JawOpen)];
+  for (double rate : {2.0, 4.5, 7.0}) {
+    const auto t = track("八八八八八八", rate);
+    for (const auto& s : t) {
+      if (s.viseme != visemes::VisemeClass::A) continue;
+      EXPECT_GT(at(t, (s.startMs + s.endMs) / 2, Control::JawOpen), 0.9f * target)
+          << "rate " << rate << " at " << s.startMs;
+    }
+  }
 }
 
 // Rounding anticipates across a consonant with little lip dominance: in 苦 (k + u) the lips

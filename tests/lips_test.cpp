@@ -35,8 +35,9 @@ frontend::PhoneTrack phones(const std::string& text, double rate = 4.5) {
 
 // Every bilabial of every text case in tests/cases/regression.yaml, at the case's rate, frame
 // rate and strengths: each frame on which lip_close is full is sealed (no gap wider than 0.5 mm
-// from corner to corner, the midline pressed at least 0.01 W0), and there are at least two.
-TEST(Lips, EveryBilabialOfTheCorpusSealsOnTwoFrames) {
+// from corner to corner, the midline pressed at least 0.01 W0), and there are as many as LIPS.md
+// §3 asks: two at 30 fps up to 3 syllables a second, two at 60 fps up to 4.5, one otherwise.
+TEST(Lips, EveryBilabialOfTheCorpusSeals) {
   const YAML::Node corpus = YAML::LoadFile(std::string(KOUXING_SOURCE_DIR) + "/tests/cases/regression.yaml");
   const float pressed = -0.01f * meter().restWidthMm();
   int bilabials = 0;
@@ -59,13 +60,15 @@ TEST(Lips, EveryBilabialOfTheCorpusSealsOnTwoFrames) {
       for (std::size_t i = 0; i < curves.frames.size(); ++i) {
         if (curves.frames[i][static_cast<int>(Control::LipClose)] < 0.999f) continue;
         const int t = curves.timesMs[i];
-        if (t < s.startMs - 1000 / options.fps || t > s.endMs + 1000 / options.fps) continue;
+        // the seal ends at the phone's end and may begin up to the longest closure before it
+        if (t < s.endMs - 100 - 1000 / options.fps || t > s.endMs) continue;
         const auto m = measure(curves.frames[i]);
         EXPECT_LE(m.largestGapMm, muscle::kSealGapMm) << c["name"].as<std::string>() << " at " << t << " ms";
         EXPECT_LE(m.apertureMm, pressed) << c["name"].as<std::string>() << " at " << t << " ms";
         ++sealed;
       }
-      EXPECT_GE(sealed, 2) << c["name"].as<std::string>() << ": the bilabial at " << s.startMs << " ms";
+      const int wanted = (rate <= 3 && options.fps >= 30) || (rate <= 4.5 && options.fps >= 60) ? 2 : 1;
+      EXPECT_GE(sealed, wanted) << c["name"].as<std::string>() << ": the bilabial at " << s.startMs << " ms";
     }
   }
   EXPECT_GT(bilabials, 30);

@@ -36,11 +36,27 @@ struct ClassEntry {
   friend bool operator==(const ClassEntry&, const ClassEntry&) = default;
 };
 
+// How the blend keeps up with running speech (LIPS.md §3, docs/lips.md): dominance functions
+// keep their shape relative to the syllable, and a bilabial's seal ends at its burst.
+struct RunningSpeech {
+  // A syllable shorter than this (the calibration's pace, 2 syllables a second) scales its
+  // segments' distances from their plateaus, and their minimum hold, by this / its length.
+  int referenceSyllableMs = 500;
+  // A bilabial seals for `closureShare` of its syllable, within [minimum, maximum] ms, or for
+  // its whole phone if longer, ending where the phone ends (the burst, or the nasal's release
+  // into the vowel); the lips close over `onsetMs` before (at the syllable's pace) and part
+  // within `releaseMs` after.
+  float closureShare = 0.3f;
+  int closureMinimumMs = 45, closureMaximumMs = 100, onsetMs = 80, releaseMs = 20;
+  friend bool operator==(const RunningSpeech&, const RunningSpeech&) = default;
+};
+
 struct VisemeTable {
   std::string source;
   float exponent = 1;  // c
   int minimumHoldMs = 60;
   int restPauseMs = 300;
+  RunningSpeech runningSpeech;
   std::array<VisemeClass, frontend::kPhoneCount> classOfPhone{};
   std::array<ClassEntry, kVisemeClassCount> classes{};
   friend bool operator==(const VisemeTable&, const VisemeTable&) = default;

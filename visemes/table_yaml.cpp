@@ -52,8 +52,8 @@ VisemeTable parseChecked(std::string_view text) {
   if (const auto twice = support::firstDuplicateKey(root))
     throw InputError(twice->first.line + 1, twice->first.column + 1, "'" + twice->second + "' given twice");
   if (!root.IsMap()) fail(root, "a viseme table is a map (docs/formats.md)");
-  static const std::set<std::string> kKnown = {"source",        "exponent", "minimum_hold_ms",
-                                               "rest_pause_ms", "phones",   "classes"};
+  static const std::set<std::string> kKnown = {"source",         "exponent", "minimum_hold_ms", "rest_pause_ms",
+                                               "running_speech", "phones",   "classes"};
   for (const auto& kv : root)
     if (!kKnown.count(kv.first.as<std::string>())) fail(kv.first, "unknown field '" + kv.first.as<std::string>() + "'");
   VisemeTable t;
@@ -62,6 +62,26 @@ VisemeTable parseChecked(std::string_view text) {
   t.exponent = number(need(root, "exponent", "the table"), 0.5f, 4, "exponent");
   t.minimumHoldMs = static_cast<int>(number(need(root, "minimum_hold_ms", "the table"), 0, 1000, "minimum_hold_ms"));
   t.restPauseMs = static_cast<int>(number(need(root, "rest_pause_ms", "the table"), 0, 10000, "rest_pause_ms"));
+  if (const YAML::Node running = root["running_speech"]) {
+    if (!running.IsMap()) fail(running, "running_speech is a map (docs/formats.md)");
+    static const std::set<std::string> kRunning = {"reference_syllable_ms", "closure_share", "closure_minimum_ms",
+                                                   "closure_maximum_ms",    "onset_ms",      "release_ms"};
+    for (const auto& kv : running)
+      if (!kRunning.count(kv.first.as<std::string>()))
+        fail(kv.first, "unknown field '" + kv.first.as<std::string>() + "' in running_speech");
+    RunningSpeech& r = t.runningSpeech;
+    auto whole = [&](const char* key, int& field, float lo, float hi) {
+      if (running[key]) field = static_cast<int>(number(running[key], lo, hi, key));
+    };
+    whole("reference_syllable_ms", r.referenceSyllableMs, 50, 5000);
+    if (running["closure_share"]) r.closureShare = number(running["closure_share"], 0, 1, "closure_share");
+    whole("closure_minimum_ms", r.closureMinimumMs, 0, 1000);
+    whole("closure_maximum_ms", r.closureMaximumMs, 0, 1000);
+    whole("onset_ms", r.onsetMs, 1, 1000);
+    whole("release_ms", r.releaseMs, 1, 1000);
+    if (r.closureMaximumMs < r.closureMinimumMs)
+      fail(running, "closure_maximum_ms must not be below closure_minimum_ms");
+  }
 
   const YAML::Node phones = need(root, "phones", "the table");
   if (!phones.IsMap()) fail(phones, "phones maps IPA phones to viseme classes");
