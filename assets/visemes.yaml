@@ -26,7 +26,10 @@ rest_pause_ms: 300          # pauses at least this long return the mouth to rest
 # scales its segments' dominance distances and minimum hold by reference / its length; a
 # bilabial seals for 0.3 of its syllable (45-100 ms: a frame at 24 fps and more; two at 30 fps
 # up to 3 syllables a second) up to its phone's end, closing over 80 ms at the calibration's pace
-# and parting within 20 ms (under a frame at 30 fps).
+# and parting within 20 ms (under a frame at 30 fps). The jaw moves at most 11 jaw_open a
+# second: jaw and lips peak at 100-200 mm/s, and jaw_open 1 opens the default head's incisors
+# about 18 mm, so 11 a second is about 200 mm/s; where the blend would be faster, the openings
+# between the consonants are lowered (vowels undershoot; at 9 syllables a second /a/ keeps 75 %).
 running_speech:
   reference_syllable_ms: 500
   closure_share: 0.3
@@ -34,6 +37,7 @@ running_speech:
   closure_maximum_ms: 100
   onset_ms: 80
   release_ms: 20
+  jaw_speed_per_s: 11
 phones:
   sil: SIL
   p: BPM

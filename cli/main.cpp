@@ -222,7 +222,11 @@ const char* kMeasureHelp =
     "protrusion: along +Z from rest; jaw: opening at the incisors). With --compare-table or\n"
     "--compare-coart, each measure's largest difference from that run goes to stderr.\n"
     "  --centres     one row per phone of the sentence, at its centre, with the phone and its\n"
-    "                viseme class after the time (time_ms,phone,viseme,aperture_mm,…)\n"
+    "                viseme class after the time (time_ms,phone,viseme,aperture_mm,…), and\n"
+    "                for a vowel nucleus its share of its sustained target (LIPS.md §3: aperture\n"
+    "                for a, width for u, ü, i, o; (value − rest) / (sustained − rest), sustained\n"
+    "                being the same syllable alone at 2 syllables a second); --voice espeak\n"
+    "                times the sentence as the voice speaks it (what say shows)\n"
     "  --plot F.svg  the tracks of a sentence plotted with its phones and syllables, and on stderr\n"
     "                how many syllables' nuclei have their own aperture peak (rising at least\n"
     "                0.5 mm above the lowest aperture toward each neighbouring nucleus)\n";
@@ -417,6 +421,45 @@ int cmdCurves(const Args& a) {
   return 0;
 }
 
+// Each vowel nucleus's share of its sustained target (LIPS.md §3): (value − rest) / (sustained
+// − rest) of the quantity that defines its class (aperture for a, width for u, ü, i and o), the
+// sustained value that of the same syllable alone at 2 syllables a second, at its nucleus's
+// centre. Empty for the other rows.
+std::vector<std::string> sustainedShares(const Args& a, const PhoneTrack& phones, const visemes::VisemeTrack& track,
+                                         const visemes::VisemeTable& table, const std::vector<muscle::Controls>& frames,
+                                         const muscle::FaceModel& model, const muscle::LipMeter& meter) {
+  using visemes::VisemeClass;
+  const muscle::LipMeasures rest = meter.measure(model.deform({}));
+  const frontend::DurationModel durations = loadDurations(a);
+  const coart::Options options = coartOptions(a);
+  std::vector<std::string> out(track.size());
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    const auto& s = track[i];
+    const bool aperture = s.viseme == VisemeClass::A;
+    const bool width = s.viseme == VisemeClass::U || s.viseme == VisemeClass::UE || s.viseme == VisemeClass::I ||
+                       s.viseme == VisemeClass::O;
+    if ((!aperture && !width) || s.syllable < 0 || i >= phones.phones.size() ||
+        phones.phones[i].role != frontend::PhoneRole::Nucleus)
+      continue;
+    frontend::Utterance alone;
+    alone.syllables.push_back(phones.syllables[static_cast<std::size_t>(s.syllable)].spoken);
+    alone.syllables.back().pauseAfter = frontend::Pause::None;
+    const auto slowTrack = visemes::assignVisemes(frontend::timePhones(alone, durations, 2.0), table);
+    int centre = -1;
+    for (const auto& t : slowTrack)
+      if (t.phone == s.phone && t.syllable == 0) centre = (t.startMs + t.endMs) / 2;
+    if (centre < 0) continue;
+    const auto sustained = meter.measure(model.deform(coart::evaluate(slowTrack, table, options, centre)));
+    const auto now = meter.measure(model.deform(frames[i]));
+    const float from = aperture ? rest.apertureMm : rest.widthMm,
+                to = aperture ? sustained.apertureMm : sustained.widthMm;
+    const float value = aperture ? now.apertureMm : now.widthMm;
+    if (std::fabs(to - from) < 0.1f) continue;
+    out[i] = fixed3((value - from) / (to - from));
+  }
+  return out;
+}
+
 int cmdMeasure(const Args& a) {
   if (a.help) return std::cout << kMeasureHelp, 0;
   // CONTROL=VALUE arguments measure one pose; anything else is a sentence, measured per frame.
@@ -434,6 +477,8 @@ int cmdMeasure(const Args& a) {
   std::vector<int> timesMs;
   std::vector<muscle::Controls> frames;
   std::optional<Comparison> compared;
+  std::optional<PhoneTrack> spokenPhones;
+  std::vector<std::string> shares;  // with --centres: a nucleus's share of its sustained target
   if (pose && !option(a, "--syllables") && !option(a, "--textgrid")) {
     muscle::Controls controls = parseControls(a.positional);
     if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
@@ -441,7 +486,8 @@ int cmdMeasure(const Args& a) {
     frames.push_back(controls);
   } else {
     const auto table = loadVisemeTable(a);
-    const auto phones = voicedTrack(a);
+    spokenPhones = voicedTrack(a);
+    const auto& phones = *spokenPhones;
     const auto track = visemes::assignVisemes(phones, table);
     const coart::Sampler sampler(track, table, coartOptions(a));
     if (centres) {  // one row per phone, at its centre
@@ -451,6 +497,7 @@ int cmdMeasure(const Args& a) {
                                std::string(visemes::visemeClassName(s.viseme)));
       }
       frames = sampler.at(timesMs);
+      shares = sustainedShares(a, phones, track, table, frames, model, meter);
     } else {
       auto curves = sampler.sample();
       timesMs = std::move(curves.timesMs);
@@ -473,7 +520,7 @@ int cmdMeasure(const Args& a) {
                       rows, measureAll(compared->curves.frames), " mm");
   if (auto plot = option(a, "--plot")) {
     if (pose) throw UsageError("--plot draws the tracks of a sentence, not of one pose");
-    const auto phones = voicedTrack(a);
+    const auto& phones = *spokenPhones;
     std::vector<float> aperture;
     for (const auto& r : rows) aperture.push_back(r[0]);
     const auto peaks = coart::nucleusPeaks(phones, timesMs, aperture, 0.5f);
@@ -502,11 +549,13 @@ int cmdMeasure(const Args& a) {
     emit(plot, coart::plotLanesSvg(lanes, {{&timesMs, "measured"}}, phones, title));
   }
   std::string out = std::string(centres ? "time_ms,phone,viseme," : "time_ms,") +
-                    "aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm\n";
+                    "aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm" +
+                    (centres ? ",share\n" : "\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     out += std::to_string(timesMs[i]);
     if (centres) out += "," + centreLabels[i];
     for (const float v : rows[i]) out += "," + fixed3(v);
+    if (centres) out += "," + (i < shares.size() ? shares[i] : std::string());
     out += "\n";
   }
   emit(option(a, "-o"), out);

@@ -242,6 +242,37 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
   }
   std::stable_sort(rules_.begin(), rules_.end(), [](const Rule& a, const Rule& b) { return a.fromMs < b.fromMs; });
   for (const auto& c : classes_) anyPerControl_ = anyPerControl_ || c.perControl;
+  if (options.method == Method::CohenMassaro && running.jawSpeedPerS > 0 && !spans_.empty())
+    limitJawSpeed(running.jawSpeedPerS);
+}
+
+// The jaw's speed limit (LIPS.md §3: jaw and lips peak at 100–200 mm/s). The blend's jaw
+// opening every millisecond over the track, and its lower Lipschitz envelope: the largest curve at
+// or below it that moves no faster than the limit (two passes, as a distance transform). Minima
+// (the consonants' constrictions) stay; openings between them that the jaw could not reach in
+// time are lowered, as vowels undershoot when they shorten (Lindblom 1963).
+void Sampler::limitJawSpeed(float perS) {
+  constexpr int kChunk = 4096;  // a point every millisecond: every time asked for is one
+  const int jaw = static_cast<int>(Control::JawOpen);
+  jawGridStartMs_ = spans_.front().startMs;
+  const int end = spans_.back().endMs;
+  const auto points = static_cast<std::size_t>(end - jawGridStartMs_ + 2);
+  jawLimited_.reserve(points);
+  std::vector<int> times;
+  std::vector<muscle::Controls> values;
+  for (std::size_t first = 0; first < points; first += kChunk) {
+    times.clear();
+    for (std::size_t i = first; i < std::min(points, first + kChunk); ++i)
+      times.push_back(jawGridStartMs_ + static_cast<int>(i));
+    values.assign(times.size(), muscle::Controls{});
+    blend(times, values);
+    for (const auto& v : values) jawLimited_.push_back(v[jaw]);
+  }
+  const float step = perS / 1000.0f;
+  for (std::size_t i = 1; i < jawLimited_.size(); ++i)
+    jawLimited_[i] = std::min(jawLimited_[i], jawLimited_[i - 1] + step);
+  for (std::size_t i = jawLimited_.size() - 1; i-- > 0;)
+    jawLimited_[i] = std::min(jawLimited_[i], jawLimited_[i + 1] + step);
 }
 
 // An utterance starts and ends at rest (LIPS.md §3): every control is 0 in the first quarter of
@@ -383,6 +414,14 @@ std::vector<muscle::Controls> Sampler::at(std::span<const int> times) const {
   const bool cohenMassaro = options_.method == Method::CohenMassaro;
   if (cohenMassaro) {
     blend(times, out);
+    if (!jawLimited_.empty()) {  // the jaw within its speed limit
+      const int jaw = static_cast<int>(Control::JawOpen);
+      for (std::size_t i = 0; i < times.size(); ++i) {
+        const long long at = static_cast<long long>(times[i]) - jawGridStartMs_;
+        if (at >= 0 && at < static_cast<long long>(jawLimited_.size()))
+          out[i][jaw] = jawLimited_[static_cast<std::size_t>(at)];
+      }
+    }
   } else {
     for (std::size_t i = 0; i < times.size(); ++i) {
       out[i] = linearAt(static_cast<float>(times[i]));

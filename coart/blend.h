@@ -106,6 +106,11 @@ class Sampler {
   float edgeFade(int timeMs) const;
 
   Options options_;
+  // The jaw's blended opening every millisecond from jawGridStartMs_, lowered to its speed
+  // limit (empty: no limit, or the linear method).
+  std::vector<float> jawLimited_;
+  int jawGridStartMs_ = 0;
+  void limitJawSpeed(float perS);
   std::vector<Span> spans_;
   std::vector<Rule> rules_;  // by fromMs
   bool anyPerControl_ = false;

@@ -211,10 +211,15 @@ expect_exit "keyframes with --view" 2 "front view above the side view" -- "$kx" 
 check "measure --plot: aperture track and syllable peaks" $?
 
 "$kx" measure wu3 --rate 2 --centres >"$tmp/centres.csv" &&
-  [ "$(head -1 "$tmp/centres.csv")" = "time_ms,phone,viseme,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm" ] &&
+  [ "$(head -1 "$tmp/centres.csv")" = "time_ms,phone,viseme,aperture_mm,width_mm,protrusion_upper_mm,protrusion_lower_mm,jaw_mm,share" ] &&
   [ "$(cut -d, -f2,3 "$tmp/centres.csv" | tail -n +2 | tr '\n' ' ')" = "sil,SIL u,U sil,SIL " ] &&
-  awk -F, '$2 == "u" {exit !($5 < 0.8 * 43 && $6 > 0.12 * 43)}' "$tmp/centres.csv"
-check "measure --centres: u at 2 syll/s narrows and protrudes (LIPS.md)" $?
+  awk -F, '$2 == "u" {exit !($5 < 0.8 * 43 && $6 > 0.12 * 43 && $9 == "1.000")}' "$tmp/centres.csv"
+check "measure --centres: u at 2 syll/s narrows and protrudes (LIPS.md), all of its sustained target" $?
+# At the pace of speech (LIPS.md §3), with the voice's timing: every /a/ of a sentence keeps at
+# least 75 % of its sustained opening, and every bilabial is pressed shut at its centre
+"$kx" measure 大妈拿着八把伞，慢慢爬上山坡。 --voice espeak --centres >"$tmp/paced.csv" &&
+  awk -F, '$3 == "A" { n++; if ($9 < 0.75) bad = 1 } $3 == "BPM" { b++; if ($4 > 0) bad = 1 } END { exit bad || n < 9 || b < 5 }' "$tmp/paced.csv"
+check "measure --voice espeak --centres: running speech reaches its targets and seals" $?
 expect_exit "measure --centres of a pose" 2 "not one pose" -- "$kx" measure jaw_open=1 --centres
 
 # Measuring lip geometry.

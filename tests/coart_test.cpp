@@ -169,7 +169,8 @@ TEST(Coarticulation, SamplerMatchesTheFormula) {
       visemes::parseVisemeTable(editedTable("tongue: [0.6, 0.025, 0.025]}\n  UE:",
                                             "tongue: [0.6, 0.025, 0.025], lip_protrude: [1.0, 0.005, 0.02]}\n  UE:"))};
   ASSERT_TRUE(tables[2].classes[static_cast<int>(visemes::VisemeClass::U)].perControl);
-  for (const auto& tb : tables) {
+  for (auto tb : tables) {
+    tb.runningSpeech.jawSpeedPerS = 0;  // the formula has no speed limit (JawMovesNoFasterThanItsLimit)
     const auto t = visemes::assignVisemes(
         frontend::timePhones(test::frontend().analyse("八宝粥，不怕苦。我们去上海吧。"), test::durations(), 4.5), tb);
     const auto curves = coart::sampleCurves(t, tb, coart::Options{});
@@ -289,6 +290,33 @@ TEST(Coarticulation, RunningSpeechReachesItsTargets) {
           << "rate " << rate << " at " << s.startMs;
     }
   }
+}
+
+// The jaw moves no faster than the table's limit (11 jaw_open a second: about 200 mm/s on the
+// default head), even at 9 syllables a second; where it is limited, the openings are lowered and
+// the constrictions kept: the jaw at each b is as the unlimited blend has it.
+TEST(Coarticulation, JawMovesNoFasterThanItsLimit) {
+  visemes::VisemeTable unlimited = table();
+  unlimited.runningSpeech.jawSpeedPerS = 0;
+  const auto t = track("八八八八八八", 9);
+  std::vector<int> everyMs(static_cast<std::size_t>(t.back().endMs) + 1);
+  for (std::size_t i = 0; i < everyMs.size(); ++i) everyMs[i] = static_cast<int>(i);
+  const auto limited = coart::Sampler(t, table(), {}).at(everyMs);
+  const auto free = coart::Sampler(t, unlimited, {}).at(everyMs);
+  const int jaw = static_cast<int>(Control::JawOpen);
+  float fastest = 0, fastestFree = 0;
+  for (std::size_t ms = 1; ms < limited.size(); ++ms) {
+    fastest = std::max(fastest, std::fabs(limited[ms][jaw] - limited[ms - 1][jaw]));
+    fastestFree = std::max(fastestFree, std::fabs(free[ms][jaw] - free[ms - 1][jaw]));
+    EXPECT_LE(limited[ms][jaw], free[ms][jaw] + 1e-6f) << ms;
+  }
+  EXPECT_LE(fastest, 0.011f * 1.01f);
+  EXPECT_GT(fastestFree, 0.012f);  // the limit binds here
+  for (const auto& s : t)
+    if (s.viseme == visemes::VisemeClass::BPM) {
+      const auto c = static_cast<std::size_t>((s.startMs + s.endMs) / 2);
+      EXPECT_NEAR(limited[c][jaw], free[c][jaw], 0.02f) << s.startMs;
+    }
 }
 
 // Rounding anticipates across a consonant with little lip dominance: in 苦 (k + u) the lips

@@ -48,6 +48,10 @@ struct RunningSpeech {
   // within `releaseMs` after.
   float closureShare = 0.3f;
   int closureMinimumMs = 45, closureMaximumMs = 100, onsetMs = 80, releaseMs = 20;
+  // The jaw's speed limit, in jaw_open per second (0: none): where the blend would move it
+  // faster, the openings between constrictions are lowered until it need not (the lower
+  // Lipschitz envelope: consonants keep their jaw, vowels undershoot).
+  float jawSpeedPerS = 11;
   friend bool operator==(const RunningSpeech&, const RunningSpeech&) = default;
 };
 

@@ -65,7 +65,8 @@ VisemeTable parseChecked(std::string_view text) {
   if (const YAML::Node running = root["running_speech"]) {
     if (!running.IsMap()) fail(running, "running_speech is a map (docs/formats.md)");
     static const std::set<std::string> kRunning = {"reference_syllable_ms", "closure_share", "closure_minimum_ms",
-                                                   "closure_maximum_ms",    "onset_ms",      "release_ms"};
+                                                   "closure_maximum_ms",    "onset_ms",      "release_ms",
+                                                   "jaw_speed_per_s"};
     for (const auto& kv : running)
       if (!kRunning.count(kv.first.as<std::string>()))
         fail(kv.first, "unknown field '" + kv.first.as<std::string>() + "' in running_speech");
@@ -75,6 +76,7 @@ VisemeTable parseChecked(std::string_view text) {
     };
     whole("reference_syllable_ms", r.referenceSyllableMs, 50, 5000);
     if (running["closure_share"]) r.closureShare = number(running["closure_share"], 0, 1, "closure_share");
+    if (running["jaw_speed_per_s"]) r.jawSpeedPerS = number(running["jaw_speed_per_s"], 0, 1000, "jaw_speed_per_s");
     whole("closure_minimum_ms", r.closureMinimumMs, 0, 1000);
     whole("closure_maximum_ms", r.closureMaximumMs, 0, 1000);
     whole("onset_ms", r.onsetMs, 1, 1000);
