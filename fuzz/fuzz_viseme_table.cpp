@@ -1,5 +1,6 @@
 // Fuzz target: the viseme-table loader (YAML), and coarticulation through any table it accepts:
-// every class in a fixed track (short and long segments, a resting pause), sampled at 30 fps.
+// every class in a fixed track (short and long segments in syllables of two, a resting pause),
+// sampled at 30 fps.
 // Whatever the table says, the curves must be finite and inside each control's range.
 #include <cmath>
 #include <cstdint>
@@ -21,7 +22,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   int t = 0;
   for (int v = 0; v < visemes::kVisemeClassCount; ++v) {
     const int duration = v == 0 ? 400 : 15 + (v * 37) % 180;
-    track.push_back({t, t + duration, static_cast<visemes::VisemeClass>(v), frontend::Phone::Silence, -1});
+    // syllables of two segments each (the pace of running speech), the first a pause
+    track.push_back(
+        {t, t + duration, static_cast<visemes::VisemeClass>(v), frontend::Phone::Silence, v == 0 ? -1 : v / 2});
     t += duration;
   }
   for (const auto method : {coart::Method::CohenMassaro, coart::Method::Linear}) {

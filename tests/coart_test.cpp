@@ -57,6 +57,14 @@ TEST(VisemeTable, ErrorsNameTheLine) {
   EXPECT_GT(lineOfError(edit("  ʅ: API\n", "")), 1);                                                  // a phone missing
   EXPECT_GT(lineOfError(edit("  ʅ: API\n", "  ʅ: APIX\n")), 20);                                      // unknown class
   EXPECT_GT(lineOfError("source: x\nexponent: [1\n"), 0);                                             // broken YAML
+  // the running-speech block: an unknown field, a value out of range, bounds the wrong way round
+  const int runningLine = lineOfError(edit("  release_ms: 20\n", "  release_ms: 20\n  bogus: 1\n"));
+  EXPECT_GT(runningLine, 20);
+  EXPECT_EQ(lineOfError(edit("  closure_share: 0.3\n", "  closure_share: 3\n")), runningLine - 5);
+  EXPECT_GT(lineOfError(edit("  closure_maximum_ms: 100\n", "  closure_maximum_ms: 10\n")), 20);
+  EXPECT_EQ(
+      visemes::parseVisemeTable(edit("  jaw_speed_per_s: 11\n", "  jaw_speed_per_s: 4\n")).runningSpeech.jawSpeedPerS,
+      4.0f);
 }
 
 // Blended values stay inside the range the targets span (the rules' controls aside).
