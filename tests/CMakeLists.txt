@@ -9,11 +9,12 @@ target_link_libraries(kouxing_tests PRIVATE kouxing_frontend kouxing_visemes kou
                       kouxing_render yaml-cpp GTest::gtest GTest::gtest_main kouxing_warnings)
 target_compile_definitions(kouxing_tests PRIVATE KOUXING_TEST_DATA_DIR="${KOUXING_DATA_DIR}"
                            KOUXING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           KOUXING_SPEAK_PATH="${CMAKE_BINARY_DIR}/kouxing-speak")
+                           KOUXING_SPEAK_PATH="${CMAKE_BINARY_DIR}/kouxing-speak"
+                           KOUXING_CORPUS_SENTENCES="$<TARGET_FILE:corpus-sentences>")
 if(TARGET kouxing-speak)
   add_dependencies(kouxing_tests kouxing-speak)
 endif()
-add_dependencies(kouxing_tests kouxing_data kouxing_rig)
+add_dependencies(kouxing_tests kouxing_data kouxing_rig corpus-sentences)
 gtest_discover_tests(kouxing_tests DISCOVERY_TIMEOUT 60)
 
 # Writes the crafted glTF files of crafted_gltf.h for hostile_test.sh.

@@ -3,16 +3,22 @@
 // targets, sibilants that close the teeth between open vowels, utterances that start and end at
 // rest with the face leading the voice, and an aperture that rises and falls with the syllables.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "coart/blend.h"
 #include "coart/rhythm.h"
 #include "muscle/face_model.h"
 #include "muscle/measure.h"
 #include "render/gltf_io.h"
+#include "speech/voice.h"
 #include "test_data.h"
 #include "visemes/assign.h"
 #include "visemes/table.h"
@@ -184,4 +190,48 @@ TEST(Lips, ApertureRisesAndFallsWithTheSyllables) {
     all += static_cast<int>(peaks.size());
   }
   EXPECT_GE(own * 100, all * 65) << own << " of " << all;
+}
+
+// Every bilabial of 200 sentences of running text (fortunes-zh, tests/corpus_sentences.cpp), as
+// espeak-ng speaks them, seals on at least one frame at 30 fps up to its phone's end (the burst):
+// each such frame sealed corner to corner and pressed at the midline (LIPS.md §3).
+TEST(Lips, EveryBilabialOfRunningTextSealsInTheVoicesTiming) {
+  if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
+  if (::access(std::getenv("KOUXING_SPEAK"), X_OK) != 0) GTEST_SKIP() << "no speech helper (libespeak-ng-dev)";
+  const std::string command = std::string(KOUXING_CORPUS_SENTENCES) + " /usr/share/games/fortunes 200";
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::vector<std::string> sentences;
+  for (char line[4096]; std::fgets(line, sizeof line, pipe);) {
+    std::string s = line;
+    if (!s.empty() && s.back() == '\n') s.pop_back();
+    sentences.push_back(s);
+  }
+  ASSERT_EQ(::pclose(pipe), 0) << command << " (scripts/setup installs fortunes-zh)";
+  ASSERT_EQ(sentences.size(), 200u);
+  const float pressed = -0.01f * meter().restWidthMm();
+  int bilabials = 0;
+  for (const std::string& text : sentences) {
+    auto track = phones(text);
+    std::string notInstalled;
+    ASSERT_TRUE(speech::speakTrack(track, test::durations(), {}, notInstalled)) << notInstalled;
+    const auto segments = visemes::assignVisemes(track, table());
+    const auto curves = coart::sampleCurves(segments, table(), coart::Options{});
+    for (const auto& s : segments) {
+      if (s.viseme != visemes::VisemeClass::BPM) continue;
+      ++bilabials;
+      int sealed = 0;
+      for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+        const int t = curves.timesMs[i];
+        if (t < s.endMs - 100 || t > s.endMs || curves.frames[i][static_cast<int>(Control::LipClose)] < 0.999f)
+          continue;
+        const auto m = measure(curves.frames[i]);
+        EXPECT_LE(m.largestGapMm, muscle::kSealGapMm) << text << " at " << t << " ms";
+        EXPECT_LE(m.apertureMm, pressed) << text << " at " << t << " ms";
+        ++sealed;
+      }
+      EXPECT_GE(sealed, 1) << text << ": the bilabial at " << s.startMs << "–" << s.endMs << " ms";
+    }
+  }
+  EXPECT_GT(bilabials, 200);
 }
