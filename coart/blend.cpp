@@ -242,37 +242,42 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
   }
   std::stable_sort(rules_.begin(), rules_.end(), [](const Rule& a, const Rule& b) { return a.fromMs < b.fromMs; });
   for (const auto& c : classes_) anyPerControl_ = anyPerControl_ || c.perControl;
-  if (options.method == Method::CohenMassaro && running.jawSpeedPerS > 0 && !spans_.empty())
-    limitJawSpeed(running.jawSpeedPerS);
+  jawSpeedPerS_ = options.method == Method::CohenMassaro ? running.jawSpeedPerS : 0.0f;
 }
 
-// The jaw's speed limit (LIPS.md §3: jaw and lips peak at 100–200 mm/s). The blend's jaw
-// opening every millisecond over the track, and its lower Lipschitz envelope: the largest curve at
-// or below it that moves no faster than the limit (two passes, as a distance transform). Minima
-// (the consonants' constrictions) stay; openings between them that the jaw could not reach in
-// time are lowered, as vowels undershoot when they shorten (Lindblom 1963).
-void Sampler::limitJawSpeed(float perS) {
-  constexpr int kChunk = 4096;  // a point every millisecond: every time asked for is one
+// The jaw's speed limit (LIPS.md §3: jaw and lips peak at 100–200 mm/s): the blend's jaw
+// opening replaced by its lower Lipschitz envelope, the largest curve at or below it that moves
+// no faster than the limit, z(t) = min over u of x(u) + s·|t − u| (two passes over a 1 ms grid,
+// as a distance transform). Minima (the consonants' constrictions) stay; openings between them
+// that the jaw could not reach in time are lowered, as vowels undershoot when they shorten
+// (Lindblom 1963). x lies within [0, maximum strength], so only u within that span / s of t can
+// lower z(t): each run of asked times is done on a grid reaching that far beyond it.
+void Sampler::limitJawSpeed(std::span<const int> times, std::vector<muscle::Controls>& out) const {
   const int jaw = static_cast<int>(Control::JawOpen);
-  jawGridStartMs_ = spans_.front().startMs;
-  const int end = spans_.back().endMs;
-  const auto points = static_cast<std::size_t>(end - jawGridStartMs_ + 2);
-  jawLimited_.reserve(points);
-  std::vector<int> times;
+  const float step = jawSpeedPerS_ / 1000.0f;  // per ms
+  const float span = std::max(1.0f, strength_[jaw]);
+  const int reach = static_cast<int>(std::ceil(span / step)) + 1;
+  std::vector<int> grid;
   std::vector<muscle::Controls> values;
-  for (std::size_t first = 0; first < points; first += kChunk) {
-    times.clear();
-    for (std::size_t i = first; i < std::min(points, first + kChunk); ++i)
-      times.push_back(jawGridStartMs_ + static_cast<int>(i));
-    values.assign(times.size(), muscle::Controls{});
-    blend(times, values);
-    for (const auto& v : values) jawLimited_.push_back(v[jaw]);
+  for (std::size_t first = 0; first < times.size();) {
+    std::size_t last = first;  // a run: times less than two reaches apart
+    while (last + 1 < times.size() && static_cast<long long>(times[last + 1]) - times[last] <= 2LL * reach) ++last;
+    const int from = times[first] - reach, to = times[last] + reach;
+    // the grid in chunks (a long run is the whole track, sampled every millisecond)
+    std::vector<float> x;
+    x.reserve(static_cast<std::size_t>(to - from + 1));
+    for (int chunkStart = from; chunkStart <= to; chunkStart += 4096) {
+      grid.clear();
+      for (int t = chunkStart; t <= std::min(to, chunkStart + 4095); ++t) grid.push_back(t);
+      values.assign(grid.size(), muscle::Controls{});
+      blend(grid, values);
+      for (const auto& v : values) x.push_back(v[jaw]);
+    }
+    for (std::size_t i = 1; i < x.size(); ++i) x[i] = std::min(x[i], x[i - 1] + step);
+    for (std::size_t i = x.size() - 1; i-- > 0;) x[i] = std::min(x[i], x[i + 1] + step);
+    for (std::size_t i = first; i <= last; ++i) out[i][jaw] = x[static_cast<std::size_t>(times[i] - from)];
+    first = last + 1;
   }
-  const float step = perS / 1000.0f;
-  for (std::size_t i = 1; i < jawLimited_.size(); ++i)
-    jawLimited_[i] = std::min(jawLimited_[i], jawLimited_[i - 1] + step);
-  for (std::size_t i = jawLimited_.size() - 1; i-- > 0;)
-    jawLimited_[i] = std::min(jawLimited_[i], jawLimited_[i + 1] + step);
 }
 
 // An utterance starts and ends at rest (LIPS.md §3): every control is 0 in the first quarter of
@@ -414,14 +419,7 @@ std::vector<muscle::Controls> Sampler::at(std::span<const int> times) const {
   const bool cohenMassaro = options_.method == Method::CohenMassaro;
   if (cohenMassaro) {
     blend(times, out);
-    if (!jawLimited_.empty()) {  // the jaw within its speed limit
-      const int jaw = static_cast<int>(Control::JawOpen);
-      for (std::size_t i = 0; i < times.size(); ++i) {
-        const long long at = static_cast<long long>(times[i]) - jawGridStartMs_;
-        if (at >= 0 && at < static_cast<long long>(jawLimited_.size()))
-          out[i][jaw] = jawLimited_[static_cast<std::size_t>(at)];
-      }
-    }
+    if (jawSpeedPerS_ > 0) limitJawSpeed(times, out);
   } else {
     for (std::size_t i = 0; i < times.size(); ++i) {
       out[i] = linearAt(static_cast<float>(times[i]));

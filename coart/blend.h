@@ -106,11 +106,9 @@ class Sampler {
   float edgeFade(int timeMs) const;
 
   Options options_;
-  // The jaw's blended opening every millisecond from jawGridStartMs_, lowered to its speed
-  // limit (empty: no limit, or the linear method).
-  std::vector<float> jawLimited_;
-  int jawGridStartMs_ = 0;
-  void limitJawSpeed(float perS);
+  // The jaw's speed limit in jaw_open per second (0: none, and for the linear method).
+  float jawSpeedPerS_ = 0;
+  void limitJawSpeed(std::span<const int> timesMs, std::vector<muscle::Controls>& out) const;
   std::vector<Span> spans_;
   std::vector<Rule> rules_;  // by fromMs
   bool anyPerControl_ = false;
