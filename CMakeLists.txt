@@ -93,7 +93,7 @@ foreach(table ${KOUXING_ASSET_TABLES})
 endforeach()
 add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb
   ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml ${copied_tables})
-# The default head's rig, calibrated to measured lips (../shared/design/LIPS.md) with the
+# The default head's rig, calibrated to measured lips (docs/lips-measured.md) with the
 # default viseme table; the residuals go into the rig file and the log.
 add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.rig.yaml
   COMMAND kouxing rig ${KOUXING_DATA_DIR}/head.glb --rig ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml

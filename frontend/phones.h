@@ -1,7 +1,7 @@
 // The phone inventory of Mandarin as kouxing uses it, and the decomposition of a syllable
 // into its phones (initial, medial, nucleus, coda), each named in IPA.
 // Values follow the usual broad transcription of Standard Mandarin (Duanmu 2007; Lin 2007),
-// as summarised in ../shared/design/MODELS.md §4.1–4.2.
+// as summarised in docs/models.md §4.1–4.2.
 #pragma once
 
 #include <cstdint>

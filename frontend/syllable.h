@@ -1,6 +1,6 @@
 // Mandarin syllables: the complete inventory of legal initial + final combinations,
 // and parsing / printing of single pinyin syllables (tone numbers or tone marks).
-// Rules: ../shared/design/MODELS.md §4.1–4.3 (Hanyu Pinyin orthography, GB/T 16159).
+// Rules: docs/models.md §4.1–4.3 (Hanyu Pinyin orthography, GB/T 16159).
 #pragma once
 
 #include <array>

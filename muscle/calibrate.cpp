@@ -1,4 +1,4 @@
-// Calibration to measured lips (see calibrate.h). Sizes and ranges: ../shared/design/LIPS.md §2.
+// Calibration to measured lips (see calibrate.h). Sizes and ranges: docs/lips-measured.md §2.
 #include "muscle/calibrate.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Calibration of a head's muscle-core maxima to measured lips (../shared/design/LIPS.md).
+// Calibration of a head's muscle-core maxima to measured lips (docs/lips-measured.md).
 //
 // The targets (assets/lip_targets.yaml) say, for each viseme class, which syllable shows it,
 // which phone is measured at its centre, and the ranges its lip measures must fall in, as

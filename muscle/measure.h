@@ -1,5 +1,5 @@
 // Lip geometry measured on a posed skin, in millimetres, the way a phonetician measures a
-// speaker's lips (../shared/design/LIPS.md): inner-lip aperture at the midline (negative when
+// speaker's lips (docs/lips-measured.md): inner-lip aperture at the midline (negative when
 // the lips press together), mouth width corner to corner, upper and lower lip protrusion along
 // +Z from rest, and the jaw's opening at the incisors; for the seal and the round opening, the
 // widest gap between the inner lips anywhere from corner to corner and how wide the opening is;

@@ -48,7 +48,7 @@ struct WeightRegion {
 // Maxima reached at control value 1. Distances as fractions of the mouth width W, so that
 // they scale with the head. The paper's section-4 values (in a unit it never defines) keep
 // their role as signs and as starting points; `kouxing rig --calibrate` fits the ones that
-// set the visible sizes to the measured lips of ../shared/design/LIPS.md (muscle/calibrate.h).
+// set the visible sizes to the measured lips of docs/lips-measured.md (muscle/calibrate.h).
 struct Amplitudes {
   float jawRadians = 0.21f;                   // ≈12°: open /a/ (MODELS.md §1.7)
   float closeUpperRadians = 0.15f;            // paper: closure, upper lip, inward

@@ -7,7 +7,8 @@ find_package(Freetype REQUIRED)
 find_package(Fontconfig REQUIRED)
 # The smooth skin: OpenSubdiv's CPU library (Debian's libosd-dev, Pixar's), Catmull–Clark
 # stencils applied to the posed cage. Its CMake config names static libraries Debian does not
-# ship, so the shared library and headers are found directly (../shared/design/FACTS.md).
+# ship (libosdCPU.a and libosdGPU.a; measured with Debian 12's libosd-dev 3.5.0), so the shared
+# library and headers are found directly.
 find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
 find_path(OSD_INCLUDE_DIR opensubdiv/far/stencilTableFactory.h REQUIRED)
 add_library(kouxing_render STATIC image_size.cpp gltf_io.cpp gl_context.cpp renderer.cpp png.cpp text.cpp skin_paint.cpp

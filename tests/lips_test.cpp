@@ -1,4 +1,4 @@
-// The lips in speech, measured on the posed default head (../shared/design/LIPS.md §2–3):
+// The lips in speech, measured on the posed default head (docs/lips-measured.md §2–3):
 // closures that seal on every bilabial of the regression corpus, CV syllables that reach their
 // targets, sibilants that close the teeth between open vowels, utterances that start and end at
 // rest with the face leading the voice, and an aperture that rises and falls with the syllables.

@@ -11,9 +11,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "speech/voice.h"
 #include "coart/blend.h"
 #include "muscle/measure.h"
+#include "speech/voice.h"
 #include "test_data.h"
 #include "visemes/assign.h"
 

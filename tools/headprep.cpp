@@ -9,7 +9,7 @@
 // HUMAN.glb is /usr/share/assimp/models/Collada/human.zae (package assimp-testmodels; MakeHuman
 // releases its output under CC0, Debian lists the test models under BSD-3) converted by
 // `assimp export … -fglb2`. The body is cut above the neck (y > 1.444 m keeps the head and a
-// short neck: ../shared/design/FACTS.md), its UV-seam duplicates welded, and head and eyes are
+// short neck of the model, feet at y = 0), its UV-seam duplicates welded, and head and eyes are
 // moved so that the origin is the centre of the head's bounding box (metres, +Y up, face +Z).
 // The mouth landmarks are found from the geometry, and teeth, gums and tongue built to fit.
 #include <algorithm>

@@ -223,7 +223,7 @@ cases:
     text: "不怕麻烦"
     options: {rate: 2}
     expect: [{golden: {file: "goldens/bupamafan-slow.csv", tolerance: 0.0001}}]
-  # Measured lips (../shared/design/LIPS.md section 2): every class as a sustained syllable at
+  # Measured lips (docs/lips-measured.md section 2): every class as a sustained syllable at
   # 2 syllables/s, measured on the posed default head at the phone's centre, in fractions of
   # the rest mouth width W0 (unit: mm for millimetres).
   - name: "lips: rest, lips together and corners sealed"

@@ -4,7 +4,7 @@
 # mesh. Ranges are [lo, hi] (null: open) as fractions of the head's rest mouth width W0, except
 # the *_mm quantities (millimetres) and round_ratio (the opening's inner width over its height).
 source: >
-  ../shared/design/LIPS.md section 2 (targets) and section 1 (the measurements behind them:
+  docs/lips-measured.md section 2 (targets) and section 1 (the measurements behind them:
   VocalTractLab speaker JD3 for protrusion, lip opening, the postalveolar fricative and the
   labiodental; Löfqvist & Gracco for bilabial closure; Burnett et al. for sibilant jaw opening;
   the Mandarin key-frame study for width as the rounding cue). The jaw limit for z c s and
