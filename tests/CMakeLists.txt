@@ -37,7 +37,7 @@ add_test(NAME check_regression COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OPENCC REQUIRED IMPORTED_TARGET opencc)
 add_executable(corpus-sentences corpus_sentences.cpp)
-target_link_libraries(corpus-sentences PRIVATE PkgConfig::OPENCC kouxing_warnings)
+target_link_libraries(corpus-sentences PRIVATE kouxing_frontend PkgConfig::OPENCC kouxing_warnings)
 if(KOUXING_SANITIZE)
   set(KOUXING_VOICE_CORPUS 200 2)
 else()

@@ -20,36 +20,22 @@
 #include <string_view>
 #include <vector>
 
+#include "frontend/text.h"
+
 namespace {
 
-// The code point at `at` in UTF-8 text (advancing `at`); U+FFFD for a bad byte.
-char32_t next(const std::string& s, std::size_t& at) {
-  const auto b = static_cast<unsigned char>(s[at]);
-  const int length = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
-  if (length == 0 || at + static_cast<std::size_t>(length) > s.size()) {
-    ++at;
-    return 0xFFFD;
-  }
-  char32_t c = length == 1 ? b : b & (0x7F >> length);
-  for (int k = 1; k < length; ++k)
-    c = (c << 6) | (static_cast<unsigned char>(s[at + static_cast<std::size_t>(k)]) & 0x3F);
-  at += static_cast<std::size_t>(length);
-  return c;
-}
+using namespace kouxing;
 
-bool isHan(char32_t c) {
-  return (c >= 0x4E00 && c <= 0x9FFF) || (c >= 0x3400 && c <= 0x4DBF) || (c >= 0x20000 && c <= 0x2FFFF);
-}
-
+// The text's code points (frontend/text.h; an ill-formed byte counts as one).
 std::vector<char32_t> codePoints(const std::string& s) {
   std::vector<char32_t> out;
-  for (std::size_t at = 0; at < s.size();) out.push_back(next(s, at));
+  frontend::forEachCodePoint(s, [&](char32_t cp, std::string_view) { out.push_back(cp); });
   return out;
 }
 
 int hanCount(const std::string& s) {
   int n = 0;
-  for (char32_t c : codePoints(s)) n += isHan(c);
+  for (char32_t c : codePoints(s)) n += frontend::isHan(c);
   return n;
 }
 
@@ -114,18 +100,18 @@ void prose(const std::string& path, std::vector<std::string>& out) {
     }
     for (const std::string& paragraph : paragraphs) {
       std::string sentence;
-      for (std::size_t at = 0; at < paragraph.size();) {
-        const std::size_t from = at;
-        const char32_t c = next(paragraph, at);
-        sentence += paragraph.substr(from, at - from);
-        const bool end = c == U'。' || c == U'！' || c == U'？' || c == U'!' || c == U'?' ||
-                         (c == U'；' && codePoints(sentence).size() > 40);
-        if (end || at == paragraph.size()) {
-          const std::string s = trimmed(sentence);
-          if (hanCount(s) >= 4 && codePoints(s).size() <= 80) out.push_back(s);
-          sentence.clear();
-        }
-      }
+      auto keep = [&] {
+        const std::string s = trimmed(sentence);
+        if (hanCount(s) >= 4 && codePoints(s).size() <= 80) out.push_back(s);
+        sentence.clear();
+      };
+      frontend::forEachCodePoint(paragraph, [&](char32_t c, std::string_view raw) {
+        sentence += raw;
+        if (c == U'。' || c == U'！' || c == U'？' || c == U'!' || c == U'?' ||
+            (c == U'；' && codePoints(sentence).size() > 40))
+          keep();
+      });
+      keep();
     }
   }
 }
