@@ -527,7 +527,14 @@ int cmdMeasure(const Args& a) {
     const auto own = std::count_if(peaks.begin(), peaks.end(), [](const auto& p) { return p.own; });
     const std::string share =
         std::to_string(own) + " of " + std::to_string(peaks.size()) + " syllables with their own aperture peak";
-    std::cerr << "kouxing: " << share << " (at least 0.5 mm above the aperture toward each neighbour)\n";
+    std::string without;
+    for (const auto& p : peaks)
+      if (!p.own && p.syllable >= 0 && static_cast<std::size_t>(p.syllable) < phones.syllables.size())
+        without += (without.empty() ? "; without: " : ", ") +
+                   frontend::toNumbered(phones.syllables[static_cast<std::size_t>(p.syllable)].spoken.syllable) +
+                   " at " + std::to_string(p.startMs) + " ms";
+    std::cerr << "kouxing: " << share << " (at least 0.5 mm above the aperture toward each neighbour)" << without
+              << "\n";
     // one lane per measure (mm), each between its own extremes rounded out to whole mm
     static constexpr const char* kNames[] = {"aperture", "width", "upper lip fwd", "lower lip fwd", "jaw"};
     std::vector<coart::PlotLane> lanes;

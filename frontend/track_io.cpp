@@ -550,10 +550,13 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
               {inside[k].startMs, inside[k].endMs, expected[k].phone, expected[k].role, static_cast<int>(i)});
       } else {
         GivenSyllable g{spoken, iv.endMs - iv.startMs, 0};
+        // The syllable's phones alone (not the model's lead and tail), moved to where it lies.
         PhoneTrack one = timeGivenSyllables({g}, model);
+        const int shift = iv.startMs - one.syllables.front().startMs;
         for (auto p : one.phones) {
-          p.startMs += iv.startMs;
-          p.endMs += iv.startMs;
+          if (p.syllable < 0) continue;
+          p.startMs += shift;
+          p.endMs += shift;
           p.syllable = static_cast<int>(i);
           track.phones.push_back(p);
         }

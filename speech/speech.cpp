@@ -88,6 +88,19 @@ Speech parseSpeech(std::string_view text) {
   return speech;
 }
 
+namespace {
+
+// A stop's closure where the voice gives none (after a pause, where its silence is the pause's).
+constexpr int kClosureAfterPauseMs = 60;
+
+bool isStop(const frontend::TimedPhone& p) {
+  const frontend::PhoneClass kind = frontend::phoneClass(p.phone, p.role);
+  return p.role == frontend::PhoneRole::Initial &&
+         (kind == frontend::PhoneClass::UnaspiratedStop || kind == frontend::PhoneClass::AspiratedStop);
+}
+
+}  // namespace
+
 frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Alignment& alignment, int speechMs,
                                   int leadMs, int tailMs) {
   const std::vector<AlignedSyllable>& spoken = alignment.syllables;
@@ -114,7 +127,15 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Align
     int restStart = start;
     const bool initial =
         track.phones[phones[0]].role == frontend::PhoneRole::Initial && phones.size() > 1 && spoken[i].phonemes >= 2;
-    if (initial) {
+    if (initial && isStop(track.phones[phones[0]])) {
+      // espeak-ng's stop phoneme begins with the burst and runs on through the voice onset (an
+      // aspirated stop's aspiration): the stop's phone is its closure, ending at the burst (where
+      // the lips of b and p part), and what follows the burst is the vowel's onset. The closure is
+      // the silence before it (below); after a pause it takes kClosureAfterPauseMs of the pause.
+      out.phones[phones[0]].startMs = std::max(0, start - kClosureAfterPauseMs);
+      out.phones[phones[0]].endMs = start;
+      first = 1;
+    } else if (initial) {
       restStart = leadMs + spoken[i].firstPhonemeEndMs;
       out.phones[phones[0]].startMs = start;
       out.phones[phones[0]].endMs = restStart;
@@ -133,8 +154,9 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Align
       p.endMs = k + 1 == phones.size() ? end : restStart + static_cast<int>(std::lround(acc * (end - restStart)));
     }
   }
-  // Pauses fill the gaps; a gap with no pause goes to the phone before it. The first phone
-  // (the leading silence) starts at 0 and the last ends tailMs after the speech.
+  // Pauses fill the gaps; a gap with no pause goes to the phone before it, or to the stop or
+  // affricate after it, whose silent closure it is. The first phone (the leading silence) starts
+  // at 0 and the last ends tailMs after the speech.
   for (std::size_t p = 0; p < out.phones.size(); ++p) {
     auto& phone = out.phones[p];
     if (phone.syllable < 0) {
@@ -144,7 +166,13 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Align
         if (out.phones[q].syllable >= 0) next = out.phones[q].startMs;
       phone.endMs = next >= 0 ? std::max(next, phone.startMs) : leadMs + speechMs + tailMs;
     } else if (p > 0 && phone.startMs > out.phones[p - 1].endMs) {
-      out.phones[p - 1].endMs = phone.startMs;
+      const frontend::PhoneClass kind = frontend::phoneClass(phone.phone, phone.role);
+      if (phone.role == frontend::PhoneRole::Initial && kind >= frontend::PhoneClass::UnaspiratedStop &&
+          kind <= frontend::PhoneClass::AspiratedAffricate) {
+        phone.startMs = out.phones[p - 1].endMs;
+      } else {
+        out.phones[p - 1].endMs = phone.startMs;
+      }
     } else if (p > 0 && phone.startMs < out.phones[p - 1].endMs) {
       phone.startMs = out.phones[p - 1].endMs;
       phone.endMs = std::max(phone.endMs, phone.startMs);
@@ -152,6 +180,12 @@ frontend::PhoneTrack followSpeech(const frontend::PhoneTrack& track, const Align
   }
   if (!out.phones.empty() && out.phones.back().syllable >= 0)
     out.phones.back().endMs = std::max(out.phones.back().endMs, leadMs + speechMs + tailMs);
+  // Each syllable spans its phones, so that the syllables and the phones tile alike.
+  for (std::size_t i = 0; i < spoken.size(); ++i)
+    if (!phonesOf[i].empty()) {
+      out.syllables[i].startMs = out.phones[phonesOf[i].front()].startMs;
+      out.syllables[i].endMs = out.phones[phonesOf[i].back()].endMs;
+    }
   return out;
 }
 

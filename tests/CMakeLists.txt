@@ -45,3 +45,14 @@ else()
 endif()
 add_test(NAME voice_corpus COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/voice_corpus.sh $<TARGET_FILE:kouxing>
          $<TARGET_FILE:corpus-sentences> /usr/share/games/fortunes ${KOUXING_VOICE_CORPUS})
+
+# The lips' sync with the voice on the video's own frames and sound (tests/frame_sync.cpp): the
+# release pass only, as it renders and decodes some 1,500 frames.
+add_executable(frame-sync frame_sync.cpp)
+target_include_directories(frame-sync PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(frame-sync PRIVATE kouxing_frontend kouxing_warnings)
+if(NOT KOUXING_SANITIZE)
+  add_test(NAME frame_sync COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/frame_sync.sh $<TARGET_FILE:kouxing>
+           $<TARGET_FILE:frame-sync> ${PROJECT_SOURCE_DIR}/assets/durations.yaml ${CMAKE_CURRENT_BINARY_DIR}/frame-sync.txt)
+  set_tests_properties(frame_sync PROPERTIES SKIP_RETURN_CODE 77)
+endif()

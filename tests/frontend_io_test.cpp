@@ -90,6 +90,25 @@ TEST(TrackIo, AlignerTextGridWithIpaPhones) {
   EXPECT_EQ(t.phones[1].endMs, 180);  // the aligner's own boundary is kept
 }
 
+// A syllable tier whose phones tier does not split it (here one word-level label per
+// syllable): the syllable's phones are timed by the model inside it, and nothing else (no
+// lead or tail of the model's own) is added or moved.
+TEST(TrackIo, SyllablesTheirPhonesDoNotSplitAreTimedWhereTheyLie) {
+  const char* grid =
+      "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n1\n<exists>\n2\n"
+      "\"IntervalTier\"\n\"syllables\"\n0\n1\n3\n0\n0.3\n\"\"\n0.3\n0.6\n\"ba1\"\n0.6\n1\n\"\"\n"
+      "\"IntervalTier\"\n\"phones\"\n0\n1\n3\n0\n0.3\n\"\"\n0.3\n0.6\n\"spn\"\n0.6\n1\n\"\"\n";
+  PhoneTrack t = readTextGrid(grid, durations());
+  ASSERT_EQ(t.syllables.size(), 1u);
+  ASSERT_EQ(t.phones.size(), 4u);  // silence, p, a, silence
+  EXPECT_EQ(t.phones[0].endMs, 300);
+  EXPECT_EQ(t.phones[1].phone, Phone::P);
+  EXPECT_EQ(t.phones[1].startMs, 300);
+  EXPECT_EQ(t.phones[2].endMs, 600);
+  EXPECT_EQ(t.phones[3].startMs, 600);
+  EXPECT_EQ(t.phones[3].endMs, 1000);
+}
+
 // Pinyin-style phones (initials and toned finals), as from pinyin-dictionary aligners.
 TEST(TrackIo, AlignerTextGridWithPinyinPhones) {
   const char* grid =

@@ -193,7 +193,9 @@ TEST(Speech, PhonesFollowTheSpeech) {
   const auto followed = speech::followSpeech(track, aligned, s.durationMs(), 200, 300);
   ASSERT_EQ(followed.syllables.size(), 4u);
   EXPECT_EQ(followed.syllables[0].startMs, 211);
-  EXPECT_EQ(followed.syllables[2].startMs, 200 + 651);
+  // 科 starts where 国 ends: the silence before espeak-ng's kh (612–651 ms) is kʰ's closure
+  EXPECT_EQ(followed.syllables[2].startMs, 200 + 612);
+  EXPECT_EQ(followed.syllables[1].endMs, followed.syllables[2].startMs);
   EXPECT_EQ(followed.syllables[3].endMs, 200 + 1083);
   EXPECT_EQ(followed.phones.front().startMs, 0);
   EXPECT_EQ(followed.phones.back().endMs, 200 + 1090 + 300);
@@ -201,11 +203,16 @@ TEST(Speech, PhonesFollowTheSpeech) {
     EXPECT_EQ(followed.phones[p].startMs, followed.phones[p - 1].endMs) << p;
     EXPECT_LE(followed.phones[p].startMs, followed.phones[p].endMs) << p;
   }
-  // 科's initial kʰ: from espeak-ng's kh to its o-
+  // 科's initial kʰ is its closure, ending at the burst, where espeak-ng's kh begins; the
+  // aspiration (espeak-ng's kh, to its o-) is the vowel's onset
   for (const auto& p : followed.phones)
-    if (p.syllable == 2 && p.role == frontend::PhoneRole::Initial) {
-      EXPECT_EQ(p.startMs, 200 + 651);
-      EXPECT_EQ(p.endMs, 200 + 718);
+    if (p.syllable == 2) {
+      if (p.role == frontend::PhoneRole::Initial) {
+        EXPECT_EQ(p.startMs, 200 + 612);
+        EXPECT_EQ(p.endMs, 200 + 651);
+      } else if (p.role == frontend::PhoneRole::Nucleus) {
+        EXPECT_EQ(p.startMs, 200 + 651);
+      }
     }
   // an alignment of another number of syllables: refused
   const auto three = frontend::timePhones(test::frontend().analyse("中国科"), test::durations(), 4.5);

@@ -1,9 +1,8 @@
-// Audio–visual sync, measured: for every b and p of two sentences spoken by espeak-ng through
+// Audio–visual sync on the mesh: for every b and p of two sentences spoken by espeak-ng through
 // the helper, the moment the lips part (the posed mesh's aperture passing the seal threshold,
-// interpolated between frames at 30 fps) against the burst in the audio (the first sharp rise
-// of energy after the stop's silence). Each must lie within ±40 ms of the other. SYNC_PRINT=1
-// prints every stop's offset (on the default head they are 12–34 ms, the lips parting after
-// the burst).
+// interpolated between frames at 30 fps) against the burst in the audio (tests/bursts.h). Each
+// must lie within ±40 ms of the other. SYNC_PRINT=1 prints every stop's offset (on the default
+// head −10.9…+12.5 ms). The same on the rendered video's frames: tests/frame_sync.sh.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "bursts.h"
 #include "coart/blend.h"
 #include "muscle/measure.h"
 #include "speech/voice.h"
@@ -18,39 +18,6 @@
 #include "visemes/assign.h"
 
 using namespace kouxing;
-
-namespace {
-
-// Energy of the speech in 2 ms windows from `fromMs` to `toMs` (track time = audio time after the lead).
-std::vector<double> energy(const speech::Speech& s, int leadMs, int fromMs, int toMs) {
-  std::vector<double> out;
-  const int window = s.sampleRate / 500;
-  for (int t = fromMs; t < toMs; t += 2) {
-    const long long first = static_cast<long long>(t - leadMs) * s.sampleRate / 1000;
-    double sum = 0;
-    for (long long i = first; i < first + window; ++i)
-      if (i >= 0 && i < static_cast<long long>(s.samples.size())) sum += double(s.samples[i]) * s.samples[i];
-    out.push_back(sum / window);
-  }
-  return out;
-}
-
-// The burst of a stop whose phone spans [startMs, endMs): after the quietest stretch of the
-// closure, the first window whose energy rises past a hundredth of the loudest that follows.
-double burstMs(const speech::Speech& s, int leadMs, int startMs, int endMs) {
-  const int from = startMs - 20, to = endMs + 60;
-  const auto e = energy(s, leadMs, from, to);
-  std::size_t quietest = 0;
-  for (std::size_t k = 0; k < e.size() / 2 + 1 && k < e.size(); ++k)
-    if (e[k] < e[quietest]) quietest = k;
-  double loudest = 0;
-  for (std::size_t k = quietest; k < e.size(); ++k) loudest = std::max(loudest, e[k]);
-  for (std::size_t k = quietest; k < e.size(); ++k)
-    if (e[k] > loudest / 100 && e[k] > 4 * e[quietest] + 1) return from + 2.0 * static_cast<double>(k);
-  return NAN;
-}
-
-}  // namespace
 
 TEST(Sync, BilabialReleasesMeetTheirBursts) {
   if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
@@ -79,7 +46,8 @@ TEST(Sync, BilabialReleasesMeetTheirBursts) {
           visual = curves.timesMs[f - 1] + t * (curves.timesMs[f] - curves.timesMs[f - 1]);
           break;
         }
-      const double audio = burstMs(*speech, test::durations().leadMs, p.startMs, p.endMs);
+      const double audio =
+          test::burstMs(speech->samples, speech->sampleRate, test::durations().leadMs, p.startMs, p.endMs);
       ASSERT_FALSE(std::isnan(visual)) << text << " at " << p.startMs << " ms: the lips never part";
       ASSERT_FALSE(std::isnan(audio)) << text << " at " << p.startMs << " ms: no burst found";
       EXPECT_NEAR(visual, audio, 40.0) << text << ": the stop at " << p.startMs << " ms";

@@ -1,20 +1,8 @@
 #include "test_data.h"
 
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
-
 #include "render/gltf_io.h"
 
 namespace kouxing::test {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const frontend::Frontend& frontend() {
   static const frontend::Frontend fe(

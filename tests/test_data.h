@@ -6,11 +6,11 @@
 #include "frontend/track.h"
 #include "frontend/utterance.h"
 #include "muscle/face_model.h"
+#include "read_file.h"
 #include "visemes/table.h"
 
 namespace kouxing::test {
 
-std::string readFile(const std::string& path);
 const frontend::Frontend& frontend();
 const frontend::DurationModel& durations();
 const visemes::VisemeTable& visemeTable();  // assets/visemes.yaml
