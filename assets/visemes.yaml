@@ -99,16 +99,16 @@ classes:
     target: {lip_adduct: 0.7, levator_labii_l: 0.35, levator_labii_r: 0.35, jaw_open: 0.05}
     dominance: {lips: [1.0, 0.035, 0.035], jaw: [0.9, 0.05, 0.05], tongue: [0.1, 0.03, 0.03]}
   DTN:
-    source: "jaw about 0.15 as in the ARKit column, tongue tip up; lips alpha 0.15: no lip target, lips follow the vowel (MODELS.md 5.2 DTN, 3.2)"
-    target: {jaw_open: 0.1, tongue_tip_up: 0.8}
+    source: "tongue tip up, the jaw nearly closed: alveolar stops hold the jaw as high as the sibilants do (Keating, Lindblom, Lubker & Kreiman 1994, jaw height in VCVs: /t/ and /s/ highest), so 0.05 as ZCS (the ARKit column's 0.15 left close vowels beside t, d, n without an aperture peak of their own, LIPS.md 3); lips alpha 0.15: no lip target, lips follow the vowel (MODELS.md 5.2 DTN, 3.2)"
+    target: {jaw_open: 0.05, tongue_tip_up: 0.8}
     dominance: {lips: [0.15, 0.03, 0.03], jaw: [0.8, 0.05, 0.05], tongue: [1.0, 0.04, 0.04]}
   L:
     source: "as DTN with the jaw about 0.2 and the tongue tip fully up (MODELS.md 5.2 L, 3.2)"
     target: {jaw_open: 0.15, tongue_tip_up: 1}
     dominance: {lips: [0.15, 0.03, 0.03], jaw: [0.7, 0.05, 0.05], tongue: [1.0, 0.04, 0.04]}
   GKH:
-    source: "jaw about 0.2, tongue back up; lips alpha 0.12: no lip target (MODELS.md 5.2 GKH, 3.2)"
-    target: {jaw_open: 0.12, tongue_back_up: 0.8}
+    source: "tongue back up, the jaw between the alveolars' and the close vowels' (Keating et al. 1994: velars lower than /t/, higher than vowels), 0.08 (MODELS.md 5.2 GKH's 0.2 is the ARKit column's, which left u and ü beside g, k without an aperture peak, LIPS.md 3); lips alpha 0.12: no lip target (3.2)"
+    target: {jaw_open: 0.08, tongue_back_up: 0.8}
     dominance: {lips: [0.12, 0.03, 0.03], jaw: [0.8, 0.05, 0.05], tongue: [1.0, 0.04, 0.04]}
   JQX:
     source: "spread with the teeth close: risorius, jaw about 0.05 (MODELS.md 5.2 JQX); lips alpha 0.6: a weaker lip target than the vowels (3.2)"

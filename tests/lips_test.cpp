@@ -170,26 +170,34 @@ TEST(Lips, UtterancesStartAndEndAtRestWithTheFaceLeading) {
   }
 }
 
-// The aperture of running speech rises and falls with the syllables: most nuclei have their
-// own peak, at least 0.5 mm above the aperture toward each neighbour (65 % or more over three
-// sentences of 25 syllables and more). Those that do not are close vowels next to a consonant
-// that keeps the lips as far apart as the vowel does (sh before u in 书: LIPS.md gives sh lips
-// 2 mm or more apart, u 1.3–4.3 mm) or run into a neighbour with no consonant between (是一).
+// The aperture of running speech rises and falls with the syllables: at least 90 % of nuclei
+// have their own peak, at least 0.5 mm above the aperture toward each neighbour (LIPS.md §3),
+// over three sentences of 25 syllables and more, in the duration model's timing and in the
+// voice's (72 of 77 in each). Those that do not are close vowels next to a consonant that keeps
+// the lips as far apart as the vowel does (sh before u in 书: LIPS.md gives sh lips 2 mm or more
+// apart, u 1.3–4.3 mm) or run into a neighbour with no consonant between (是一, 银, 了一).
 TEST(Lips, ApertureRisesAndFallsWithTheSyllables) {
-  int own = 0, all = 0;
-  for (const std::string text :
-       {"中国科学技术大学是一所以理工科为主的综合性全国重点大学",
-        "我们在银行门口等了一会儿他才慢慢地走过来跟我们打招呼", "今天天气很好我们一起去公园散步吧然后再去图书馆看书"}) {
-    const auto track = phones(text);
-    const auto curves = coart::sampleCurves(visemes::assignVisemes(track, table()), table(), coart::Options{});
-    std::vector<float> aperture;
-    for (const auto& f : curves.frames) aperture.push_back(measure(f).apertureMm);
-    const auto peaks = coart::nucleusPeaks(track, curves.timesMs, aperture, 0.5f);
-    EXPECT_GE(peaks.size(), 25u) << text;
-    own += static_cast<int>(std::count_if(peaks.begin(), peaks.end(), [](const auto& p) { return p.own; }));
-    all += static_cast<int>(peaks.size());
+  if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
+  const bool voice = ::access(std::getenv("KOUXING_SPEAK"), X_OK) == 0;
+  for (const bool voiced : {false, true}) {
+    if (voiced && !voice) continue;  // no speech helper (libespeak-ng-dev): the model's timing only
+    int own = 0, all = 0;
+    for (const std::string text : {"中国科学技术大学是一所以理工科为主的综合性全国重点大学",
+                                   "我们在银行门口等了一会儿他才慢慢地走过来跟我们打招呼",
+                                   "今天天气很好我们一起去公园散步吧然后再去图书馆看书"}) {
+      auto track = phones(text);
+      std::string notInstalled;
+      if (voiced) ASSERT_TRUE(speech::speakTrack(track, test::durations(), {}, notInstalled)) << notInstalled;
+      const auto curves = coart::sampleCurves(visemes::assignVisemes(track, table()), table(), coart::Options{});
+      std::vector<float> aperture;
+      for (const auto& f : curves.frames) aperture.push_back(measure(f).apertureMm);
+      const auto peaks = coart::nucleusPeaks(track, curves.timesMs, aperture, 0.5f);
+      EXPECT_GE(peaks.size(), 25u) << text;
+      own += static_cast<int>(std::count_if(peaks.begin(), peaks.end(), [](const auto& p) { return p.own; }));
+      all += static_cast<int>(peaks.size());
+    }
+    EXPECT_GE(own * 100, all * 90) << own << " of " << all << (voiced ? " in the voice's timing" : "");
   }
-  EXPECT_GE(own * 100, all * 65) << own << " of " << all;
 }
 
 // Every bilabial of 200 sentences of running text (fortunes-zh, tests/corpus_sentences.cpp), as
