@@ -119,8 +119,8 @@ classes:
     target: {jaw_open: 0.05, risorius_l: 0.25, risorius_r: 0.25, tongue_tip_up: 0.5}
     dominance: {lips: [0.6, 0.03, 0.03], jaw: [1.0, 0.05, 0.05], tongue: [0.9, 0.04, 0.04]}
   ZHCHSH:
-    source: "slight protrusion D_Ptr about 0.3 after the ARKit funnel (MODELS.md 5.2 ZHCHSH); lips alpha 0.7: a rounded /ʃ/-type lip target (3.2)"
-    target: {jaw_open: 0.12, lip_protrude: 0.35, lip_radial: 0.2, tongue_tip_up: 0.6}
+    source: "protrusion D_Ptr after the ARKit funnel's 0.3 (MODELS.md 5.2 ZHCHSH), 0.45 as R: at 0.35 the lips led the a of sha by 0.040 W0 in the voice's timing, at the edge of LIPS.md 2's 0.04; lips alpha 0.7: a rounded /ʃ/-type lip target (3.2)"
+    target: {jaw_open: 0.12, lip_protrude: 0.45, lip_radial: 0.2, tongue_tip_up: 0.6}
     dominance: {lips: [0.7, 0.03, 0.03], jaw: [0.8, 0.05, 0.05], tongue: [0.9, 0.04, 0.04]}
   R:
     source: "as ZHCHSH with more rounding (MODELS.md 5.2 R)"

@@ -32,7 +32,7 @@ namespace {
 
 const char* kCheckHelp =
     "usage: kouxing check CASES.yaml [--update] [--table F.yaml] [--head HEAD.glb] [--rig RIG.yaml]\n"
-    "                     [--json REPORT.json] [--junit REPORT.xml]\n"
+    "                     [--rate S] [--voice espeak[+VARIANT]] [--json REPORT.json] [--junit REPORT.xml]\n"
     "\n"
     "Scripted regression over phoneme cases. Each case has an input (text, syllables FILE or\n"
     "textgrid FILE), options (rate, coart, fps, jaw, lips) and expectations: visemes (the class\n"
@@ -44,11 +44,16 @@ const char* kCheckHelp =
     "posed lips at a phone's centre within ranges, in W0 or mm: width, aperture, protrusion,\n"
     "protrusion_lower, jaw, protrusion_gain, largest_gap_mm, lip_teeth_mm, round_ratio), sealed (the\n"
     "lips sealed corner to corner on at least two frames), ordered (a measure ordered across phones).\n"
-    "Prints PASS/FAIL per case with the reason, exits 1 when a case fails. Format: docs/formats.md.\n";
+    "Prints PASS/FAIL per case with the reason, exits 1 when a case fails. Format: docs/formats.md.\n"
+    "  --rate S    the pace of the cases that set none (default 4.5 syllables a second)\n"
+    "  --voice espeak[+VARIANT]  text cases timed as espeak-ng speaks them (as phones --voice\n"
+    "              espeak), at each case's pace; a golden holds the duration model's timing, so\n"
+    "              its case is skipped (SKIP). A case the voice cannot speak fails.\n";
 
 struct CaseReport {
   std::string name;
   std::vector<std::string> failures;
+  std::string skipped;  // why the case was not run (empty: it was)
 };
 
 // A JSON string: quotes, backslashes and controls escaped, ill-formed UTF-8 as U+FFFD.
@@ -224,6 +229,8 @@ int cmdCheck(const Args& a) {
   for (const char* key : {"--head", "--rig"})
     if (auto o = option(a, key)) headArgs.options[key] = *o;
   const DurationModel durations = loadDurations(Args{});
+  const double defaultRate = rateOption(a);
+  const auto voice = voiceOptions(a, "none");
   const Frontend fe = makeFrontend();
   std::optional<muscle::FaceModel> model;
   std::optional<muscle::LipMeter> meter;
@@ -235,12 +242,34 @@ int cmdCheck(const Args& a) {
       // input
       PhoneTrack phones;
       const YAML::Node opts = c["options"];
-      const double rate = opts && opts["rate"] ? opts["rate"].as<double>() : 4.5;
+      const double rate = opts && opts["rate"] ? opts["rate"].as<double>() : defaultRate;
+      bool golden = false;
+      for (const auto& e : c["expect"]) golden = golden || (e.IsMap() && e["golden"]);
+      if (voice && golden) {
+        report.skipped = "a golden holds the duration model's timing, not the voice's";
+        reports.push_back(std::move(report));
+        continue;
+      }
       try {
         if (c["text"]) {
           Utterance u = fe.analyse(c["text"].as<std::string>());
           if (u.syllables.empty()) throw bad(c["text"], report.name + ": nothing to say");
           phones = timePhones(u, durations, rate);
+          if (voice) {
+            speech::VoiceOptions paced = *voice;
+            paced.rate = rate;
+            std::string notInstalled;
+            try {
+              if (!speech::speakTrack(phones, durations, paced, notInstalled))
+                throw BadInput("--voice espeak: " + notInstalled);
+            } catch (const speech::UnknownVoice& e) {
+              throw UsageError(std::string("--voice: ") + e.what());
+            } catch (const speech::VoiceError& e) {
+              report.failures.push_back(std::string("the voice failed: ") + e.what());
+              reports.push_back(std::move(report));
+              continue;
+            }
+          }
         } else if (c["syllables"]) {
           phones = timeGivenSyllables(readSyllableTable(readPath((base / c["syllables"].as<std::string>()).string())),
                                       durations);
@@ -394,8 +423,11 @@ int cmdCheck(const Args& a) {
         } else if (kind == "sealed") {
           // b p m: on at least `frames` frames in or next to the phone, no gap wider than 0.5 mm
           // between the inner lips anywhere from corner to corner, and the midline pressed
-          // (aperture at most `pressed` W0, default −0.01)
-          const int wanted = v["frames"] ? v["frames"].as<int>() : 2;
+          // (aperture at most `pressed` W0, default −0.01). Frames by default as LIPS.md §3 asks
+          // at the case's pace: two at 30 fps up to 3 syllables a second, two at 60 up to 4.5, one
+          // beyond.
+          const int paced = (rate <= 3 && options.fps >= 30) || (rate <= 4.5 && options.fps >= 60) ? 2 : 1;
+          const int wanted = v["frames"] ? v["frames"].as<int>() : paced;
           const float pressed = v["pressed"] ? v["pressed"].as<float>() : -0.01f;
           const YAML::Node phonesNode = need(v, "phones");
           for (const auto& p : phonesNode) {
@@ -516,32 +548,42 @@ int cmdCheck(const Args& a) {
     }
     reports.push_back(std::move(report));
   }
-  int failed = 0;
+  int failed = 0, skipped = 0;
   for (const auto& r : reports) {
     failed += !r.failures.empty();
-    std::cout << (r.failures.empty() ? "PASS  " : "FAIL  ") << r.name << "\n";
+    skipped += !r.skipped.empty();
+    std::cout << (!r.skipped.empty() ? "SKIP  " : r.failures.empty() ? "PASS  " : "FAIL  ") << r.name << "\n";
+    if (!r.skipped.empty()) std::cout << "        " << r.skipped << "\n";
     for (const auto& f : r.failures) std::cout << "        " << f << "\n";
   }
-  std::cout << reports.size() - failed << " passed, " << failed << " failed\n";
+  const int passed = static_cast<int>(reports.size()) - failed - skipped;
+  std::cout << passed << " passed, " << failed << " failed"
+            << (skipped ? ", " + std::to_string(skipped) + " skipped" : "") << "\n";
   if (auto json = option(a, "--json")) {
     std::string o = "{\n  \"cases\": [";
     for (std::size_t i = 0; i < reports.size(); ++i) {
       o += std::string(i ? "," : "") + "\n    {\"name\": " + jsonText(reports[i].name) +
-           ", \"pass\": " + (reports[i].failures.empty() ? "true" : "false") + ", \"failures\": [";
+           ", \"pass\": " + (reports[i].failures.empty() ? "true" : "false") +
+           (reports[i].skipped.empty() ? "" : ", \"skipped\": " + jsonText(reports[i].skipped)) + ", \"failures\": [";
       for (std::size_t k = 0; k < reports[i].failures.size(); ++k)
         o += (k ? ", " : "") + jsonText(reports[i].failures[k]);
       o += "]}";
     }
-    o += "\n  ],\n  \"passed\": " + std::to_string(reports.size() - failed) +
-         ",\n  \"failed\": " + std::to_string(failed) + "\n}\n";
+    o += "\n  ],\n  \"passed\": " + std::to_string(passed) + ",\n  \"failed\": " + std::to_string(failed) +
+         ",\n  \"skipped\": " + std::to_string(skipped) + "\n}\n";
     emit(json, o);
   }
   if (auto junit = option(a, "--junit")) {
     std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"kouxing check\" tests=\"" +
-                    std::to_string(reports.size()) + "\" failures=\"" + std::to_string(failed) + "\">\n";
+                    std::to_string(reports.size()) + "\" failures=\"" + std::to_string(failed) + "\" skipped=\"" +
+                    std::to_string(skipped) + "\">\n";
     for (const auto& r : reports) {
       o += "  <testcase name=\"" + coart::escapeXml(r.name) + "\" classname=\"" +
            coart::escapeXml(fs::path(casesPath).stem().string()) + "\"";
+      if (!r.skipped.empty()) {
+        o += ">\n    <skipped message=\"" + coart::escapeXml(r.skipped) + "\"/>\n  </testcase>\n";
+        continue;
+      }
       if (r.failures.empty()) {
         o += "/>\n";
         continue;

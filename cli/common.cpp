@@ -235,8 +235,7 @@ PhoneTrack withinLimits(PhoneTrack track, const std::string& name, int fps) {
   return track;
 }
 
-// The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
-PhoneTrack phoneTrack(const Args& a) {
+double rateOption(const Args& a) {
   double rate = 4.5;
   if (auto r = option(a, "--rate")) {
     char* end = nullptr;
@@ -244,6 +243,12 @@ PhoneTrack phoneTrack(const Args& a) {
     if (end != r->c_str() + r->size() || !(rate >= kMinRate && rate <= kMaxRate))
       throw UsageError("--rate must be a number from 0.5 to 20 (syllables per second)");
   }
+  return rate;
+}
+
+// The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
+PhoneTrack phoneTrack(const Args& a) {
+  const double rate = rateOption(a);
   const DurationModel model = loadDurations(a);
   const int fps = coartOptions(a).fps;
   std::string name;

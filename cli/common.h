@@ -67,6 +67,8 @@ frontend::DurationModel loadDurations(const Args& a);
 // `track` unless it is more than one run takes (an hour of speech, 360,000 frames at `fps`):
 // BadInput naming `name`, found before any frame is made.
 frontend::PhoneTrack withinLimits(frontend::PhoneTrack track, const std::string& name, int fps);
+// --rate: syllables a second (default 4.5), checked (UsageError).
+double rateOption(const Args& a);
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
 frontend::PhoneTrack phoneTrack(const Args& a);
 // phoneTrack, timed as the voice speaks it with --voice espeak[+VARIANT] (--pitch, --rate): what

@@ -660,7 +660,9 @@ int runCommand(int argc, char** argv) {
                  {"-o", "--plot"});
     if (cmd == "visemes") return run(cmdVisemes, parseArgs(argc, argv, 2, with({"--format"})), {"-o"});
     if (cmd == "check")
-      return run(cmdCheck, parseArgs(argc, argv, 2, {"--update", "--table", "--json", "--junit", "--head", "--rig"}),
+      return run(cmdCheck,
+                 parseArgs(argc, argv, 2,
+                           {"--update", "--table", "--json", "--junit", "--head", "--rig", "--rate", "--voice"}),
                  {"--json", "--junit"});
     if (cmd == "curves")
       return run(cmdCurves,

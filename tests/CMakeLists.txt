@@ -31,6 +31,15 @@ add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.s
 # The scripted regression over the phoneme case corpus (every viseme class and rule).
 add_test(NAME check_regression COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}/cases/regression.yaml
          --junit ${CMAKE_CURRENT_BINARY_DIR}/check-regression.xml)
+# ... at the pace of speech (LIPS.md §3): the cases that set no pace of their own at 6 syllables
+# a second, and every text case in the voice's timing at its pace (the default 4.5) and at 6.
+add_test(NAME check_regression_at_6 COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}/cases/regression.yaml --rate 6)
+if(TARGET kouxing-speak)
+  add_test(NAME check_regression_voice COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}/cases/regression.yaml
+           --voice espeak)
+  add_test(NAME check_regression_voice_at_6 COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}/cases/regression.yaml
+           --voice espeak --rate 6)
+endif()
 
 # Sentences from Debian's fortunes-zh (read at test time, never committed) for the voice's
 # corpus test: the full 3,000 in the release build, 200 under the sanitizers.

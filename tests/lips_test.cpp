@@ -42,42 +42,59 @@ frontend::PhoneTrack phones(const std::string& text, double rate = 4.5) {
 // Every bilabial of every text case in tests/cases/regression.yaml, at the case's rate, frame
 // rate and strengths: each frame on which lip_close is full is sealed (no gap wider than 0.5 mm
 // from corner to corner, the midline pressed at least 0.01 W0), and there are as many as LIPS.md
-// §3 asks: two at 30 fps up to 3 syllables a second, two at 60 fps up to 4.5, one otherwise.
+// §3 asks: two at 30 fps up to 3 syllables a second, two at 60 fps up to 4.5, one otherwise. In
+// the duration model's timing and, where the helper is there, in the voice's; the cases that set
+// no pace of their own at the default 4.5 and at 6 syllables a second.
 TEST(Lips, EveryBilabialOfTheCorpusSeals) {
+  if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
+  const bool helper = ::access(std::getenv("KOUXING_SPEAK"), X_OK) == 0;
   const YAML::Node corpus = YAML::LoadFile(std::string(KOUXING_SOURCE_DIR) + "/tests/cases/regression.yaml");
   const float pressed = -0.01f * meter().restWidthMm();
-  int bilabials = 0;
-  for (const auto& c : corpus["cases"]) {
-    if (!c["text"]) continue;
-    const YAML::Node o = c["options"];
-    coart::Options options;
-    double rate = 4.5;
-    if (o && o["rate"]) rate = o["rate"].as<double>();
-    if (o && o["fps"]) options.fps = o["fps"].as<int>();
-    if (o && o["jaw"]) options.jawStrength = o["jaw"].as<float>();
-    if (o && o["lips"]) options.lipStrength = o["lips"].as<float>();
-    if (o && o["coart"] && o["coart"].as<std::string>() == "linear") continue;  // no closure rule: the paper's method
-    const auto track = visemes::assignVisemes(phones(c["text"].as<std::string>(), rate), table());
-    const auto curves = coart::sampleCurves(track, table(), options);
-    for (const auto& s : track) {
-      if (s.viseme != visemes::VisemeClass::BPM) continue;
-      ++bilabials;
-      int sealed = 0;
-      for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-        if (curves.frames[i][static_cast<int>(Control::LipClose)] < 0.999f) continue;
-        const int t = curves.timesMs[i];
-        // the seal ends at the phone's end and may begin up to the longest closure before it
-        if (t < s.endMs - 100 - 1000 / options.fps || t > s.endMs) continue;
-        const auto m = measure(curves.frames[i]);
-        EXPECT_LE(m.largestGapMm, muscle::kSealGapMm) << c["name"].as<std::string>() << " at " << t << " ms";
-        EXPECT_LE(m.apertureMm, pressed) << c["name"].as<std::string>() << " at " << t << " ms";
-        ++sealed;
+  for (const bool voiced : {false, true})
+    for (const double pace : {4.5, 6.0}) {
+      if (voiced && !helper) continue;
+      int bilabials = 0;
+      for (const auto& c : corpus["cases"]) {
+        if (!c["text"]) continue;
+        const YAML::Node o = c["options"];
+        coart::Options options;
+        double rate = pace;
+        if (o && o["rate"]) rate = o["rate"].as<double>();
+        if (o && o["fps"]) options.fps = o["fps"].as<int>();
+        if (o && o["jaw"]) options.jawStrength = o["jaw"].as<float>();
+        if (o && o["lips"]) options.lipStrength = o["lips"].as<float>();
+        if (o && o["coart"] && o["coart"].as<std::string>() == "linear") continue;  // no closure rule: the paper's
+        auto timed = phones(c["text"].as<std::string>(), rate);
+        const std::string name = c["name"].as<std::string>() + (voiced ? " (the voice's timing" : " (the model's") +
+                                 " at " + std::to_string(rate) + " syll/s)";
+        if (voiced) {
+          speech::VoiceOptions voice;
+          voice.rate = rate;
+          std::string notInstalled;
+          ASSERT_TRUE(speech::speakTrack(timed, test::durations(), voice, notInstalled)) << notInstalled;
+        }
+        const auto track = visemes::assignVisemes(timed, table());
+        const auto curves = coart::sampleCurves(track, table(), options);
+        for (const auto& s : track) {
+          if (s.viseme != visemes::VisemeClass::BPM) continue;
+          ++bilabials;
+          int sealed = 0;
+          for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+            if (curves.frames[i][static_cast<int>(Control::LipClose)] < 0.999f) continue;
+            const int t = curves.timesMs[i];
+            // the seal ends at the phone's end and may begin up to the longest closure before it
+            if (t < s.endMs - 100 - 1000 / options.fps || t > s.endMs) continue;
+            const auto m = measure(curves.frames[i]);
+            EXPECT_LE(m.largestGapMm, muscle::kSealGapMm) << name << " at " << t << " ms";
+            EXPECT_LE(m.apertureMm, pressed) << name << " at " << t << " ms";
+            ++sealed;
+          }
+          const int wanted = (rate <= 3 && options.fps >= 30) || (rate <= 4.5 && options.fps >= 60) ? 2 : 1;
+          EXPECT_GE(sealed, wanted) << name << ": the bilabial at " << s.startMs << " ms";
+        }
       }
-      const int wanted = (rate <= 3 && options.fps >= 30) || (rate <= 4.5 && options.fps >= 60) ? 2 : 1;
-      EXPECT_GE(sealed, wanted) << c["name"].as<std::string>() << ": the bilabial at " << s.startMs << " ms";
+      EXPECT_GT(bilabials, 30);
     }
-  }
-  EXPECT_GT(bilabials, 30);
 }
 
 // ... and the check can fail: a rig that does not press the lips leaves the midline unpressed.
@@ -201,8 +218,9 @@ TEST(Lips, ApertureRisesAndFallsWithTheSyllables) {
 }
 
 // Every bilabial of 200 sentences of running text (fortunes-zh, tests/corpus_sentences.cpp), as
-// espeak-ng speaks them, seals on at least one frame at 30 fps up to its phone's end (the burst):
-// each such frame sealed corner to corner and pressed at the midline (LIPS.md §3).
+// espeak-ng speaks them at its own pace and at 6 syllables a second, seals on at least one frame
+// at 30 fps up to its phone's end (the burst): each such frame sealed corner to corner and
+// pressed at the midline (LIPS.md §3).
 TEST(Lips, EveryBilabialOfRunningTextSealsInTheVoicesTiming) {
   if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
   if (::access(std::getenv("KOUXING_SPEAK"), X_OK) != 0) GTEST_SKIP() << "no speech helper (libespeak-ng-dev)";
@@ -219,27 +237,31 @@ TEST(Lips, EveryBilabialOfRunningTextSealsInTheVoicesTiming) {
   ASSERT_EQ(sentences.size(), 200u);
   const float pressed = -0.01f * meter().restWidthMm();
   int bilabials = 0;
-  for (const std::string& text : sentences) {
-    auto track = phones(text);
-    std::string notInstalled;
-    ASSERT_TRUE(speech::speakTrack(track, test::durations(), {}, notInstalled)) << notInstalled;
-    const auto segments = visemes::assignVisemes(track, table());
-    const auto curves = coart::sampleCurves(segments, table(), coart::Options{});
-    for (const auto& s : segments) {
-      if (s.viseme != visemes::VisemeClass::BPM) continue;
-      ++bilabials;
-      int sealed = 0;
-      for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-        const int t = curves.timesMs[i];
-        if (t < s.endMs - 100 || t > s.endMs || curves.frames[i][static_cast<int>(Control::LipClose)] < 0.999f)
-          continue;
-        const auto m = measure(curves.frames[i]);
-        EXPECT_LE(m.largestGapMm, muscle::kSealGapMm) << text << " at " << t << " ms";
-        EXPECT_LE(m.apertureMm, pressed) << text << " at " << t << " ms";
-        ++sealed;
+  for (const double rate : {0.0, 6.0})
+    for (const std::string& text : sentences) {
+      auto track = phones(text, rate > 0 ? rate : 4.5);
+      std::string notInstalled;
+      speech::VoiceOptions voice;
+      voice.rate = rate;
+      ASSERT_TRUE(speech::speakTrack(track, test::durations(), voice, notInstalled)) << notInstalled;
+      const auto segments = visemes::assignVisemes(track, table());
+      const auto curves = coart::sampleCurves(segments, table(), coart::Options{});
+      for (const auto& s : segments) {
+        if (s.viseme != visemes::VisemeClass::BPM) continue;
+        ++bilabials;
+        int sealed = 0;
+        for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+          const int t = curves.timesMs[i];
+          if (t < s.endMs - 100 || t > s.endMs || curves.frames[i][static_cast<int>(Control::LipClose)] < 0.999f)
+            continue;
+          const auto m = measure(curves.frames[i]);
+          EXPECT_LE(m.largestGapMm, muscle::kSealGapMm) << text << " at " << t << " ms";
+          EXPECT_LE(m.apertureMm, pressed) << text << " at " << t << " ms";
+          ++sealed;
+        }
+        EXPECT_GE(sealed, 1) << text << ": the bilabial at " << s.startMs << "–" << s.endMs << " ms"
+                             << (rate > 0 ? " at 6 syllables a second" : "");
       }
-      EXPECT_GE(sealed, 1) << text << ": the bilabial at " << s.startMs << "–" << s.endMs << " ms";
     }
-  }
-  EXPECT_GT(bilabials, 200);
+  EXPECT_GT(bilabials, 400);
 }

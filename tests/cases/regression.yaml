@@ -218,6 +218,7 @@ cases:
     expect: [{range: {control: "jaw_open", phone: "a", min: 0.7}}]
   - name: "golden curves: 中国科大"
     text: "中国科大"
+    options: {rate: 4.5}
     expect: [{golden: {file: "goldens/zhongguokeda.csv", tolerance: 0.0001}}]
   - name: "golden curves: 不怕麻烦 at 2 syll/s"
     text: "不怕麻烦"
