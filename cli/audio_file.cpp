@@ -1,58 +1,45 @@
 // libsndfile at the edge (cli/audio_file.h).
 #include "cli/audio_file.h"
 
+#include <fcntl.h>
 #include <sndfile.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
-#include <filesystem>
+#include <cstring>
 #include <vector>
 
 #include "cli/common.h"
+#include "speech/recording.h"
 
 namespace kouxing::cli {
 
-namespace fs = std::filesystem;
-
 speech::Speech readAudioFile(const std::string& path) {
-  if (fs::is_directory(path)) throw BadInput(path + ": a folder, not an audio file");
-  SF_INFO info{};
-  SNDFILE* file = sf_open(path.c_str(), SFM_READ, &info);
-  if (!file) throw BadInput(path + ": cannot read it as audio (" + sf_strerror(nullptr) + ")");
-  // A file cut short still opens, with fewer frames: libsndfile's log says what the header promised.
-  char log[4096] = {0};
-  sf_command(file, SFC_GET_LOG_INFO, log, sizeof log - 1);
-  if (std::string(log).find("should be") != std::string::npos) {
-    sf_close(file);
-    throw BadInput(path + ": cut short (its header promises more audio than the file holds)");
+  // Opened without blocking (a FIFO must not hang here) and read only if it is a regular file.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw BadInput(path + ": cannot open it (" + std::strerror(errno) + ")");
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    const char* what = S_ISDIR(st.st_mode)    ? "a folder"
+                       : S_ISFIFO(st.st_mode) ? "a FIFO"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "not a file";
+    throw BadInput(path + ": " + what + ", not an audio file (a recording must be a regular file)");
   }
-  constexpr sf_count_t kMaxFrames = 96000LL * 3600;  // an hour at the highest rate taken
-  if (info.channels < 1 || info.frames < 0 || info.frames > kMaxFrames) {
-    sf_close(file);
-    throw BadInput(path + ": " + (info.frames > kMaxFrames ? "longer than an hour" : "no audio channels"));
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  try {
+    speech::Speech s = speech::decodeRecordingFd(fd);
+    ::close(fd);
+    return s;
+  } catch (const speech::RecordingError& e) {
+    ::close(fd);
+    throw BadInput(path + ": " + e.what());
   }
-  if (info.samplerate < 8000 || info.samplerate > 96000) {
-    sf_close(file);
-    throw BadInput(path + ": sample rate " + std::to_string(info.samplerate) +
-                   " Hz, which the AAC encoder cannot take (8000–96000 Hz)");
-  }
-  std::vector<short> interleaved(static_cast<std::size_t>(info.frames) * static_cast<std::size_t>(info.channels));
-  const sf_count_t read = sf_readf_short(file, interleaved.data(), info.frames);
-  const int error = sf_error(file);
-  sf_close(file);
-  if (error != SF_ERR_NO_ERROR || read != info.frames)
-    throw BadInput(path + ": cut short or damaged (read " + std::to_string(read) + " of " +
-                   std::to_string(info.frames) + " frames)");
-  speech::Speech out;
-  out.sampleRate = info.samplerate;
-  out.samples.resize(static_cast<std::size_t>(read));
-  for (std::size_t f = 0; f < out.samples.size(); ++f) {
-    long sum = 0;
-    for (int c = 0; c < info.channels; ++c)
-      sum += interleaved[f * static_cast<std::size_t>(info.channels) + static_cast<std::size_t>(c)];
-    out.samples[f] = static_cast<std::int16_t>(sum / info.channels);
-  }
-  return out;
 }
 
 void writeWav(Output& output, int sampleRate, const std::string& pcm) {

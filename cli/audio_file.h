@@ -9,9 +9,10 @@
 
 namespace kouxing::cli {
 
-// The recording as 16-bit mono samples (channels averaged) at its own rate. Throws BadInput
-// naming the file and libsndfile's reason for a file it cannot read (not audio, cut short), and
-// for a sample rate the AAC encoder cannot take (8–96 kHz).
+// The recording as 16-bit mono samples (channels averaged) at its own rate (speech/recording.h).
+// Throws BadInput naming the file and what is wrong: not a regular file (a FIFO, device or folder
+// is refused at once, never opened for reading), not audio, cut short, a sample rate the AAC
+// encoder cannot take, shorter than 100 ms or longer than an hour.
 speech::Speech readAudioFile(const std::string& path);
 
 // 16-bit little-endian mono samples as a WAV file into `output` (committed with the command).

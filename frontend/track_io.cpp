@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -266,6 +267,7 @@ std::vector<Token> tokenize(const std::vector<Char>& chars) {
 }
 
 std::string fromUtf16(std::string_view bytes, bool bigEndian) {
+  if (bytes.size() % 2 != 0) throw InputError(1, 1, "invalid UTF-16 (an odd number of bytes: the text is cut short)");
   std::u32string cps;
   for (std::size_t i = 2; i + 1 < bytes.size(); i += 2) {
     auto unit = [&](std::size_t k) {
@@ -466,6 +468,53 @@ const std::map<std::string, std::vector<Phone>>& mfaLabels() {
 
 }  // namespace
 
+// Every label of the phones tier must be a phone or a pause kouxing knows: its own IPA, the
+// Montreal Forced Aligner's Mandarin labels, or (in a pinyin-style tier) pinyin initials and
+// finals; anything else is an error at its place, and so is a tier with no phone at all.
+namespace {
+// A label as it can be printed: controls (a NUL among them) as \xNN.
+std::string printable(const std::string& label) {
+  std::string out;
+  for (unsigned char c : label) {
+    if (c < 0x20 || c == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+void checkPhoneLabels(const Tier& phones) {
+  bool pinyinStyle = false, anyPhone = false;
+  auto isIpaLabel = [](const std::string& l) { return mfaLabels().count(l) > 0 || phoneFromIpa(l) != Phone::Count; };
+  auto isPinyinLabel = [](const std::string& l) {
+    for (int k = 1; k < kInitialCount; ++k)
+      if (initialName(static_cast<Initial>(k)) == l) return true;
+    return decomposeSpelling(l).has_value();
+  };
+  for (const auto& iv : phones.intervals) {
+    std::string label = iv.label;
+    stripTone(label);
+    if (!isIpaLabel(label) && isPinyinLabel(label)) pinyinStyle = true;
+  }
+  for (const auto& iv : phones.intervals) {
+    std::string label = iv.label;
+    stripTone(label);
+    if (!isIpaLabel(label) && !(pinyinStyle && isPinyinLabel(label)))
+      throw InputError(iv.line, iv.column,
+                       "unknown phone label '" + printable(iv.label) +
+                           "' (kouxing's IPA, the Montreal Forced Aligner's Mandarin labels, or pinyin initials "
+                           "and finals; empty, sil, sp and spn for pauses)");
+    if (auto mfa = mfaLabels().find(label); !(mfa != mfaLabels().end() && mfa->second.empty()) && iv.endMs > iv.startMs)
+      anyPhone = true;
+  }
+  if (!anyPhone) throw InputError(1, 1, "the phones tier '" + phones.name + "' has no phone (only pauses, or nothing)");
+}
+}  // namespace
+
 PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
   std::vector<Tier> tiers = parseTiers(text);
   const Tier* phones = nullptr;
@@ -475,6 +524,7 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
     if (!syllables && tierNamed(t.name, {"syllables", "syllable", "words", "word", "pinyin"})) syllables = &t;
   }
   if (!phones) throw InputError(1, 1, "the TextGrid has no tier named 'phones'");
+  checkPhoneLabels(*phones);
 
   // Syllables from the syllable tier when every labelled interval there is one pinyin syllable.
   std::vector<std::pair<Interval, Spoken>> sylls;
@@ -535,15 +585,23 @@ PhoneTrack readTextGrid(std::string_view text, const DurationModel& model) {
         else
           known = false;
       }
-      auto consonant = [](Phone p) {
-        const PhoneClass c = phoneClass(p, PhoneRole::Initial);
-        return c >= PhoneClass::UnaspiratedStop && c <= PhoneClass::Sonorant;
-      };
-      if (known && !match && !said.empty() && !expected.empty() && expected.front().role == PhoneRole::Initial &&
-          said.front() != expected.front().phone && consonant(said.front()))
+      // The two tiers must agree on what was said: phones inside a syllable that are not its
+      // phones (read as MFA's labels where they differ from ours) are an error at the syllable.
+      // (Compared as IPA: an initial n and a coda n are one label.) Phones that do not tile
+      // the syllable are a timing difference between the tiers: the model splits the syllable.
+      std::vector<std::string_view> wanted, heard;
+      for (const auto& e : expected) wanted.push_back(ipa(e.phone));
+      for (Phone ph : said) heard.push_back(ipa(ph));
+      const bool tiles = !inside.empty() && inside.front().startMs == iv.startMs && inside.back().endMs == iv.endMs;
+      if (known && tiles && heard != wanted) {
+        std::string ours, theirs;
+        for (std::string_view ph : wanted) ours += (ours.empty() ? "" : " ") + std::string(ph);
+        for (const auto& ph : inside) theirs += (theirs.empty() ? "" : " ") + ph.label;
         throw InputError(spoken.line, spoken.column,
-                         "the syllable tier says '" + spoken.text + "' where the phones tier has '" +
-                             std::string(ipa(said.front())) + "' (" + std::to_string(iv.startMs) + " ms)");
+                         "the syllables tier says '" + spoken.text + "' (" + ours + ") where the phones tier has " +
+                             theirs + " (" + std::to_string(iv.startMs) + "–" + std::to_string(iv.endMs) +
+                             " ms); without the syllables tier the phones alone are read");
+      }
       if (match && !inside.empty() && inside.front().startMs == iv.startMs && inside.back().endMs == iv.endMs) {
         for (std::size_t k = 0; k < inside.size(); ++k)
           track.phones.push_back(

@@ -20,3 +20,7 @@ target_link_options(fuzz_viseme_table PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_speech fuzz_speech.cpp)
 target_link_libraries(fuzz_speech PRIVATE kouxing_speech kouxing_warnings)
 target_link_options(fuzz_speech PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_recording fuzz_recording.cpp)
+target_link_libraries(fuzz_recording PRIVATE kouxing_recording kouxing_warnings)
+target_link_options(fuzz_recording PRIVATE -fsanitize=fuzzer)

@@ -1,24 +1,19 @@
 // kouxing-speak as a child process, and its speech aligned to the track (speech/voice.h).
 #include "speech/voice.h"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <vector>
 
 #include "speech/align.h"
+#include "speech/child.h"
 #include "speech/warp.h"
-
-extern char** environ;
 
 namespace kouxing::speech {
 
@@ -28,32 +23,13 @@ namespace {
 
 // The helper's exit status for a voice espeak-ng does not have (speech/kouxing_speak.cpp).
 constexpr int kNoSuchVoice = 3;
-
-// Reads the child's standard output and error together (either may fill its pipe first).
-void readBoth(int outFd, int errFd, std::string& out, std::string& err) {
-  pollfd fds[2] = {{outFd, POLLIN, 0}, {errFd, POLLIN, 0}};
-  std::string* sinks[2] = {&out, &err};
-  char buffer[65536];
-  int open = 2;
-  while (open > 0) {
-    if (::poll(fds, 2, -1) < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (int k = 0; k < 2; ++k) {
-      if (fds[k].fd < 0 || !(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      const ssize_t n = ::read(fds[k].fd, buffer, sizeof buffer);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        fds[k].fd = -1;
-        --open;
-        continue;
-      }
-      if (k == 1 && err.size() > (1u << 16)) continue;  // keep the start of a long complaint
-      sinks[k]->append(buffer, static_cast<std::size_t>(n));
-    }
-  }
-}
+// The helper's deadline: 10 s and 0.2 s a syllable (espeak-ng speaks a syllable in about 3 ms, 20
+// under the sanitizers on two cores), or KOUXING_SPEAK_TIMEOUT seconds.
+constexpr int kDeadlineBaseMs = 10000, kDeadlinePerSyllableMs = 200;
+// The most speech taken from the helper: an hour (kouxing's longest run), and its output in
+// all, events included.
+constexpr double kMaxSpeechSeconds = 3600;
+constexpr std::size_t kMaxOutputBytes = std::size_t{1} << 30;
 
 }  // namespace
 
@@ -97,53 +73,50 @@ std::optional<Speech> speak(const std::string& text, const VoiceOptions& options
   if (options.pitch >= 0) args.insert(args.end(), {"--pitch", std::to_string(options.pitch)});
   if (options.rate > 0) args.insert(args.end(), {"--rate", std::to_string(espeakRate(options.rate))});
 
-  int in[2], out[2], err[2];
-  if (::pipe(in) != 0) throw VoiceError("cannot make a pipe for the speech helper");
-  if (::pipe(out) != 0) {
-    ::close(in[0]), ::close(in[1]);
-    throw VoiceError("cannot make a pipe for the speech helper");
+  // The output announces its size ("samples N" after the events); more than an hour of
+  // speech is refused as soon as it is announced.
+  std::size_t scanned = 0, announced = 0;
+  int rate = 0;
+  ChildLimits limits;
+  try {
+    limits.deadlineMs = deadlineMs("KOUXING_SPEAK_TIMEOUT", kDeadlineBaseMs, kDeadlinePerSyllableMs,
+                                   static_cast<std::size_t>(std::count(text.begin(), text.end(), ' ')) + 1);
+  } catch (const ChildError& e) {
+    throw VoiceError(e.what());
   }
-  if (::pipe(err) != 0) {
-    for (int fd : {in[0], in[1], out[0], out[1]}) ::close(fd);
-    throw VoiceError("cannot make a pipe for the speech helper");
+  limits.maxOutputBytes = kMaxOutputBytes;
+  limits.announcedBytes = [&](std::string_view output) -> std::size_t {
+    while (announced == 0) {
+      const std::size_t end = output.find('\n', scanned);
+      if (end == std::string_view::npos) break;
+      const std::string_view line = output.substr(scanned, end - scanned);
+      scanned = end + 1;
+      if (line.starts_with("rate ")) rate = std::atoi(std::string(line.substr(5)).c_str());
+      if (!line.starts_with("samples ")) continue;
+      const double count = std::strtod(std::string(line.substr(8)).c_str(), nullptr);
+      if (rate <= 0 || !(count >= 0) || count > kMaxSpeechSeconds * static_cast<double>(rate))
+        throw VoiceError(helper + " announces " + std::string(line.substr(8, 24)) + " samples at " +
+                         std::to_string(rate) + " Hz: more than the hour of speech kouxing takes (ended)");
+      announced = scanned + static_cast<std::size_t>(count) * 2;
+      if (announced == 0) announced = 1;
+    }
+    return announced;
+  };
+  ChildResult ran;
+  try {
+    ran = runChild(args, text, limits);
+  } catch (const ChildError& e) {
+    throw VoiceError(std::string("the speech helper: ") + e.what());
   }
-  for (int fd : {in[1], out[0], err[0]}) ::fcntl(fd, F_SETFD, FD_CLOEXEC);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
-  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  for (int fd : {in[0], out[1], err[1]}) posix_spawn_file_actions_addclose(&actions, fd);
-  std::vector<char*> argv;
-  for (auto& arg : args) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  pid_t child = -1;
-  const int failed = ::posix_spawn(&child, helper.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  for (int fd : {in[0], out[1], err[1]}) ::close(fd);
-  if (failed) {
-    for (int fd : {in[1], out[0], err[0]}) ::close(fd);
-    throw VoiceError("cannot run the speech helper " + helper);
-  }
-  // The script is small (a pipe's buffer holds it), so write it all, then read.
-  ::signal(SIGPIPE, SIG_IGN);
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(in[1], text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  ::close(in[1]);
-  std::string output, message;
-  readBoth(out[0], err[0], output, message);
-  ::close(out[0]), ::close(err[0]);
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
+  const std::string& output = ran.output;
+  const std::string& message = ran.message;
   const std::string said = message.substr(0, message.find('\n'));
-  if (WIFEXITED(status) && WEXITSTATUS(status) == kNoSuchVoice) throw UnknownVoice(said);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw VoiceError(said.empty() ? helper + " failed" : said);
+  if (ran.exited && ran.status == kNoSuchVoice) throw UnknownVoice(said);
+  if (!ran.exited)
+    throw VoiceError(helper + " was ended by signal " + std::to_string(ran.status) + " (" + strsignal(ran.status) +
+                     ")" + (said.empty() ? "" : ": " + said));
+  if (ran.status != 0)
+    throw VoiceError(said.empty() ? helper + " failed (exit status " + std::to_string(ran.status) + ")" : said);
   try {
     return parseSpeech(output);
   } catch (const SpeechError& e) {

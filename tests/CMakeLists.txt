@@ -25,6 +25,12 @@ target_link_libraries(craft_glb PRIVATE kouxing_warnings)
 add_test(NAME cli_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh $<TARGET_FILE:kouxing>
          $<TARGET_FILE:craft_glb> ${PROJECT_SOURCE_DIR})
 
+# Hostile helpers, recordings and alignments (issue 20), with the recordings craft-audio writes.
+add_executable(craft-audio craft_audio.cpp)
+target_link_libraries(craft-audio PRIVATE kouxing_warnings)
+add_test(NAME cli_hostile_speech COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_speech_test.sh $<TARGET_FILE:kouxing>
+         $<TARGET_FILE:craft-audio> ${PROJECT_SOURCE_DIR})
+
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:kouxing>
          ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -362,7 +362,7 @@ check "say --audio with text alone, installed without the voice: stretched, appr
 head -c 1000 "$tmp/v.wav" >"$tmp/cut.wav"
 expect_exit "say --audio: a WAV cut short" 2 "cut.wav: cut short" -- "$kx" say 中国 --audio "$tmp/cut.wav" -o "$tmp/x.mp4"
 echo "not audio" >"$tmp/text.wav"
-expect_exit "say --audio: not audio" 2 "text.wav: cannot read it as audio" -- "$kx" say 中国 --audio "$tmp/text.wav" -o "$tmp/x.mp4"
+expect_exit "say --audio: not audio" 2 "text.wav: not an audio file libsndfile can read" -- "$kx" say 中国 --audio "$tmp/text.wav" -o "$tmp/x.mp4"
 ffmpeg -loglevel error -y -i "$tmp/v.wav" -ar 4000 "$tmp/low.wav"
 expect_exit "say --audio: a rate AAC cannot take" 2 "4000 Hz" -- "$kx" say 中国 --audio "$tmp/low.wav" -o "$tmp/x.mp4"
 "$kx" say 中国科大 --audio "$tmp/v.wav" --textgrid "$tmp/v.TextGrid" -o "$tmp/rec3.mp4" --size 160x120 2>/dev/null

@@ -90,14 +90,14 @@ TEST(TrackIo, AlignerTextGridWithIpaPhones) {
   EXPECT_EQ(t.phones[1].endMs, 180);  // the aligner's own boundary is kept
 }
 
-// A syllable tier whose phones tier does not split it (here one word-level label per
-// syllable): the syllable's phones are timed by the model inside it, and nothing else (no
-// lead or tail of the model's own) is added or moved.
-TEST(TrackIo, SyllablesTheirPhonesDoNotSplitAreTimedWhereTheyLie) {
+// A syllable tier whose phones do not tile it (an aligner's tiers a little apart: here p begins
+// before the syllable): the syllable's phones are timed by the model inside it, and nothing else
+// (no lead or tail of the model's own) is added or moved.
+TEST(TrackIo, SyllablesTheirPhonesDoNotTileAreTimedWhereTheyLie) {
   const char* grid =
       "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n1\n<exists>\n2\n"
       "\"IntervalTier\"\n\"syllables\"\n0\n1\n3\n0\n0.3\n\"\"\n0.3\n0.6\n\"ba1\"\n0.6\n1\n\"\"\n"
-      "\"IntervalTier\"\n\"phones\"\n0\n1\n3\n0\n0.3\n\"\"\n0.3\n0.6\n\"spn\"\n0.6\n1\n\"\"\n";
+      "\"IntervalTier\"\n\"phones\"\n0\n1\n4\n0\n0.25\n\"\"\n0.25\n0.35\n\"p\"\n0.35\n0.6\n\"a\"\n0.6\n1\n\"\"\n";
   PhoneTrack t = readTextGrid(grid, durations());
   ASSERT_EQ(t.syllables.size(), 1u);
   ASSERT_EQ(t.phones.size(), 4u);  // silence, p, a, silence
@@ -107,6 +107,42 @@ TEST(TrackIo, SyllablesTheirPhonesDoNotSplitAreTimedWhereTheyLie) {
   EXPECT_EQ(t.phones[2].endMs, 600);
   EXPECT_EQ(t.phones[3].startMs, 600);
   EXPECT_EQ(t.phones[3].endMs, 1000);
+}
+
+// Labels the tiers disagree on, or that are no phone at all, are errors at their place (issue 20).
+TEST(TrackIo, UnknownLabelsAndDisagreeingTiersAreRefused) {
+  auto errorOf = [](const std::string& label, const std::string& syllable = "zhong1") -> std::string {
+    const std::string grid =
+        "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n1\n<exists>\n2\n"
+        "\"IntervalTier\"\n\"syllables\"\n0\n1\n3\n0\n0.2\n\"\"\n0.2\n0.5\n\"" +
+        syllable +
+        "\"\n0.5\n1\n\"\"\n"
+        "\"IntervalTier\"\n\"phones\"\n0\n1\n5\n0\n0.2\n\"\"\n0.2\n0.3\n\"ʈʂ\"\n0.3\n0.4\n\"" +
+        label + "\"\n0.4\n0.5\n\"ŋ\"\n0.5\n1\n\"\"\n";
+    try {
+      readTextGrid(grid, durations());
+    } catch (const InputError& e) {
+      return std::to_string(e.line()) + ":" + std::to_string(e.column()) + " " + e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(errorOf("ʊ"), "accepted");
+  EXPECT_EQ(errorOf("ʊ˥˥"), "accepted");  // MFA's tone letters
+  auto startsWith = [](const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; };
+  EXPECT_PRED2(startsWith, errorOf("ʘ"), "33:1 unknown phone label 'ʘ' (kouxing's IPA");
+  EXPECT_PRED2(startsWith, errorOf("\"\""), "33:1 unknown phone label '\"' (");
+  EXPECT_PRED2(startsWith, errorOf(std::string("a\0b", 3)), "33:1 unknown phone label 'a\\x00b' (");
+  EXPECT_PRED2(startsWith, errorOf("x"),
+               "16:1 the syllables tier says 'zhong1' (ʈʂ ʊ ŋ) where the phones tier has ʈʂ x ŋ (200–500 ms)");
+  // a tier of pauses only, and an odd-length UTF-16 file
+  const std::string pauses =
+      "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n1\n<exists>\n1\n"
+      "\"IntervalTier\"\n\"phones\"\n0\n1\n1\n0\n1\n\"sil\"\n";
+  EXPECT_THROW(readTextGrid(pauses, durations()), InputError);
+  std::string odd = "\xFF\xFE";
+  for (char c : std::string("File type")) odd += c, odd += '\0';
+  odd += 'x';
+  EXPECT_THROW(readTextGrid(odd, durations()), InputError);
 }
 
 // Pinyin-style phones (initials and toned finals), as from pinyin-dictionary aligners.
