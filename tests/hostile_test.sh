@@ -165,7 +165,7 @@ grid 0.5 >"$tmp/ok.TextGrid" && grid 0.6 >"$tmp/gap.TextGrid"
 check "a tiling TextGrid is read" $?
 expect_exit "a TextGrid with a gap" 2 "leave no gaps" -- "$kx" phones --textgrid "$tmp/gap.TextGrid"
 printf 'File type = "ooTextFile"\nObject class = "TextGrid"\n0\n1\n<exists>\n2\n"IntervalTier"\n"phones"\n0\n1\n2\n0\n0.5\n"p"\n0.5\n1\n"a"\n"IntervalTier"\n"syllables"\n0\n1\n1\n0\n1\n"ma1"\n' >"$tmp/contra.TextGrid"
-expect_exit "a syllable tier that contradicts the phones" 2 "the syllable tier says 'ma1'" -- \
+expect_exit "a syllable tier that contradicts the phones" 2 "the syllables tier says 'ma1' (m a) where the phones tier has p a" -- \
   "$kx" phones --textgrid "$tmp/contra.TextGrid"
 sed 's/^exponent:/exponent: 2\nexponent:/' "$src/assets/visemes.yaml" >"$tmp/twice.yaml"
 expect_exit "a viseme table with a key twice" 2 "'exponent' given twice" -- "$kx" visemes 八 --table "$tmp/twice.yaml"
