@@ -9,9 +9,14 @@
 
 namespace kouxing::cli {
 
+std::string lipTargetsName(const Args& a) {
+  const auto path = option(a, "--targets");
+  return path ? *path : (dataDir() / "lip_targets.yaml").string();
+}
+
 muscle::LipTargets loadLipTargets(const Args& a) {
   const auto path = option(a, "--targets");
-  const std::string name = path ? *path : (dataDir() / "lip_targets.yaml").string();
+  const std::string name = lipTargetsName(a);
   try {
     return muscle::parseLipTargetsYaml(path ? readPath(*path) : readData("lip_targets.yaml"));
   } catch (const muscle::RigError& e) {
@@ -19,7 +24,11 @@ muscle::LipTargets loadLipTargets(const Args& a) {
   }
 }
 
-std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, const visemes::VisemeTable& table) {
+std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, const visemes::VisemeTable& table,
+                                            const std::string& name) {
+  auto at = [&](const std::pair<int, int>& place) {
+    return name + ":" + std::to_string(place.first) + ":" + std::to_string(place.second) + ": ";
+  };
   const frontend::Frontend fe = makeFrontend();
   const frontend::DurationModel durations = loadDurations(Args{});
   std::vector<muscle::TargetPose> poses;
@@ -30,17 +39,21 @@ std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, c
       try {
         phones = frontend::timePhones(fe.analyse(t.syllable), durations, targets.rate);
       } catch (const kouxing::InputError& e) {
-        throw BadInput("lip targets: target " + t.name + ": syllable '" + t.syllable + "': " + e.what());
+        throw BadInput(at(t.syllablePlace) + "target " + t.name + ": syllable '" + t.syllable + "': " + e.what());
       }
       const coart::Sampler sampler(visemes::assignVisemes(phones, table), table, coart::Options{});
       // the controls at the centre of the first phone of that name
-      auto at = [&](const std::string& ipa) {
+      auto centreOf = [&](const std::string& ipa, const std::pair<int, int>& place) {
         for (const auto& p : phones.phones)
           if (frontend::ipa(p.phone) == ipa) return sampler.at((p.startMs + p.endMs) / 2);
-        throw BadInput("lip targets: target " + t.name + ": '" + t.syllable + "' has no phone " + ipa);
+        std::string has;
+        for (const auto& p : phones.phones)
+          if (p.syllable >= 0) has += (has.empty() ? "" : " ") + std::string(frontend::ipa(p.phone));
+        throw BadInput(at(place) + "target " + t.name + ": '" + t.syllable + "' has no phone '" + ipa +
+                       "' (its phones: " + has + ")");
       };
-      pose.controls = at(t.phone);
-      if (!t.referencePhone.empty()) pose.reference = at(t.referencePhone);
+      pose.controls = centreOf(t.phone, t.phonePlace);
+      if (!t.referencePhone.empty()) pose.reference = centreOf(t.referencePhone, t.referencePlace);
     }
     poses.push_back(pose);
   }
@@ -52,7 +65,7 @@ muscle::FaceRig calibrateRig(const Args& a, const muscle::Head& head, const musc
   const visemes::VisemeTable table = loadVisemeTable(a);
   muscle::CalibrationResult result;
   try {
-    result = muscle::calibrate(head, rig, targets, targetPoses(targets, table));
+    result = muscle::calibrate(head, rig, targets, targetPoses(targets, table, lipTargetsName(a)));
   } catch (const std::invalid_argument& e) {
     throw BadInput(e.what());
   }

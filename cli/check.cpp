@@ -162,8 +162,16 @@ void validateCases(const YAML::Node& root, const Bad& bad) {
       } else if (kind == "sealed") {
         onlyKeys(v, {"phones", "frames", "pressed"}, part);
         numbersIn(v, {"frames", "pressed"}, part);
+        if (v["frames"] &&
+            (v["frames"].as<double>() < 1 || v["frames"].as<double>() != std::floor(v["frames"].as<double>())))
+          throw bad(v["frames"], part + ": frames must be a whole number from 1");
       } else if (kind == "ordered") {
         onlyKeys(v, {"quantity", "order"}, part);
+        // an ordering of fewer than two groups, or an empty group, asserts nothing
+        const YAML::Node order = v["order"];
+        if (!order || !order.IsSequence() || order.size() < 2)
+          throw bad(order ? order : v, part + ": order is a list of at least two groups of phones");
+        for (const auto& group : order) list(group, part + ": a group of the order");
       } else if (kind == "wider") {
         onlyKeys(v, {"at", "than"}, part);
       } else if (kind == "rest") {
@@ -171,6 +179,8 @@ void validateCases(const YAML::Node& root, const Bad& bad) {
       } else if (kind == "golden") {
         onlyKeys(v, {"file", "tolerance"}, part);
         numbersIn(v, {"tolerance"}, part);
+        if (v["tolerance"] && v["tolerance"].as<double>() < 0)
+          throw bad(v["tolerance"], part + ": tolerance must be 0 or more");
       } else {
         throw bad(e.begin()->first, part +
                                         ": unknown expectation (visemes, closes, closed, leads, range, lips, "
@@ -189,7 +199,7 @@ int cmdCheck(const Args& a) {
   const fs::path base = fs::path(casesPath).parent_path();
   YAML::Node root;
   try {
-    root = YAML::Load(readPath(casesPath));
+    root = support::loadYamlDocument(readPath(casesPath));
   } catch (const YAML::Exception& e) {
     throw BadInput(casesPath + ":" + std::to_string(support::yamlLine(e)) + ":" +
                    std::to_string(support::yamlColumn(e)) + ": " + support::yamlMessage(e));

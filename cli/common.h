@@ -133,7 +133,9 @@ int cmdKeyframes(const Args& a);  // keyframes.cpp
 // each target's pose through the viseme table as a sustained syllable, and the rig fitted to
 // them (the residual table on stderr; a target out of reach is BadInput naming it).
 muscle::LipTargets loadLipTargets(const Args& a);
-std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, const visemes::VisemeTable& table);
+// The targets' poses; `name` (the targets file) places a syllable or phone it cannot pose.
+std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, const visemes::VisemeTable& table,
+                                            const std::string& name);
 muscle::FaceRig calibrateRig(const Args& a, const muscle::Head& head, const muscle::FaceRig& rig);
 
 }  // namespace kouxing::cli

@@ -18,6 +18,7 @@
 #include "coart/plot.h"
 #include "coart/rhythm.h"
 #include "frontend/errors.h"
+#include "frontend/text.h"
 #include "frontend/track_io.h"
 #include "frontend/utterance.h"
 #include "muscle/controls.h"
@@ -167,6 +168,11 @@ int cmdPinyin(const Args& a) {
   std::string name;
   std::string text = inputText(a, name);
   Frontend fe = makeFrontend(a);
+  // A document that holds Han text reads its Latin lines as Latin in Han text (a URL among the
+  // sentences is skipped with a warning, not a failed syllable); one without is pinyin.
+  bool hanDocument = false;
+  frontend::forEachCodePoint(text,
+                             [&](char32_t cp, std::string_view) { hanDocument = hanDocument || frontend::isHan(cp); });
   std::string out;
   std::size_t pos = 0;
   int line = 0;
@@ -178,7 +184,7 @@ int cmdPinyin(const Args& a) {
     std::string_view row(text.data() + pos, nl - pos);
     if (last && row.empty() && line > 1) break;
     try {
-      Utterance u = fe.analyse(row);
+      Utterance u = fe.analyse(row, hanDocument);
       for (auto& w : u.warnings) w.line = line;
       printWarnings(name, u);
       out += formatPinyin(u.syllables, kind);

@@ -8,6 +8,7 @@
 #include <unicode/brkiter.h>
 #include <unicode/locid.h>
 #include <unicode/rbnf.h>
+#include <unicode/translit.h>
 #include <unicode/uchar.h>
 #include <unicode/uscript.h>
 
@@ -26,6 +27,7 @@ struct Frontend::Services {
   Simplifier toSimplified;
   std::unique_ptr<icu::BreakIterator> wordBreaker;
   std::unique_ptr<icu::RuleBasedNumberFormat> spellout;
+  std::unique_ptr<icu::Transliterator> toAscii;  // ICU's Latin-ASCII: é → e, ß → ss, ø → o
 };
 
 Frontend::Frontend(Lexicon lexicon, LatinWords latin)
@@ -160,9 +162,9 @@ class Analyser {
   Analyser(const Lexicon& lex, LatinWords latin, Frontend::Services& services)
       : lex_(lex), sv_(services), latin_(latin) {}
 
-  Utterance run(std::string_view utf8) {
+  Utterance run(std::string_view utf8, bool inHanDocument) {
     const std::vector<Char> chars = normaliseWidth(decodeUtf8(utf8));
-    pinyinOnly_ = std::none_of(chars.begin(), chars.end(), [](const Char& c) { return isHan(c.cp); });
+    pinyinOnly_ = !inHanDocument && std::none_of(chars.begin(), chars.end(), [](const Char& c) { return isHan(c.cp); });
     std::size_t i = 0;
     while (i < chars.size()) {
       const char32_t cp = chars[i].cp;
@@ -547,34 +549,73 @@ class Analyser {
 
   // The current Latin word letter by letter, each letter a word of its own (its Mandarin name
   // from the lexicon's letter entries, A: ei1), a digit as its Han numeral.
+  // A letter with a diacritic, or one the Latin alphabet's 26 spell (ß, ø, æ), is spelled as
+  // the plain letters ICU's Latin-ASCII gives (é as E, ß as S S), with a warning that says so;
+  // a letter with no such reading is skipped with a warning. Apostrophes and hyphens are no
+  // letters and are passed over.
   void spellWord() {
-    static constexpr std::u32string_view kDigits = U"零一二三四五六七八九";
     for (std::size_t k = 0; k < word_.cps.size(); ++k) {
       const char32_t c = word_.cps[k];
-      std::u32string key;
-      if (c < 0x80 && std::isalpha(static_cast<int>(c)))
-        key = static_cast<char32_t>(std::toupper(static_cast<int>(c)));
-      else if (c >= '0' && c <= '9')
-        key = kDigits[c - '0'];
-      else
-        continue;  // apostrophes, hyphens, letters with diacritics
-      auto e = lex_.find(encodeUtf8(key));
-      if (!e) {
-        b_.warn({0, word_.line, word_.cols[k]},
-                "skipped " + quoted(word_.cps.substr(k, 1)) + " (no letter name known)");
+      const Char at{0, word_.line, word_.cols[k]};
+      if ((c < 0x80 && std::isalnum(static_cast<int>(c))) || !u_isalpha(static_cast<UChar32>(c))) {
+        spellLetter(c, at, c);
         continue;
       }
-      const int word = b_.nextWord++;
-      for (PackedReading r : e->readings) {
-        Spoken sp;
-        sp.syllable = *unpackReading(r);
-        sp.light = isLightReading(r);
-        sp.text = encodeUtf8(word_.cps.substr(k, 1));
-        sp.line = word_.line;
-        sp.column = word_.cols[k];
-        sp.word = word;
-        b_.out.syllables.push_back(std::move(sp));
+      const std::u32string plain = plainLetters(c);
+      if (plain.empty()) {
+        b_.warn(at, "skipped " + quoted(word_.cps.substr(k, 1)) + " (no letter name known)");
+        continue;
       }
+      b_.warn(at, "spelled " + quoted(word_.cps.substr(k, 1)) + " as " + quoted(plain));
+      for (char32_t p : plain) spellLetter(p, at, c);
+    }
+  }
+
+  // The ASCII letters ICU's Latin-ASCII transliterates a letter to (nothing when it has none).
+  std::u32string plainLetters(char32_t c) {
+    UErrorCode status = U_ZERO_ERROR;
+    if (!sv_.toAscii) {
+      sv_.toAscii.reset(icu::Transliterator::createInstance("Latin-ASCII", UTRANS_FORWARD, status));
+      if (U_FAILURE(status)) sv_.toAscii.reset();
+    }
+    if (!sv_.toAscii) return {};
+    icu::UnicodeString text(static_cast<UChar32>(c));
+    sv_.toAscii->transliterate(text);
+    std::u32string out;
+    for (int32_t i = 0; i < text.length(); i = text.moveIndex32(i, 1)) {
+      const UChar32 p = text.char32At(i);
+      if (p >= 0x80 || !std::isalpha(static_cast<int>(p))) return {};
+      out += static_cast<char32_t>(p);
+    }
+    return out;
+  }
+
+  // One letter (A–Z, a digit) as a word of its own: its Mandarin name from the lexicon's letter
+  // entries (A: ei1), a digit as its Han numeral; `written` is the character it stands for.
+  void spellLetter(char32_t letter, const Char& at, char32_t written) {
+    static constexpr std::u32string_view kDigits = U"零一二三四五六七八九";
+    std::u32string key;
+    if (letter < 0x80 && std::isalpha(static_cast<int>(letter)))
+      key = static_cast<char32_t>(std::toupper(static_cast<int>(letter)));
+    else if (letter >= '0' && letter <= '9')
+      key = kDigits[letter - '0'];
+    else
+      return;  // apostrophes, hyphens
+    auto e = lex_.find(encodeUtf8(key));
+    if (!e) {
+      b_.warn(at, "skipped " + quoted(std::u32string(1, written)) + " (no letter name known)");
+      return;
+    }
+    const int word = b_.nextWord++;
+    for (PackedReading r : e->readings) {
+      Spoken sp;
+      sp.syllable = *unpackReading(r);
+      sp.light = isLightReading(r);
+      sp.text = encodeUtf8(std::u32string(1, written));
+      sp.line = at.line;
+      sp.column = at.column;
+      sp.word = word;
+      b_.out.syllables.push_back(std::move(sp));
     }
   }
 
@@ -595,7 +636,9 @@ class Analyser {
 
 }  // namespace
 
-Utterance Frontend::analyse(std::string_view utf8) const { return Analyser(lexicon_, latin_, *services_).run(utf8); }
+Utterance Frontend::analyse(std::string_view utf8, bool inHanDocument) const {
+  return Analyser(lexicon_, latin_, *services_).run(utf8, inHanDocument);
+}
 
 std::string formatPinyin(const std::vector<Spoken>& syllables, ToneKind kind) {
   std::string out;

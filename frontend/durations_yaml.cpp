@@ -50,7 +50,7 @@ DurationModel parseDurationModel(std::string_view text) {
 
 namespace {
 DurationModel parseChecked(std::string_view text) {
-  YAML::Node root = YAML::Load(std::string(text));
+  YAML::Node root = support::loadYamlDocument(text);
   if (const auto twice = support::firstDuplicateKey(root)) fail(twice->first, "'" + twice->second + "' given twice");
   if (!root.IsMap()) fail(root.Mark(), "a duration table is a map (see docs/formats.md)");
   static const std::set<std::string> kKnown = {

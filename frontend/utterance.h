@@ -70,8 +70,11 @@ class Frontend {
   Frontend& operator=(Frontend&&) noexcept;
 
   // Throws InputError (with line and column) for invalid UTF-8 and for Latin words that
-  // claim to be pinyin but are not. Skipped characters are reported as warnings.
-  Utterance analyse(std::string_view utf8) const;
+  // claim to be pinyin but are not. Skipped characters are reported as warnings. Text without
+  // Han characters is pinyin, unless it is part of a document that holds Han text
+  // (`inHanDocument`: a line of a document read line by line), where its Latin words are read as
+  // in Han text: toned pinyin, or words skipped or spelled with a warning.
+  Utterance analyse(std::string_view utf8, bool inHanDocument = false) const;
 
   const Lexicon& lexicon() const { return lexicon_; }
 

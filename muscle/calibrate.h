@@ -61,6 +61,8 @@ struct LipTarget {
   std::string phone;           // IPA of the phone measured at its centre
   std::string referencePhone;  // for protrusion_gain: the neighbour it is compared with
   std::vector<std::pair<LipQuantity, Range>> ranges;
+  // where the syllable, the phone and the reference phone are written (line, column from 1)
+  std::pair<int, int> syllablePlace{0, 0}, phonePlace{0, 0}, referencePlace{0, 0};
 };
 
 struct LipFit {

@@ -105,7 +105,7 @@ float finiteNumber(const YAML::Node& n, const std::string& part) {
 
 // The document, with no key given twice in any map.
 YAML::Node loadStrict(std::string_view text) {
-  YAML::Node root = YAML::Load(std::string(text));
+  YAML::Node root = support::loadYamlDocument(text);
   if (const auto twice = support::firstDuplicateKey(root))
     throw RigError("rig: " + std::to_string(twice->first.line + 1) + ":" + std::to_string(twice->first.column + 1) +
                    ": '" + twice->second + "' given twice");
@@ -369,9 +369,14 @@ LipTargets parseTargetsChecked(std::string_view text) {
     onlyKeys(e, {"name", "syllable", "phone", "reference_phone", "source"}, part, true);
     if (e["syllable"]) {
       target.syllable = e["syllable"].as<std::string>();
+      target.syllablePlace = {e["syllable"].Mark().line + 1, e["syllable"].Mark().column + 1};
       target.phone = need(e, "phone", part).as<std::string>();
+      target.phonePlace = {e["phone"].Mark().line + 1, e["phone"].Mark().column + 1};
     }
-    if (e["reference_phone"]) target.referencePhone = e["reference_phone"].as<std::string>();
+    if (e["reference_phone"]) {
+      target.referencePhone = e["reference_phone"].as<std::string>();
+      target.referencePlace = {e["reference_phone"].Mark().line + 1, e["reference_phone"].Mark().column + 1};
+    }
     for (const auto& kv : e) {
       const auto q = quantityFromName(kv.first.as<std::string>());
       if (!q) continue;

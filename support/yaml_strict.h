@@ -5,9 +5,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace kouxing::support {
@@ -34,6 +36,71 @@ inline std::optional<std::pair<YAML::Mark, std::string>> firstDuplicateKey(const
   };
   walk(walk, node, 0);
   return found;
+}
+
+// What yaml-cpp does not say well, refused before it parses, each at its place (line and column
+// from 0, as yaml-cpp's marks): an empty file (nothing but blanks and comments), collections
+// nested deeper than kMaxYamlDepth (yaml-cpp's own guard says only "bad file"), and a second
+// document (yaml-cpp's Load would ignore it). Then the one document, parsed.
+inline constexpr int kMaxYamlDepth = 64;
+inline YAML::Node loadYamlDocument(std::string_view text) {
+  auto at = [&](std::size_t pos, int line, int column, const std::string& message) {
+    YAML::Mark mark;
+    mark.pos = static_cast<int>(pos), mark.line = line, mark.column = column;
+    return YAML::ParserException(mark, message);
+  };
+  bool content = false;  // a line with something other than blanks, comments and a leading ---
+  int line = 0, flowDepth = 0;
+  std::size_t lineStart = 0;
+  // where a document marker after content stands: content after it is a second document
+  int endLine = -1;
+  std::size_t endPos = 0;
+  while (lineStart <= text.size()) {
+    std::size_t end = text.find('\n', lineStart);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view row = text.substr(lineStart, end - lineStart);
+    const bool marker = row.rfind("---", 0) == 0 || row.rfind("...", 0) == 0;
+    if (marker && content && endLine < 0) endLine = line, endPos = lineStart;
+    char quote = 0;
+    int indent = -1;
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      const char c = row[k];
+      if (indent < 0 && c != ' ') indent = static_cast<int>(k);
+      if (quote) {
+        if (c == quote) quote = 0;
+        continue;
+      }
+      if (c == '#' && (k == 0 || row[k - 1] == ' ' || row[k - 1] == '\t')) break;
+      if (c == '"' || c == '\'') {
+        if (k == 0 || std::string_view(" \t[{,:-").find(row[k - 1]) != std::string_view::npos) quote = c;
+        continue;
+      }
+      if (c != ' ' && c != '\t' && c != '\r' && !(marker && k < 3)) {
+        if (endLine >= 0) throw at(endPos, endLine, 0, "a second YAML document (a file holds one)");
+        content = true;
+      }
+      if (c == '[' || c == '{') {
+        if (++flowDepth > kMaxYamlDepth)
+          throw at(lineStart + k, line, static_cast<int>(k),
+                   "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep");
+      } else if ((c == ']' || c == '}') && flowDepth > 0) {
+        --flowDepth;
+      }
+    }
+    // block nesting: each level indents at least one more space, or is one more "- " on the line
+    std::size_t dashes = 0, k = indent < 0 ? row.size() : static_cast<std::size_t>(indent);
+    while (k + 1 < row.size() && row[k] == '-' && (row[k + 1] == ' ' || row[k + 1] == '\t')) {
+      ++dashes, k += 2;
+      while (k < row.size() && (row[k] == ' ' || row[k] == '\t')) ++k;
+    }
+    if ((indent > 2 * kMaxYamlDepth || dashes > static_cast<std::size_t>(kMaxYamlDepth)) && content)
+      throw at(lineStart, line, std::max(indent, 0),
+               "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep");
+    ++line;
+    lineStart = end + 1;
+  }
+  if (!content) throw at(0, 0, 0, "the file is empty (a YAML map was expected)");
+  return YAML::Load(std::string(text));
 }
 
 // yaml-cpp's message in words a table's author can act on ("bad conversion" says nothing), and

@@ -139,6 +139,18 @@ TEST(PinyinText, LatinWordsInHanTextCanBeSpelled) {
   u = frontend().analyse("他的USB坏了");
   EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written), "ta1 de5 huai4 le5");
   EXPECT_EQ(u.warnings.size(), 1u);
+  // a letter with a diacritic, or one beyond the 26, is spelled as its plain letters, with a
+  // warning at its place (issue 20: é and ß had been dropped without a word)
+  u = speller.analyse("中café国");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written),
+            "zhong1 xi1 ei1 ai2 fu5 yi4 guo2");
+  ASSERT_EQ(u.warnings.size(), 1u);
+  EXPECT_EQ(u.warnings[0].column, 5);
+  EXPECT_EQ(u.syllables[5].text, "é");
+  u = speller.analyse("中ß国");
+  EXPECT_EQ(kouxing::frontend::formatPinyin(u.syllables, kouxing::frontend::ToneKind::Written),
+            "zhong1 ai2 si5 ai2 si5 guo2");
+  EXPECT_EQ(u.warnings.size(), 1u);
   // pinyin input is still pinyin, never spelled
   EXPECT_EQ(
       kouxing::frontend::formatPinyin(speller.analyse("ni3 hao3").syllables, kouxing::frontend::ToneKind::Written),

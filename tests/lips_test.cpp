@@ -204,7 +204,9 @@ TEST(Lips, ApertureRisesAndFallsWithTheSyllables) {
                                    "今天天气很好我们一起去公园散步吧然后再去图书馆看书"}) {
       auto track = phones(text);
       std::string notInstalled;
-      if (voiced) ASSERT_TRUE(speech::speakTrack(track, test::durations(), {}, notInstalled)) << notInstalled;
+      if (voiced) {
+        ASSERT_TRUE(speech::speakTrack(track, test::durations(), {}, notInstalled)) << notInstalled;
+      }
       const auto curves = coart::sampleCurves(visemes::assignVisemes(track, table()), table(), coart::Options{});
       std::vector<float> aperture;
       for (const auto& f : curves.frames) aperture.push_back(measure(f).apertureMm);

@@ -48,7 +48,7 @@ VisemeClass classNamed(const YAML::Node& n) {
 }
 
 VisemeTable parseChecked(std::string_view text) {
-  const YAML::Node root = YAML::Load(std::string(text));
+  const YAML::Node root = support::loadYamlDocument(text);
   if (const auto twice = support::firstDuplicateKey(root))
     throw InputError(twice->first.line + 1, twice->first.column + 1, "'" + twice->second + "' given twice");
   if (!root.IsMap()) fail(root, "a viseme table is a map (docs/formats.md)");
