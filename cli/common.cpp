@@ -235,13 +235,39 @@ PhoneTrack withinLimits(PhoneTrack track, const std::string& name, int fps) {
   return track;
 }
 
+std::optional<double> decimalNumber(std::string_view text) {
+  // [+-]digits[.digits][e[+-]digits] or [+-].digits…: no hexadecimal, no inf or nan, no spaces
+  std::size_t k = 0;
+  if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
+  const std::size_t intStart = k;
+  while (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) ++k;
+  std::size_t digits = k - intStart;
+  if (k < text.size() && text[k] == '.') {
+    const std::size_t fracStart = ++k;
+    while (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) ++k;
+    digits += k - fracStart;
+  }
+  if (digits == 0) return std::nullopt;
+  if (k < text.size() && (text[k] == 'e' || text[k] == 'E')) {
+    ++k;
+    if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
+    const std::size_t expStart = k;
+    while (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) ++k;
+    if (k == expStart) return std::nullopt;
+  }
+  if (k != text.size()) return std::nullopt;
+  const double value = std::strtod(std::string(text).c_str(), nullptr);
+  if (!std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
 double rateOption(const Args& a) {
   double rate = 4.5;
   if (auto r = option(a, "--rate")) {
-    char* end = nullptr;
-    rate = std::strtod(r->c_str(), &end);
-    if (end != r->c_str() + r->size() || !(rate >= kMinRate && rate <= kMaxRate))
-      throw UsageError("--rate must be a number from 0.5 to 20 (syllables per second)");
+    const auto v = decimalNumber(*r);
+    if (!v || !(*v >= kMinRate && *v <= kMaxRate))
+      throw UsageError("--rate must be a decimal number from 0.5 to 20 (syllables per second)");
+    rate = *v;
   }
   return rate;
 }
@@ -255,6 +281,8 @@ PhoneTrack phoneTrack(const Args& a) {
   if ((option(a, "--syllables") || option(a, "--textgrid")) && !a.positional.empty() && !option(a, "--audio"))
     throw UsageError("give the text, or --syllables / --textgrid, not both (the table or TextGrid has the syllables)");
   if (option(a, "--syllables") && option(a, "--textgrid")) throw UsageError("give --syllables or --textgrid, not both");
+  if (option(a, "--latin") && (option(a, "--syllables") || option(a, "--textgrid")))
+    throw UsageError("--latin says how Latin words in text are read; a syllable table or TextGrid has none");
   try {
     if (auto table = option(a, "--syllables")) {
       name = *table == "-" ? "<stdin>" : *table;
@@ -430,11 +458,9 @@ muscle::Controls parseControls(const std::vector<std::string>& assignments) {
     const auto control = muscle::controlFromName(assignment.substr(0, eq));
     if (eq == std::string::npos || !control)
       throw UsageError("'" + assignment + "' is not CONTROL=VALUE with a control of the schema (e.g. jaw_open=0.4)");
-    char* end = nullptr;
-    const std::string value = assignment.substr(eq + 1);
-    const float v = std::strtof(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(v))
-      throw UsageError("'" + assignment + "': the value must be a number");
+    const auto parsed = decimalNumber(std::string_view(assignment).substr(eq + 1));
+    if (!parsed) throw UsageError("'" + assignment + "': the value must be a decimal number");
+    const auto v = static_cast<float>(*parsed);
     if (given[static_cast<std::size_t>(*control)]) throw UsageError("'" + assignment.substr(0, eq) + "' given twice");
     given[static_cast<std::size_t>(*control)] = true;
     controls[static_cast<int>(*control)] = v;
@@ -511,10 +537,9 @@ coart::Options coartOptions(const Args& a, const std::optional<std::string>& met
   }
   auto strength = [&](const char* key, float& out) {
     if (auto s = option(a, key)) {
-      char* end = nullptr;
-      out = std::strtof(s->c_str(), &end);
-      if (end != s->c_str() + s->size() || !(out >= 0 && out <= 1.5f))
-        throw UsageError(std::string(key) + " must be between 0 and 1.5");
+      const auto v = decimalNumber(*s);
+      if (!v || !(*v >= 0 && *v <= 1.5)) throw UsageError(std::string(key) + " must be a decimal number from 0 to 1.5");
+      out = static_cast<float>(*v);
     }
   };
   strength("--jaw", o.jawStrength);
@@ -526,7 +551,9 @@ Picture pictureOptions(const Args& a, const std::string& defaultFrame) {
   Picture p;
   if (auto size = option(a, "--size")) {
     auto parsed = render::parseImageSize(*size);
-    if (!parsed) throw UsageError("--size must be WxH with both between 16 and 8192, e.g. 640x480");
+    if (!parsed)
+      throw UsageError("--size must be WxH with both between 16 and " + std::to_string(render::kMaxImageSide) +
+                       ", e.g. 640x480");
     p.options.size = *parsed;
   }
   if (auto bg = option(a, "--background")) {

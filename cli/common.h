@@ -67,6 +67,9 @@ frontend::DurationModel loadDurations(const Args& a);
 // `track` unless it is more than one run takes (an hour of speech, 360,000 frames at `fps`):
 // BadInput naming `name`, found before any frame is made.
 frontend::PhoneTrack withinLimits(frontend::PhoneTrack track, const std::string& name, int fps);
+// A number as the user writes one: decimal, with a fraction and an exponent if need be, finite;
+// "0x10", "0x1p-1", "inf", " 3" and "" are not.
+std::optional<double> decimalNumber(std::string_view text);
 // --rate: syllables a second (default 4.5), checked (UsageError).
 double rateOption(const Args& a);
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.

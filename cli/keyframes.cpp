@@ -16,6 +16,11 @@ namespace kouxing::cli {
 
 namespace {
 
+// The largest key-frame sheet: 100 syllables (a long sentence or two), 16384 px across (what
+// image viewers and browsers still open).
+constexpr std::size_t kMaxSheetSyllables = 100;
+constexpr long long kMaxSheetWidth = 16384;
+
 const char* kKeyframesHelp =
     "usage: kouxing keyframes TEXT|- -o SHEET.png [--size WxH] [--frame mouth|face|head]\n"
     "                        [--background RRGGBB] [--coart METHOD] [--table F.yaml] [--jaw A] [--lips A]\n"
@@ -27,7 +32,8 @@ const char* kKeyframesHelp =
     "mouth width and upper-lip protrusion, in mm, sampled every 5 ms); the front view above the\n"
     "side view, the syllable (tone-numbered pinyin) and the phone at that moment with its time\n"
     "underneath. --size is one view's size (default 240x180); --frame mouth (default) frames\n"
-    "the lips. `kouxing keyframes 中国科大 --rate 2` is the paper's figure.\n";
+    "the lips. `kouxing keyframes 中国科大 --rate 2` is the paper's figure. A sheet holds at most\n"
+    "100 syllables and 16384 px across.\n";
 
 }  // namespace
 
@@ -44,6 +50,15 @@ int cmdKeyframes(const Args& a) {
   const auto table = loadVisemeTable(a);
   const auto phones = voicedTrack(a);
   if (phones.syllables.empty()) throw BadInput("keyframes: the input has no syllable");
+  // A sheet is a column a syllable: a limit on both, said before any picture is drawn.
+  const long long sheetWidth =
+      static_cast<long long>(picture.options.size.width) * static_cast<long long>(phones.syllables.size());
+  if (phones.syllables.size() > kMaxSheetSyllables || sheetWidth > kMaxSheetWidth)
+    throw BadInput("keyframes: a sheet holds at most " + std::to_string(kMaxSheetSyllables) + " syllables and " +
+                   std::to_string(kMaxSheetWidth) + " px across; the input has " +
+                   std::to_string(phones.syllables.size()) + " syllables (" + std::to_string(sheetWidth) +
+                   " px at --size " + std::to_string(picture.options.size.width) + "x" +
+                   std::to_string(picture.options.size.height) + "): split the text or make --size smaller");
   const coart::Sampler sampler(visemes::assignVisemes(phones, table), table, options);
   const muscle::FaceModel model = loadFaceModel(a);
   const muscle::LipMeter meter(model);

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -38,6 +39,7 @@
 using namespace kouxing;
 using namespace kouxing::frontend;
 using namespace kouxing::cli;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -619,6 +621,22 @@ int cmdRig(const Args& a) {
 // so that a missing folder or an unwritable path is found before the work; commits them all
 // when it returns.
 int run(int (*command)(const Args&), const Args& a, std::initializer_list<const char*> keys) {
+  // Two outputs naming one file would overwrite each other: refused before the work (a device
+  // such as /dev/null may take both).
+  std::vector<std::pair<std::string, std::string>> named;  // (the file, its option)
+  for (const char* key : keys) {
+    auto path = option(a, key);
+    if (!path || *path == "-" || path->ends_with('/')) continue;
+    std::error_code ec;
+    const fs::file_status st = fs::status(*path, ec);
+    if (fs::exists(st) && !fs::is_regular_file(st)) continue;
+    const std::string canonical = fs::weakly_canonical(fs::absolute(*path, ec), ec).string();
+    for (const auto& [other, otherKey] : named)
+      if (other == canonical)
+        throw UsageError(std::string(otherKey) + " and " + key + " name the same file (" + *path +
+                         "): give each output a file of its own");
+    named.emplace_back(canonical, key);
+  }
   if (!a.help)
     for (const char* key : keys)
       if (auto path = option(a, key); path && *path != "-" && !(std::string_view(key) == "-o" && path->ends_with('/')))
@@ -677,6 +695,8 @@ int runCommand(int argc, char** argv) {
                                  "--compare-table", "--compare-coart"})),
                  {"-o", "--plot"});
     if (cmd == "controls") {
+      if (argc > 2 && std::string_view(argv[2]) != "--help" && std::string_view(argv[2]) != "-h")
+        throw UsageError(std::string("controls takes no arguments (it was given '") + argv[2] + "')");
       for (int i = 0; i < muscle::kControlCount; ++i) {
         const auto c = static_cast<muscle::Control>(i);
         std::cout << muscle::controlName(c) << (muscle::controlMinimum(c) < 0 ? "\t-1..1\n" : "\t0..1\n");
@@ -710,6 +730,9 @@ int runCommand(int argc, char** argv) {
   } catch (const VoiceFailed& e) {
     std::cerr << "kouxing: " << shown(e.what()) << "\n";
     return 4;
+  } catch (const render::RenderLimit& e) {
+    std::cerr << "kouxing: " << shown(e.what()) << "\n";
+    return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "kouxing: out of memory\n";
     return 3;

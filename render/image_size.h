@@ -11,7 +11,10 @@ struct ImageSize {
   friend bool operator==(const ImageSize&, const ImageSize&) = default;
 };
 
-// Parses "WxH" with 16 ≤ W, H ≤ 8192; nullopt otherwise.
+// The largest picture side: a 4096×4096 picture takes about 0.8 GB to draw (four samples a
+// pixel, colour and depth), 8192×8192 2.7 GB, more than a small machine has.
+inline constexpr int kMaxImageSide = 4096;
+// Parses "WxH" with 16 ≤ W, H ≤ kMaxImageSide; nullopt otherwise.
 std::optional<ImageSize> parseImageSize(std::string_view text);
 
 }  // namespace kouxing::render

@@ -401,8 +401,9 @@ Image Renderer::draw(const RenderOptions& o) {
     glBindFramebuffer(GL_FRAMEBUFFER, s.msFbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s.msColour);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s.msDepth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("Renderer: multisampled framebuffer incomplete");
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE || glGetError() == GL_OUT_OF_MEMORY)
+      throw RenderLimit("the OpenGL driver cannot make a " + std::to_string(w) + "×" + std::to_string(h) +
+                        " picture (out of memory?); try a smaller --size");
     glGenRenderbuffers(1, &s.colour);
     glBindRenderbuffer(GL_RENDERBUFFER, s.colour);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@
 namespace kouxing::render {
 
 enum class View { Front, Side, ThreeQuarter };
+
+// The OpenGL driver could not make the picture's framebuffer (out of memory, or larger than it
+// draws): a limit of the machine, said with the size, not a fault of kouxing's.
+struct RenderLimit : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 View viewFromName(const std::string& name);  // "front", "side", "three-quarter"; throws otherwise
 
 struct Image {

@@ -49,9 +49,12 @@ Speech decode(SNDFILE* opened, const SF_INFO& info) {
     throw RecordingError("sample rate " + std::to_string(info.samplerate) +
                          " Hz, which the video's AAC encoder cannot take (8000–96000 Hz)");
   if (info.frames < 0) throw RecordingError("its length is unknown (a stream, not a file)");
-  const long long ms = static_cast<long long>(info.frames) * 1000 / info.samplerate;
+  // (the length in seconds first: frames × 1000 can overflow for a header's SF_COUNT_MAX)
+  const long long seconds = static_cast<long long>(info.frames) / info.samplerate;
   if (info.frames > static_cast<sf_count_t>(kMaxRecordingSeconds) * info.samplerate)
-    throw RecordingError(duration(ms) + " long; kouxing takes at most 60 minutes in one run (split the recording)");
+    throw RecordingError((seconds > 100LL * 3600 ? std::string("more than 100 h") : duration(seconds * 1000)) +
+                         " long; kouxing takes at most 60 minutes in one run (split the recording)");
+  const long long ms = static_cast<long long>(info.frames) * 1000 / info.samplerate;
   if (ms < kMinRecordingMs)
     throw RecordingError("only " + std::to_string(ms) + " ms long: too short to hold speech (at least " +
                          std::to_string(kMinRecordingMs) + " ms)");

@@ -200,5 +200,64 @@ printf '\357\273\277ba1 200\n' >"$tmp/bom.txt"
 "$kx" phones --syllables "$tmp/bom.txt" | grep -q "	p	"
 check "a syllable table with a BOM" $?
 
+# -- 9. issue 20: text, tables and limits (the speech, recording and TextGrid rows are in
+#    hostile_speech_test.sh) ------------------------------------------------------------------
+"$kx" pinyin --latin spell 中café国 >"$tmp/spell.out" 2>"$tmp/spell.err" &&
+  [ "$(cat "$tmp/spell.out")" = "zhong1 xi1 ei1 ai2 fu5 yi4 guo2" ] && grep -qF "1:5: warning: spelled 'é' as 'e'" "$tmp/spell.err"
+check "--latin spell 中café国: é spelled as e, with a warning" $?
+"$kx" pinyin --latin spell 中ß国 2>"$tmp/spell.err" | grep -qx "zhong1 ai2 si5 ai2 si5 guo2" && grep -qF "spelled 'ß' as 'ss'" "$tmp/spell.err"
+check "--latin spell 中ß国: ß spelled as ss, with a warning" $?
+expect_exit "keyframes of 10,000 characters: refused before the work" 2 \
+  "keyframes: a sheet holds at most 100 syllables and 16384 px across; the input has" -- \
+  timeout 20 sh -c "yes 中国科大 | head -c 30000 | '$kx' keyframes - -o '$tmp/k.png'"
+expect_exit "keyframes wider than 16384 px" 2 "split the text or make --size smaller" -- \
+  "$kx" keyframes 中国科大中国科大 --size 4096x64 -o "$tmp/k.png"
+[ ! -e "$tmp/k.png" ]
+check "refused key frames: no sheet" $?
+case_file a "[{ordered: {quantity: width, order: []}}]"
+expect_exit "check: an empty ordering" 2 "order is a list of at least two groups of phones" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{ordered: {quantity: width, order: [[a], []]}}]"
+expect_exit "check: an empty group in an ordering" 2 "a group of the order must be a non-empty list" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{golden: {file: g.csv, tolerance: -1}}]"
+expect_exit "check: a negative tolerance" 2 "tolerance must be 0 or more" -- "$kx" check "$tmp/case.yaml"
+b=$(dirname "$kx")/assets
+sed 's/syllable: o1/syllable: qo9/' "$src/assets/lip_targets.yaml" >"$tmp/lt-syllable.yaml"
+expect_exit "lip targets naming an unknown syllable" 2 "lt-syllable.yaml:30:15: target O: syllable 'qo9': unknown syllable" -- \
+  "$kx" rig "$b/head.glb" --rig "$b/head.uncalibrated.rig.yaml" --calibrate --targets "$tmp/lt-syllable.yaml" -o "$tmp/r.yaml"
+sed '0,/phone: o$/s//phone: ʘ/' "$src/assets/lip_targets.yaml" >"$tmp/lt-phone.yaml"
+expect_exit "lip targets naming a phone the syllable lacks" 2 "lt-phone.yaml:31:12: target O: 'o1' has no phone 'ʘ' (its phones: o)" -- \
+  "$kx" rig "$b/head.glb" --rig "$b/head.uncalibrated.rig.yaml" --calibrate --targets "$tmp/lt-phone.yaml" -o "$tmp/r.yaml"
+"$kx" say 中国 --voice none --size 64x48 -o "$tmp/same.mp4" 2>/dev/null
+expect_exit "--wav and -o naming one file" 2 "-o and --wav name the same file" -- \
+  "$kx" say 中国 -o "$tmp/same.mp4" --wav "$tmp/./same.mp4"
+expect_exit "--plot and -o naming one file" 2 "-o and --plot name the same file" -- \
+  "$kx" curves 中国 --plot "$tmp/c.svg" -o "$tmp/c.svg"
+[ "$(ffprobe -v error -show_entries stream=codec_type -of csv=p=0 "$tmp/same.mp4" | head -1)" = video ] && [ ! -e "$tmp/c.svg" ]
+check "outputs naming one file: the earlier file kept, nothing written" $?
+python3 -c "print('a: ' + '['*5000 + ']'*5000)" >"$tmp/deep.yaml" 2>/dev/null ||
+  { printf 'a: '; head -c 5000 /dev/zero | tr '\0' '['; head -c 5000 /dev/zero | tr '\0' ']'; echo; } >"$tmp/deep.yaml"
+expect_exit "YAML nested 5000 deep" 2 "deep.yaml:1:68: nested more than 64 levels deep" -- "$kx" visemes 八 --table "$tmp/deep.yaml"
+: >"$tmp/empty.yaml"
+expect_exit "an empty YAML file" 2 "empty.yaml:1:1: the file is empty" -- "$kx" phones 八 --durations "$tmp/empty.yaml"
+{ cat "$src/assets/durations.yaml"; printf -- '---\nfoo: 1\n'; } >"$tmp/two-docs.yaml"
+expect_exit "a second YAML document" 2 "two-docs.yaml:" -- "$kx" phones 八 --durations "$tmp/two-docs.yaml"
+grep -qF ": a second YAML document (a file holds one)" "$tmp/err"
+check "a second YAML document: named as such" $?
+expect_exit "pose --size 8192x8192" 2 "--size must be WxH with both between 16 and 4096" -- \
+  "$kx" pose --size 8192x8192 -o "$tmp/big.png"
+printf '今天天气很好。\nhttps://example.com/a?b=1\n我们去公园。\n' | "$kx" pinyin - >"$tmp/url.out" 2>"$tmp/url.err" &&
+  [ "$(sed -n 2p "$tmp/url.out")" = "yi1" ] && grep -qF "2:1: warning: skipped Latin word 'https'" "$tmp/url.err"
+check "pinyin - of a document with a URL line: the line read as Latin words, with warnings" $?
+expect_exit "--rate 0x10" 2 "--rate must be a decimal number" -- "$kx" phones 八 --rate 0x10
+expect_exit "jaw_open=0x1p-1" 2 "'jaw_open=0x1p-1': the value must be a decimal number" -- "$kx" pose jaw_open=0x1p-1 -o "$tmp/p.png"
+expect_exit "--jaw inf" 2 "--jaw must be a decimal number from 0 to 1.5" -- "$kx" curves 八 --jaw inf
+expect_exit "controls --bogus" 2 "controls takes no arguments" -- "$kx" controls --bogus
+"$kx" phones 八 --format textgrid >"$tmp/ba.TextGrid"
+expect_exit "--latin with --textgrid" 2 "--latin says how Latin words in text are read" -- \
+  "$kx" phones --textgrid "$tmp/ba.TextGrid" --latin spell
+"$kx" rig "$b/head.glb" --rig "$b/head.rig.yaml" --calibrate -o "$tmp/again.rig.yaml" 2>/dev/null &&
+  cmp -s "$tmp/again.rig.yaml" "$b/head.rig.yaml"
+check "rig --calibrate from the shipped, calibrated rig reaches the same rig" $?
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
