@@ -192,7 +192,7 @@ check "pose with controls" $?
 "$kx" pose jaw_open=1.5 --size 32x32 -o "$tmp/clamped.png" 2>"$tmp/err"
 grep -q "clamped" "$tmp/err"
 check "out-of-range controls are clamped with a warning" $?
-expect_exit "pose bad value" 2 "must be a number" -- "$kx" pose jaw_open=wide -o "$tmp/x.png"
+expect_exit "pose bad value" 2 "must be a decimal number" -- "$kx" pose jaw_open=wide -o "$tmp/x.png"
 printf 'glTF-not-really' >"$tmp/bad.glb"
 expect_exit "pose with a broken head" 2 "bad.glb: " -- "$kx" pose --head "$tmp/bad.glb" -o "$tmp/x.png"
 [ ! -e "$tmp/x.png" ]
