@@ -730,6 +730,9 @@ int runCommand(int argc, char** argv) {
   } catch (const VoiceFailed& e) {
     std::cerr << "kouxing: " << shown(e.what()) << "\n";
     return 4;
+  } catch (const kouxing::DataError& e) {
+    std::cerr << "kouxing: " << shown(e.what()) << "\n";
+    return 2;
   } catch (const render::RenderLimit& e) {
     std::cerr << "kouxing: " << shown(e.what()) << "\n";
     return 2;

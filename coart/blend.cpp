@@ -55,6 +55,22 @@ int Sampler::kernelIndex(float theta) {
 
 Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, const Options& options)
     : options_(options) {
+  // The contract (coart/blend.h): what the sampling cannot handle is refused, never divided by.
+  if (options.fps < 1 || options.fps > 1000)
+    throw std::invalid_argument("a frame rate must be a whole number from 1 to 1000 (it is " +
+                                std::to_string(options.fps) + ")");
+  for (const float s : {options.jawStrength, options.lipStrength})
+    if (!(s >= 0 && s <= 1.5f)) throw std::invalid_argument("a strength must lie in [0, 1.5]");
+  for (std::size_t k = 0; k < track.size(); ++k) {
+    const auto& seg = track[k];
+    if (seg.startMs < 0 || seg.endMs < seg.startMs)
+      throw std::invalid_argument("viseme segment " + std::to_string(k) + " runs from " + std::to_string(seg.startMs) +
+                                  " to " + std::to_string(seg.endMs) + " ms");
+    if (k > 0 && seg.startMs < track[k - 1].endMs)
+      throw std::invalid_argument("viseme segment " + std::to_string(k) + " starts at " + std::to_string(seg.startMs) +
+                                  " ms, before the one before it ends (" + std::to_string(track[k - 1].endMs) +
+                                  " ms): a track is in time order without overlaps");
+  }
   for (int k = 0; k < muscle::kControlCount; ++k) {
     const auto g = visemes::groupOf(static_cast<Control>(k));
     strength_[k] = g == visemes::Group::Jaw ? options.jawStrength : g == visemes::Group::Lips ? options.lipStrength : 1;

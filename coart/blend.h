@@ -46,7 +46,9 @@ struct ControlCurves {
 // segment, adding each into the times it reaches: no search per time, and each segment's class
 // and side of its plateau stay fixed through its loop. A dominance stops counting where it
 // falls below 1e-6 of its peak, or 3 s from the plateau, whichever is nearer. Holds copies:
-// the track and the table may go away.
+// the track and the table may go away. Contract: fps from 1 to 1000, strengths in [0, 1.5],
+// segments in time order without overlaps, each from 0 ms or later and no shorter than 0;
+// anything else is std::invalid_argument.
 class Sampler {
  public:
   // std::invalid_argument for a segment outside ±10^9 ms or ending before it starts.

@@ -18,4 +18,11 @@ class InputError : public std::runtime_error {
   int line_, column_;
 };
 
+// Data the frontend needs is missing or broken (OpenCC's dictionary): not the input's fault
+// and not a bug, so the CLI says what to install (exit 2).
+class DataError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace kouxing

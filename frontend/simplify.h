@@ -12,17 +12,19 @@ namespace kouxing::frontend {
 // /usr/share/opencc). Not thread-safe; one per thread.
 class Simplifier {
  public:
-  Simplifier() = default;
+  // `config`: OpenCC's configuration (t2s.json; another name is for tests).
+  explicit Simplifier(std::string config = "t2s.json") : config_(std::move(config)) {}
   ~Simplifier();
   Simplifier(const Simplifier&) = delete;
   Simplifier& operator=(const Simplifier&) = delete;
 
-  // The simplified text, or the text unchanged when OpenCC cannot be opened or fails.
+  // The simplified text. Throws DataError (frontend/errors.h) when OpenCC's dictionary cannot
+  // be opened or the conversion fails: the text is never passed on unsimplified in silence.
   std::string operator()(std::string_view utf8);
 
  private:
+  std::string config_;
   void* converter_ = nullptr;  // opencc_t
-  bool tried_ = false;
 };
 
 }  // namespace kouxing::frontend

@@ -57,6 +57,7 @@ float smoothstep(float edge0, float edge1, float x) {
 }  // namespace
 
 FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std::move(rig)) {
+  validateRig(rig_, rest_.skin);  // every vertex it names inside the mesh, or RigError
   const Mesh& skin = rest_.skin;
   const auto& P = skin.positions;
   const std::size_t n = P.size();

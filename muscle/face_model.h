@@ -22,7 +22,8 @@ namespace kouxing::muscle {
 
 class FaceModel {
  public:
-  // The maxima come from the rig (FaceRig::amplitudes).
+  // The maxima come from the rig (FaceRig::amplitudes). Throws RigError for a rig that does not
+  // fit the head's skin (validateRig).
   FaceModel(Head rest, FaceRig rig);
 
   // The posed head (skin, teeth, tongue, eyes), normals recomputed. Values outside their

@@ -146,6 +146,12 @@ struct RigError : std::runtime_error {
 };
 FaceRig parseRigYaml(std::string_view text, const Mesh& skin);
 
+// The rig fits `skin`: made for its vertex count, every vertex it names (landmarks, contours,
+// lip tags, muscles' head vertices) inside the mesh, a mouth width above 0, finite pivots.
+// Throws RigError naming the first part that does not; used by parseRigYaml's callers and by
+// FaceModel, which would otherwise read outside the mesh.
+void validateRig(const FaceRig& rig, const Mesh& skin);
+
 // Reads marked mouth points (p0_left_corner, p1_upper_lip_top, p2_lower_lip_bottom, each
 // [x, y, z] in metres or a vertex index) for `skin`. A point more than 3 mm from the mesh, or
 // points in the wrong order, are a RigError naming the point.

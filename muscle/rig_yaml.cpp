@@ -445,4 +445,35 @@ FaceRig parseRigYaml(std::string_view text, const Mesh& skin) {
   }
 }
 
+void validateRig(const FaceRig& rig, const Mesh& skin) {
+  const std::size_t n = skin.positions.size();
+  if (rig.vertexCount != n)
+    throw RigError("the rig is for a skin of " + std::to_string(rig.vertexCount) + " vertices, this one has " +
+                   std::to_string(n));
+  auto inside = [&](std::uint32_t v, const std::string& part) {
+    if (v >= n)
+      throw RigError(part + ": vertex " + std::to_string(v) + " is outside the skin (" + std::to_string(n) +
+                     " vertices)");
+  };
+  auto allInside = [&](const std::vector<std::uint32_t>& list, const std::string& part) {
+    for (std::uint32_t v : list) inside(v, part);
+  };
+  inside(rig.mouth.p0LeftCorner, "landmark P0");
+  inside(rig.mouth.p1UpperLipTop, "landmark P1");
+  inside(rig.mouth.p2LowerLipBottom, "landmark P2");
+  inside(rig.mouth.p4RightCorner, "landmark P4");
+  allInside(rig.mouth.upperInner, "the upper inner contour");
+  allInside(rig.mouth.lowerInner, "the lower inner contour");
+  allInside(rig.upperOuter, "the upper vermilion border");
+  allInside(rig.lowerOuter, "the lower vermilion border");
+  allInside(rig.upperLip, "the upper lip's tags");
+  allInside(rig.lowerLip, "the lower lip's tags");
+  for (const auto& m : rig.muscles) inside(m.headVertex, "muscle " + m.name);
+  if (!(rig.mouthWidth > 0) || !std::isfinite(rig.mouthWidth))
+    throw RigError("the mouth width must be a length above 0 (it is " + std::to_string(rig.mouthWidth) + ")");
+  for (const glm::vec3& p : {rig.jawPivotLeft, rig.jawPivotRight, rig.mouth.p3Centre})
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw RigError("the jaw pivots and the mouth centre must be finite points");
+}
+
 }  // namespace kouxing::muscle

@@ -68,6 +68,28 @@ TEST(VisemeTable, ErrorsNameTheLine) {
 }
 
 // Blended values stay inside the range the targets span (the rules' controls aside).
+// The sampler's contract (coart/blend.h): a frame rate of 0 had divided by zero (SIGFPE), −5
+// gave one frame, and an unsorted, overlapping track nine frames, all without a word.
+TEST(Coarticulation, WhatTheSamplerCannotHandleIsRefused) {
+  const auto t = track("八八");
+  coart::Options o;
+  for (int fps : {0, -5, 1001}) {
+    o.fps = fps;
+    EXPECT_THROW(coart::sampleCurves(t, table(), o), std::invalid_argument) << fps;
+  }
+  o.fps = 30;
+  o.jawStrength = 2;
+  EXPECT_THROW(coart::sampleCurves(t, table(), o), std::invalid_argument);
+  o.jawStrength = 1;
+  auto shuffled = t;
+  std::swap(shuffled[1], shuffled[2]);
+  EXPECT_THROW(coart::sampleCurves(shuffled, table(), o), std::invalid_argument);
+  auto backwards = t;
+  backwards[1].endMs = backwards[1].startMs - 1;
+  EXPECT_THROW(coart::sampleCurves(backwards, table(), o), std::invalid_argument);
+  EXPECT_NO_THROW(coart::sampleCurves(t, table(), o));
+}
+
 TEST(Coarticulation, BlendStaysInsideTheTargets) {
   const auto t = track("我们在银行门口等了一会儿，然后一起去长城。");
   for (int k = 0; k < muscle::kControlCount; ++k) {

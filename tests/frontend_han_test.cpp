@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "frontend/errors.h"
+#include "frontend/simplify.h"
 #include "test_data.h"
 
 using kouxing::frontend::ToneKind;
@@ -220,4 +221,18 @@ TEST(Han, WrittenTonesKeepALightSyllablesOwnTone) {
   EXPECT_EQ(u.syllables[2].syllable.tone, 4);
   EXPECT_EQ(u.syllables[2].writtenTone, 4);
   EXPECT_EQ(u.syllables[2].surfaceTone, 5);  // what the duration model shortens
+}
+
+// Without OpenCC's dictionary traditional text is refused with what is missing, never passed on
+// unsimplified in silence (issue 21's table).
+TEST(Han, AMissingOpenCcDictionaryIsAnError) {
+  kouxing::frontend::Simplifier missing("no-such-opencc-config.json");
+  try {
+    missing("與時俱進");
+    FAIL() << "no error";
+  } catch (const kouxing::DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-opencc-config.json cannot be opened"), std::string::npos) << e.what();
+  }
+  kouxing::frontend::Simplifier t2s;
+  EXPECT_EQ(t2s("與時俱進"), "与时俱进");
 }

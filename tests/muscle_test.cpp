@@ -31,6 +31,24 @@ muscle::LipMeasures measure(const muscle::Controls& c) {
 }
 }  // namespace
 
+// A rig that names vertices outside the skin is refused (muscle::validateRig), where FaceModel
+// had read outside the mesh (SIGSEGV).
+TEST(Muscle, ARigThatDoesNotFitTheSkinIsRefused) {
+  auto rig = model().rig();
+  rig.mouth.p0LeftCorner = static_cast<std::uint32_t>(model().rest().skin.positions.size());
+  EXPECT_THROW(muscle::FaceModel(model().rest(), rig), muscle::RigError);
+  rig = model().rig();
+  rig.upperLip.push_back(1u << 30);
+  EXPECT_THROW(muscle::FaceModel(model().rest(), rig), muscle::RigError);
+  rig = model().rig();
+  rig.mouthWidth = 0;
+  EXPECT_THROW(muscle::FaceModel(model().rest(), rig), muscle::RigError);
+  rig = model().rig();
+  rig.vertexCount += 1;
+  EXPECT_THROW(muscle::FaceModel(model().rest(), rig), muscle::RigError);
+  EXPECT_NO_THROW(muscle::FaceModel(model().rest(), model().rig()));
+}
+
 TEST(Muscle, AllControlsZeroGiveTheRestPoseExactly) {
   const auto posed = model().deform(muscle::Controls{});
   EXPECT_EQ(posed.skin.positions, model().rest().skin.positions);
