@@ -6,12 +6,12 @@ target_compile_definitions(frontend_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DA
 add_dependencies(frontend_bench kouxing kouxing_data)
 
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE kouxing_render benchmark::benchmark kouxing_warnings)
+target_link_libraries(render_bench PRIVATE kouxing_render kouxing_gltf benchmark::benchmark kouxing_warnings)
 target_compile_definitions(render_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}")
 add_dependencies(render_bench kouxing_data kouxing_rig)
 
 add_executable(muscle_bench muscle_bench.cpp)
-target_link_libraries(muscle_bench PRIVATE kouxing_render kouxing_muscle benchmark::benchmark kouxing_warnings)
+target_link_libraries(muscle_bench PRIVATE kouxing_gltf kouxing_muscle benchmark::benchmark kouxing_warnings)
 target_compile_definitions(muscle_bench PRIVATE KOUXING_DATA_DIR="${KOUXING_DATA_DIR}")
 add_dependencies(muscle_bench kouxing_data kouxing_rig)
 

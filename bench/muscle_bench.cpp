@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "bench_data.h"
+#include "gltf/gltf_io.h"
 #include "muscle/face_model.h"
-#include "render/gltf_io.h"
 
 namespace {
 
@@ -40,7 +40,7 @@ muscle::Mesh subdivide(const muscle::Mesh& m) {
 }
 
 const muscle::Head& defaultHead() {
-  static const muscle::Head h = render::readHeadGltf(bench::readData("head.glb"));
+  static const muscle::Head h = gltf::readHeadGltf(bench::readData("head.glb"));
   return h;
 }
 

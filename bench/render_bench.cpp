@@ -9,10 +9,10 @@
 #include <string>
 
 #include "bench_data.h"
+#include "gltf/gltf_io.h"
 #include "muscle/face_model.h"
 #include "muscle/rig.h"
 #include "render/gl_context.h"
-#include "render/gltf_io.h"
 #include "render/renderer.h"
 
 namespace {
@@ -21,7 +21,7 @@ using namespace kouxing;
 
 const muscle::FaceModel& model() {
   static const muscle::FaceModel m = [] {
-    muscle::Head head = render::readHeadGltf(bench::readData("head.glb"));
+    muscle::Head head = gltf::readHeadGltf(bench::readData("head.glb"));
     muscle::FaceRig rig = muscle::parseRigYaml(bench::readData("head.rig.yaml"), head.skin);
     return muscle::FaceModel(std::move(head), std::move(rig));
   }();

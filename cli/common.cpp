@@ -22,8 +22,8 @@
 #include "frontend/errors.h"
 #include "frontend/text.h"
 #include "frontend/track_io.h"
+#include "gltf/gltf_io.h"
 #include "muscle/landmarks.h"
-#include "render/gltf_io.h"
 #include "speech/align.h"
 
 namespace kouxing::cli {
@@ -369,7 +369,7 @@ std::optional<speech::Speech> speakInput(const Args& a, PhoneTrack& track, const
 // (openat2 with RESOLVE_BENEATH: no "..", no absolute paths, no symbolic links on the way), only
 // regular files (opened without blocking, so a FIFO cannot hang the program), and no more than
 // 16 MiB in all, checked from the size before reading.
-render::ExternalFiles filesBeside(const std::string& gltfPath) {
+gltf::ExternalFiles filesBeside(const std::string& gltfPath) {
   auto budget = std::make_shared<std::size_t>(kMaxInputBytes);
   return [folder = fs::path(gltfPath).parent_path(), budget](const std::string& relative,
                                                              std::string& why) -> std::optional<std::string> {
@@ -417,7 +417,7 @@ render::ExternalFiles filesBeside(const std::string& gltfPath) {
 // input named by its path.
 muscle::Head loadHead(const std::string& path) {
   try {
-    return render::readHeadGltf(readPath(path), filesBeside(path));
+    return gltf::readHeadGltf(readPath(path), filesBeside(path));
   } catch (const BadInput&) {
     throw;
   } catch (const std::runtime_error& e) {

@@ -8,7 +8,7 @@ endforeach()
 
 foreach(target fuzz_gltf fuzz_gltf_json fuzz_rig fuzz_lip_targets)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE kouxing_render kouxing_muscle kouxing_warnings)
+  target_link_libraries(${target} PRIVATE kouxing_gltf kouxing_muscle kouxing_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(${target} kouxing_data kouxing_rig)
 endforeach()

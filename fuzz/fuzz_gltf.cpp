@@ -3,12 +3,12 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "render/gltf_io.h"
+#include "gltf/gltf_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    auto head = kouxing::render::readHeadGltf(std::string_view(reinterpret_cast<const char*>(data), size));
-    kouxing::render::writeHeadGlb(head);
+    auto head = kouxing::gltf::readHeadGltf(std::string_view(reinterpret_cast<const char*>(data), size));
+    kouxing::gltf::writeHeadGlb(head);
   } catch (const std::runtime_error&) {
   }
   return 0;

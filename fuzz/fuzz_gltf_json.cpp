@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/gltf_io.h"
+#include "gltf/gltf_io.h"
 #include "tests/crafted_gltf.h"  // test::glb, the GLB container
 
 namespace {
@@ -36,13 +36,13 @@ const std::string& headBin() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string json(reinterpret_cast<const char*>(data), size);
-  const kouxing::render::ExternalFiles files = [](const std::string&, std::string&) -> std::optional<std::string> {
+  const kouxing::gltf::ExternalFiles files = [](const std::string&, std::string&) -> std::optional<std::string> {
     return headBin();
   };
   for (const bool binary : {true, false}) {
     try {
-      const auto head = kouxing::render::readHeadGltf(binary ? kouxing::test::glb(json, headBin()) : json, files);
-      kouxing::render::writeHeadGlb(head);
+      const auto head = kouxing::gltf::readHeadGltf(binary ? kouxing::test::glb(json, headBin()) : json, files);
+      kouxing::gltf::writeHeadGlb(head);
     } catch (const std::runtime_error&) {
     }
   }

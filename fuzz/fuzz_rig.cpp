@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "gltf/gltf_io.h"
 #include "muscle/rig.h"
-#include "render/gltf_io.h"
 
 namespace {
 const kouxing::muscle::Mesh& skin() {
@@ -14,7 +14,7 @@ const kouxing::muscle::Mesh& skin() {
     std::ifstream in(std::string(dir ? dir : "assets") + "/head.glb", std::ios::binary);
     std::ostringstream bytes;
     bytes << in.rdbuf();
-    return kouxing::render::readHeadGltf(bytes.str()).skin;
+    return kouxing::gltf::readHeadGltf(bytes.str()).skin;
   }();
   return s;
 }

@@ -11,8 +11,8 @@ find_package(Fontconfig REQUIRED)
 # library and headers are found directly.
 find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
 find_path(OSD_INCLUDE_DIR opensubdiv/far/stencilTableFactory.h REQUIRED)
-add_library(kouxing_render STATIC image_size.cpp gltf_io.cpp gl_context.cpp renderer.cpp png.cpp text.cpp skin_paint.cpp
+add_library(kouxing_render STATIC image_size.cpp gl_context.cpp renderer.cpp png.cpp text.cpp skin_paint.cpp
   subdivision.cpp)
 target_include_directories(kouxing_render SYSTEM PRIVATE ${OSD_INCLUDE_DIR})
-target_link_libraries(kouxing_render PUBLIC kouxing_muscle TinyGLTF::TinyGLTF
-  PRIVATE PkgConfig::EPOXY PNG::PNG ${OSD_CPU_LIBRARY} Freetype::Freetype Fontconfig::Fontconfig glfw OpenGL::EGL kouxing_warnings)
+target_link_libraries(kouxing_render PUBLIC kouxing_muscle
+  PRIVATE PkgConfig::EPOXY PNG::PNG ${OSD_CPU_LIBRARY} Freetype::Freetype Fontconfig::Fontconfig OpenGL::EGL kouxing_warnings)

@@ -6,7 +6,7 @@ add_executable(kouxing_tests
   frontend_timing_test.cpp frontend_io_test.cpp modules_test.cpp render_test.cpp rig_test.cpp muscle_test.cpp coart_test.cpp
   lips_test.cpp subdivision_test.cpp speech_test.cpp sync_test.cpp gltf_hostile_test.cpp recording_test.cpp test_data.cpp)
 target_link_libraries(kouxing_tests PRIVATE kouxing_frontend kouxing_visemes kouxing_coart kouxing_muscle kouxing_speech kouxing_voice
-                      kouxing_recording kouxing_render yaml-cpp GTest::gtest GTest::gtest_main kouxing_warnings)
+                      kouxing_recording kouxing_gltf kouxing_render yaml-cpp GTest::gtest GTest::gtest_main kouxing_warnings)
 target_compile_definitions(kouxing_tests PRIVATE KOUXING_TEST_DATA_DIR="${KOUXING_DATA_DIR}"
                            KOUXING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            KOUXING_SPEAK_PATH="${CMAKE_BINARY_DIR}/kouxing-speak"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "render/gltf_io.h"
+#include "gltf/gltf_io.h"
 #include "tests/crafted_gltf.h"
 #include "tests/test_data.h"
 
@@ -15,9 +15,9 @@ using namespace kouxing;
 
 namespace {
 
-std::string refusal(const std::string& bytes, const render::ExternalFiles& files = {}) {
+std::string refusal(const std::string& bytes, const gltf::ExternalFiles& files = {}) {
   try {
-    render::readGltfMeshes(bytes, files);
+    gltf::readGltfMeshes(bytes, files);
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -42,13 +42,13 @@ TEST(HostileGltf, TinygltfOutOfRangeIsAnErrorNotACrash) {
 
 TEST(HostileGltf, AGltfAsksOnlyForAllowedRelativePaths) {
   std::vector<std::string> asked;
-  const render::ExternalFiles files = [&](const std::string& path, std::string&) -> std::optional<std::string> {
+  const gltf::ExternalFiles files = [&](const std::string& path, std::string&) -> std::optional<std::string> {
     asked.push_back(path);
     return test::triangleBytes();
   };
   // a relative path beside the file is read through the callback, and the mesh comes back
   const auto meshes =
-      render::readGltfMeshes(test::triangleJson("{\"byteLength\": 36, \"uri\": \"triangle.bin\"}"), files);
+      gltf::readGltfMeshes(test::triangleJson("{\"byteLength\": 36, \"uri\": \"triangle.bin\"}"), files);
   ASSERT_EQ(meshes.size(), 1u);
   EXPECT_EQ(meshes[0].positions.size(), 3u);
   ASSERT_FALSE(asked.empty());
@@ -62,7 +62,7 @@ TEST(HostileGltf, AGltfAsksOnlyForAllowedRelativePaths) {
   }
   EXPECT_TRUE(asked.empty());
   // the callback's own refusal is the message
-  const render::ExternalFiles none = [](const std::string&, std::string& why) -> std::optional<std::string> {
+  const gltf::ExternalFiles none = [](const std::string&, std::string& why) -> std::optional<std::string> {
     why = "not a regular file";
     return std::nullopt;
   };
@@ -72,7 +72,7 @@ TEST(HostileGltf, AGltfAsksOnlyForAllowedRelativePaths) {
 
 TEST(HostileGltf, AGlbNeverAsksForFiles) {
   bool asked = false;
-  const render::ExternalFiles files = [&](const std::string&, std::string&) -> std::optional<std::string> {
+  const gltf::ExternalFiles files = [&](const std::string&, std::string&) -> std::optional<std::string> {
     asked = true;
     return test::triangleBytes();
   };
@@ -83,7 +83,7 @@ TEST(HostileGltf, AGlbNeverAsksForFiles) {
 
 TEST(HostileGltf, TheGoodTriangleReads) {
   // the same helper's well-formed file reads: the refusals above are of what was crafted
-  const auto meshes = render::readGltfMeshes(test::glb(test::triangleJson(), test::triangleBytes()));
+  const auto meshes = gltf::readGltfMeshes(test::glb(test::triangleJson(), test::triangleBytes()));
   ASSERT_EQ(meshes.size(), 1u);
   EXPECT_EQ(meshes[0].indices.size(), 3u);
 }

@@ -15,9 +15,9 @@
 
 #include "coart/blend.h"
 #include "coart/rhythm.h"
+#include "gltf/gltf_io.h"
 #include "muscle/face_model.h"
 #include "muscle/measure.h"
-#include "render/gltf_io.h"
 #include "speech/voice.h"
 #include "test_data.h"
 #include "visemes/assign.h"

@@ -5,9 +5,9 @@
 #include <glm/geometric.hpp>
 #include <random>
 
+#include "gltf/gltf_io.h"
 #include "muscle/face_model.h"
 #include "muscle/measure.h"
-#include "render/gltf_io.h"
 #include "test_data.h"
 
 using namespace kouxing;

@@ -12,12 +12,12 @@
 #include <set>
 
 #include "coart/blend.h"
+#include "gltf/gltf_io.h"
 #include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
 #include "muscle/rig.h"
 #include "render/gl_context.h"
-#include "render/gltf_io.h"
 #include "render/png.h"
 #include "render/renderer.h"
 #include "test_data.h"
@@ -28,7 +28,7 @@ using namespace kouxing;
 namespace {
 
 const muscle::Head& head() {
-  static const muscle::Head h = render::readHeadGltf(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+  static const muscle::Head h = gltf::readHeadGltf(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
   return h;
 }
 
@@ -70,18 +70,18 @@ TEST(DefaultHead, SkinClosedExceptAtTheNeck) {
 }
 
 TEST(DefaultHead, GlbRoundTripKeepsGeometry) {
-  const auto bytes = render::writeHeadGlb(head());
-  const auto back = render::readHeadGltf(bytes);
+  const auto bytes = gltf::writeHeadGlb(head());
+  const auto back = gltf::readHeadGltf(bytes);
   EXPECT_EQ(back.skin.positions, head().skin.positions);
   EXPECT_EQ(back.skin.indices, head().skin.indices);
   EXPECT_EQ(back.eyes.positions.size(), head().eyes.positions.size());
 }
 
 TEST(DefaultHead, BrokenGlbIsRefused) {
-  EXPECT_THROW(render::readGltfMeshes("not a gltf"), std::runtime_error);
-  std::string bytes = render::writeHeadGlb(head());
+  EXPECT_THROW(gltf::readGltfMeshes("not a gltf"), std::runtime_error);
+  std::string bytes = gltf::writeHeadGlb(head());
   bytes.resize(bytes.size() / 2);  // truncated
-  EXPECT_THROW(render::readGltfMeshes(bytes), std::runtime_error);
+  EXPECT_THROW(gltf::readGltfMeshes(bytes), std::runtime_error);
 }
 
 // Rest-pose renders against committed images. Tolerance: llvmpipe is deterministic for one

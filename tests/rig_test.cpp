@@ -8,14 +8,14 @@
 #include <glm/geometric.hpp>
 #include <set>
 
-#include "render/gltf_io.h"
+#include "gltf/gltf_io.h"
 #include "test_data.h"
 
 using namespace kouxing;
 
 namespace {
 const muscle::Head& head() {
-  static const muscle::Head h = render::readHeadGltf(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+  static const muscle::Head h = gltf::readHeadGltf(test::readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
   return h;
 }
 const std::string& rigText() {

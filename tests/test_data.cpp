@@ -1,6 +1,6 @@
 #include "test_data.h"
 
-#include "render/gltf_io.h"
+#include "gltf/gltf_io.h"
 
 namespace kouxing::test {
 
@@ -24,7 +24,7 @@ const visemes::VisemeTable& visemeTable() {
 
 const muscle::FaceModel& faceModel() {
   static const muscle::FaceModel m = [] {
-    auto head = render::readHeadGltf(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
+    auto head = gltf::readHeadGltf(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.glb"));
     auto rig = muscle::parseRigYaml(readFile(std::string(KOUXING_TEST_DATA_DIR) + "/head.rig.yaml"), head.skin);
     return muscle::FaceModel(std::move(head), std::move(rig));
   }();

@@ -20,12 +20,12 @@
 #include <map>
 #include <sstream>
 
+#include "gltf/gltf_io.h"
 #include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
 #include "muscle/mouth_parts.h"
 #include "muscle/rig.h"
-#include "render/gltf_io.h"
 
 using kouxing::muscle::Head;
 using kouxing::muscle::Mesh;
@@ -106,7 +106,7 @@ int reshape(const std::string& factors, const char* in, const char* rigIn, const
   bytes << file.rdbuf();
   Head head;
   try {
-    head = kouxing::render::readHeadGltf(bytes.str());
+    head = kouxing::gltf::readHeadGltf(bytes.str());
   } catch (const std::exception& e) {
     die(std::string(in) + ": " + e.what());
   }
@@ -132,7 +132,7 @@ int reshape(const std::string& factors, const char* in, const char* rigIn, const
   } catch (const std::exception& e) {
     die(e.what());
   }
-  writeWhole(out, kouxing::render::writeHeadGlb(head));
+  writeWhole(out, kouxing::gltf::writeHeadGlb(head));
   writeWhole(rigOut, rigYaml);
   return 0;
 }
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
   bytes << in.rdbuf();
   std::vector<Mesh> meshes;
   try {
-    meshes = kouxing::render::readGltfMeshes(bytes.str());
+    meshes = kouxing::gltf::readGltfMeshes(bytes.str());
   } catch (const std::exception& e) {
     die(std::string(argv[1]) + ": " + e.what());
   }
@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
     die(e.what());
   }
 
-  writeWhole(argv[2], kouxing::render::writeHeadGlb(head));
+  writeWhole(argv[2], kouxing::gltf::writeHeadGlb(head));
   writeWhole(argv[3], rigYaml);
   std::cerr << "headprep: skin " << head.skin.positions.size() << " vertices, " << head.skin.triangleCount()
             << " triangles; eyes " << head.eyes.positions.size() << " vertices; "

@@ -1,5 +1,5 @@
 // GLB import/export with tinygltf (Debian's shared build: no TINYGLTF_IMPLEMENTATION here).
-#include "render/gltf_io.h"
+#include "gltf/gltf_io.h"
 
 #include <tiny_gltf.h>
 
@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-namespace kouxing::render {
+namespace kouxing::gltf {
 namespace {
 
 [[noreturn]] void fail(const std::string& why) { throw std::runtime_error(why); }
@@ -388,4 +388,4 @@ std::string writeHeadGlb(const muscle::Head& head) {
   return out.str();
 }
 
-}  // namespace kouxing::render
+}  // namespace kouxing::gltf

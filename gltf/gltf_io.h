@@ -15,7 +15,7 @@
 
 #include "muscle/mesh.h"
 
-namespace kouxing::render {
+namespace kouxing::gltf {
 
 // The bytes of a .gltf's external file at `relativePath` (already checked: relative, no "..",
 // no backslash or colon), or nullopt with the reason in `why`. The caller decides where the
@@ -34,4 +34,4 @@ muscle::Head readHeadGltf(std::string_view bytes, const ExternalFiles& files = {
 // GLB with one node and mesh per non-empty part, positions, normals and indices.
 std::string writeHeadGlb(const muscle::Head& head);
 
-}  // namespace kouxing::render
+}  // namespace kouxing::gltf
