@@ -1,6 +1,6 @@
 // Text → Utterance: the frontend's reading of a mixed Han / pinyin / digit text.
 //
-// Han → pinyin (ARCHITECTURE.md, frontend): ICU word segmentation first; then a word lexicon;
+// Han → pinyin (the frontend): ICU word segmentation first; then a word lexicon;
 // then the per-character reading as the fallback. The lexicon decides: a maximum-probability
 // segmentation of each run of Han characters over the lexicon's words (Σ log frequency), in
 // which ICU's word boundaries are preferred but may be overridden by a lexicon word (ICU

@@ -1,5 +1,5 @@
 # The Controls schema is its own small target so that visemes/ and coart/ can use it
-# without linking the mesh code (ARCHITECTURE.md: visemes depends only on the schema).
+# without linking the mesh code (visemes depends only on the schema).
 add_library(kouxing_controls STATIC controls.cpp)
 target_include_directories(kouxing_controls PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(kouxing_controls PRIVATE kouxing_warnings)

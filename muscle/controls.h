@@ -1,4 +1,4 @@
-// The Controls schema: the face's articulatory controls, by canonical name (ARCHITECTURE.md).
+// The Controls schema: the face's articulatory controls, by canonical name (`kouxing controls` lists them).
 // Values are normalised: 0…1, or −1…1 for signed controls; the rig maps them to amplitudes.
 // Sub-movement names follow Zhou & Wang (2008) eq. (1); muscle names Waters (1987).
 #pragma once

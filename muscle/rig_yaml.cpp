@@ -1,4 +1,4 @@
-// FaceRig ⇄ YAML. The only file of muscle/ that sees YAML (ARCHITECTURE.md). Format:
+// FaceRig ⇄ YAML. The only file of muscle/ that sees YAML. Format:
 // docs/formats.md. Numbers are written in the shortest form that reads back exactly.
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-// OpenGL contexts, kept apart from the renderer (STYLE.md §12): the renderer draws into its
+// OpenGL contexts, kept apart from the renderer (as bgfx keeps its platform layer): the renderer draws into its
 // own framebuffer objects and needs only a current context.
 #pragma once
 

@@ -41,7 +41,8 @@ render::EglHeadlessContext& context() {
 
 TEST(DefaultHead, CountsAndUnits) {
   const auto& h = head();
-  EXPECT_NEAR(static_cast<double>(h.skin.positions.size()), 4200, 200);  // FACTS.md: 4,160 before the clean cut
+  EXPECT_NEAR(static_cast<double>(h.skin.positions.size()), 4200,
+              200);  // 4,160 as MakeHuman's mesh converts, before the clean cut
   EXPECT_GT(h.eyes.positions.size(), 1000u);
   glm::vec3 lo(1e9f), hi(-1e9f);
   for (const auto& p : h.skin.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);

@@ -18,7 +18,7 @@ using namespace kouxing;
 
 namespace {
 
-// espeak-ng 1.51's events for "zhong1 guo2 ke1 da4" (cmn-latn-pinyin, 22,050 Hz; FACTS.md),
+// espeak-ng 1.51's events for "zhong1 guo2 ke1 da4" (cmn-latn-pinyin, 22,050 Hz, as measured on Debian 12),
 // with `samples` samples of a ramp.
 std::string helperOutput(int samples = 24043) {
   std::string out =
