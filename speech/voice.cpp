@@ -98,7 +98,6 @@ std::optional<Speech> speak(const std::string& text, const VoiceOptions& options
         throw VoiceError(helper + " announces " + std::string(line.substr(8, 24)) + " samples at " +
                          std::to_string(rate) + " Hz: more than the hour of speech kouxing takes (ended)");
       announced = scanned + static_cast<std::size_t>(count) * 2;
-      if (announced == 0) announced = 1;
     }
     return announced;
   };

@@ -146,6 +146,12 @@ case_file a "[{range: {control: lip_close, phone: p, min: .nan}}]"
 expect_exit "check: a NaN bound" 2 "must be a finite number" -- "$kx" check "$tmp/case.yaml"
 case_file a "[{golden: {file: g.csv, tolerance: .nan}}]"
 expect_exit "check: a NaN tolerance" 2 "tolerance must be a finite number" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{ordered: {quantity: width, order: []}}]"
+expect_exit "check: an empty ordering" 2 "order is a list of at least two groups of phones" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{ordered: {quantity: width, order: [[a], []]}}]"
+expect_exit "check: an empty group in an ordering" 2 "a group of the order must be a non-empty list" -- "$kx" check "$tmp/case.yaml"
+case_file a "[{golden: {file: g.csv, tolerance: -1}}]"
+expect_exit "check: a negative tolerance" 2 "tolerance must be 0 or more" -- "$kx" check "$tmp/case.yaml"
 case_file a "[{visemes: [BPM, A]}]" "{rate: 4, speed: 9}"
 expect_exit "check: an unknown option key" 2 "unknown key 'speed'" -- "$kx" check "$tmp/case.yaml"
 case_file a "[{visemes: [BPM, A]}, {range: {control: lip_close, phone: p, mni: 1}}]"
@@ -214,12 +220,6 @@ expect_exit "keyframes wider than 16384 px" 2 "split the text or make --size sma
   "$kx" keyframes 中国科大中国科大 --size 4096x64 -o "$tmp/k.png"
 [ ! -e "$tmp/k.png" ]
 check "refused key frames: no sheet" $?
-case_file a "[{ordered: {quantity: width, order: []}}]"
-expect_exit "check: an empty ordering" 2 "order is a list of at least two groups of phones" -- "$kx" check "$tmp/case.yaml"
-case_file a "[{ordered: {quantity: width, order: [[a], []]}}]"
-expect_exit "check: an empty group in an ordering" 2 "a group of the order must be a non-empty list" -- "$kx" check "$tmp/case.yaml"
-case_file a "[{golden: {file: g.csv, tolerance: -1}}]"
-expect_exit "check: a negative tolerance" 2 "tolerance must be 0 or more" -- "$kx" check "$tmp/case.yaml"
 b=$(dirname "$kx")/assets
 sed 's/syllable: o1/syllable: qo9/' "$src/assets/lip_targets.yaml" >"$tmp/lt-syllable.yaml"
 expect_exit "lip targets naming an unknown syllable" 2 "lt-syllable.yaml:30:15: target O: syllable 'qo9': unknown syllable" -- \
