@@ -275,7 +275,7 @@ int cmdCheck(const Args& a) {
             } catch (const speech::UnknownVoice& e) {
               throw UsageError(std::string("--voice: ") + e.what());
             } catch (const speech::VoiceError& e) {
-              report.failures.push_back(std::string("the voice failed: ") + e.what());
+              report.failures.push_back("the voice failed: " + e.message());
               reports.push_back(std::move(report));
               continue;
             }
@@ -289,7 +289,7 @@ int cmdCheck(const Args& a) {
           throw bad(c, report.name + ": a case needs text, syllables or textgrid");
         }
       } catch (const InputError& e) {
-        throw bad(c, report.name + ": " + e.what());
+        throw bad(c, report.name + ": " + e.message());
       }
       Args coartArgs;
       for (const char* key : {"coart", "fps", "jaw", "lips"})

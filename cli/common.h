@@ -12,26 +12,32 @@
 #include "coart/blend.h"
 #include "frontend/track.h"
 #include "frontend/utterance.h"
+#include "kouxing/error.h"
+#include "media/output.h"
 #include "muscle/calibrate.h"
 #include "muscle/face_model.h"
 #include "muscle/rig.h"
-#include "render/renderer.h"
+#include "pipeline/pipeline.h"
 #include "speech/voice.h"
 #include "visemes/table.h"
 
 namespace kouxing::cli {
 
-// Bad input: exit 2 with "kouxing: PLACE: message".
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+using media::outputs;
+using media::writeStdout;
+
+// The CLI's own kouxing::Errors. A usage error (exit 2 and a pointer to --help); bad input (exit
+// 2 with "kouxing: PLACE: message"); the voice was asked for and could not speak (exit 4: neither
+// the user's input nor a fault of kouxing's own, and no output is written).
+struct UsageError : Error {
+  explicit UsageError(const std::string& message) : Error(ErrorKind::Argument, message) {}
 };
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct BadInput : Error {
+  explicit BadInput(const std::string& message) : Error(ErrorKind::Input, message) {}
+  explicit BadInput(const Error& e) : Error(e) {}
 };
-// The voice was asked for and could not speak (exit 4): neither the user's input nor a fault of
-// kouxing's own, and no output is written.
-struct VoiceFailed : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct VoiceFailed : Error {
+  explicit VoiceFailed(const std::string& message) : Error(ErrorKind::Voice, message) {}
 };
 
 struct Args {
@@ -46,10 +52,12 @@ Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>&
                const std::vector<std::string>& flags = {});
 std::optional<std::string> option(const Args& a, const std::string& key);
 
-std::string readPath(const std::string& path);  // "-" is standard input; at most 16 MiB
-std::filesystem::path dataDir();                // $KOUXING_DATA, else assets/ beside the executable
-std::string readData(const std::string& name);
-// Writes an output (cli/output.h): "-" or none is standard output; a path gets its bytes when the
+std::string readPath(const std::string& path);  // "-" is standard input; at most 16 MiB (support/files.h)
+// The asset files the options name (--durations, --table, --head, --rig, --targets), the rest
+// from the data folder (pipeline::defaultDataDir: $KOUXING_DATA, assets/ beside the program, or
+// PREFIX/share/kouxing).
+pipeline::AssetPaths assetPaths(const Args& a);
+// Writes an output (media/output.h): "-" or none is standard output; a path gets its bytes when the
 // command succeeds, whole. main() prepares the outputs a command names before it starts.
 void emit(const std::optional<std::string>& path, const std::string& text);
 
@@ -60,13 +68,13 @@ void requirePng(const std::string& path);
 std::string inputText(const Args& a, std::string& name);
 // The frontend's warnings, each at NAME:LINE:COLUMN.
 void printWarnings(const std::string& name, const frontend::Utterance& u);
+// The pipeline's notes, one a line on standard error.
+void printNotes(const pipeline::Notes& notes);
 frontend::Frontend makeFrontend();
 // With --latin skip|spell from the command line.
 frontend::Frontend makeFrontend(const Args& a);
 frontend::DurationModel loadDurations(const Args& a);
-// `track` unless it is more than one run takes (an hour of speech, 360,000 frames at `fps`):
-// BadInput naming `name`, found before any frame is made.
-frontend::PhoneTrack withinLimits(frontend::PhoneTrack track, const std::string& name, int fps);
+using pipeline::withinLimits;
 // A number as the user writes one: decimal, with a fraction and an exponent if need be, finite;
 // "0x10", "0x1p-1", "inf", " 3" and "" are not.
 std::optional<double> decimalNumber(std::string_view text);
@@ -91,7 +99,7 @@ std::optional<speech::Speech> speakInput(const Args& a, frontend::PhoneTrack& tr
 
 // A head in glTF binary; a file that is not one is bad input named by its path.
 muscle::Head loadHead(const std::string& path);
-// "rig: 1:17: message" from the rig loaders → "FILE:1:17: message" (or "FILE: message").
+// A rig loader's error in the file at `path`: "FILE:1:17: message" (or "FILE: message").
 BadInput rigInputError(const std::string& path, const muscle::RigError& e);
 // The head and its rig: --head/--rig, or the default head built at set-up.
 muscle::FaceModel loadFaceModel(const Args& a);
@@ -99,21 +107,12 @@ muscle::FaceModel loadFaceModel(const Args& a);
 muscle::Controls parseControls(const std::vector<std::string>& assignments);
 
 // The picture of pose and say: --size, --background, --view front|side|three-quarter|both
-// (front and side, side by side), --frame head|face|mouth (the whole head with room around it,
-// the head filling the frame, or a close-up of the lips; `defaultFrame` when not given).
-struct Picture {
-  render::RenderOptions options;
-  // The views drawn side by side: one, front and side (`both`, the paper's figure 7), or front,
-  // three-quarter and side (`all`).
-  std::vector<render::View> views{render::View::Front};
-  std::string frame = "head";
-  int subdivisionLevels = render::Renderer::kDefaultSubdivisionLevels;  // --subdivision
-  int width() const { return options.size.width * static_cast<int>(views.size()); }
-};
-Picture pictureOptions(const Args& a, const std::string& defaultFrame = "head");
-// Fixes the camera's target for `model` (its rest pose), once before drawing many frames.
-void frameModel(Picture& picture, const muscle::FaceModel& model);
-render::Image drawPicture(render::Renderer& renderer, Picture picture);
+// (front and side, side by side)|all, --frame head|face|mouth (the whole head with room around
+// it, the head filling the frame, or a close-up of the lips; `defaultFrame` when not given),
+// --subdivision.
+pipeline::Picture pictureOptions(const Args& a, const std::string& defaultFrame = "head");
+using pipeline::drawPicture;
+using pipeline::framedOn;
 
 // The viseme table at `path`, or the default one; --table.
 visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path);
@@ -132,13 +131,8 @@ int cmdCheck(const Args& a);
 int cmdSay(const Args& a);
 int cmdKeyframes(const Args& a);  // keyframes.cpp
 
-// Calibration (calibrate.cpp): the lip targets of --targets (default assets/lip_targets.yaml),
-// each target's pose through the viseme table as a sustained syllable, and the rig fitted to
-// them (the residual table on stderr; a target out of reach is BadInput naming it).
-muscle::LipTargets loadLipTargets(const Args& a);
-// The targets' poses; `name` (the targets file) places a syllable or phone it cannot pose.
-std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, const visemes::VisemeTable& table,
-                                            const std::string& name);
+// Calibration (calibrate.cpp): the lip targets of --targets (default lip_targets.yaml) and the
+// viseme table of --table fitted (pipeline/calibration.h), the residual table on stderr.
 muscle::FaceRig calibrateRig(const Args& a, const muscle::Head& head, const muscle::FaceRig& rig);
 
 }  // namespace kouxing::cli

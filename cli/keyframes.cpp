@@ -45,7 +45,7 @@ int cmdKeyframes(const Args& a) {
   if (option(a, "--view")) throw UsageError("keyframes always shows the front view above the side view");
   Args withSize = a;
   if (!option(a, "--size")) withSize.options["--size"] = "240x180";
-  Picture picture = pictureOptions(withSize, "mouth");
+  pipeline::Picture picture = pictureOptions(withSize, "mouth");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
   const auto phones = voicedTrack(a);
@@ -63,7 +63,7 @@ int cmdKeyframes(const Args& a) {
   const muscle::FaceModel model = loadFaceModel(a);
   const muscle::LipMeter meter(model);
   const auto rest = meter.measure(model.rest());
-  frameModel(picture, model);
+  picture = framedOn(picture, model);
   std::optional<render::TextPainter> text;
   try {
     text.emplace();

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "cli/common.h"
-#include "cli/output.h"
 #include "coart/blend.h"
 #include "coart/plot.h"
 #include "coart/rhythm.h"
@@ -23,6 +22,7 @@
 #include "frontend/track_io.h"
 #include "frontend/utterance.h"
 #include "gltf/gltf_io.h"
+#include "media/output.h"
 #include "muscle/controls.h"
 #include "muscle/face_model.h"
 #include "muscle/landmarks.h"
@@ -192,7 +192,7 @@ int cmdPinyin(const Args& a) {
       out += formatPinyin(u.syllables, kind);
       out += '\n';
     } catch (const InputError& e) {
-      throw BadInput(name + ":" + std::to_string(line) + ":" + std::to_string(e.column()) + ": " + e.what());
+      throw BadInput(Error::placed(e.message(), name, line, e.column()));
     }
     if (last) break;
     pos = nl + 1;
@@ -206,16 +206,11 @@ int cmdPose(const Args& a) {
   auto out = option(a, "-o");
   if (!out) throw UsageError("pose needs -o FILE.png");
   requirePng(*out);
-  Picture picture = pictureOptions(a);
+  const pipeline::Picture picture = pictureOptions(a);
   muscle::Controls controls = parseControls(a.positional);
   if (muscle::clampControls(controls) > 0) std::cerr << "kouxing: warning: control values clamped to their ranges\n";
-  const muscle::FaceModel model = loadFaceModel(a);
-  render::EglHeadlessContext context;
-  render::Renderer renderer(model.rest(), &model.rig(), picture.subdivisionLevels);  // painted and framed at rest
-  renderer.update(model.deform(controls));
-  frameModel(picture, model);
-  const render::Image image = drawPicture(renderer, picture);
-  emit(out, render::encodePng(image));
+  pipeline::Painter painter(std::make_shared<const muscle::FaceModel>(loadFaceModel(a)), picture);
+  emit(out, render::encodePng(painter.paint(controls)));
   return 0;
 }
 
@@ -617,7 +612,7 @@ int cmdRig(const Args& a) {
   return 0;
 }
 
-// Prepares the outputs that the options in `keys` name (cli/output.h) before the command runs,
+// Prepares the outputs that the options in `keys` name (media/output.h) before the command runs,
 // so that a missing folder or an unwritable path is found before the work; commits them all
 // when it returns.
 int run(int (*command)(const Args&), const Args& a, std::initializer_list<const char*> keys) {
@@ -721,21 +716,11 @@ int runCommand(int argc, char** argv) {
                  parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}),
                  {"-o"});
     throw UsageError("unknown command '" + cmd + "'");
-  } catch (const UsageError& e) {
-    std::cerr << "kouxing: " << shown(e.what()) << "\n(kouxing --help lists the commands)\n";
-    return 2;
-  } catch (const BadInput& e) {
+  } catch (const Error& e) {
+    // the input, an argument, kouxing's data or a limit: 2; the voice: 4
     std::cerr << "kouxing: " << shown(e.what()) << "\n";
-    return 2;
-  } catch (const VoiceFailed& e) {
-    std::cerr << "kouxing: " << shown(e.what()) << "\n";
-    return 4;
-  } catch (const kouxing::DataError& e) {
-    std::cerr << "kouxing: " << shown(e.what()) << "\n";
-    return 2;
-  } catch (const render::RenderLimit& e) {
-    std::cerr << "kouxing: " << shown(e.what()) << "\n";
-    return 2;
+    if (e.kind() == ErrorKind::Argument) std::cerr << "(kouxing --help lists the commands)\n";
+    return e.kind() == ErrorKind::Voice ? 4 : 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "kouxing: out of memory\n";
     return 3;
@@ -750,6 +735,7 @@ int runCommand(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
+  media::removeTemporariesOnSignals();
   const int status = runCommand(argc, argv);
   outputs().abandonAll();  // what was not committed (a failed run): its temporary files
   return status;

@@ -1,6 +1,7 @@
 // kouxing say: the main job. Text (or a syllable table or TextGrid) → timed phones → visemes →
 // control curves → the head posed by the muscle core and rendered headless, frame by frame →
-// an MP4 through ffmpeg (cli/video_writer.h), or a folder of PNG frames.
+// an MP4 through ffmpeg, or a folder of PNG frames. The work is the pipeline's (pipeline/pipeline.h,
+// media/sink.h); here are the options and what is printed.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -10,15 +11,12 @@
 #include <sstream>
 #include <string>
 
-#include "cli/audio_file.h"
 #include "cli/common.h"
-#include "cli/output.h"
-#include "cli/video_writer.h"
 #include "frontend/track_io.h"
-#include "render/gl_context.h"
-#include "render/png.h"
-#include "speech/voice.h"
-#include "visemes/assign.h"
+#include "media/audio_file.h"
+#include "media/output.h"
+#include "media/sink.h"
+#include "pipeline/pipeline.h"
 
 namespace kouxing::cli {
 
@@ -65,8 +63,9 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 // Where the time of one `say` went, for --timings.
 struct SayTimings {
-  double speechMs = 0, curvesMs = 0, setupMs = 0, deformMs = 0, composeMs = 0, encodeMs = 0, finishMs = 0, totalMs = 0;
-  void print(const render::RenderTimings& r, std::size_t frames, double utteranceMs) const {
+  double speechMs = 0, curvesMs = 0, setupMs = 0, sinkMs = 0, totalMs = 0;
+  void print(const pipeline::PaintTimings& paint, std::size_t frames, double utteranceMs) const {
+    const render::RenderTimings& r = paint.render;
     const auto line = [&](const char* name, double ms) {
       std::fprintf(stderr, "  %-34s %9.1f ms %7.2f ms/frame %5.1f %%\n", name, ms, ms / static_cast<double>(frames),
                    100 * ms / totalMs);
@@ -76,13 +75,12 @@ struct SayTimings {
     line("speech (the helper, or the recording)", speechMs);
     line("text to control curves", curvesMs - speechMs);
     line("set-up (head, rig, GL, ffmpeg)", setupMs);
-    line("deform (muscle core)", deformMs);
+    line("deform (muscle core)", paint.deformMs);
     line("subdivide (skin surface, normals)", r.subdivideMs);
     line("draw (upload, render, resolve)", r.drawMs);
     line("read back", r.readbackMs);
-    line("compose (views side by side)", composeMs);
-    line("encode (waiting on ffmpeg's pipe)", encodeMs);
-    line("finish (ffmpeg's last frames)", finishMs);
+    line("compose (views side by side)", paint.composeMs);
+    line("encode (ffmpeg's pipe and its last frames)", sinkMs);
   }
 };
 
@@ -96,9 +94,9 @@ int cmdSay(const Args& a) {
   if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
   const bool frames = out->ends_with('/'), video = out->ends_with(".mp4") || out->ends_with(".MP4");
   if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
-  Picture picture = pictureOptions(a, "face");
-  const int width = picture.width(), height = picture.options.size.height;
-  if (video && (width % 2 || height % 2)) throw UsageError("video needs an even width and height (--size)");
+  const pipeline::Picture picture = pictureOptions(a, "face");
+  if (video && (picture.width() % 2 || picture.height() % 2))
+    throw UsageError("video needs an even width and height (--size)");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
   const auto recording = option(a, "--audio"), wavPath = option(a, "--wav");
@@ -108,149 +106,66 @@ int cmdSay(const Args& a) {
   frontend::PhoneTrack track = phoneTrack(a);
   const bool fromText = !option(a, "--syllables") && !option(a, "--textgrid");
   // The audio to put with the face, and where in the video it starts.
-  std::optional<speech::Speech> speech;
-  int audioStartMs = 0;
+  pipeline::Performance performance;
+  performance.fps = options.fps;
   const auto speechStart = Clock::now();
   if (recording) {
     // A speaker's recording: its alignment (a TextGrid or syllable table) must last as long;
-    // text alone is stretched to it, approximately.
-    speech = readAudioFile(*recording);
-    const int recordingMs = speech->durationMs();
-    if (!fromText) {
-      const std::string timing = *option(a, option(a, "--textgrid") ? "--textgrid" : "--syllables");
-      // With the text too, the alignment must be of that text: the same syllables (tones aside,
-      // as aligners' dictionaries differ on them).
-      if (!a.positional.empty()) {
-        std::string name;
-        const frontend::Utterance u = makeFrontend(a).analyse(inputText(a, name));
-        bool same = u.syllables.size() == track.syllables.size();
-        for (std::size_t i = 0; same && i < u.syllables.size(); ++i) {
-          const auto& x = u.syllables[i].syllable;
-          const auto& y = track.syllables[i].spoken.syllable;
-          same = x.initial == y.initial && x.final == y.final;
-        }
-        if (!same) {
-          auto spelled = [](auto begin, auto end, auto syllableOf) {
-            std::string text;
-            int n = 0;
-            for (auto it = begin; it != end; ++it, ++n) {
-              if (n == 12) return text + " …";
-              const frontend::Syllable& x = syllableOf(*it);
-              text += (text.empty() ? "" : " ") + frontend::spell(x.initial, x.final);
-            }
-            return text;
-          };
-          throw BadInput(
-              timing + ": its syllables (" +
-              spelled(track.syllables.begin(), track.syllables.end(),
-                      [](const frontend::TimedSyllable& t) -> const frontend::Syllable& { return t.spoken.syllable; }) +
-              ") are not those of the text (" +
-              spelled(u.syllables.begin(), u.syllables.end(),
-                      [](const frontend::Spoken& t) -> const frontend::Syllable& { return t.syllable; }) +
-              ")");
-        }
-      }
-      if (std::abs(track.durationMs() - recordingMs) > 100)  // an aligner's TextGrid ends with its audio
-        throw BadInput(timing + ": lasts " + std::to_string(track.durationMs()) + " ms, but " + *recording + " lasts " +
-                       std::to_string(recordingMs) + " ms: not its alignment");
-    } else {
-      // The voice reads the text and its syllables are warped onto the recording (MFCCs and
-      // dynamic time warping); without the voice, the duration model is stretched to it.
-      std::string notInstalled;
-      const frontend::DurationModel durations = loadDurations(a);
-      bool warped = false;
-      try {
-        warped = speech::followRecording(track, durations, *speech, notInstalled);
-      } catch (const speech::VoiceError& e) {
-        throw VoiceFailed("the voice failed (it reads the text to align the recording to): " + std::string(e.what()));
-      } catch (const speech::SpeechError& e) {
-        throw BadInput(*recording + ": " + e.what() + " (give its alignment with --textgrid)");
-      }
-      if (warped) {
-        audioStartMs = durations.leadMs;
-        std::cerr << "kouxing: note: " << shown(*recording)
-                  << ": aligned to the text by warping the voice's reading onto it (MFCCs, dynamic time warping);"
-                     " the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
-      } else {
-        track = speech::stretchTrack(track, recordingMs);
-        std::cerr << "kouxing: note: " << shown(*recording) << ": the duration model stretched to the recording's "
-                  << recordingMs << " ms (" << shown(notInstalled)
-                  << "); the timing is approximate (a forced aligner's --textgrid makes it exact)\n";
-      }
-    }
+    // text alone is warped or stretched to it, approximately.
+    std::optional<std::string> text;
+    std::string name;
+    if (!fromText && !a.positional.empty()) text = inputText(a, name);
+    const std::string timing = fromText ? "" : *option(a, option(a, "--textgrid") ? "--textgrid" : "--syllables");
+    pipeline::Notes notes;
+    performance.spoken = pipeline::followRecording(makeFrontend(a), loadDurations(a), std::move(track), !fromText,
+                                                   timing, text, media::readAudioFile(*recording), *recording, notes);
+    printNotes(notes);
   } else if (voice && fromText) {
     // The voice speaks kouxing's own reading (tone-numbered pinyin, sandhi applied), and the
     // phones are retimed to its phoneme events: the face follows the audio. Only for text: a
     // syllable table or a TextGrid already says when each phone is.
-    std::string notInstalled;
-    speech = speakInput(a, track, *voice, notInstalled);
-    audioStartMs = loadDurations(a).leadMs;
-    if (!speech) std::cerr << "kouxing: warning: no speech (" << shown(notInstalled) << "); the video is silent\n";
+    pipeline::Notes notes;
+    try {
+      performance.spoken = pipeline::speakTrack(loadDurations(a), std::move(track), *voice, inputName(a), notes);
+    } catch (const speech::UnknownVoice& e) {
+      throw UsageError(std::string("--voice: ") + e.what());
+    }
+    printNotes(notes);
+    if (!performance.spoken.speech)
+      std::cerr << "kouxing: warning: no speech (" << shown(performance.spoken.notInstalled)
+                << "); the video is silent\n";
+  } else {
+    performance.spoken.track = std::move(track);
   }
   timings.speechMs = msSince(speechStart);
   if (auto grid = option(a, "--textgrid-out")) {
     std::ostringstream text;
-    frontend::writeTextGrid(text, track);
+    frontend::writeTextGrid(text, performance.spoken.track);
     emit(grid, text.str());
   }
-  // Who speaks, for the video's metadata.
-  std::string voiceName = recording ? "a recording" : "";
-  if (speech && voice) {
-    voiceName = "espeak-ng cmn-latn-pinyin" + (voice->variant.empty() ? "" : "+" + voice->variant);
-    if (voice->pitch >= 0) voiceName += ", pitch " + std::to_string(voice->pitch);
-    if (voice->rate > 0) voiceName += ", rate " + std::to_string(speech::espeakRate(voice->rate)) + " words a minute";
-  }
-  if (wavPath && !speech) throw BadInput(*wavPath + ": no speech to write (--voice none, or no speech helper)");
-  const auto curves = coart::sampleCurves(visemes::assignVisemes(track, table), table, options);
+  if (wavPath && !performance.spoken.speech)
+    throw BadInput(*wavPath + ": no speech to write (--voice none, or no speech helper)");
+  performance.curves = pipeline::controlCurves(performance.spoken.track, table, options);
   timings.curvesMs = msSince(started);
   const auto setup = Clock::now();
-  const muscle::FaceModel model = loadFaceModel(a);
-  frameModel(picture, model);
-
-  const int videoMs = static_cast<int>(static_cast<long long>(curves.frames.size()) * 1000 / options.fps);
   if (wavPath)
-    writeWav(outputs().prepare(*wavPath), speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs));
-  std::optional<VideoWriter> writer;
-  std::optional<OutputFolder> frameFolder;
+    media::writeWav(outputs().prepare(*wavPath), performance.spoken.speech->sampleRate, performance.videoAudio());
+  std::optional<media::Mp4Sink> mp4;
+  std::optional<media::OutputFolder> frameFolder;
+  std::optional<media::PngFolderSink> pngs;
   if (video) {
-    std::optional<VideoWriter::Audio> audio;
-    if (speech)
-      audio = VideoWriter::Audio{speech->sampleRate, speech::pcmBytes(*speech, audioStartMs, videoMs), voiceName};
-    // before the GL context starts its threads
-    writer.emplace(outputs().prepare(*out), width, height, options.fps, audio ? &*audio : nullptr);
+    mp4.emplace(outputs().prepare(*out));
   } else {
     frameFolder.emplace(*out);
+    pngs.emplace(*frameFolder);
   }
-  render::EglHeadlessContext context;
-  render::Renderer renderer(model.rest(), &model.rig(), picture.subdivisionLevels);  // painted and framed at rest
+  pipeline::Painter painter(std::make_shared<const muscle::FaceModel>(loadFaceModel(a)), picture);
   timings.setupMs = msSince(setup);
-  for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-    auto t = Clock::now();
-    const muscle::Head posed = model.deform(curves.frames[i]);
-    timings.deformMs += msSince(t);
-    renderer.update(posed);
-    const render::RenderTimings before = renderer.timings();
-    t = Clock::now();
-    const render::Image image = drawPicture(renderer, picture);
-    const render::RenderTimings& after = renderer.timings();
-    timings.composeMs += msSince(t) - (after.drawMs - before.drawMs) - (after.readbackMs - before.readbackMs);
-    if (writer) {
-      t = Clock::now();
-      writer->write(image);
-      timings.encodeMs += msSince(t);
-    } else {
-      frameFolder->write(i, render::encodePng(image));
-    }
-  }
-  if (writer) {
-    const auto t = Clock::now();
-    writer->finish();
-    timings.finishMs = msSince(t);
-  } else {
-    frameFolder->commit();
-  }
+  pipeline::play(performance, painter, mp4 ? static_cast<media::Sink&>(*mp4) : *pngs, &timings.sinkMs);
+  if (frameFolder) frameFolder->commit();
   timings.totalMs = msSince(started);
-  if (option(a, "--timings")) timings.print(renderer.timings(), curves.frames.size(), curves.timesMs.back());
+  const auto& curves = performance.curves;
+  if (option(a, "--timings")) timings.print(painter.timings(), curves.frames.size(), curves.timesMs.back());
   std::cerr << "kouxing: " << shown(*out) << ": " << curves.frames.size() << " frames at " << options.fps << " fps ("
             << curves.timesMs.back() << " ms)\n";
   return 0;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "coart/sampling.h"
+#include "kouxing/error.h"
 
 namespace kouxing::coart {
 
@@ -18,7 +19,7 @@ using visemes::VisemeClass;
 Method methodFromName(std::string_view name) {
   if (name == "linear") return Method::Linear;
   if (name == "cohen-massaro") return Method::CohenMassaro;
-  throw std::invalid_argument("--coart must be cohen-massaro or linear");
+  throw Error(ErrorKind::Argument, "the coarticulation method must be cohen-massaro or linear");
 }
 
 namespace {
@@ -57,19 +58,20 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
     : options_(options) {
   // The contract (coart/blend.h): what the sampling cannot handle is refused, never divided by.
   if (options.fps < 1 || options.fps > 1000)
-    throw std::invalid_argument("a frame rate must be a whole number from 1 to 1000 (it is " +
-                                std::to_string(options.fps) + ")");
+    throw Error(ErrorKind::Argument,
+                "a frame rate must be a whole number from 1 to 1000 (it is " + std::to_string(options.fps) + ")");
   for (const float s : {options.jawStrength, options.lipStrength})
-    if (!(s >= 0 && s <= 1.5f)) throw std::invalid_argument("a strength must lie in [0, 1.5]");
+    if (!(s >= 0 && s <= 1.5f)) throw Error(ErrorKind::Argument, "a strength must lie in [0, 1.5]");
   for (std::size_t k = 0; k < track.size(); ++k) {
     const auto& seg = track[k];
     if (seg.startMs < 0 || seg.endMs < seg.startMs)
-      throw std::invalid_argument("viseme segment " + std::to_string(k) + " runs from " + std::to_string(seg.startMs) +
-                                  " to " + std::to_string(seg.endMs) + " ms");
+      throw Error(ErrorKind::Argument, "viseme segment " + std::to_string(k) + " runs from " +
+                                           std::to_string(seg.startMs) + " to " + std::to_string(seg.endMs) + " ms");
     if (k > 0 && seg.startMs < track[k - 1].endMs)
-      throw std::invalid_argument("viseme segment " + std::to_string(k) + " starts at " + std::to_string(seg.startMs) +
-                                  " ms, before the one before it ends (" + std::to_string(track[k - 1].endMs) +
-                                  " ms): a track is in time order without overlaps");
+      throw Error(ErrorKind::Argument, "viseme segment " + std::to_string(k) + " starts at " +
+                                           std::to_string(seg.startMs) + " ms, before the one before it ends (" +
+                                           std::to_string(track[k - 1].endMs) +
+                                           " ms): a track is in time order without overlaps");
   }
   for (int k = 0; k < muscle::kControlCount; ++k) {
     const auto g = visemes::groupOf(static_cast<Control>(k));
@@ -174,7 +176,7 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
   spans_.reserve(track.size());
   for (const auto& s : track) {
     if (s.startMs < -kMaxTimeMs || s.endMs > kMaxTimeMs || s.endMs < s.startMs)
-      throw std::invalid_argument("coart::Sampler: a segment lies outside ±10^9 ms or ends before it starts");
+      throw Error(ErrorKind::Argument, "coart::Sampler: a segment lies outside ±10^9 ms or ends before it starts");
     Span span;
     span.startMs = s.startMs;
     span.endMs = s.endMs;
@@ -431,7 +433,7 @@ std::vector<muscle::Controls> Sampler::at(std::span<const int> times) const {
   std::vector<muscle::Controls> out(times.size());
   if (times.empty() || spans_.empty()) return out;
   if (!std::is_sorted(times.begin(), times.end()) || times.front() < -kMaxTimeMs || times.back() > kMaxTimeMs)
-    throw std::invalid_argument("coart::Sampler::at: times must ascend and lie within ±10^9 ms");
+    throw Error(ErrorKind::Argument, "coart::Sampler::at: times must ascend and lie within ±10^9 ms");
   const bool cohenMassaro = options_.method == Method::CohenMassaro;
   if (cohenMassaro) {
     blend(times, out);

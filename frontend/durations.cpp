@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "frontend/track.h"
+#include "kouxing/error.h"
 
 namespace kouxing::frontend {
 namespace {
@@ -83,7 +84,7 @@ int PhoneTrack::speechMs() const {
 
 PhoneTrack timePhones(const Utterance& u, const DurationModel& m, double rate) {
   if (!(rate >= kMinRate && rate <= kMaxRate))
-    throw std::invalid_argument("timePhones: rate must be between 0.5 and 20 syllables per second");
+    throw Error(ErrorKind::Argument, "timePhones: rate must be between 0.5 and 20 syllables per second");
   const std::size_t n = u.syllables.size();
   std::vector<Weighted> weights;
   weights.reserve(n);

@@ -1,28 +1,24 @@
-// Errors about bad input carry the place (1-based line and column, in characters) so the CLI
-// can print "INPUT:LINE:COLUMN: message" and exit 2.
+// The frontend's errors, both kouxing::Error (include/kouxing/error.h): bad input with its line
+// and column (in characters), and missing data. The caller that knows the input's name adds it
+// with Error::in(name).
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include "kouxing/error.h"
 
 namespace kouxing {
 
-class InputError : public std::runtime_error {
+class InputError : public Error {
  public:
-  InputError(int line, int column, const std::string& message)
-      : std::runtime_error(message), line_(line), column_(column) {}
-  int line() const { return line_; }
-  int column() const { return column_; }
-
- private:
-  int line_, column_;
+  InputError(int line, int column, const std::string& message) : Error(ErrorKind::Input, message, {}, line, column) {}
 };
 
 // Data the frontend needs is missing or broken (OpenCC's dictionary): not the input's fault
 // and not a bug, so the CLI says what to install (exit 2).
-class DataError : public std::runtime_error {
+class DataError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit DataError(const std::string& message) : Error(ErrorKind::Data, message) {}
 };
 
 }  // namespace kouxing

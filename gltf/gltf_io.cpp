@@ -16,10 +16,12 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "kouxing/error.h"
+
 namespace kouxing::gltf {
 namespace {
 
-[[noreturn]] void fail(const std::string& why) { throw std::runtime_error(why); }
+[[noreturn]] void fail(const std::string& why) { throw Error(ErrorKind::Input, why); }
 
 // a + b, or a failure when it would not fit (a crafted offset near 2^64 must not wrap around)
 std::size_t checkedAdd(std::size_t a, std::size_t b, const std::string& what) {

@@ -1,7 +1,7 @@
 # The Controls schema is its own small target so that visemes/ and coart/ can use it
 # without linking the mesh code (visemes depends only on the schema).
 add_library(kouxing_controls STATIC controls.cpp)
-target_include_directories(kouxing_controls PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(kouxing_controls PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(kouxing_controls PRIVATE kouxing_warnings)
 
 add_library(kouxing_muscle STATIC mesh.cpp landmarks.cpp mouth_parts.cpp rig.cpp rig_yaml.cpp face_model.cpp measure.cpp calibrate.cpp)

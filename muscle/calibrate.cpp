@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "kouxing/error.h"
 #include "muscle/face_model.h"
 #include "muscle/measure.h"
 
@@ -37,8 +38,8 @@ AmplitudeRef findAmplitude(const FaceRig& rig, const std::string& name) {
     if (name == f.name) return {f.member, {}};
   for (const auto& m : rig.muscles)
     if (m.name == name || m.name == name + "_l" || m.name == name + "_r") return {nullptr, name};
-  throw std::invalid_argument("lip targets: a fit names '" + name +
-                              "', which is neither an amplitude of the rig nor one of its muscles");
+  throw Error(ErrorKind::Input, "lip targets: a fit names '" + name +
+                                    "', which is neither an amplitude of the rig nor one of its muscles");
 }
 
 float get(const FaceRig& rig, const AmplitudeRef& a) {
@@ -79,7 +80,7 @@ class Evaluation {
 std::size_t targetIndex(const LipTargets& t, const std::string& name) {
   for (std::size_t i = 0; i < t.targets.size(); ++i)
     if (t.targets[i].name == name) return i;
-  throw std::invalid_argument("lip targets: no target named '" + name + "'");
+  throw Error(ErrorKind::Input, "lip targets: no target named '" + name + "'");
 }
 
 // The amplitude in `bounds` that puts f at 0: a scan for the bracket nearest the current
@@ -183,7 +184,7 @@ float Range::middle() const {
 
 CalibrationResult calibrate(const Head& head, const FaceRig& start, const LipTargets& targets,
                             const std::vector<TargetPose>& poses) {
-  if (poses.size() != targets.targets.size()) throw std::invalid_argument("calibrate: one pose per target is needed");
+  if (poses.size() != targets.targets.size()) throw Error(ErrorKind::Input, "calibrate: one pose per target is needed");
   CalibrationResult result;
   result.rig = start;
   FaceRig& rig = result.rig;

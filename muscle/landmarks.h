@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "kouxing/error.h"
 #include "muscle/mesh.h"
 
 namespace kouxing::muscle {
@@ -21,8 +22,8 @@ struct MouthLandmarks {
   friend bool operator==(const MouthLandmarks&, const MouthLandmarks&) = default;
 };
 
-struct NoMouthFound : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct NoMouthFound : Error {
+  explicit NoMouthFound(const std::string& message) : Error(ErrorKind::Input, message) {}
 };
 
 // The mesh must look down +Z with +Y up, in metres, and have a mouth cavity behind the lips

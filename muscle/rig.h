@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kouxing/error.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
 
@@ -139,10 +140,12 @@ FaceRig deriveRig(const Mesh& skin, const MouthLandmarks& mouth);
 // YAML text of a rig; deterministic.
 std::string writeRigYaml(const FaceRig& rig);
 
-// Reads a rig written by writeRigYaml (or edited by hand) for `skin`. Throws RigError naming
-// the part that is missing or inconsistent (and its line and column when the YAML says).
-struct RigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// Reads a rig written by writeRigYaml (or edited by hand) for `skin`, checked by validateRig.
+// Throws RigError naming the part that is missing or inconsistent, with its line and column
+// (fields of kouxing::Error) when the YAML says.
+struct RigError : Error {
+  explicit RigError(const std::string& message, int line = 0, int column = 0)
+      : Error(ErrorKind::Input, message, {}, line, column) {}
 };
 FaceRig parseRigYaml(std::string_view text, const Mesh& skin);
 

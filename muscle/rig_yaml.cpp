@@ -92,8 +92,7 @@ namespace {
 
 [[noreturn]] void fail(const YAML::Node& n, const std::string& what) {
   const auto m = n.Mark();
-  throw RigError("rig: " + (m.line >= 0 ? std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": " : "") +
-                 what);
+  throw RigError(what, m.line >= 0 ? m.line + 1 : 0, m.line >= 0 ? m.column + 1 : 0);
 }
 
 // A number that is not NaN or infinite (yaml-cpp reads ".nan" and ".inf" as floats).
@@ -107,8 +106,7 @@ float finiteNumber(const YAML::Node& n, const std::string& part) {
 YAML::Node loadStrict(std::string_view text) {
   YAML::Node root = support::loadYamlDocument(text);
   if (const auto twice = support::firstDuplicateKey(root))
-    throw RigError("rig: " + std::to_string(twice->first.line + 1) + ":" + std::to_string(twice->first.column + 1) +
-                   ": '" + twice->second + "' given twice");
+    throw RigError("'" + twice->second + "' given twice", twice->first.line + 1, twice->first.column + 1);
   return root;
 }
 
@@ -308,12 +306,11 @@ MarkedMouthPoints parseMarkedChecked(std::string_view text, const Mesh& skin) {
 }  // namespace
 
 MarkedMouthPoints parseMarkedPoints(std::string_view text, const Mesh& skin) {
-  if (skin.positions.empty()) throw RigError("rig: the mesh has no vertices");
+  if (skin.positions.empty()) throw RigError("the mesh has no vertices");
   try {
     return parseMarkedChecked(text, skin);
   } catch (const YAML::Exception& e) {
-    throw RigError("rig: " + std::to_string(support::yamlLine(e)) + ":" + std::to_string(support::yamlColumn(e)) +
-                   ": " + support::yamlMessage(e));
+    throw RigError(support::yamlMessage(e), support::yamlLine(e), support::yamlColumn(e));
   }
 }
 
@@ -431,8 +428,7 @@ LipTargets parseLipTargetsYaml(std::string_view text) {
   try {
     return parseTargetsChecked(text);
   } catch (const YAML::Exception& e) {
-    throw RigError("rig: " + std::to_string(support::yamlLine(e)) + ":" + std::to_string(support::yamlColumn(e)) +
-                   ": " + support::yamlMessage(e));
+    throw RigError(support::yamlMessage(e), support::yamlLine(e), support::yamlColumn(e));
   }
 }
 
@@ -440,8 +436,7 @@ FaceRig parseRigYaml(std::string_view text, const Mesh& skin) {
   try {
     return parseChecked(text, skin);
   } catch (const YAML::Exception& e) {
-    throw RigError("rig: " + std::to_string(support::yamlLine(e)) + ":" + std::to_string(support::yamlColumn(e)) +
-                   ": " + support::yamlMessage(e));
+    throw RigError(support::yamlMessage(e), support::yamlLine(e), support::yamlColumn(e));
   }
 }
 

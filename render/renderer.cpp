@@ -14,6 +14,7 @@
 #include <glm/trigonometric.hpp>
 #include <stdexcept>
 
+#include "kouxing/error.h"
 #include "render/skin_paint.h"
 #include "render/subdivision.h"
 
@@ -205,7 +206,7 @@ View viewFromName(const std::string& name) {
   if (name == "front") return View::Front;
   if (name == "side") return View::Side;
   if (name == "three-quarter") return View::ThreeQuarter;
-  throw std::invalid_argument("view must be front, side or three-quarter");
+  throw Error(ErrorKind::Argument, "the view must be front, side or three-quarter");
 }
 
 struct Renderer::State {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "kouxing/error.h"
 #include "muscle/mesh.h"
 #include "muscle/rig.h"
 #include "render/image_size.h"
@@ -24,8 +25,8 @@ enum class View { Front, Side, ThreeQuarter };
 
 // The OpenGL driver could not make the picture's framebuffer (out of memory, or larger than it
 // draws): a limit of the machine, said with the size, not a fault of kouxing's.
-struct RenderLimit : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct RenderLimit : Error {
+  explicit RenderLimit(const std::string& message) : Error(ErrorKind::Limit, message) {}
 };
 View viewFromName(const std::string& name);  // "front", "side", "three-quarter"; throws otherwise
 

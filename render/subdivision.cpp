@@ -15,6 +15,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "kouxing/error.h"
+
 namespace kouxing::render {
 
 namespace Far = OpenSubdiv::Far;
@@ -184,7 +186,7 @@ void ignoreOpenSubdivWarning(const char*) {}
 
 SubdivisionSurface::SubdivisionSurface(const muscle::Mesh& cage, int levels, const LevelOfFace& levelOfFace)
     : stencils_(std::make_unique<Stencils>()), levels_(levels), cageVertices_(cage.positions.size()) {
-  if (levels < 0 || levels > 4) throw std::invalid_argument("subdivision levels must be 0 to 4");
+  if (levels < 0 || levels > 4) throw Error(ErrorKind::Argument, "subdivision levels must be 0 to 4");
   static const bool quiet =
       (Far::SetErrorCallback(ignoreOpenSubdivMessage), Far::SetWarningCallback(ignoreOpenSubdivWarning), true);
   (void)quiet;
@@ -206,7 +208,7 @@ SubdivisionSurface::SubdivisionSurface(const muscle::Mesh& cage, int levels, con
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   std::unique_ptr<Far::TopologyRefiner> refiner(
       Factory::Create(descriptor, Factory::Options(Sdc::SCHEME_CATMARK, scheme)));
-  if (!refiner) throw std::invalid_argument("the skin's topology cannot be subdivided (non-manifold?)");
+  if (!refiner) throw Error(ErrorKind::Input, "the skin's topology cannot be subdivided (non-manifold?)");
   Far::TopologyRefiner::UniformOptions uniform(levels);
   uniform.fullTopologyInLastLevel = true;
   refiner->RefineUniform(uniform);
@@ -276,7 +278,8 @@ void applyStencils(const StencilTable& table, const std::vector<int>& used, cons
 }  // namespace
 
 void SubdivisionSurface::refine(const std::vector<glm::vec3>& cage, std::vector<glm::vec3>& refined) const {
-  if (cage.size() != cageVertices_) throw std::invalid_argument("SubdivisionSurface: cage has the wrong vertex count");
+  if (cage.size() != cageVertices_)
+    throw Error(ErrorKind::Argument, "SubdivisionSurface: cage has the wrong vertex count");
   if (levels_ == 0) {
     refined = cage;
     return;
@@ -285,7 +288,8 @@ void SubdivisionSurface::refine(const std::vector<glm::vec3>& cage, std::vector<
 }
 
 void SubdivisionSurface::refine(const std::vector<float>& cage, std::vector<float>& refined) const {
-  if (cage.size() != cageVertices_) throw std::invalid_argument("SubdivisionSurface: cage has the wrong vertex count");
+  if (cage.size() != cageVertices_)
+    throw Error(ErrorKind::Argument, "SubdivisionSurface: cage has the wrong vertex count");
   if (levels_ == 0) {
     refined = cage;
     return;

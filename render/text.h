@@ -9,12 +9,13 @@
 #include <string>
 #include <string_view>
 
+#include "kouxing/error.h"
 #include "render/renderer.h"
 
 namespace kouxing::render {
 
-struct NoFont : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct NoFont : Error {
+  explicit NoFont(const std::string& message) : Error(ErrorKind::Data, message) {}
 };
 
 class TextPainter {

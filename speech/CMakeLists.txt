@@ -10,22 +10,10 @@ target_link_libraries(kouxing_speech PUBLIC kouxing_frontend PRIVATE PkgConfig::
 # kouxing_voice: running the speech helper as a bounded, supervised process (child.cpp; an edge
 # of its own, so that tests and other programs can speak too).
 add_library(kouxing_voice STATIC voice.cpp child.cpp)
-target_link_libraries(kouxing_voice PUBLIC kouxing_speech kouxing_frontend PRIVATE kouxing_warnings)
+target_link_libraries(kouxing_voice PUBLIC kouxing_speech kouxing_frontend PRIVATE kouxing_support kouxing_warnings)
 
 # kouxing_recording: a speaker's recording decoded by libsndfile (Debian's libsndfile1-dev: the
 # formats a speech lab has, read by a well-kept library) and checked before any work.
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 add_library(kouxing_recording STATIC recording.cpp)
 target_link_libraries(kouxing_recording PUBLIC kouxing_speech PRIVATE PkgConfig::SNDFILE kouxing_warnings)
-
-# kouxing-speak: the speech helper, linked with libespeak-ng (GPL-3.0-or-later, so this program
-# is distributed under the GPL; kouxing only starts it as a process). Built when Debian's
-# libespeak-ng-dev is there; without it `say` makes silent videos.
-pkg_check_modules(ESPEAK_NG IMPORTED_TARGET espeak-ng)
-if(ESPEAK_NG_FOUND)
-  add_executable(kouxing-speak kouxing_speak.cpp)
-  target_link_libraries(kouxing-speak PRIVATE PkgConfig::ESPEAK_NG kouxing_warnings)
-  set_target_properties(kouxing-speak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-else()
-  message(STATUS "libespeak-ng-dev not found: no speech helper, say writes silent videos")
-endif()

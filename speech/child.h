@@ -12,11 +12,13 @@
 #include <string_view>
 #include <vector>
 
+#include "kouxing/error.h"
+
 namespace kouxing::speech {
 
 // The child could not be run, did not finish in time, or wrote more than it may.
-struct ChildError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ChildError : Error {
+  explicit ChildError(const std::string& message) : Error(ErrorKind::Voice, message) {}
 };
 
 struct ChildLimits {

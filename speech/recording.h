@@ -8,13 +8,14 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "kouxing/error.h"
 #include "speech/speech.h"
 
 namespace kouxing::speech {
 
 // What is wrong with the recording (the caller names the file).
-struct RecordingError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct RecordingError : Error {
+  explicit RecordingError(const std::string& message) : Error(ErrorKind::Input, message) {}
 };
 
 inline constexpr int kMinRecordingMs = 100;

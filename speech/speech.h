@@ -1,5 +1,5 @@
 // Speech from espeak-ng, as kouxing sees it: the output of the helper program kouxing-speak
-// (speech/kouxing_speak.cpp, GPL because it links libespeak-ng; this library does not) parsed
+// (helper/kouxing_speak.cpp, GPL because it links libespeak-ng; this library does not) parsed
 // into samples and phoneme events, and kouxing's phone track retimed to follow the audio, so
 // that the face moves with the voice rather than the other way round.
 //
@@ -15,11 +15,13 @@
 #include <vector>
 
 #include "frontend/track.h"
+#include "kouxing/error.h"
 
 namespace kouxing::speech {
 
-struct SpeechError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct SpeechError : Error {
+  explicit SpeechError(const std::string& message, ErrorKind kind = ErrorKind::Voice, int line = 0, int column = 0)
+      : Error(kind, message, {}, line, column) {}
 };
 
 struct SpeechEvent {

@@ -14,6 +14,7 @@
 #include "speech/align.h"
 #include "speech/child.h"
 #include "speech/warp.h"
+#include "support/files.h"
 
 namespace kouxing::speech {
 
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The helper's exit status for a voice espeak-ng does not have (speech/kouxing_speak.cpp).
+// The helper's exit status for a voice espeak-ng does not have (helper/kouxing_speak.cpp).
 constexpr int kNoSuchVoice = 3;
 // The helper's deadline: 10 s and 0.2 s a syllable (espeak-ng speaks a syllable in about 3 ms, 20
 // under the sanitizers on two cores), or KOUXING_SPEAK_TIMEOUT seconds.
@@ -36,7 +37,11 @@ constexpr std::size_t kMaxOutputBytes = std::size_t{1} << 30;
 std::string helperPath() {
   if (const char* env = std::getenv("KOUXING_SPEAK"); env && *env) return env;
   std::error_code ec;
-  return (fs::read_symlink("/proc/self/exe", ec).parent_path() / "kouxing-speak").string();
+  const fs::path besideProgram = fs::read_symlink("/proc/self/exe", ec).parent_path() / "kouxing-speak";
+  if (fs::exists(besideProgram, ec)) return besideProgram.string();
+  // a program linking libkouxing: the helper installed with it (PREFIX/bin), or in its build tree
+  const fs::path installed = support::installedPath("kouxing-speak", "bin/kouxing-speak");
+  return (installed.empty() ? besideProgram : installed).string();
 }
 
 int espeakRate(double syllablesPerSecond) {

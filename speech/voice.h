@@ -1,4 +1,4 @@
-// The voice: the speech helper kouxing-speak (speech/kouxing_speak.cpp, GPL, espeak-ng) run as a
+// The voice: the speech helper kouxing-speak (helper/kouxing_speak.cpp, GPL, espeak-ng) run as a
 // separate process. The script goes to its standard input; its output (speech/speech.h) comes
 // back over a pipe and is aligned to the script (speech/align.h).
 #pragma once
@@ -22,15 +22,15 @@ struct VoiceOptions {
 // text. `line` and `column` place the first syllable to blame in the text (0 when none is).
 struct VoiceError : SpeechError {
   explicit VoiceError(const std::string& message, int atLine = 0, int atColumn = 0)
-      : SpeechError(message), line(atLine), column(atColumn) {}
-  int line, column;
+      : SpeechError(message, ErrorKind::Voice, atLine, atColumn) {}
 };
 // espeak-ng has no such voice variant (the user's option, not the voice's failure).
 struct UnknownVoice : SpeechError {
-  using SpeechError::SpeechError;
+  explicit UnknownVoice(const std::string& message) : SpeechError(message, ErrorKind::Argument) {}
 };
 
-// The helper: $KOUXING_SPEAK, or kouxing-speak beside the running executable.
+// The helper: $KOUXING_SPEAK, or kouxing-speak beside the running executable, or the one installed
+// with the library (PREFIX/bin/kouxing-speak).
 std::string helperPath();
 
 // Speaks `text` (tone-numbered pinyin). Nothing, with the reason in `notInstalled`, only when

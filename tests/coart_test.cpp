@@ -75,18 +75,18 @@ TEST(Coarticulation, WhatTheSamplerCannotHandleIsRefused) {
   coart::Options o;
   for (int fps : {0, -5, 1001}) {
     o.fps = fps;
-    EXPECT_THROW(coart::sampleCurves(t, table(), o), std::invalid_argument) << fps;
+    EXPECT_THROW(coart::sampleCurves(t, table(), o), kouxing::Error) << fps;
   }
   o.fps = 30;
   o.jawStrength = 2;
-  EXPECT_THROW(coart::sampleCurves(t, table(), o), std::invalid_argument);
+  EXPECT_THROW(coart::sampleCurves(t, table(), o), kouxing::Error);
   o.jawStrength = 1;
   auto shuffled = t;
   std::swap(shuffled[1], shuffled[2]);
-  EXPECT_THROW(coart::sampleCurves(shuffled, table(), o), std::invalid_argument);
+  EXPECT_THROW(coart::sampleCurves(shuffled, table(), o), kouxing::Error);
   auto backwards = t;
   backwards[1].endMs = backwards[1].startMs - 1;
-  EXPECT_THROW(coart::sampleCurves(backwards, table(), o), std::invalid_argument);
+  EXPECT_THROW(coart::sampleCurves(backwards, table(), o), kouxing::Error);
   EXPECT_NO_THROW(coart::sampleCurves(t, table(), o));
 }
 
@@ -231,7 +231,7 @@ TEST(Coarticulation, FramesAndSingleTimesAgree) {
     const std::vector<int> some = {-50, 7, 333, 334, 1001, t.back().endMs + 5000};
     const auto values = sampler.at(some);
     for (std::size_t i = 0; i < some.size(); ++i) EXPECT_EQ(values[i], sampler.at(some[i])) << some[i];
-    EXPECT_THROW(sampler.at(std::vector<int>{5, 4}), std::invalid_argument);
+    EXPECT_THROW(sampler.at(std::vector<int>{5, 4}), kouxing::Error);
   }
 }
 

@@ -122,7 +122,7 @@ TEST(TrackIo, UnknownLabelsAndDisagreeingTiersAreRefused) {
     try {
       readTextGrid(grid, durations());
     } catch (const InputError& e) {
-      return std::to_string(e.line()) + ":" + std::to_string(e.column()) + " " + e.what();
+      return std::to_string(e.line()) + ":" + std::to_string(e.column()) + " " + e.message();
     }
     return "accepted";
   };

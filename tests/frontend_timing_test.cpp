@@ -82,9 +82,9 @@ TEST(Timing, SlowRateGivesThePapersCarefulReading) {
 }
 
 TEST(Timing, RateOutsideRangeIsRefused) {
-  EXPECT_THROW(timed("ma1", 0.1), std::invalid_argument);
-  EXPECT_THROW(timed("ma1", 100), std::invalid_argument);
-  EXPECT_THROW(timed("ma1", std::nan("")), std::invalid_argument);
+  EXPECT_THROW(timed("ma1", 0.1), kouxing::Error);
+  EXPECT_THROW(timed("ma1", 100), kouxing::Error);
+  EXPECT_THROW(timed("ma1", std::nan("")), kouxing::Error);
 }
 
 TEST(Timing, DeterministicBytes) { EXPECT_EQ(timed("我们在银行门口等了一会儿"), timed("我们在银行门口等了一会儿")); }
@@ -95,7 +95,7 @@ TEST(DurationTable, ErrorsCarryLineAndColumn) {
     try {
       parseDurationModel(yaml);
     } catch (const kouxing::InputError& e) {
-      return {e.line(), e.what()};
+      return {e.line(), e.message()};
     }
     return {0, ""};
   };

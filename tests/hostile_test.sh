@@ -132,7 +132,7 @@ sed 's/rate: .nan/fps: 0/' "$tmp/nan-rate.yaml" >"$tmp/fps0.yaml"
 expect_exit "check: fps 0" 2 "fps0.yaml:4:20: x: options fps must be a whole number from 1 to 1000" -- \
   "$kx" check "$tmp/fps0.yaml"
 expect_exit "an output under a file" 2 "no such folder" -- "$kx" pose -o "$tmp/target.tsv/x.png"
-expect_exit "a huge --fps times a long text" 2 "frames at --fps 1000" -- \
+expect_exit "a huge --fps times a long text" 2 "frames at 1000 fps" -- \
   sh -c "yes 中国科大 | head -n 1200 | '$kx' curves - --fps 1000"
 
 # -- 6. checks check something ----------------------------------------------------------------------

@@ -139,7 +139,15 @@ TEST(Rig, RefusesMissingOrInconsistentParts) {
           .find("4000 vertices"),
       std::string::npos);
   EXPECT_NE(refusal("kouxing_rig: 1\n").find("lacks 'source'"), std::string::npos);
-  EXPECT_NE(refusal("[1, 2").find("rig: "), std::string::npos);  // broken YAML, with its place
+  try {  // broken YAML, with its place as the error's fields (kouxing::Error)
+    muscle::parseRigYaml("[1, 2", head().skin);
+    ADD_FAILURE() << "broken YAML read";
+  } catch (const muscle::RigError& e) {
+    EXPECT_EQ(e.kind(), kouxing::ErrorKind::Input);
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_GT(e.column(), 0);
+    EXPECT_EQ(e.in("r.yaml").what(), "r.yaml:1:" + std::to_string(e.column()) + ": " + e.message());
+  }
   // a muscle head moved off the mesh
   const auto& m = rig().muscles.front();
   const std::string headText = "head_vertex: " + std::to_string(m.headVertex) + ", head: [";

@@ -88,7 +88,7 @@ TEST(Subdivision, StencilsAreAffineAndTheCubeStaysClosed) {
   // inside the cage, and closed
   for (const auto& p : a) EXPECT_TRUE(p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1 && p.z > 0 && p.z < 1);
   EXPECT_TRUE(muscle::boundaryEdges(surface.refineMesh(c.positions)).empty());
-  EXPECT_THROW(surface.refine(std::vector<glm::vec3>(3), a), std::invalid_argument);
+  EXPECT_THROW(surface.refine(std::vector<glm::vec3>(3), a), kouxing::Error);
 }
 
 // The default head at the renderer's levels (1 and 2 around the mouth): faces of different
@@ -187,6 +187,6 @@ TEST(Subdivision, OddTopologyIsTakenQuietly) {
   surface.refine(odd.positions, refined);
   for (const auto& p : refined) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
   EXPECT_GT(surface.indices().size(), odd.indices.size());
-  EXPECT_THROW(render::SubdivisionSurface(muscle::Mesh{}, 1), std::invalid_argument);
+  EXPECT_THROW(render::SubdivisionSurface(muscle::Mesh{}, 1), kouxing::Error);
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
 }

@@ -1,5 +1,5 @@
-// libsndfile at the edge (cli/audio_file.h).
-#include "cli/audio_file.h"
+// libsndfile at the edge (media/audio_file.h).
+#include "media/audio_file.h"
 
 #include <fcntl.h>
 #include <sndfile.h>
@@ -11,15 +11,15 @@
 #include <cstring>
 #include <vector>
 
-#include "cli/common.h"
+#include "kouxing/error.h"
 #include "speech/recording.h"
 
-namespace kouxing::cli {
+namespace kouxing::media {
 
 speech::Speech readAudioFile(const std::string& path) {
   // Opened without blocking (a FIFO must not hang here) and read only if it is a regular file.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw BadInput(path + ": cannot open it (" + std::strerror(errno) + ")");
+  if (fd < 0) throw Error(ErrorKind::Input, std::string("cannot open it (") + std::strerror(errno) + ")", path);
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
@@ -29,7 +29,7 @@ speech::Speech readAudioFile(const std::string& path) {
                        : S_ISBLK(st.st_mode)  ? "a block device"
                        : S_ISSOCK(st.st_mode) ? "a socket"
                                               : "not a file";
-    throw BadInput(path + ": " + what + ", not an audio file (a recording must be a regular file)");
+    throw Error(ErrorKind::Input, std::string(what) + ", not an audio file (a recording must be a regular file)", path);
   }
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   try {
@@ -38,7 +38,7 @@ speech::Speech readAudioFile(const std::string& path) {
     return s;
   } catch (const speech::RecordingError& e) {
     ::close(fd);
-    throw BadInput(path + ": " + e.what());
+    throw e.in(path);
   }
 }
 
@@ -48,7 +48,7 @@ void writeWav(Output& output, int sampleRate, const std::string& pcm) {
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
   SNDFILE* file = sf_open_fd(output.fd(), SFM_WRITE, &info, SF_FALSE);
-  if (!file) throw BadInput(output.path() + ": cannot write (" + sf_strerror(nullptr) + ")");
+  if (!file) throw Error(ErrorKind::Input, std::string("cannot write (") + sf_strerror(nullptr) + ")", output.path());
   std::vector<short> samples(pcm.size() / 2);
   for (std::size_t i = 0; i < samples.size(); ++i)
     samples[i] = static_cast<short>(static_cast<std::uint16_t>(static_cast<unsigned char>(pcm[2 * i]) |
@@ -57,7 +57,7 @@ void writeWav(Output& output, int sampleRate, const std::string& pcm) {
   const std::string why = sf_strerror(file);
   const bool closed = sf_close(file) == 0;
   if (written != static_cast<sf_count_t>(samples.size()) || !closed)
-    throw BadInput(output.path() + ": cannot write (" + why + ")");
+    throw Error(ErrorKind::Input, "cannot write (" + why + ")", output.path());
 }
 
-}  // namespace kouxing::cli
+}  // namespace kouxing::media

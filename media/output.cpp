@@ -1,6 +1,6 @@
 // The output writer (see output.h): temporary files beside the target, synced, checked and
 // renamed; special files written through; temporary files removed on every way out.
-#include "cli/output.h"
+#include "media/output.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -16,9 +16,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "cli/common.h"
+#include "kouxing/error.h"
 
-namespace kouxing::cli {
+namespace kouxing::media {
 
 namespace {
 
@@ -101,12 +101,6 @@ struct HeldSignals {
 };
 
 int listTemporary(const std::string& path, long frames) {
-  static bool installed = false;
-  if (!installed) {
-    for (int s : kSignals) std::signal(s, removeTemporariesAndDie);
-    std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is a write error, reported like any other
-    installed = true;
-  }
   if (path.size() >= PATH_MAX) return -1;
   for (int i = 0; i < kSlots; ++i)
     if (!gSlots[i].used) {
@@ -136,12 +130,18 @@ void writeAll(int fd, std::string_view bytes, const std::string& name) {
   while (!bytes.empty()) {
     const ssize_t n = ::write(fd, bytes.data(), bytes.size());
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw BadInput(name + ": cannot write (" + (n < 0 ? reason() : std::string("nothing written")) + ")");
+    if (n <= 0)
+      throw Error(ErrorKind::Input, "cannot write (" + (n < 0 ? reason() : std::string("nothing written")) + ")", name);
     bytes.remove_prefix(static_cast<std::size_t>(n));
   }
 }
 
 }  // namespace
+
+void removeTemporariesOnSignals() {
+  for (int s : kSignals) std::signal(s, removeTemporariesAndDie);
+  std::signal(SIGPIPE, SIG_IGN);  // a closed pipe is a write error, reported like any other
+}
 
 void listWriterProcess(pid_t process) { gWriterProcess = static_cast<std::sig_atomic_t>(process); }
 
@@ -152,42 +152,44 @@ Output::Output(std::string path) : path_(std::move(path)) {
     stdout_ = true, fd_ = 1, writePath_ = "/dev/stdout";
     return;
   }
-  if (path_.empty()) throw BadInput("an output is named by an empty path");
+  if (path_.empty()) throw Error(ErrorKind::Argument, "an output is named by an empty path");
   struct stat st {};
   const bool exists = ::stat(path_.c_str(), &st) == 0;
   if (exists) {
-    if (S_ISDIR(st.st_mode)) throw BadInput(path_ + ": is a folder (name a file)");
+    if (S_ISDIR(st.st_mode)) throw Error(ErrorKind::Input, "is a folder (name a file)", path_);
     if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {  // /dev/null, a terminal, a named pipe
       fd_ = ::open(path_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
-      if (fd_ < 0) throw BadInput(path_ + ": cannot open (" + reason() + ")");
+      if (fd_ < 0) throw Error(ErrorKind::Input, "cannot open (" + reason() + ")", path_);
       special_ = true, writePath_ = path_;
       return;
     }
-    if (!S_ISREG(st.st_mode)) throw BadInput(path_ + ": a block device or socket, not a file kouxing writes");
+    if (!S_ISREG(st.st_mode))
+      throw Error(ErrorKind::Input, "a block device or socket, not a file kouxing writes", path_);
     if (::access(path_.c_str(), W_OK) != 0)  // as a shell's > would refuse it
-      throw BadInput(path_ + ": cannot write (" + reason() + "); kouxing does not replace a file you cannot write");
+      throw Error(ErrorKind::Input, "cannot write (" + reason() + "); kouxing does not replace a file you cannot write",
+                  path_);
     char* real = ::realpath(path_.c_str(), nullptr);  // through symbolic links: the file they point to
-    if (!real) throw BadInput(path_ + ": " + reason());
+    if (!real) throw Error(ErrorKind::Input, reason(), path_);
     target_ = real;
     std::free(real);
   } else if (errno == ENOENT || errno == ENOTDIR) {
     struct stat link {};
     if (::lstat(path_.c_str(), &link) == 0 && S_ISLNK(link.st_mode))
-      throw BadInput(path_ + ": a symbolic link to a missing file (kouxing follows links to files only)");
+      throw Error(ErrorKind::Input, "a symbolic link to a missing file (kouxing follows links to files only)", path_);
     target_ = path_;
   } else {
-    throw BadInput(path_ + ": " + reason());
+    throw Error(ErrorKind::Input, reason(), path_);
   }
   std::string folder = std::filesystem::path(target_).parent_path().string();
   if (folder.empty()) folder = ".";
   struct stat fst {};
   if (::stat(folder.c_str(), &fst) != 0 || !S_ISDIR(fst.st_mode))
-    throw BadInput(path_ + ": no such folder '" + folder + "'");
+    throw Error(ErrorKind::Input, "no such folder '" + folder + "'", path_);
   std::string temporary = folder + "/.kouxing-XXXXXX";
   {
     HeldSignals held;
     fd_ = ::mkostemp(temporary.data(), O_CLOEXEC);
-    if (fd_ < 0) throw BadInput(path_ + ": cannot write in '" + folder + "' (" + reason() + ")");
+    if (fd_ < 0) throw Error(ErrorKind::Input, "cannot write in '" + folder + "' (" + reason() + ")", path_);
     slot_ = listTemporary(temporary, -1);
   }
   writePath_ = temporary;
@@ -208,7 +210,7 @@ Output::~Output() {
 }
 
 void Output::write(std::string_view bytes) {
-  if (fd_ < 0) throw BadInput(path_ + ": written after it was closed");
+  if (fd_ < 0) throw Error(ErrorKind::Input, "written after it was closed", path_);
   writeAll(fd_, bytes, stdout_ ? "standard output" : path_);
 }
 
@@ -222,9 +224,9 @@ void Output::sync() {
   if (!special_ && ::fsync(fd) != 0) {
     const std::string why = reason();
     ::close(fd);
-    throw BadInput(path_ + ": cannot write (" + why + ")");
+    throw Error(ErrorKind::Input, "cannot write (" + why + ")", path_);
   }
-  if (::close(fd) != 0) throw BadInput(path_ + ": cannot write (" + reason() + ")");
+  if (::close(fd) != 0) throw Error(ErrorKind::Input, "cannot write (" + reason() + ")", path_);
 }
 
 void Output::commit() {
@@ -235,7 +237,7 @@ void Output::commit() {
     return;
   }
   if (::rename(writePath_.c_str(), target_.c_str()) != 0)
-    throw BadInput(path_ + ": cannot replace it (" + reason() + ")");
+    throw Error(ErrorKind::Input, "cannot replace it (" + reason() + ")", path_);
   committed_ = true;
   unlist(slot_);
 }
@@ -263,11 +265,11 @@ OutputFolder::OutputFolder(const std::string& folder) : folder_(folder) {
   while (folder_.size() > 1 && folder_.back() == '/') folder_.pop_back();
   struct stat st {};
   if (::stat(folder_.c_str(), &st) == 0) {
-    if (!S_ISDIR(st.st_mode)) throw BadInput(folder + ": exists and is not a folder");
+    if (!S_ISDIR(st.st_mode)) throw Error(ErrorKind::Input, "exists and is not a folder", folder);
   } else {
     std::error_code ec;
     std::filesystem::create_directories(folder_, ec);
-    if (ec) throw BadInput(folder + ": cannot make the folder (" + ec.message() + ")");
+    if (ec) throw Error(ErrorKind::Input, "cannot make the folder (" + ec.message() + ")", folder);
     made_ = true;
   }
   std::string staging = folder_ + "/.kouxing-XXXXXX";
@@ -275,7 +277,7 @@ OutputFolder::OutputFolder(const std::string& folder) : folder_(folder) {
   if (!::mkdtemp(staging.data())) {
     const std::string why = reason();
     if (made_) ::rmdir(folder_.c_str());
-    throw BadInput(folder + ": cannot write in it (" + why + ")");
+    throw Error(ErrorKind::Input, "cannot write in it (" + why + ")", folder);
   }
   staging_ = staging;
   slot_ = listTemporary(staging_, 0);
@@ -299,14 +301,14 @@ void OutputFolder::write(std::size_t index, std::string_view bytes) {
   frameName(staging_.c_str(), static_cast<long>(index), name, sizeof name);
   if (slot_ >= 0) gSlots[slot_].frames = static_cast<std::sig_atomic_t>(index);
   const int fd = ::open(name, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw BadInput(folder_ + "/: cannot write a frame (" + reason() + ")");
+  if (fd < 0) throw Error(ErrorKind::Input, "cannot write a frame (" + reason() + ")", folder_ + "/");
   try {
     writeAll(fd, bytes, folder_ + "/");
   } catch (...) {
     ::close(fd);
     throw;
   }
-  if (::close(fd) != 0) throw BadInput(folder_ + "/: cannot write a frame (" + reason() + ")");
+  if (::close(fd) != 0) throw Error(ErrorKind::Input, "cannot write a frame (" + reason() + ")", folder_ + "/");
   written_ = std::max(written_, index + 1);
 }
 
@@ -315,7 +317,8 @@ void OutputFolder::commit() {
   for (std::size_t i = 0; i < written_; ++i) {
     frameName(staging_.c_str(), static_cast<long>(i), from, sizeof from);
     frameName(folder_.c_str(), static_cast<long>(i), to, sizeof to);
-    if (::rename(from, to) != 0) throw BadInput(folder_ + "/: cannot move a frame into place (" + reason() + ")");
+    if (::rename(from, to) != 0)
+      throw Error(ErrorKind::Input, "cannot move a frame into place (" + reason() + ")", folder_ + "/");
   }
   // the frames of an earlier, longer run
   if (DIR* dir = ::opendir(folder_.c_str())) {
@@ -335,4 +338,4 @@ void OutputFolder::commit() {
   committed_ = true;
 }
 
-}  // namespace kouxing::cli
+}  // namespace kouxing::media

@@ -1,6 +1,6 @@
 // Video out through the ffmpeg program: RGBA frames fed over a pipe, encoded as H.264 in MP4
 // (yuv420p, +faststart, bit-exact headers so the same frames give the same bytes), into an
-// Output (cli/output.h): the file replaces its path only when it is whole and the command done.
+// Output (media/output.h): the file replaces its path only when it is whole and the command done.
 #pragma once
 
 #include <sys/types.h>
@@ -12,12 +12,12 @@
 #include <thread>
 #include <vector>
 
-#include "cli/output.h"
+#include "media/output.h"
 #include "render/renderer.h"
 
-namespace kouxing::cli {
+namespace kouxing::media {
 
-// Throws BadInput naming `name` unless the file at `path` is an MP4 whose top-level boxes tile
+// Throws kouxing::Error (ErrorKind::Input) naming `name` unless the file at `path` is an MP4 whose top-level boxes tile
 // it whole, with ftyp, moov and mdat (what ffmpeg's exit status does not promise).
 void checkMp4File(const std::string& path, const std::string& name);
 
@@ -29,7 +29,7 @@ class VideoWriter {
     std::string pcm;
     std::string voice;  // who speaks, written as the file's comment ("kouxing voice: …"); none when empty
   };
-  // Starts ffmpeg writing into `output`; width and height must be even. Throws BadInput when
+  // Starts ffmpeg writing into `output`; width and height must be even. Throws an Error when
   // ffmpeg is not there.
   VideoWriter(Output& output, int width, int height, int fps, const Audio* audio = nullptr);
   ~VideoWriter();  // unfinished: stops ffmpeg (the Output removes the partial file)
@@ -39,7 +39,7 @@ class VideoWriter {
   // The size given at construction. Returns once the frame is handed to the feeder thread (it
   // waits while the previous frame is still going into ffmpeg's pipe).
   void write(const render::Image& frame);
-  // Waits for ffmpeg and checks what it wrote (synced, a whole MP4); throws BadInput with
+  // Waits for ffmpeg and checks what it wrote (synced, a whole MP4); throws an Error with
   // ffmpeg's message on failure.
   void finish();
 
@@ -60,4 +60,4 @@ class VideoWriter {
   bool hasPending_ = false, stopping_ = false, failed_ = false;
 };
 
-}  // namespace kouxing::cli
+}  // namespace kouxing::media

@@ -1,4 +1,4 @@
-#include "cli/video_writer.h"
+#include "media/video_writer.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -15,9 +15,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "cli/common.h"
+#include "kouxing/error.h"
 
-namespace kouxing::cli {
+namespace kouxing::media {
 
 namespace {
 
@@ -34,7 +34,8 @@ std::uint64_t bigEndian(const unsigned char* p, int bytes) {
 // starting with ftyp and holding moov and mdat.
 void checkMp4File(const std::string& path, const std::string& name) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw BadInput(name + ": ffmpeg wrote nothing readable (" + std::strerror(errno) + ")");
+  if (fd < 0)
+    throw Error(ErrorKind::Input, std::string("ffmpeg wrote nothing readable (") + std::strerror(errno) + ")", name);
   struct stat st {};
   ::fstat(fd, &st);
   const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
@@ -61,7 +62,8 @@ void checkMp4File(const std::string& path, const std::string& name) {
   if (problem.empty() && !(ftyp && moov && mdat))
     problem = "it lacks its " + std::string(!moov ? "moov" : "mdat") + " box";
   if (!problem.empty())
-    throw BadInput(name + ": the video ffmpeg wrote is not whole (" + problem + "; a full disk?); nothing replaced");
+    throw Error(ErrorKind::Input,
+                "the video ffmpeg wrote is not whole (" + problem + "; a full disk?); nothing replaced", name);
 }
 
 // The path of `program` on $PATH, or empty.
@@ -81,7 +83,7 @@ std::string onPath(const std::string& program) {
 VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const Audio* audio)
     : output_(output), width_(width), height_(height) {
   if (width % 2 || height % 2) throw std::invalid_argument("video frames need an even width and height");
-  if (onPath("ffmpeg").empty()) throw BadInput("ffmpeg: not found on PATH (scripts/setup installs it)");
+  if (onPath("ffmpeg").empty()) throw Error(ErrorKind::Data, "not found on PATH (scripts/setup installs it)", "ffmpeg");
   const std::string size = std::to_string(width) + "x" + std::to_string(height), rate = std::to_string(fps);
   // Fixed threads and bit-exact flags: the same frames give the same bytes on any machine with
   // the same ffmpeg. No metadata (encoder versions, times) goes into the file.
@@ -248,7 +250,7 @@ void VideoWriter::finish() {
   std::string text = messages_;
   while (!text.empty() && text.back() == '\n') text.pop_back();
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw BadInput(output_.path() + ": ffmpeg failed" + (text.empty() ? std::string() : ": " + text));
+    throw Error(ErrorKind::Input, "ffmpeg failed" + (text.empty() ? std::string() : ": " + text), output_.path());
   output_.sync();  // ffmpeg wrote the file by its path; a write error it kept to itself shows here
   if (!output_.throughSpecialFile()) checkMp4File(output_.writePath(), output_.path());
 }
@@ -258,4 +260,4 @@ void VideoWriter::abandon() {
   endChild(true);
 }
 
-}  // namespace kouxing::cli
+}  // namespace kouxing::media

@@ -2,7 +2,7 @@
 // path keeps what it had. The rules (docs/formats.md, "Outputs"):
 //  - a regular file (new or existing) is written to a temporary name in its own folder
 //    (".kouxing-XXXXXX", so any name that fits the folder fits), synced, checked by its writer
-//    (a video: cli/video_writer.h), and renamed over the target only when the whole command has
+//    (a video: media/video_writer.h), and renamed over the target only when the whole command has
 //    succeeded; an existing file keeps its permissions (and, for root, its owner), and one the
 //    user may not write is refused;
 //  - a symbolic link is followed: the file it points to is replaced and the link stays (a link
@@ -10,9 +10,10 @@
 //  - a character device or FIFO (/dev/null, a terminal, a pipe) is written through; a folder,
 //    block device or socket is refused;
 //  - "-" is standard output; a write error there (a full disk, a closed pipe) is an error too;
-//  - temporary files are removed on every way out: an error, an exception, SIGINT, SIGTERM,
-//    SIGHUP, SIGQUIT or SIGPIPE.
-// Problems are BadInput naming the path and the system's reason, found when the output is
+//  - temporary files are removed on every way out: an error, an exception, and (in a program
+//    that calls removeTemporariesOnSignals, as the kouxing CLI does) SIGINT, SIGTERM, SIGHUP,
+//    SIGQUIT or SIGPIPE.
+// Problems are kouxing::Error (ErrorKind::Input) naming the path and the system's reason, found when the output is
 // prepared, before the work starts.
 #pragma once
 
@@ -23,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-namespace kouxing::cli {
+namespace kouxing::media {
 
 class Output {
  public:
@@ -40,7 +41,7 @@ class Output {
   int fd() const { return fd_; }
   bool throughSpecialFile() const { return special_; }
 
-  void write(std::string_view bytes);  // throws BadInput with the system's reason
+  void write(std::string_view bytes);  // throws an Error with the system's reason
   void sync();                         // fsync and close: every write error shows here at the latest
   void commit();                       // sync(), then the rename over the target
 
@@ -87,11 +88,16 @@ class OutputFolder {
   int slot_ = -1;
 };
 
+// Installs handlers for SIGINT, SIGTERM, SIGHUP and SIGQUIT that stop the writer process and
+// remove every temporary file before the signal ends the process, and ignores SIGPIPE. A
+// program's choice (the library never changes a process's signal handling by itself).
+void removeTemporariesOnSignals();
+
 // The process writing into an output by its path (ffmpeg), or 0 when it has ended: a signal
 // stops it before the temporary files are removed.
 void listWriterProcess(pid_t process);
 
-// Writes to standard output, throwing BadInput("standard output: …") on a write error.
+// Writes to standard output, throwing an Error("standard output: …") on a write error.
 void writeStdout(std::string_view bytes);
 
-}  // namespace kouxing::cli
+}  // namespace kouxing::media

@@ -1,0 +1,30 @@
+// The rig's maxima fitted to measured lips (muscle/calibrate.h): each lip target posed through the
+// viseme table as a sustained syllable, then the fit. What `kouxing rig --calibrate` and the
+// build's calibration of the default head run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "frontend/track.h"
+#include "frontend/utterance.h"
+#include "muscle/calibrate.h"
+#include "visemes/table.h"
+
+namespace kouxing::pipeline {
+
+// Each target's pose: the controls at the centre of its phone (and of its reference phone) in
+// its syllable, spoken at the targets' rate. A syllable or phone it cannot pose is an Error
+// placed in `targetsName` at the target's line and column.
+std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, const visemes::VisemeTable& table,
+                                            const frontend::Frontend& frontend,
+                                            const frontend::DurationModel& durations, const std::string& targetsName);
+
+// The fitted rig. Its residual table goes into `residuals` as text (measured against range, in
+// W0; mm quantities in mm), also when a target is out of reach, which is an Error listing the
+// misses. `source` says in the rig file what it was fitted against.
+muscle::FaceRig calibrateRig(const muscle::Head& head, const muscle::FaceRig& rig, const muscle::LipTargets& targets,
+                             const std::vector<muscle::TargetPose>& poses, const std::string& source,
+                             std::string& residuals);
+
+}  // namespace kouxing::pipeline

@@ -1,0 +1,87 @@
+// Bounded reading of inputs (support/files.h).
+#include "support/files.h"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "kouxing/error.h"
+
+namespace kouxing::support {
+
+namespace {
+[[noreturn]] void cannotRead(const std::string& name) {
+  throw Error(ErrorKind::Input, std::string("cannot read (") + std::strerror(errno) + ")", name);
+}
+}  // namespace
+
+std::string readDescriptor(int fd, const std::string& name, std::size_t sizeHint) {
+  std::string data;
+  // a regular file's size, read straight into one buffer (the 9.6 MB lexicon: growing the string
+  // by appends touched twice the memory, a third of kouxing's start-up)
+  if (sizeHint > 0 && sizeHint <= kMaxInputBytes) {
+    data.resize(sizeHint);
+    std::size_t got = 0;
+    while (got < sizeHint) {
+      const ssize_t n = ::read(fd, data.data() + got, sizeHint - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) cannotRead(name);
+      if (n == 0) break;  // the file shrank
+      got += static_cast<std::size_t>(n);
+    }
+    data.resize(got);
+  }
+  char buf[65536];
+  while (true) {  // the rest, if the file grew, or all of a pipe
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) cannotRead(name);
+    if (n == 0) return data;
+    data.append(buf, static_cast<std::size_t>(n));
+    if (data.size() > kMaxInputBytes) throw Error(ErrorKind::Limit, "input larger than 16 MiB", name);
+  }
+}
+
+std::string readFile(const std::string& path) {
+  if (path == "-") return readDescriptor(0, "<stdin>");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw Error(ErrorKind::Input, std::string("cannot open (") + std::strerror(errno) + ")", path);
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw Error(ErrorKind::Input, "is a folder, not a file", path);
+  }
+  try {
+    std::string data = readDescriptor(fd, path, S_ISREG(st.st_mode) ? static_cast<std::size_t>(st.st_size) : 0);
+    ::close(fd);
+    return data;
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+}
+
+std::filesystem::path codeFolder() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&codeFolder), &info) != 0 && info.dli_fname && *info.dli_fname) {
+    std::error_code ec;
+    const auto path = std::filesystem::canonical(info.dli_fname, ec);
+    if (!ec) return path.parent_path();
+  }
+  std::error_code ec;
+  return std::filesystem::read_symlink("/proc/self/exe", ec).parent_path();
+}
+
+std::filesystem::path installedPath(const std::filesystem::path& besideCode, const std::filesystem::path& underPrefix) {
+  const auto folder = codeFolder();
+  std::error_code ec;
+  if (std::filesystem::exists(folder / besideCode, ec)) return folder / besideCode;
+  if (std::filesystem::exists(folder.parent_path() / underPrefix, ec)) return folder.parent_path() / underPrefix;
+  return {};
+}
+
+}  // namespace kouxing::support
