@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(kouxing VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 # kouxing: Mandarin text → a speaking 3D head. Module graph (one way):
 #   frontend → visemes → coart → muscle (Controls schema) → render → kouxing (cli)
@@ -7,6 +8,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library is linked into libkouxing.so (the public API) as well as into the programs.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
@@ -16,6 +19,7 @@ option(KOUXING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(KOUXING_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(KOUXING_BUILD_TESTS "Build the test suite" ON)
 option(KOUXING_BUILD_BENCH "Build the benchmarks" ON)
+option(KOUXING_BUILD_PYTHON "Build the Python module when pybind11 is there" ON)
 
 find_package(ICU 72 REQUIRED COMPONENTS uc i18n)
 find_package(yaml-cpp REQUIRED)
@@ -51,6 +55,35 @@ add_subdirectory(media)
 add_subdirectory(pipeline)
 add_subdirectory(tools)
 add_subdirectory(cli)
+
+# The public library: libkouxing.so, one header <kouxing/kouxing.h> (include/), everything else
+# linked in privately and hidden (--exclude-libs), so that a program needs only the header and the
+# library. The version is generated from the project's.
+configure_file(include/kouxing/version.h.in ${PROJECT_BINARY_DIR}/include/kouxing/version.h @ONLY)
+add_library(kouxing_shared SHARED pipeline/api.cpp)
+add_library(kouxing::kouxing ALIAS kouxing_shared)
+set_target_properties(kouxing_shared PROPERTIES OUTPUT_NAME kouxing EXPORT_NAME kouxing VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR} LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(kouxing_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(kouxing_shared PRIVATE kouxing_pipeline kouxing_warnings)
+target_link_options(kouxing_shared PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_compile_features(kouxing_shared PUBLIC cxx_std_20)
+
+# The Python module over the public API (pybind11, Debian's pybind11-dev), when it is there.
+if(KOUXING_BUILD_PYTHON AND NOT KOUXING_FUZZ)
+  # Debian's Python, whose dist-packages hold NumPy (python3-numpy), over another one on PATH
+  if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pybind11 or Python's headers not found: no Python module")
+  endif()
+endif()
 
 # Data next to the executable: build/assets/ holds the tables and the generated lexicon.
 set(KOUXING_DATA_DIR ${CMAKE_BINARY_DIR}/assets)
@@ -107,6 +140,8 @@ add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.rig.yaml
   COMMENT "Calibrating the default head's rig"
   VERBATIM)
 add_custom_target(kouxing_rig ALL DEPENDS ${KOUXING_DATA_DIR}/head.rig.yaml)
+
+include(cmake/install.cmake)
 
 if(KOUXING_BUILD_TESTS)
   enable_testing()

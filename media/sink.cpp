@@ -13,12 +13,16 @@ void Mp4Sink::begin(const StreamFormat& format, std::string_view wholeAudio) {
   writer_ = std::make_unique<VideoWriter>(output_, format.width, format.height, format.fps, audio ? &*audio : nullptr);
 }
 
-void Mp4Sink::frame(std::size_t, const render::Image& image, std::string_view) { writer_->write(image); }
+bool Mp4Sink::frame(std::size_t, const render::Image& image, std::string_view) {
+  writer_->write(image);
+  return true;
+}
 
 void Mp4Sink::end() { writer_->finish(); }
 
-void PngFolderSink::frame(std::size_t index, const render::Image& image, std::string_view) {
+bool PngFolderSink::frame(std::size_t index, const render::Image& image, std::string_view) {
   folder_.write(index, render::encodePng(image));
+  return true;
 }
 
 }  // namespace kouxing::media

@@ -29,7 +29,8 @@ class Sink {
  public:
   virtual ~Sink() = default;
   virtual void begin(const StreamFormat& format, std::string_view wholeAudio) = 0;
-  virtual void frame(std::size_t index, const render::Image& image, std::string_view audio) = 0;
+  // false: stop here (a live consumer that has seen enough); the stream ends without end().
+  virtual bool frame(std::size_t index, const render::Image& image, std::string_view audio) = 0;
   virtual void end() = 0;
 };
 
@@ -38,7 +39,7 @@ class Mp4Sink final : public Sink {
  public:
   explicit Mp4Sink(Output& output) : output_(output) {}
   void begin(const StreamFormat& format, std::string_view wholeAudio) override;
-  void frame(std::size_t index, const render::Image& image, std::string_view audio) override;
+  bool frame(std::size_t index, const render::Image& image, std::string_view audio) override;
   void end() override;
 
  private:
@@ -51,7 +52,7 @@ class PngFolderSink final : public Sink {
  public:
   explicit PngFolderSink(OutputFolder& folder) : folder_(folder) {}
   void begin(const StreamFormat&, std::string_view) override {}
-  void frame(std::size_t index, const render::Image& image, std::string_view audio) override;
+  bool frame(std::size_t index, const render::Image& image, std::string_view audio) override;
   void end() override {}
 
  private:

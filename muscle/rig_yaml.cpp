@@ -433,11 +433,14 @@ LipTargets parseLipTargetsYaml(std::string_view text) {
 }
 
 FaceRig parseRigYaml(std::string_view text, const Mesh& skin) {
+  FaceRig rig;
   try {
-    return parseChecked(text, skin);
+    rig = parseChecked(text, skin);
   } catch (const YAML::Exception& e) {
     throw RigError(support::yamlMessage(e), support::yamlLine(e), support::yamlColumn(e));
   }
+  validateRig(rig, skin);  // the same checks as FaceModel's
+  return rig;
 }
 
 void validateRig(const FaceRig& rig, const Mesh& skin) {

@@ -263,8 +263,12 @@ void play(const Performance& performance, Painter& painter, media::Sink& sink, d
     }
     const render::Image image = painter.paint(performance.curves.frames[i]);
     t = Clock::now();
-    sink.frame(i, image, chunk);
+    const bool more = sink.frame(i, image, chunk);
     inSink += msSince(t);
+    if (!more) {
+      if (sinkMs) *sinkMs = inSink;
+      return;
+    }
   }
   t = Clock::now();
   sink.end();

@@ -134,7 +134,8 @@ struct Performance {
 };
 
 // Plays the performance into `sink`: begin, each frame painted and handed over with its slice of
-// the audio (media/sink.h), end. `encodeMs`, when given, gets the time spent in the sink.
+// the audio (media/sink.h), end (unless the sink stopped it). `sinkMs`, when given, gets the time
+// spent in the sink.
 void play(const Performance& performance, Painter& painter, media::Sink& sink, double* sinkMs = nullptr);
 
 // The first frame of each of the performance's frames' audio: sample index of frame `index`.

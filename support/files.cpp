@@ -80,7 +80,10 @@ std::filesystem::path installedPath(const std::filesystem::path& besideCode, con
   const auto folder = codeFolder();
   std::error_code ec;
   if (std::filesystem::exists(folder / besideCode, ec)) return folder / besideCode;
-  if (std::filesystem::exists(folder.parent_path() / underPrefix, ec)) return folder.parent_path() / underPrefix;
+  // PREFIX/bin or PREFIX/lib, and PREFIX/lib/<multiarch> (Debian's libdir under /usr)
+  const auto prefix = folder.parent_path();
+  for (const auto& p : {prefix, prefix.parent_path()})
+    if (std::filesystem::exists(p / underPrefix, ec)) return p / underPrefix;
   return {};
 }
 

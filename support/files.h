@@ -26,7 +26,7 @@ std::filesystem::path codeFolder();
 
 // The installed or built file `relative` (e.g. "kouxing-speak", "share/kouxing"): beside the code
 // (the build tree), else under the prefix above the code's folder (an installation: PREFIX/bin
-// or PREFIX/lib beside PREFIX/share). Empty when neither exists.
+// or PREFIX/lib, or PREFIX/lib/<multiarch>, beside PREFIX/share). Empty when neither exists.
 std::filesystem::path installedPath(const std::filesystem::path& besideCode, const std::filesystem::path& underPrefix);
 
 }  // namespace kouxing::support

@@ -1,21 +1,43 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(kouxing_tests
-  frontend_syllable_test.cpp frontend_pinyin_text_test.cpp frontend_han_test.cpp
-  frontend_timing_test.cpp frontend_io_test.cpp modules_test.cpp render_test.cpp rig_test.cpp muscle_test.cpp coart_test.cpp
-  lips_test.cpp subdivision_test.cpp speech_test.cpp sync_test.cpp gltf_hostile_test.cpp recording_test.cpp test_data.cpp)
-target_link_libraries(kouxing_tests PRIVATE kouxing_frontend kouxing_visemes kouxing_coart kouxing_muscle kouxing_speech kouxing_voice
-                      kouxing_recording kouxing_gltf kouxing_render yaml-cpp GTest::gtest GTest::gtest_main kouxing_warnings)
-target_compile_definitions(kouxing_tests PRIVATE KOUXING_TEST_DATA_DIR="${KOUXING_DATA_DIR}"
+# Tests per module, each executable linking only what its stages link: the frontend's do not link
+# GL, the stages' (visemes, coart, muscle, glTF, speech) neither; the renderer's do; the public
+# API's link only libkouxing.so.
+add_library(kouxing_test_data STATIC test_data.cpp)
+target_link_libraries(kouxing_test_data PUBLIC kouxing_frontend kouxing_visemes kouxing_muscle PRIVATE kouxing_gltf
+                      kouxing_warnings)
+target_compile_definitions(kouxing_test_data PUBLIC KOUXING_TEST_DATA_DIR="${KOUXING_DATA_DIR}"
                            KOUXING_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            KOUXING_SPEAK_PATH="${CMAKE_BINARY_DIR}/kouxing-speak"
                            KOUXING_CORPUS_SENTENCES="$<TARGET_FILE:corpus-sentences>")
+target_include_directories(kouxing_test_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(kouxing_test_data kouxing_data kouxing_rig corpus-sentences)
 if(TARGET kouxing-speak)
-  add_dependencies(kouxing_tests kouxing-speak)
+  add_dependencies(kouxing_test_data kouxing-speak)
 endif()
-add_dependencies(kouxing_tests kouxing_data kouxing_rig corpus-sentences)
-gtest_discover_tests(kouxing_tests DISCOVERY_TIMEOUT 60)
+
+function(kouxing_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE kouxing_test_data GTest::gtest GTest::gtest_main kouxing_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+kouxing_test_executable(frontend_tests frontend_syllable_test.cpp frontend_pinyin_text_test.cpp frontend_han_test.cpp
+  frontend_timing_test.cpp frontend_io_test.cpp)
+kouxing_test_executable(stage_tests coart_test.cpp rig_test.cpp muscle_test.cpp lips_test.cpp speech_test.cpp sync_test.cpp
+  gltf_hostile_test.cpp recording_test.cpp contracts_test.cpp)
+target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_speech kouxing_voice kouxing_recording kouxing_gltf yaml-cpp)
+kouxing_test_executable(render_tests render_test.cpp subdivision_test.cpp modules_test.cpp)
+target_link_libraries(render_tests PRIVATE kouxing_coart kouxing_gltf kouxing_render)
+# The public API as a program sees it: <kouxing/kouxing.h> and libkouxing.so, nothing else.
+add_executable(api_tests api_test.cpp)
+target_link_libraries(api_tests PRIVATE kouxing_shared GTest::gtest GTest::gtest_main)
+add_dependencies(api_tests kouxing_data kouxing_rig)
+if(TARGET kouxing-speak)
+  add_dependencies(api_tests kouxing-speak)
+endif()
+gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 60)
 
 # Writes the crafted glTF files of crafted_gltf.h for hostile_test.sh.
 add_executable(craft_glb craft_glb.cpp)
@@ -70,4 +92,20 @@ if(NOT KOUXING_SANITIZE)
   add_test(NAME frame_sync COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/frame_sync.sh $<TARGET_FILE:kouxing>
            $<TARGET_FILE:frame-sync> ${PROJECT_SOURCE_DIR}/assets/durations.yaml ${CMAKE_CURRENT_BINARY_DIR}/frame-sync.txt)
   set_tests_properties(frame_sync PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# The streaming API against the whole-file run (tests/stream_test.sh): frames, audio and the MP4.
+add_executable(stream-dump stream_dump.cpp)
+target_link_libraries(stream-dump PRIVATE kouxing_shared kouxing_warnings)
+if(TARGET kouxing-speak)
+  add_test(NAME api_stream_equals_say COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stream_test.sh $<TARGET_FILE:kouxing>
+           $<TARGET_FILE:stream-dump>)
+endif()
+
+# The installed package (tests/installed_test.sh): `cmake --install` into a fresh prefix, examples/
+# built against it, pkg-config, and the Python module. The release pass only (a sanitizer build's
+# Python module does not import without preloading the runtime).
+if(NOT KOUXING_SANITIZE)
+  add_test(NAME installed_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_test.sh ${CMAKE_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR} "$<$<TARGET_EXISTS:kouxing_python>:${Python3_EXECUTABLE}>")
 endif()
