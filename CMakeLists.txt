@@ -67,11 +67,14 @@ set_target_properties(kouxing_shared PROPERTIES OUTPUT_NAME kouxing EXPORT_NAME 
 target_include_directories(kouxing_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(kouxing_shared PRIVATE kouxing_pipeline kouxing_warnings)
-target_link_options(kouxing_shared PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(kouxing_shared PRIVATE -Wl,--exclude-libs,ALL)
+if(NOT KOUXING_SANITIZE AND NOT KOUXING_FUZZ)  # clang's sanitizers leave their runtime to the program
+  target_link_options(kouxing_shared PRIVATE -Wl,--no-undefined)
+endif()
 target_compile_features(kouxing_shared PUBLIC cxx_std_20)
 
 # The Python module over the public API (pybind11, Debian's pybind11-dev), when it is there.
-if(KOUXING_BUILD_PYTHON AND NOT KOUXING_FUZZ)
+if(KOUXING_BUILD_PYTHON AND NOT KOUXING_FUZZ AND NOT KOUXING_SANITIZE)
   # Debian's Python, whose dist-packages hold NumPy (python3-numpy), over another one on PATH
   if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")

@@ -30,3 +30,11 @@ add_dependencies(recording_align kouxing_data)
 if(TARGET kouxing-speak)
   add_dependencies(recording_align kouxing-speak)
 endif()
+
+# The streaming API's first frame (issue 21), through the public library as a program uses it.
+add_executable(stream_bench stream_bench.cpp)
+target_link_libraries(stream_bench PRIVATE kouxing_shared benchmark::benchmark)
+add_dependencies(stream_bench kouxing_data kouxing_rig)
+if(TARGET kouxing-speak)
+  add_dependencies(stream_bench kouxing-speak)
+endif()

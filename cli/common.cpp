@@ -289,13 +289,6 @@ std::string shown(std::string_view message) {
   return out;
 }
 
-std::string fixed3(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(v));
-  std::string s = buf;
-  return s == "-0.000" ? "0.000" : s;
-}
-
 visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path) {
   pipeline::AssetPaths p;
   p.table = path;
@@ -303,12 +296,6 @@ visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path) {
 }
 
 visemes::VisemeTable loadVisemeTable(const Args& a) { return loadVisemeTableAt(option(a, "--table")); }
-
-std::string shortest(float v) {
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
 
 // The coarticulation options; `method` names the method instead of --coart.
 coart::Options coartOptions(const Args& a, const std::optional<std::string>& method) {

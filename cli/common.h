@@ -19,6 +19,7 @@
 #include "muscle/rig.h"
 #include "pipeline/pipeline.h"
 #include "speech/voice.h"
+#include "support/numbers.h"
 #include "visemes/table.h"
 
 namespace kouxing::cli {
@@ -123,8 +124,8 @@ coart::Options coartOptions(const Args& a, const std::optional<std::string>& met
 // A message made safe for a terminal: controls and ill-formed bytes escaped, long runs cut.
 std::string shown(std::string_view message);
 
-std::string fixed3(float v);    // "%.3f", never "-0.000"
-std::string shortest(float v);  // the shortest form that reads back
+using support::fixed3;    // "%.3f", never "-0.000"
+using support::shortest;  // the shortest form that reads back
 
 // Commands in their own files: the scripted regression (check.cpp), video (say.cpp).
 int cmdCheck(const Args& a);

@@ -88,15 +88,15 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
   };
 
   // --- lip sub-movements (Zhou & Wang 2008, eq. 1–3) -----------------------------------------
-  constexpr float kRegionScale = 1.3f;  // the orbicularis region reaches past the red lips
+  const float regionScale = rig_.regions.lipReach;  // the orbicularis region reaches past the red lips
   const float m = a;  // MODELS.md proposes a/2; a gives the protruded lips a rounder front (a/2 came to a point)
   for (std::uint32_t v = 0; v < n; ++v) {
     const glm::vec3 d = P[v] - p3;
     const float u = glm::dot(d, mouthX_), y = glm::dot(d, mouthY_), z = glm::dot(d, mouthZ_);
-    if (std::fabs(u) >= kRegionScale * a || z < -0.015f) continue;
+    if (std::fabs(u) >= regionScale * a || z < -rig_.regions.lipDepthM) continue;
     const bool upper = upperTag[v] || (!lowerTag[v] && y >= 0);
     const float b = upper ? bU : bL;
-    const float rx = u / (kRegionScale * a), ry = y / (kRegionScale * b);
+    const float rx = u / (regionScale * a), ry = y / (regionScale * b);
     if (rx * rx + ry * ry > 1) continue;
     const float sign = upper ? 1.0f : -1.0f;  // +1: the lip lies above the slit
     // hinge: the lip ellipse through the corners and P1 (or P2)
@@ -106,7 +106,7 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
     const float slope = q > 1e-4f ? -b * u / (a * a * std::sqrt(q)) : 0.0f;  // d|y_B|/du
     const glm::vec3 tangent = glm::normalize(mouthX_ + sign * std::clamp(slope, -4.0f, 4.0f) * mouthY_);
     // fades translations out between the lip ellipse and the region's edge
-    const float inLip = 1 - smoothstep(1.0f / kRegionScale, 1.0f, std::sqrt(rx * rx + ry * ry));
+    const float inLip = 1 - smoothstep(1.0f / regionScale, 1.0f, std::sqrt(rx * rx + ry * ry));
     // Both profiles measure the distance from the nearer corner smoothly, a − u²/a rather than
     // a − |u|: the same ends (a on the midline, 0 at the corners), but without the kink |u| has
     // on the midline, which showed as a ridge down both lips once protrusion was calibrated.
@@ -196,10 +196,12 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
       jawWeight_[v] = 1;
       continue;
     }
+    // the rig's jaw region (muscle/rig.h WeightRegions): three ramps, each [weight 0, weight 1]
+    const WeightRegions& g = rig_.regions;
     const float y = glm::dot(P[v] - p3, mouthY_);
-    const float below = smoothstep(0.15f * W, -0.15f * W, y);                 // ½ at the slit's height
-    const float front = smoothstep(pivotZ - 0.01f, pivotZ + 0.03f, P[v].z);   // in front of the joints
-    const float chin = smoothstep(p2.y - 1.6f * W, p2.y - 1.0f * W, P[v].y);  // the throat stays
+    const float below = smoothstep(g.jawAcrossSlitW[0] * W, g.jawAcrossSlitW[1] * W, y);  // ½ at the slit's height
+    const float front = smoothstep(pivotZ + g.jawAheadOfPivotsM[0], pivotZ + g.jawAheadOfPivotsM[1], P[v].z);
+    const float chin = smoothstep(p2.y + g.jawAboveThroatW[0] * W, p2.y + g.jawAboveThroatW[1] * W, P[v].y);
     jawWeight_[v] = below * front * chin;
   }
 

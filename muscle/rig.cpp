@@ -231,16 +231,7 @@ FaceRig deriveRig(const Mesh& skin, const MouthLandmarks& mouth) {
 
   rig.orbicularis = Sphincter{p3 - glm::vec3(0, 0, 0.005f), 0.8f * width, 0.8f * (p1.y - p2.y), 0.3f * width};
 
-  const float lipHalfHeight = (p1.y - p2.y) / 2;
-  rig.regions.push_back(
-      {"lips", p3, glm::vec3(width / 2, lipHalfHeight, 0.012f), glm::vec3(0.75f * width, 1.5f * lipHalfHeight, 0.02f)});
-  rig.regions.push_back({"jaw", glm::vec3(midX, p2.y - 0.35f * width, p3.z - 0.6f * width),
-                         glm::vec3(1.2f * width, 0.45f * width, 1.2f * width),
-                         glm::vec3(1.6f * width, 0.75f * width, 1.6f * width)});
-  for (float side : {1.0f, -1.0f}) {
-    const glm::vec3 c(midX + side * (p0.x - midX + 0.3f * width), p0.y + 0.3f * width, p0.z - 0.3f * width);
-    rig.regions.push_back({side > 0 ? "cheek_l" : "cheek_r", c, glm::vec3(0.3f * width), glm::vec3(0.6f * width)});
-  }
+  rig.regions = WeightRegions{};  // the reaches measured on the default head (face_model.cpp)
   return rig;
 }
 

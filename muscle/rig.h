@@ -4,6 +4,7 @@
 // sphincter, and smooth weight regions. Stored as YAML (rig_yaml.cpp; docs/formats.md).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <stdexcept>
@@ -38,12 +39,21 @@ struct Sphincter {
   friend bool operator==(const Sphincter&, const Sphincter&) = default;
 };
 
-// A smooth weight region: weight 1 inside the inner ellipsoid, falling smoothly to 0 at the outer.
-struct WeightRegion {
-  std::string name;  // "jaw", "lips", "cheek_l", "cheek_r"
-  glm::vec3 centre{0};
-  glm::vec3 innerRadii{0}, outerRadii{0};
-  friend bool operator==(const WeightRegion&, const WeightRegion&) = default;
+// How far the face model's weights reach (muscle/face_model.cpp), as rig data: the `regions` of
+// the rig file. A ramp is {where its weight is 0, where it is 1}, smooth (smoothstep) between.
+struct WeightRegions {
+  // The jaw carries a vertex by the product of three ramps: across the slit, in mouth widths
+  // along the mouth's vertical axis from P3 (the lower lip and chin go, the upper lip stays);
+  std::array<float, 2> jawAcrossSlitW{0.15f, -0.15f};
+  // ahead of the jaw joints, in metres along +Z from the pivots' depth (the neck stays);
+  std::array<float, 2> jawAheadOfPivotsM{-0.01f, 0.03f};
+  // above the throat, in mouth widths along +Y from P2 (the throat stays).
+  std::array<float, 2> jawAboveThroatW{-1.6f, -1.0f};
+  // Eq. (2)'s orbicularis region (Zhou & Wang 2008): the lip ellipse scaled by `lipReach` (it
+  // reaches past the red lips), and at most `lipDepthM` behind the mouth centre.
+  float lipReach = 1.3f;
+  float lipDepthM = 0.015f;
+  friend bool operator==(const WeightRegions&, const WeightRegions&) = default;
 };
 
 // Maxima reached at control value 1. Distances as fractions of the mouth width W, so that
@@ -125,7 +135,7 @@ struct FaceRig {
   glm::vec3 jawPivotLeft{0}, jawPivotRight{0};        // the temporomandibular joints
   std::vector<LinearMuscle> muscles;
   Sphincter orbicularis;
-  std::vector<WeightRegion> regions;
+  WeightRegions regions;
   float mouthWidth = 0;   // |P0 − P4|, metres
   Amplitudes amplitudes;  // the muscle core's maxima for this head
   // Written by kouxing rig --calibrate: what the calibration measured, and against which targets.
@@ -136,6 +146,10 @@ struct FaceRig {
 
 // Derives everything else from the mouth landmarks and the skin.
 FaceRig deriveRig(const Mesh& skin, const MouthLandmarks& mouth);
+
+// The rig file's format, written as `kouxing_rig: 2`. Format 2 made `regions` what the face model
+// reads (WeightRegions); format 1's are ignored (the defaults).
+inline constexpr int kRigFormat = 2;
 
 // YAML text of a rig; deterministic.
 std::string writeRigYaml(const FaceRig& rig);

@@ -41,7 +41,7 @@ std::string quoted(const std::string& s) {
 std::string writeRigYaml(const FaceRig& r) {
   std::ostringstream o;
   o << "# kouxing face rig (docs/formats.md). Positions in metres, glTF space.\n";
-  o << "kouxing_rig: 1\n";
+  o << "kouxing_rig: " << kRigFormat << "\n";
   o << "source: " << quoted(r.source) << "\n";
   o << "skin_vertices: " << r.vertexCount << "\n";
   o << "mouth_width_m: " << num(r.mouthWidth) << "\n";
@@ -72,10 +72,15 @@ std::string writeRigYaml(const FaceRig& r) {
        "# (muscle/rig.h); kouxing rig --calibrate fits them to measured lips (calibration below)\n";
   o << "amplitudes:\n";
   for (const auto& f : kAmplitudeFields) o << "  " << f.name << ": " << num(r.amplitudes.*f.member) << "\n";
-  o << "regions:\n";
-  for (const auto& g : r.regions)
-    o << "  - {name: " << g.name << ", centre: " << vec(g.centre) << ", inner_radii: " << vec(g.innerRadii)
-      << ", outer_radii: " << vec(g.outerRadii) << "}\n";
+  const WeightRegions& g = r.regions;
+  auto ramp = [](const std::array<float, 2>& v) { return "[" + num(v[0]) + ", " + num(v[1]) + "]"; };
+  o << "# how far the weights reach: each ramp [where its weight is 0, where it is 1]. The jaw carries\n"
+       "# a vertex by three: across the slit (mouth widths W along the mouth's vertical from P3), ahead\n"
+       "# of the jaw joints (metres along +Z from the pivots) and above the throat (W along +Y from P2);\n"
+       "# the lips' region (Zhou & Wang 2008 eq. 2) is the lip ellipse scaled by reach, to depth_m behind\n";
+  o << "regions:\n  jaw: {across_slit_w: " << ramp(g.jawAcrossSlitW)
+    << ", ahead_of_pivots_m: " << ramp(g.jawAheadOfPivotsM) << ", above_throat_w: " << ramp(g.jawAboveThroatW) << "}\n";
+  o << "  lips: {reach: " << num(g.lipReach) << ", depth_m: " << num(g.lipDepthM) << "}\n";
   if (!r.calibration.empty()) {
     o << "# measured on the posed mesh after calibration, as fractions of the rest mouth width W0;\n"
          "# range [lo, hi] (.nan: open), target: the fitted value or the middle of the range\n";
@@ -147,7 +152,11 @@ float positive(const YAML::Node& n, const std::string& part) {
 
 FaceRig parseChecked(std::string_view text, const Mesh& skin) {
   const YAML::Node root = loadStrict(text);
-  if (!root.IsMap() || !root["kouxing_rig"]) fail(root, "not a kouxing rig (no 'kouxing_rig: 1')");
+  if (!root.IsMap() || !root["kouxing_rig"]) fail(root, "not a kouxing rig (no 'kouxing_rig: VERSION')");
+  const int version = root["kouxing_rig"].as<int>();
+  if (version < 1 || version > kRigFormat)
+    fail(root["kouxing_rig"],
+         "a rig of format " + std::to_string(version) + "; kouxing reads formats 1 to " + std::to_string(kRigFormat));
   FaceRig r;
   const std::size_t n = skin.positions.size();
   r.source = need(root, "source", "the rig").as<std::string>();
@@ -258,22 +267,29 @@ FaceRig parseChecked(std::string_view text, const Mesh& skin) {
       r.calibration.push_back(item);
     }
   }
-  const YAML::Node regions = need(root, "regions", "the rig");
-  if (!regions.IsSequence()) fail(regions, "regions must be a list");
-  for (const auto& g : regions) {
-    WeightRegion w;
-    w.name = need(g, "name", "a region").as<std::string>();
-    const std::string part = "region " + w.name;
-    w.centre = point(need(g, "centre", part), part + " centre");
-    w.innerRadii = point(need(g, "inner_radii", part), part + " inner_radii");
-    w.outerRadii = point(need(g, "outer_radii", part), part + " outer_radii");
-    for (int k = 0; k < 3; ++k)
-      if (!(w.innerRadii[k] >= 0 && w.outerRadii[k] > w.innerRadii[k]))
-        fail(g, part + ": each outer radius must exceed the inner");
-    r.regions.push_back(w);
+  // Format 1 wrote ellipsoid regions that nothing read: such a rig gets the default reaches.
+  if (version >= 2) {
+    const YAML::Node regions = need(root, "regions", "the rig");
+    if (!regions.IsMap()) fail(regions, "regions must be a map (jaw, lips)");
+    const YAML::Node jawRegion = need(regions, "jaw", "regions"), lips = need(regions, "lips", "regions");
+    auto ramp = [&](const char* key, float limit) {
+      const YAML::Node v = need(jawRegion, key, "the jaw's region");
+      if (!v.IsSequence() || v.size() != 2) fail(v, std::string("regions: jaw: ") + key + " must be [zero, one]");
+      const std::array<float, 2> ends{finiteNumber(v[0], key), finiteNumber(v[1], key)};
+      if (ends[0] == ends[1] || std::fabs(ends[0]) > limit || std::fabs(ends[1]) > limit)
+        fail(v, std::string("regions: jaw: ") + key + "'s two ends must differ and lie within ±" + num(limit));
+      return ends;
+    };
+    r.regions.jawAcrossSlitW = ramp("across_slit_w", 10);
+    r.regions.jawAheadOfPivotsM = ramp("ahead_of_pivots_m", 1);
+    r.regions.jawAboveThroatW = ramp("above_throat_w", 10);
+    r.regions.lipReach = finiteNumber(need(lips, "reach", "the lips' region"), "reach");
+    if (!(r.regions.lipReach > 1 && r.regions.lipReach <= 4))
+      fail(lips["reach"], "regions: lips: reach must be above 1 (past the lip ellipse) and at most 4");
+    r.regions.lipDepthM = finiteNumber(need(lips, "depth_m", "the lips' region"), "depth_m");
+    if (!(r.regions.lipDepthM >= 0 && r.regions.lipDepthM <= 0.1f))
+      fail(lips["depth_m"], "regions: lips: depth_m must be from 0 to 0.1 m");
   }
-  if (std::none_of(r.regions.begin(), r.regions.end(), [](const auto& g) { return g.name == "jaw"; }))
-    fail(regions, "regions lack 'jaw'");
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include "coart/blend.h"
 #include "frontend/errors.h"
 #include "kouxing/error.h"
+#include "support/numbers.h"
 #include "visemes/assign.h"
 
 namespace kouxing::pipeline {
@@ -46,14 +47,7 @@ std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, c
   return poses;
 }
 
-namespace {
-std::string fixed3(float v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(v));
-  std::string s = buf;
-  return s == "-0.000" ? "0.000" : s;
-}
-}  // namespace
+using support::fixed3;
 
 muscle::FaceRig calibrateRig(const muscle::Head& head, const muscle::FaceRig& rig, const muscle::LipTargets& targets,
                              const std::vector<muscle::TargetPose>& poses, const std::string& source,

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 namespace kouxing::speech {
 
@@ -115,6 +116,10 @@ int deadlineMs(const char* variable, int baseMs, int perItemMs, std::size_t item
 }
 
 ChildResult runChild(const std::vector<std::string>& argv, std::string_view input, const ChildLimits& limits) {
+  // One child at a time in a process: the signal handler knows one group (threads that speak at
+  // once take turns).
+  static std::mutex oneAtATime;
+  const std::lock_guard lock(oneAtATime);
   if (argv.empty()) throw ChildError("no program to run");
   Supervision run;
   int in[2], out[2], err[2];

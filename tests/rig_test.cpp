@@ -189,3 +189,41 @@ TEST(Rig, AmplitudesAreReadFromTheRigFile) {
   EXPECT_NE(refusal(replaced(rigText(), "  tilt_rad: 0.35\n", "  tilt_rad: 7\n")).find("between 0 and 2"),
             std::string::npos);
 }
+
+// The rig's regions are what the face model reads (issue 21): the jaw's reach edited in the rig
+// file moves the jaw's vertices differently, the rest pose stays the rest pose, and a region that
+// cannot be a ramp is refused at its place.
+TEST(Rig, RegionsDriveTheJawsWeights) {
+  const std::string t = rigText();
+  ASSERT_NE(t.find("kouxing_rig: " + std::to_string(muscle::kRigFormat)), std::string::npos);
+  const std::string from = "above_throat_w: [-1.6, -1]";
+  ASSERT_NE(t.find(from), std::string::npos);
+  // the jaw carries the chin only from 0.3 W below P2: less of the chin moves with it
+  const muscle::FaceRig edited = muscle::parseRigYaml(replaced(t, from, "above_throat_w: [-0.5, -0.3]"), head().skin);
+  EXPECT_NE(edited.regions, rig().regions);
+  const muscle::FaceModel before(head(), rig()), after(head(), edited);
+  muscle::Controls open{};
+  open[static_cast<int>(muscle::Control::JawOpen)] = 1;
+  const auto& rest = head().skin.positions;
+  const auto a = before.deform(open).skin.positions, b = after.deform(open).skin.positions;
+  double movedBefore = 0, movedAfter = 0;
+  std::size_t differ = 0;
+  for (std::size_t v = 0; v < rest.size(); ++v) {
+    movedBefore += glm::length(a[v] - rest[v]), movedAfter += glm::length(b[v] - rest[v]);
+    differ += glm::length(a[v] - b[v]) > 1e-5f;
+  }
+  EXPECT_GT(differ, 50u);
+  EXPECT_LT(movedAfter, 0.9 * movedBefore);                          // the jaw carries less of the face
+  EXPECT_EQ(after.deform(muscle::Controls{}).skin.positions, rest);  // zero activation moves nothing
+  // written and read back the same
+  EXPECT_EQ(muscle::parseRigYaml(muscle::writeRigYaml(edited), head().skin).regions, edited.regions);
+  // ends that coincide, and a reach inside the lips, are refused where they are written
+  EXPECT_NE(refusal(replaced(t, from, "above_throat_w: [-1, -1]")).find("must differ"), std::string::npos);
+  try {
+    muscle::parseRigYaml(replaced(t, "reach: 1.3", "reach: 0.5"), head().skin);
+    ADD_FAILURE() << "a reach of 0.5 read";
+  } catch (const muscle::RigError& e) {
+    EXPECT_GT(e.line(), 1);
+    EXPECT_NE(e.message().find("reach must be above 1"), std::string::npos) << e.what();
+  }
+}

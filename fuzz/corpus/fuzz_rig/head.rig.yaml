@@ -1,5 +1,5 @@
 # kouxing face rig (docs/formats.md). Positions in metres, glTF space.
-kouxing_rig: 1
+kouxing_rig: 2
 source: "kouxing deriveRig: landmarks from the geometry (muscle/landmarks.cpp); muscles from Waters (1987) scaled to the mouth width, with the speech muscles Waters lacks placed by anatomy (muscle/rig.cpp)"
 skin_vertices: 4262
 mouth_width_m: 0.043
@@ -25,25 +25,25 @@ muscles:
   - {name: depressor_anguli_l, head_vertex: 2622, head: [0.0207, -0.06531848, 0.084199995], tail: [0.03504363, -0.09410533, 0.045181528], zone_deg: 65, falloff_start_m: 0.048037164, falloff_end_m: 0.069915436, contraction_w: 0.14}
   - {name: risorius_l, head_vertex: 2607, head: [0.0215, -0.06594992, 0.0818], tail: [0.057105094, -0.06389578, 0.05578089], zone_deg: 30, falloff_start_m: 0.04193942, falloff_end_m: 0.06564676, contraction_w: 0.079447985}
   - {name: buccinator_l, head_vertex: 2607, head: [0.0215, -0.06594992, 0.0818], tail: [0.040671974, -0.06594992, 0.03797834], zone_deg: 35, falloff_start_m: 0.04544042, falloff_end_m: 0.06718202, contraction_w: 0.14}
-  - {name: levator_labii_l, head_vertex: 2723, head: [0.0064, -0.060063366, 0.0852], tail: [0.011379937, -0.03281942, 0.07904458], zone_deg: 35, falloff_start_m: 0.026952583, falloff_end_m: 0.04342114, contraction_w: 0.24609716}
+  - {name: levator_labii_l, head_vertex: 2723, head: [0.0064, -0.060063366, 0.0852], tail: [0.011379937, -0.03281942, 0.07904458], zone_deg: 35, falloff_start_m: 0.026952583, falloff_end_m: 0.04342114, contraction_w: 0.258922}
   - {name: depressor_labii_l, head_vertex: 2689, head: [0.0061, -0.07333512, 0.0933], tail: [0.011242994, -0.09256452, 0.08315286], zone_deg: 40, falloff_start_m: 0.021225322, falloff_end_m: 0.037392445, contraction_w: 0.14}
   - {name: zygomatic_major_r, head_vertex: 451, head: [-0.0215, -0.06594992, 0.0818], tail: [-0.052106686, -0.023648325, 0.065092996], zone_deg: 45, falloff_start_m: 0.05207974, falloff_end_m: 0.07417078, contraction_w: 0.14}
   - {name: depressor_anguli_r, head_vertex: 464, head: [-0.0207, -0.06531848, 0.084199995], tail: [-0.03504363, -0.09410533, 0.045181528], zone_deg: 65, falloff_start_m: 0.048037164, falloff_end_m: 0.069915436, contraction_w: 0.14}
   - {name: risorius_r, head_vertex: 451, head: [-0.0215, -0.06594992, 0.0818], tail: [-0.057105094, -0.06389578, 0.05578089], zone_deg: 30, falloff_start_m: 0.04193942, falloff_end_m: 0.06564676, contraction_w: 0.079447985}
   - {name: buccinator_r, head_vertex: 451, head: [-0.0215, -0.06594992, 0.0818], tail: [-0.040671974, -0.06594992, 0.03797834], zone_deg: 35, falloff_start_m: 0.04544042, falloff_end_m: 0.06718202, contraction_w: 0.14}
-  - {name: levator_labii_r, head_vertex: 573, head: [-0.0064, -0.060063366, 0.0852], tail: [-0.011379937, -0.03281942, 0.07904458], zone_deg: 35, falloff_start_m: 0.026952583, falloff_end_m: 0.04342114, contraction_w: 0.24609716}
+  - {name: levator_labii_r, head_vertex: 573, head: [-0.0064, -0.060063366, 0.0852], tail: [-0.011379937, -0.03281942, 0.07904458], zone_deg: 35, falloff_start_m: 0.026952583, falloff_end_m: 0.04342114, contraction_w: 0.258922}
   - {name: depressor_labii_r, head_vertex: 536, head: [-0.0061, -0.07333512, 0.0933], tail: [-0.011242994, -0.09256452, 0.08315286], zone_deg: 40, falloff_start_m: 0.021225322, falloff_end_m: 0.037392445, contraction_w: 0.14}
   - {name: mentalis, head_vertex: 1080, head: [0, -0.08305001, 0.0862], tail: [0, -0.07522273, 0.07657516], zone_deg: 40, falloff_start_m: 0.01178551, falloff_end_m: 0.0296058, contraction_w: 0.14}
 sphincter: {centre: [0, -0.065399945, 0.08499999], semi_axis_x_m: 0.0344, semi_axis_y_m: 0.021752669, depth_m: 0.012900001}
 # maxima at control value 1: angles in radians, lengths as fractions of the mouth width
 # (muscle/rig.h); kouxing rig --calibrate fits them to measured lips (calibration below)
 amplitudes:
-  jaw_rad: 0.22421011
+  jaw_rad: 0.22704986
   close_upper_rad: 0.15
   close_upper_shift_w: 0.015923567
   close_lower_rad: 0.15
   close_lower_shift_w: 0.015923567
-  adduct_lower_rad: 0.5833333
+  adduct_lower_rad: 0.6824209
   adduct_lower_shift_w: 0.05
   adduct_upper_rad: 0.25
   adduct_upper_shift_w: 0.019108279
@@ -53,15 +53,17 @@ amplitudes:
   tilt_rad: 0.35
   radial_contraction_w: 0.08644262
   muscle_contraction_w: 0.14
-  press_depth_w: 0.019999959
+  press_depth_w: 0.020000134
   tongue_tip_rise_w: 0.22
   tongue_back_rise_w: 0.18
   tongue_forward_w: 0.25
+# how far the weights reach: each ramp [where its weight is 0, where it is 1]. The jaw carries
+# a vertex by three: across the slit (mouth widths W along the mouth's vertical from P3), ahead
+# of the jaw joints (metres along +Z from the pivots) and above the throat (W along +Y from P2);
+# the lips' region (Zhou & Wang 2008 eq. 2) is the lip ellipse scaled by reach, to depth_m behind
 regions:
-  - {name: lips, centre: [0, -0.065399945, 0.089999996], inner_radii: [0.0215, 0.013595417, 0.012], outer_radii: [0.032250002, 0.020393126, 0.02]}
-  - {name: jaw, centre: [0, -0.093696296, 0.06419999], inner_radii: [0.051600005, 0.01935, 0.051600005], outer_radii: [0.0688, 0.032250002, 0.0688]}
-  - {name: cheek_l, centre: [0.0344, -0.053049915, 0.0689], inner_radii: [0.012900001, 0.012900001, 0.012900001], outer_radii: [0.025800003, 0.025800003, 0.025800003]}
-  - {name: cheek_r, centre: [-0.0344, -0.053049915, 0.0689], inner_radii: [0.012900001, 0.012900001, 0.012900001], outer_radii: [0.025800003, 0.025800003, 0.025800003]}
+  jaw: {across_slit_w: [0.15, -0.15], ahead_of_pivots_m: [-0.01, 0.03], above_throat_w: [-1.6, -1]}
+  lips: {reach: 1.3, depth_m: 0.015}
 # measured on the posed mesh after calibration, as fractions of the rest mouth width W0;
 # range [lo, hi] (.nan: open), target: the fitted value or the middle of the range
 calibration:
@@ -72,37 +74,37 @@ calibration:
     - {name: "rest protrusion", measured: 0, target: 0, range: [-0.001, 0.001]}
     - {name: "rest largest_gap_mm", measured: 0.011375427, target: 0.5, range: [.nan, 0.5]}
     - {name: "A width", measured: 1, target: 1.015, range: [0.95, 1.08]}
-    - {name: "A aperture", measured: 0.29604447, target: 0.2, range: [0.2, .nan]}
+    - {name: "A aperture", measured: 0.29957744, target: 0.2, range: [0.2, .nan]}
     - {name: "A protrusion", measured: 0, target: 0.04, range: [.nan, 0.04]}
-    - {name: "A jaw", measured: 0.3199999, target: 0.32, range: [0.23, 0.42], fitted: jaw_rad}
+    - {name: "A jaw", measured: 0.31999975, target: 0.32, range: [0.23, 0.42], fitted: jaw_rad}
     - {name: "O width", measured: 0.8438254, target: 0.88, range: [.nan, 0.88]}
-    - {name: "O aperture", measured: 0.17224061, target: 0.13, range: [0.06, 0.2]}
+    - {name: "O aperture", measured: 0.17437409, target: 0.13, range: [0.06, 0.2]}
     - {name: "O protrusion", measured: 0.097500026, target: 0.09, range: [0.09, .nan]}
     - {name: "E width", measured: 1, target: 1, range: [0.95, 1.05]}
-    - {name: "E aperture", measured: 0.14217164, target: 0.14, range: [0.08, 0.2]}
+    - {name: "E aperture", measured: 0.14392929, target: 0.14, range: [0.08, 0.2]}
     - {name: "E protrusion", measured: 0, target: 0.04, range: [.nan, 0.04]}
     - {name: "I width", measured: 1.1, target: 1.1, range: [1.06, .nan], fitted: risorius}
-    - {name: "I aperture", measured: 0.07542483, target: 0.074999996, range: [0.03, 0.12]}
+    - {name: "I aperture", measured: 0.07634887, target: 0.074999996, range: [0.03, 0.12]}
     - {name: "I protrusion", measured: -0.00590987, target: 0.02, range: [.nan, 0.02]}
-    - {name: "I jaw", measured: 0.072694294, target: 0.093, range: [.nan, 0.093]}
+    - {name: "I jaw", measured: 0.0733463, target: 0.093, range: [.nan, 0.093]}
     - {name: "U width", measured: 0.72, target: 0.72, range: [.nan, 0.8], fitted: radial_contraction_w}
-    - {name: "U aperture", measured: 0.07142837, target: 0.065, range: [0.03, 0.1]}
+    - {name: "U aperture", measured: 0.07234046, target: 0.065, range: [0.03, 0.1]}
     - {name: "U protrusion", measured: 0.15000011, target: 0.15, range: [0.12, .nan], fitted: protrude_shift_w}
-    - {name: "U round_ratio", measured: 2.3218398, target: 3, range: [.nan, 3]}
+    - {name: "U round_ratio", measured: 2.3014235, target: 3, range: [.nan, 3]}
     - {name: "UE width", measured: 0.7760001, target: 0.84, range: [.nan, 0.84]}
-    - {name: "UE aperture", measured: 0.06146348, target: 0.065, range: [0.03, 0.1]}
+    - {name: "UE aperture", measured: 0.062248215, target: 0.065, range: [0.03, 0.1]}
     - {name: "UE protrusion", measured: 0.12000009, target: 0.1, range: [0.1, .nan]}
-    - {name: "BPM aperture", measured: -0.02000013, target: -0.02, range: [.nan, -0.01], fitted: press_depth_w}
+    - {name: "BPM aperture", measured: -0.020000303, target: -0.02, range: [.nan, -0.01], fitted: press_depth_w}
     - {name: "BPM largest_gap_mm", measured: 0, target: 0.5, range: [.nan, 0.5]}
-    - {name: "F width", measured: 0.99009997, target: 1, range: [0.95, 1.05]}
+    - {name: "F width", measured: 0.989584, target: 1, range: [0.95, 1.05]}
     - {name: "F aperture", measured: 0.049999893, target: 0.05, range: [0.02, 0.08], fitted: levator_labii}
-    - {name: "F protrusion_lower", measured: -0.0912982, target: 0, range: [.nan, 0]}
-    - {name: "F lip_teeth_mm", measured: 1.0263717, target: 0.5, range: [.nan, 1.5], fitted: adduct_lower_rad}
-    - {name: "ZHCHSH width", measured: 0.93856424, target: 0.95, range: [.nan, 0.95]}
-    - {name: "ZHCHSH aperture", measured: 0.057994105, target: 0.05, range: [0.05, .nan]}
-    - {name: "ZHCHSH protrusion_gain", measured: 0.04429959, target: 0.04, range: [0.04, .nan]}
+    - {name: "F protrusion_lower", measured: -0.10525054, target: 0, range: [.nan, 0]}
+    - {name: "F lip_teeth_mm", measured: 1.1000004, target: 1.1, range: [.nan, 1.5], fitted: adduct_lower_rad}
+    - {name: "ZHCHSH width", measured: 0.9293854, target: 0.95, range: [.nan, 0.95]}
+    - {name: "ZHCHSH aperture", measured: 0.059129715, target: 0.05, range: [0.05, .nan]}
+    - {name: "ZHCHSH protrusion_gain", measured: 0.056956567, target: 0.04, range: [0.04, .nan]}
     - {name: "R width", measured: 0.92350155, target: 0.95, range: [.nan, 0.95]}
-    - {name: "R aperture", measured: 0.061688207, target: 0.05, range: [0.05, .nan]}
+    - {name: "R aperture", measured: 0.062467918, target: 0.05, range: [0.05, .nan]}
     - {name: "R protrusion_gain", measured: 0.051300716, target: 0.04, range: [0.04, .nan]}
-    - {name: "ZCS jaw", measured: 0.026349628, target: 0.093, range: [.nan, 0.093]}
-    - {name: "JQX jaw", measured: 0.02123671, target: 0.093, range: [.nan, 0.093]}
+    - {name: "ZCS jaw", measured: 0.026848428, target: 0.093, range: [.nan, 0.093]}
+    - {name: "JQX jaw", measured: 0.021683414, target: 0.093, range: [.nan, 0.093]}
