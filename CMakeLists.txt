@@ -111,8 +111,8 @@ add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/lexicon.bin
   COMMENT "Building the pronunciation lexicon"
   VERBATIM)
 # The default head (tools/headprep.cpp) from Debian's assimp-testmodels, converted by assimp;
-# headprep writes the head and its uncalibrated rig, and `kouxing rig --calibrate` (below, once
-# kouxing is built) fits the rig's maxima to the lip targets.
+# headprep writes the head and its uncalibrated rig, and tools/rigcal (below) fits the rig's
+# maxima to the lip targets.
 set(HUMAN_ZAE /usr/share/assimp/models/Collada/human.zae CACHE FILEPATH "The MakeHuman test model")
 add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/data ${KOUXING_DATA_DIR}
@@ -134,12 +134,14 @@ endforeach()
 add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb
   ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml ${copied_tables})
 # The default head's rig, calibrated to measured lips (docs/lips-measured.md) with the
-# default viseme table; the residuals go into the rig file and the log.
+# default viseme table by tools/rigcal (as `kouxing rig --calibrate` does it); the residuals go
+# into the rig file and the log.
 add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/head.rig.yaml
-  COMMAND kouxing rig ${KOUXING_DATA_DIR}/head.glb --rig ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
-          --calibrate -o ${KOUXING_DATA_DIR}/head.rig.yaml
-  DEPENDS kouxing ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
+  COMMAND rigcal ${KOUXING_DATA_DIR} ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
+          ${KOUXING_DATA_DIR}/head.rig.yaml
+  DEPENDS rigcal ${KOUXING_DATA_DIR}/head.glb ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml
           ${KOUXING_DATA_DIR}/visemes.yaml ${KOUXING_DATA_DIR}/lip_targets.yaml ${KOUXING_DATA_DIR}/durations.yaml
+          ${KOUXING_DATA_DIR}/lexicon.bin
   COMMENT "Calibrating the default head's rig"
   VERBATIM)
 add_custom_target(kouxing_rig ALL DEPENDS ${KOUXING_DATA_DIR}/head.rig.yaml)

@@ -13,9 +13,8 @@ muscle::FaceRig calibrateRig(const Args& a, const muscle::Head& head, const musc
   const visemes::VisemeTable table = pipeline::loadVisemeTable(paths);
   const auto poses = pipeline::targetPoses(targets, table, makeFrontend(), loadDurations(Args{}),
                                            paths.orDefault(paths.targets, "lip_targets.yaml"));
-  const std::string source = "kouxing rig --calibrate against " + paths.targets.value_or("lip_targets.yaml") +
-                             " with " + paths.table.value_or("visemes.yaml") + " at " + shortest(targets.rate) +
-                             " syllables/s";
+  const std::string source = pipeline::calibrationSource(paths.targets.value_or("lip_targets.yaml"),
+                                                         paths.table.value_or("visemes.yaml"), targets.rate);
   std::string residuals;
   try {
     muscle::FaceRig fitted = pipeline::calibrateRig(head, rig, targets, poses, source, residuals);

@@ -49,6 +49,11 @@ std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, c
 
 using support::fixed3;
 
+std::string calibrationSource(const std::string& targets, const std::string& table, float rate) {
+  return "kouxing rig --calibrate against " + targets + " with " + table + " at " + support::shortest(rate) +
+         " syllables/s";
+}
+
 muscle::FaceRig calibrateRig(const muscle::Head& head, const muscle::FaceRig& rig, const muscle::LipTargets& targets,
                              const std::vector<muscle::TargetPose>& poses, const std::string& source,
                              std::string& residuals) {

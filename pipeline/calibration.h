@@ -20,6 +20,10 @@ std::vector<muscle::TargetPose> targetPoses(const muscle::LipTargets& targets, c
                                             const frontend::Frontend& frontend,
                                             const frontend::DurationModel& durations, const std::string& targetsName);
 
+// What a rig says it was fitted against: "kouxing rig --calibrate against TARGETS with TABLE at
+// RATE syllables/s", the command that does it again.
+std::string calibrationSource(const std::string& targets, const std::string& table, float rate);
+
 // The fitted rig. Its residual table goes into `residuals` as text (measured against range, in
 // W0; mm quantities in mm), also when a target is out of reach, which is an Error listing the
 // misses. `source` says in the rig file what it was fitted against.

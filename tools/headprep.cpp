@@ -24,7 +24,7 @@
 #include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
-#include "muscle/mouth_parts.h"
+#include "tools/mouth_parts.h"
 #include "muscle/rig.h"
 
 using kouxing::muscle::Head;

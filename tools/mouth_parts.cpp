@@ -4,7 +4,7 @@
 // with crown heights 10.5 … 7 mm. Everything is scaled by the mouth width relative to an adult
 // mean of 50 mm. The arch is a parabola whose half-length equals the row's width; its front
 // sits a few millimetres behind the lips' inner rim.
-#include "muscle/mouth_parts.h"
+#include "tools/mouth_parts.h"
 
 #include <algorithm>
 #include <array>
