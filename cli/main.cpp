@@ -32,6 +32,7 @@
 #include "render/png.h"
 #include "render/renderer.h"
 #include "speech/voice.h"
+#include "support/json.h"
 #include "visemes/assign.h"
 #include "visemes/standards.h"
 #include "visemes/table.h"
@@ -269,13 +270,15 @@ int cmdVisemes(const Args& a) {
       o << s.startMs << '\t' << s.endMs << '\t' << visemes::visemeClassName(s.viseme) << '\t' << frontend::ipa(s.phone)
         << '\n';
   } else if (format == "json") {
-    o << "{\n  \"visemes\": [";
-    for (std::size_t i = 0; i < track.size(); ++i)
-      o << (i ? "," : "") << "\n    {\"start_ms\": " << track[i].startMs << ", \"end_ms\": " << track[i].endMs
-        << ", \"viseme\": \"" << visemes::visemeClassName(track[i].viseme) << "\", \"phone\": \""
-        << frontend::ipa(track[i].phone) << "\", \"oculus\": \"" << visemes::oculusViseme(track[i].viseme)
-        << "\", \"azure\": " << visemes::azureVisemeId(track[i].viseme) << "}";
-    o << "\n  ]\n}\n";
+    support::Json doc{{"visemes", support::Json::array()}};
+    for (const auto& s : track)
+      doc["visemes"].push_back({{"start_ms", s.startMs},
+                                {"end_ms", s.endMs},
+                                {"viseme", visemes::visemeClassName(s.viseme)},
+                                {"phone", frontend::ipa(s.phone)},
+                                {"oculus", visemes::oculusViseme(s.viseme)},
+                                {"azure", visemes::azureVisemeId(s.viseme)}});
+    o << support::writeJson(doc);
   } else if (format == "oculus") {
     o << "start_ms\tend_ms\tviseme\n";
     for (const auto& s : track) o << s.startMs << '\t' << s.endMs << '\t' << visemes::oculusViseme(s.viseme) << '\n';
@@ -395,16 +398,16 @@ int cmdCurves(const Args& a) {
       o << '\n';
     }
   } else {
-    o << "{\n  \"fps\": " << (curves.fps ? std::to_string(curves.fps) : "null") << ",\n  \"controls\": [";
+    support::Json doc{{"fps", curves.fps ? support::Json(curves.fps) : support::Json()},
+                      {"controls", support::Json::array()},
+                      {"frames", support::Json::array()}};
     for (int k = 0; k < muscle::kControlCount; ++k)
-      o << (k ? ", " : "") << '"' << muscle::controlName(static_cast<muscle::Control>(k)) << '"';
-    o << "],\n  \"frames\": [";
-    for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-      o << (i ? "," : "") << "\n    {\"time_ms\": " << curves.timesMs[i] << ", \"values\": [";
-      for (int k = 0; k < muscle::kControlCount; ++k) o << (k ? ", " : "") << shortest(curves.frames[i][k]);
-      o << "]}";
-    }
-    o << "\n  ]\n}\n";
+      doc["controls"].push_back(muscle::controlName(static_cast<muscle::Control>(k)));
+    for (std::size_t i = 0; i < curves.frames.size(); ++i)
+      doc["frames"].push_back(
+          {{"time_ms", curves.timesMs[i]},
+           {"values", support::Json(std::vector<double>(curves.frames[i].begin(), curves.frames[i].end()))}});
+    o << support::writeJson(doc);
   }
   const auto compared = compareCurves(a, phones, curves.timesMs);
   if (compared) {

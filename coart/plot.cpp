@@ -6,8 +6,11 @@
 #include <string_view>
 
 #include "frontend/text.h"
+#include "support/xml.h"
 
 namespace kouxing::coart {
+
+using support::escapeXml;
 namespace {
 
 std::string fmt(double v) {
@@ -17,29 +20,6 @@ std::string fmt(double v) {
 }
 
 }  // namespace
-
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  frontend::forEachCodePoint(s, [&](char32_t cp, std::string_view raw) {
-    if (cp == '<')
-      out += "&lt;";
-    else if (cp == '>')
-      out += "&gt;";
-    else if (cp == '&')
-      out += "&amp;";
-    else if (cp == '"')
-      out += "&quot;";
-    else if (cp == '\n')
-      out += "&#10;";
-    else if (cp == '\t')
-      out += "&#9;";
-    else if (cp == frontend::kIllFormed || (cp < 0x20 && cp != '\r') || cp == 0xFFFE || cp == 0xFFFF)
-      out += "\uFFFD";  // not allowed in XML 1.0, even as a character reference
-    else
-      out += raw;
-  });
-  return out;
-}
 
 std::string plotSvg(const std::vector<PlotSeries>& series, const frontend::PhoneTrack& phones,
                     const std::string& title) {

@@ -36,7 +36,5 @@ struct PlotTimeline {
 std::string plotLanesSvg(const std::vector<PlotLane>& lanes, const std::vector<PlotTimeline>& series,
                          const frontend::PhoneTrack& phones, const std::string& title);
 
-// Text made safe inside XML (SVG, JUnit reports): & < > " escaped.
-std::string escapeXml(const std::string& text);
 
 }  // namespace kouxing::coart

@@ -8,4 +8,4 @@ add_library(kouxing_frontend STATIC
   syllable.cpp phones.cpp lexicon.cpp text.cpp analyse.cpp sandhi.cpp simplify.cpp
   durations.cpp durations_yaml.cpp track_io.cpp)
 target_include_directories(kouxing_frontend PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(kouxing_frontend PUBLIC ICU::i18n ICU::uc PRIVATE yaml-cpp PkgConfig::OPENCC kouxing_warnings)
+target_link_libraries(kouxing_frontend PUBLIC ICU::i18n ICU::uc PRIVATE kouxing_support yaml-cpp PkgConfig::OPENCC kouxing_warnings)

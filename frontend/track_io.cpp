@@ -9,6 +9,7 @@
 
 #include "frontend/errors.h"
 #include "frontend/text.h"
+#include "support/json.h"
 
 namespace kouxing::frontend {
 namespace {
@@ -17,26 +18,6 @@ std::string pinyinOf(const Spoken& s) {
   Syllable syl = s.syllable;
   syl.tone = s.surfaceTone;
   return toNumbered(syl, true);
-}
-
-std::string jsonString(std::string_view s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\')
-      out += '\\', out += static_cast<char>(c);
-    else if (c == '\n')
-      out += "\\n";
-    else if (c == '\t')
-      out += "\\t";
-    else if (c < 0x20) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\u00";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else
-      out += static_cast<char>(c);
-  }
-  return out + "\"";
 }
 
 std::string dashIfEmpty(std::string_view s) { return s.empty() ? "-" : std::string(s); }
@@ -71,29 +52,34 @@ void writeTsv(std::ostream& out, const PhoneTrack& t) {
 }
 
 void writeJson(std::ostream& out, const PhoneTrack& t) {
-  out << "{\n  \"duration_ms\": " << t.durationMs() << ",\n  \"syllables\": [";
-  for (std::size_t i = 0; i < t.syllables.size(); ++i) {
-    const auto& s = t.syllables[i];
-    out << (i ? "," : "") << "\n    {\"start_ms\": " << s.startMs << ", \"end_ms\": " << s.endMs
-        << ", \"pinyin\": " << jsonString(pinyinOf(s.spoken)) << ", \"text\": " << jsonString(s.spoken.text)
-        << ", \"initial\": " << jsonString(initialName(s.spoken.syllable.initial))
-        << ", \"final\": " << jsonString(finalName(s.spoken.syllable.final))
-        << ", \"erhua\": " << (s.spoken.syllable.erhua ? "true" : "false")
-        << ", \"citation_tone\": " << int(s.spoken.syllable.tone)
-        << ", \"light\": " << (s.spoken.light ? "true" : "false") << ", \"written_tone\": " << int(s.spoken.writtenTone)
-        << ", \"surface_tone\": " << int(s.spoken.surfaceTone) << ", \"word\": " << s.spoken.word
-        << ", \"line\": " << s.spoken.line << ", \"column\": " << s.spoken.column
-        << ", \"pause_after_ms\": " << s.pauseAfterMs << "}";
-  }
-  out << "\n  ],\n  \"phones\": [";
-  for (std::size_t i = 0; i < t.phones.size(); ++i) {
-    const auto& p = t.phones[i];
-    out << (i ? "," : "") << "\n    {\"start_ms\": " << p.startMs << ", \"end_ms\": " << p.endMs
-        << ", \"phone\": " << jsonString(ipa(p.phone)) << ", \"role\": " << jsonString(roleName(p.role))
-        << ", \"class\": " << jsonString(phoneClassName(phoneClass(p.phone, p.role)))
-        << ", \"syllable\": " << p.syllable << "}";
-  }
-  out << "\n  ]\n}\n";
+  support::Json doc;
+  doc["duration_ms"] = t.durationMs();
+  doc["syllables"] = support::Json::array();
+  for (const auto& s : t.syllables)
+    doc["syllables"].push_back({{"start_ms", s.startMs},
+                                {"end_ms", s.endMs},
+                                {"pinyin", pinyinOf(s.spoken)},
+                                {"text", s.spoken.text},
+                                {"initial", initialName(s.spoken.syllable.initial)},
+                                {"final", finalName(s.spoken.syllable.final)},
+                                {"erhua", s.spoken.syllable.erhua},
+                                {"citation_tone", int(s.spoken.syllable.tone)},
+                                {"light", s.spoken.light},
+                                {"written_tone", int(s.spoken.writtenTone)},
+                                {"surface_tone", int(s.spoken.surfaceTone)},
+                                {"word", s.spoken.word},
+                                {"line", s.spoken.line},
+                                {"column", s.spoken.column},
+                                {"pause_after_ms", s.pauseAfterMs}});
+  doc["phones"] = support::Json::array();
+  for (const auto& p : t.phones)
+    doc["phones"].push_back({{"start_ms", p.startMs},
+                             {"end_ms", p.endMs},
+                             {"phone", ipa(p.phone)},
+                             {"role", roleName(p.role)},
+                             {"class", phoneClassName(phoneClass(p.phone, p.role))},
+                             {"syllable", p.syllable}});
+  out << support::writeJson(doc);
 }
 
 void writeTextGrid(std::ostream& out, const PhoneTrack& t) {

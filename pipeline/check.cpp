@@ -27,7 +27,9 @@
 #include "muscle/measure.h"
 #include "pipeline/pipeline.h"
 #include "support/files.h"
+#include "support/json.h"
 #include "support/numbers.h"
+#include "support/xml.h"
 #include "support/yaml_strict.h"
 #include "visemes/assign.h"
 
@@ -39,28 +41,6 @@ using support::fixed3;
 using support::shortest;
 
 namespace {
-
-// A JSON string: quotes, backslashes and controls escaped, ill-formed UTF-8 as U+FFFD.
-std::string jsonText(const std::string& s) {
-  std::string out = "\"";
-  frontend::forEachCodePoint(s, [&](char32_t cp, std::string_view raw) {
-    if (cp == '"' || cp == '\\') {
-      out += '\\';
-      out += static_cast<char>(cp);
-    } else if (cp == '\n') {
-      out += "\\n";
-    } else if (cp == frontend::kIllFormed) {
-      out += "\\ufffd";
-    } else if (cp < 0x20 || cp == 0x7F) {
-      char buf[16];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
-      out += buf;
-    } else {
-      out += raw;
-    }
-  });
-  return out + "\"";
-}
 
 // The cases file's schema, checked whole before any case runs: every key known, every number
 // finite, every list a list. What it does not understand is an error at its place, never a pass.
@@ -544,22 +524,17 @@ CheckReport runChecks(const std::string& casesPath, const CheckOptions& options)
 }
 
 std::string checkReportJson(const CheckReport& report) {
-  const auto& reports = report.cases;
-  const int passed = report.passed(), failed = report.failed(), skipped = report.skipped();
-  {
-    std::string o = "{\n  \"cases\": [";
-    for (std::size_t i = 0; i < reports.size(); ++i) {
-      o += std::string(i ? "," : "") + "\n    {\"name\": " + jsonText(reports[i].name) +
-           ", \"pass\": " + (reports[i].failures.empty() ? "true" : "false") +
-           (reports[i].skipped.empty() ? "" : ", \"skipped\": " + jsonText(reports[i].skipped)) + ", \"failures\": [";
-      for (std::size_t k = 0; k < reports[i].failures.size(); ++k)
-        o += (k ? ", " : "") + jsonText(reports[i].failures[k]);
-      o += "]}";
-    }
-    o += "\n  ],\n  \"passed\": " + std::to_string(passed) + ",\n  \"failed\": " + std::to_string(failed) +
-         ",\n  \"skipped\": " + std::to_string(skipped) + "\n}\n";
-    return o;
+  support::Json doc{{"cases", support::Json::array()}};
+  for (const auto& c : report.cases) {
+    support::Json item{{"name", c.name}, {"pass", c.failures.empty()}};
+    if (!c.skipped.empty()) item["skipped"] = c.skipped;
+    item["failures"] = c.failures;
+    doc["cases"].push_back(std::move(item));
   }
+  doc["passed"] = report.passed();
+  doc["failed"] = report.failed();
+  doc["skipped"] = report.skipped();
+  return support::writeJson(doc);
 }
 
 std::string checkReportJunit(const CheckReport& report, const std::string& casesPath) {
@@ -570,10 +545,10 @@ std::string checkReportJunit(const CheckReport& report, const std::string& cases
                     std::to_string(reports.size()) + "\" failures=\"" + std::to_string(failed) + "\" skipped=\"" +
                     std::to_string(skipped) + "\">\n";
     for (const auto& r : reports) {
-      o += "  <testcase name=\"" + coart::escapeXml(r.name) + "\" classname=\"" +
-           coart::escapeXml(fs::path(casesPath).stem().string()) + "\"";
+      o += "  <testcase name=\"" + support::escapeXml(r.name) + "\" classname=\"" +
+           support::escapeXml(fs::path(casesPath).stem().string()) + "\"";
       if (!r.skipped.empty()) {
-        o += ">\n    <skipped message=\"" + coart::escapeXml(r.skipped) + "\"/>\n  </testcase>\n";
+        o += ">\n    <skipped message=\"" + support::escapeXml(r.skipped) + "\"/>\n  </testcase>\n";
         continue;
       }
       if (r.failures.empty()) {
@@ -582,7 +557,7 @@ std::string checkReportJunit(const CheckReport& report, const std::string& cases
       }
       std::string all;
       for (const auto& f : r.failures) all += f + "\n";
-      o += ">\n    <failure message=\"" + coart::escapeXml(r.failures.front()) + "\">" + coart::escapeXml(all) +
+      o += ">\n    <failure message=\"" + support::escapeXml(r.failures.front()) + "\">" + support::escapeXml(all) +
            "</failure>\n  </testcase>\n";
     }
     o += "</testsuite>\n";

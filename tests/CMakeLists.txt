@@ -24,7 +24,8 @@ function(kouxing_test_executable name)
 endfunction()
 
 kouxing_test_executable(frontend_tests frontend_syllable_test.cpp frontend_pinyin_text_test.cpp frontend_han_test.cpp
-  frontend_timing_test.cpp frontend_io_test.cpp)
+  frontend_timing_test.cpp frontend_io_test.cpp support_test.cpp)
+target_link_libraries(frontend_tests PRIVATE kouxing_support)
 kouxing_test_executable(stage_tests coart_test.cpp rig_test.cpp muscle_test.cpp lips_test.cpp speech_test.cpp sync_test.cpp
   gltf_hostile_test.cpp recording_test.cpp contracts_test.cpp)
 target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_speech kouxing_voice kouxing_recording kouxing_gltf yaml-cpp)
