@@ -28,6 +28,7 @@
 #include "muscle/landmarks.h"
 #include "muscle/measure.h"
 #include "muscle/rig.h"
+#include "pipeline/measures.h"
 #include "render/gl_context.h"
 #include "render/png.h"
 #include "render/renderer.h"
@@ -427,45 +428,6 @@ int cmdCurves(const Args& a) {
   return 0;
 }
 
-// Each vowel nucleus's share of its sustained target (LIPS.md §3): (value − rest) / (sustained
-// − rest) of the quantity that defines its class (aperture for a, width for u, ü, i and o), the
-// sustained value that of the same syllable alone at 2 syllables a second, at its nucleus's
-// centre. Empty for the other rows.
-std::vector<std::string> sustainedShares(const Args& a, const PhoneTrack& phones, const visemes::VisemeTrack& track,
-                                         const visemes::VisemeTable& table, const std::vector<muscle::Controls>& frames,
-                                         const muscle::FaceModel& model, const muscle::LipMeter& meter) {
-  using visemes::VisemeClass;
-  const muscle::LipMeasures rest = meter.measure(model.deform({}));
-  const frontend::DurationModel durations = loadDurations(a);
-  const coart::Options options = coartOptions(a);
-  std::vector<std::string> out(track.size());
-  for (std::size_t i = 0; i < track.size(); ++i) {
-    const auto& s = track[i];
-    const bool aperture = s.viseme == VisemeClass::A;
-    const bool width = s.viseme == VisemeClass::U || s.viseme == VisemeClass::UE || s.viseme == VisemeClass::I ||
-                       s.viseme == VisemeClass::O;
-    if ((!aperture && !width) || s.syllable < 0 || i >= phones.phones.size() ||
-        phones.phones[i].role != frontend::PhoneRole::Nucleus)
-      continue;
-    frontend::Utterance alone;
-    alone.syllables.push_back(phones.syllables[static_cast<std::size_t>(s.syllable)].spoken);
-    alone.syllables.back().pauseAfter = frontend::Pause::None;
-    const auto slowTrack = visemes::assignVisemes(frontend::timePhones(alone, durations, 2.0), table);
-    int centre = -1;
-    for (const auto& t : slowTrack)
-      if (t.phone == s.phone && t.syllable == 0) centre = (t.startMs + t.endMs) / 2;
-    if (centre < 0) continue;
-    const auto sustained = meter.measure(model.deform(coart::evaluate(slowTrack, table, options, centre)));
-    const auto now = meter.measure(model.deform(frames[i]));
-    const float from = aperture ? rest.apertureMm : rest.widthMm,
-                to = aperture ? sustained.apertureMm : sustained.widthMm;
-    const float value = aperture ? now.apertureMm : now.widthMm;
-    if (std::fabs(to - from) < 0.1f) continue;
-    out[i] = fixed3((value - from) / (to - from));
-  }
-  return out;
-}
-
 int cmdMeasure(const Args& a) {
   if (a.help) return std::cout << kMeasureHelp, 0;
   // CONTROL=VALUE arguments measure one pose; anything else is a sentence, measured per frame.
@@ -503,7 +465,7 @@ int cmdMeasure(const Args& a) {
                                std::string(visemes::visemeClassName(s.viseme)));
       }
       frames = sampler.at(timesMs);
-      shares = sustainedShares(a, phones, track, table, frames, model, meter);
+      shares = pipeline::sustainedShares(phones, track, table, frames, model, loadDurations(a), coartOptions(a));
     } else {
       auto curves = sampler.sample();
       timesMs = std::move(curves.timesMs);

@@ -6,6 +6,6 @@ target_link_libraries(kouxing_assets PUBLIC kouxing_frontend kouxing_visemes kou
 
 # kouxing_pipeline: the stages composed (text → phones → voice → curves → frames → a sink), the
 # scripted regression and the key frames. What the CLI and the public library (api.cpp) are made of.
-add_library(kouxing_pipeline STATIC pipeline.cpp check.cpp keyframes.cpp)
+add_library(kouxing_pipeline STATIC pipeline.cpp check.cpp keyframes.cpp measures.cpp)
 target_link_libraries(kouxing_pipeline PUBLIC kouxing_assets kouxing_render kouxing_speech kouxing_voice kouxing_media
   PRIVATE yaml-cpp kouxing_warnings)
