@@ -171,34 +171,15 @@ int cmdPinyin(const Args& a) {
     throw UsageError("--tones must be written, neutral, citation or surface");
   std::string name;
   std::string text = inputText(a, name);
-  Frontend fe = makeFrontend(a);
-  // A document that holds Han text reads its Latin lines as Latin in Han text (a URL among the
-  // sentences is skipped with a warning, not a failed syllable); one without is pinyin.
-  bool hanDocument = false;
-  frontend::forEachCodePoint(text,
-                             [&](char32_t cp, std::string_view) { hanDocument = hanDocument || frontend::isHan(cp); });
   std::string out;
-  std::size_t pos = 0;
-  int line = 0;
-  while (pos <= text.size()) {
-    std::size_t nl = text.find('\n', pos);
-    const bool last = nl == std::string::npos;
-    if (last) nl = text.size();
-    ++line;
-    std::string_view row(text.data() + pos, nl - pos);
-    if (last && row.empty() && line > 1) break;
-    try {
-      Utterance u = fe.analyse(row, hanDocument);
-      for (auto& w : u.warnings) w.line = line;
-      printWarnings(name, u);
-      out += formatPinyin(u.syllables, kind);
-      out += '\n';
-    } catch (const InputError& e) {
-      throw BadInput(Error::placed(e.message(), name, line, e.column()));
-    }
-    if (last) break;
-    pos = nl + 1;
+  Utterance warnings;  // the document's, each at its line
+  try {
+    out = pinyinDocument(makeFrontend(a), text, kind, warnings.warnings);
+  } catch (const InputError& e) {
+    printWarnings(name, warnings);  // those of the lines before
+    throw BadInput(e.in(name));
   }
+  printWarnings(name, warnings);
   emit(option(a, "-o"), out);
   return 0;
 }

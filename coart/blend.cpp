@@ -72,6 +72,11 @@ Sampler::Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& 
                                            std::to_string(seg.startMs) + " ms, before the one before it ends (" +
                                            std::to_string(track[k - 1].endMs) +
                                            " ms): a track is in time order without overlaps");
+    if (k > 0 && seg.startMs > track[k - 1].endMs)
+      throw Error(ErrorKind::Argument,
+                  "viseme segment " + std::to_string(k) + " starts at " + std::to_string(seg.startMs) + " ms, " +
+                      std::to_string(seg.startMs - track[k - 1].endMs) +
+                      " ms after the one before it ends: a track has no gaps (pauses are segments)");
   }
   for (int k = 0; k < muscle::kControlCount; ++k) {
     const auto g = visemes::groupOf(static_cast<Control>(k));

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kouxing/error.h"
 #include "muscle/controls.h"
 #include "visemes/assign.h"
 #include "visemes/table.h"
@@ -24,7 +25,7 @@
 namespace kouxing::coart {
 
 enum class Method { Linear, CohenMassaro };
-// "linear" or "cohen-massaro"; throws std::invalid_argument otherwise.
+// "linear" or "cohen-massaro"; throws kouxing::Error (ErrorKind::Argument) otherwise.
 Method methodFromName(std::string_view name);
 
 struct Options {
@@ -47,16 +48,16 @@ struct ControlCurves {
 // and side of its plateau stay fixed through its loop. A dominance stops counting where it
 // falls below 1e-6 of its peak, or 3 s from the plateau, whichever is nearer. Holds copies:
 // the track and the table may go away. Contract: fps from 1 to 1000, strengths in [0, 1.5],
-// segments in time order without overlaps, each from 0 ms or later and no shorter than 0;
-// anything else is std::invalid_argument.
+// segments in time order without overlaps or gaps (pauses are segments), each from 0 ms or later
+// and no shorter than 0; anything else is a kouxing::Error (ErrorKind::Argument).
 class Sampler {
  public:
-  // std::invalid_argument for a segment outside ±10^9 ms or ending before it starts.
+  // kouxing::Error for a segment outside ±10^9 ms or ending before it starts.
   Sampler(const visemes::VisemeTrack& track, const visemes::VisemeTable& table, const Options& options);
 
   // Every control at time t (ms).
   muscle::Controls at(int timeMs) const;
-  // Every control at each of these times (ms, ascending, within ±10^9; std::invalid_argument otherwise).
+  // Every control at each of these times (ms, ascending, within ±10^9; kouxing::Error otherwise).
   std::vector<muscle::Controls> at(std::span<const int> timesMs) const;
   // Frames at the options' fps from 0 to the end of the track (time = index × 1000 / fps).
   ControlCurves sample() const;

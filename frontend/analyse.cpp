@@ -663,4 +663,32 @@ std::string_view pausePunctuation(Pause pause) {
   }
 }
 
+std::string pinyinDocument(const Frontend& frontend, std::string_view text, ToneKind kind,
+                           std::vector<Warning>& warnings) {
+  bool hanDocument = false;
+  forEachCodePoint(text, [&](char32_t cp, std::string_view) { hanDocument = hanDocument || isHan(cp); });
+  std::string out;
+  std::size_t pos = 0;
+  int line = 0;
+  while (pos <= text.size()) {
+    std::size_t nl = text.find('\n', pos);
+    const bool last = nl == std::string_view::npos;
+    if (last) nl = text.size();
+    ++line;
+    const std::string_view row = text.substr(pos, nl - pos);
+    if (last && row.empty() && line > 1) break;
+    try {
+      Utterance u = frontend.analyse(row, hanDocument);
+      for (auto& w : u.warnings) w.line = line, warnings.push_back(w);
+      out += formatPinyin(u.syllables, kind);
+      out += '\n';
+    } catch (const InputError& e) {
+      throw InputError(line, e.column(), e.message());
+    }
+    if (last) break;
+    pos = nl + 1;
+  }
+  return out;
+}
+
 }  // namespace kouxing::frontend

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "kouxing/error.h"
+
 namespace kouxing::frontend {
 
 struct Lexicon::RawEntry {
@@ -91,7 +93,8 @@ Lexicon Lexicon::fromBytes(std::string bytes) {
 }
 
 Lexicon Lexicon::fromView(std::string_view bytes, std::shared_ptr<const void> owner) {
-  auto bad = [](const std::string& why) { return std::runtime_error("Lexicon::fromBytes: " + why); };
+  // a broken lexicon is kouxing's data at fault (set-up builds it), not the input
+  auto bad = [](const std::string& why) { return Error(ErrorKind::Data, "the lexicon: " + why); };
   if (bytes.size() < sizeof(Header)) throw bad("file too short for a kouxing lexicon");
   Header h;
   std::memcpy(&h, bytes.data(), sizeof h);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "frontend/syllable.h"
+#include "kouxing/error.h"
 
 namespace kouxing::frontend {
 
@@ -36,7 +37,7 @@ struct LexiconEntry {
 class Lexicon {
  public:
   Lexicon() = default;
-  // Takes the bytes of a lexicon file. Throws std::runtime_error naming what is wrong.
+  // Takes the bytes of a lexicon file. Throws kouxing::Error (ErrorKind::Data) naming what is wrong.
   static Lexicon fromBytes(std::string bytes);
   // The same over bytes that `owner` keeps alive (a mapped file: the CLI maps the 9.6 MB
   // lexicon rather than copy it, a fifth of its start-up).

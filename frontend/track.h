@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "frontend/phones.h"
+#include "kouxing/error.h"
 #include "frontend/utterance.h"
 
 namespace kouxing::frontend {
@@ -56,7 +57,7 @@ DurationModel parseDurationModel(std::string_view yamlText);
 inline constexpr double kMinRate = 0.5, kMaxRate = 20.0;
 
 // Times the utterance at `rate` syllables per second (pauses excluded). Throws
-// std::invalid_argument for a rate outside [kMinRate, kMaxRate].
+// kouxing::Error (ErrorKind::Argument) for a rate outside [kMinRate, kMaxRate].
 PhoneTrack timePhones(const Utterance& utterance, const DurationModel& model, double rate);
 
 // Builds a track from given syllable durations (a syllable table, an aligner's output):

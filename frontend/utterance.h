@@ -93,6 +93,12 @@ void applyToneSandhi(std::vector<Spoken>& syllables);
 // Joins syllables as tone-numbered pinyin, ü as v, a space between syllables and the
 // punctuation of pauses attached ("ni3 hao3, shi4 jie4.").
 std::string formatPinyin(const std::vector<Spoken>& syllables, ToneKind kind);
+// A document line by line: each line's pinyin (formatPinyin) on a line of its own. A document
+// that holds Han text reads its Latin lines as Latin in Han text (a URL among the sentences is
+// skipped with a warning, not a failed syllable); one without is pinyin. The warnings, with their
+// lines, go into `warnings`; an InputError carries its line too.
+std::string pinyinDocument(const Frontend& frontend, std::string_view text, ToneKind kind,
+                           std::vector<Warning>& warnings);
 // The punctuation formatPinyin writes after a syllable with this pause ("" for none).
 std::string_view pausePunctuation(Pause pause);
 

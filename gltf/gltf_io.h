@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "muscle/mesh.h"
+#include "kouxing/error.h"
 
 namespace kouxing::gltf {
 
@@ -23,7 +24,7 @@ namespace kouxing::gltf {
 using ExternalFiles = std::function<std::optional<std::string>(const std::string& relativePath, std::string& why)>;
 
 // Every triangle mesh primitive of the file (GLB, or glTF JSON whose buffers `files` provides),
-// its node transforms applied, named after its mesh. Throws std::runtime_error naming the
+// its node transforms applied, named after its mesh. Throws kouxing::Error (ErrorKind::Input) naming the
 // problem for a file that is not a valid glTF.
 std::vector<muscle::Mesh> readGltfMeshes(std::string_view bytes, const ExternalFiles& files = {});
 

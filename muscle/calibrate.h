@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "muscle/controls.h"
+#include "kouxing/error.h"
 #include "muscle/mesh.h"
 #include "muscle/rig.h"
 
@@ -104,7 +105,7 @@ struct CalibrationResult {
 };
 
 // Solves the fits on `head` (its skin, teeth) starting from `rig`. `poses` has one entry per
-// target. Throws std::invalid_argument for a fit naming an amplitude, muscle or target that
+// target. Throws kouxing::Error (ErrorKind::Input) for a fit naming an amplitude, muscle or target that
 // does not exist.
 CalibrationResult calibrate(const Head& head, const FaceRig& rig, const LipTargets& targets,
                             const std::vector<TargetPose>& poses);

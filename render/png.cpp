@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "kouxing/error.h"
+
 namespace kouxing::render {
 
 std::string encodePng(const Image& image) {
@@ -29,14 +31,14 @@ Image decodePng(std::string_view bytes) {
   std::memset(&p, 0, sizeof p);
   p.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_memory(&p, bytes.data(), bytes.size()))
-    throw std::runtime_error(std::string("decodePng: ") + p.message);
+    throw Error(ErrorKind::Input, std::string("not a PNG: ") + p.message);
   p.format = PNG_FORMAT_RGBA;
   Image img;
   img.width = static_cast<int>(p.width);
   img.height = static_cast<int>(p.height);
   img.rgba.resize(PNG_IMAGE_SIZE(p));
   if (!png_image_finish_read(&p, nullptr, img.rgba.data(), 0, nullptr))
-    throw std::runtime_error(std::string("decodePng: ") + p.message);
+    throw Error(ErrorKind::Input, std::string("not a PNG: ") + p.message);
   return img;
 }
 

@@ -5,11 +5,12 @@
 #include <string_view>
 
 #include "render/renderer.h"
+#include "kouxing/error.h"
 
 namespace kouxing::render {
 
 std::string encodePng(const Image& image);
-// Throws std::runtime_error for data that is not a PNG.
+// Throws kouxing::Error (ErrorKind::Input) for data that is not a PNG.
 Image decodePng(std::string_view bytes);
 
 }  // namespace kouxing::render

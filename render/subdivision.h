@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "muscle/mesh.h"
+#include "kouxing/error.h"
 #include "muscle/rig.h"
 
 namespace kouxing::render {
@@ -25,7 +26,7 @@ class SubdivisionSurface {
  public:
   // `levels` refinement steps at most (0 leaves the cage as it is); `levelOfFace`, given a cage
   // face's centroid, says how many steps that face gets (clamped to 0…levels; none: all of
-  // them). Throws std::invalid_argument for a mesh OpenSubdiv cannot take (non-manifold).
+  // them). Throws kouxing::Error for a mesh OpenSubdiv cannot take (non-manifold).
   using LevelOfFace = std::function<int(const glm::vec3& centroid)>;
   SubdivisionSurface(const muscle::Mesh& cage, int levels, const LevelOfFace& levelOfFace = {});
   ~SubdivisionSurface();

@@ -45,6 +45,10 @@ TEST(Contracts, TheSamplerRefusesWhatItCannotSample) {
   std::swap(unsorted[0], unsorted[2]);
   unsorted[1].endMs = unsorted[2].startMs + 50;
   EXPECT_EQ(kindThrown([&] { coart::sampleCurves(unsorted, test::visemeTable(), o); }), ErrorKind::Argument);
+  auto gapped = t;  // a gap: pauses are segments of their own
+  gapped[1].startMs += 10;
+  EXPECT_EQ(kindThrown([&] { coart::sampleCurves(gapped, test::visemeTable(), o); }), ErrorKind::Argument);
+  EXPECT_NO_THROW(coart::sampleCurves(t, test::visemeTable(), o));
 }
 
 TEST(Contracts, AFaceModelRefusesARigOutsideItsMesh) {
