@@ -125,7 +125,7 @@ Assets::Assets(const AssetOptions& o) {
   if (!o.dataDir.empty()) paths.dataDir = o.dataDir;
   paths.table = given(o.table), paths.durations = given(o.durations), paths.head = given(o.head);
   paths.rig = given(o.rig);
-  if (paths.rig && !paths.head) badOption("a rig is given with its head");
+  if (paths.rig && !paths.head) badOption("a rig is for a head: give the head with it (AssetOptions::head)");
   data_ = std::make_shared<const Data>(
       Data{pipeline::loadAssets(paths, true), o.spellLatin ? frontend::LatinWords::Spell : frontend::LatinWords::Skip});
 }
