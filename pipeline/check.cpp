@@ -490,7 +490,7 @@ CheckReport runChecks(const std::string& casesPath, const CheckOptions& options)
           }
           std::ifstream in(file);
           if (!in) {
-            report.failures.push_back("golden " + file.string() + " is missing (run with --update)");
+            report.failures.push_back("golden " + file.string() + " is missing (write it with an update run)");
             continue;
           }
           std::string line, header;

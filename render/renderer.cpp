@@ -404,7 +404,7 @@ Image Renderer::draw(const RenderOptions& o) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, s.msDepth);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE || glGetError() == GL_OUT_OF_MEMORY)
       throw RenderLimit("the OpenGL driver cannot make a " + std::to_string(w) + "×" + std::to_string(h) +
-                        " picture (out of memory?); try a smaller --size");
+                        " picture (out of memory?); try a smaller picture");
     glGenRenderbuffers(1, &s.colour);
     glBindRenderbuffer(GL_RENDERBUFFER, s.colour);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
