@@ -67,20 +67,20 @@ struct SayTimings {
   void print(const pipeline::PaintTimings& paint, std::size_t frames, double utteranceMs) const {
     const render::RenderTimings& r = paint.render;
     const auto line = [&](const char* name, double ms) {
-      std::fprintf(stderr, "  %-34s %9.1f ms %7.2f ms/frame %5.1f %%\n", name, ms, ms / static_cast<double>(frames),
+      std::fprintf(stderr, "  %-38s %9.1f ms %7.2f ms/frame %5.1f %%\n", name, ms, ms / static_cast<double>(frames),
                    100 * ms / totalMs);
     };
     std::fprintf(stderr, "kouxing: timings: %zu frames in %.2f s for %.2f s of speech (%.2f x real time)\n", frames,
                  totalMs / 1000, utteranceMs / 1000, totalMs / utteranceMs);
     line("speech (the helper, or the recording)", speechMs);
     line("text to control curves", curvesMs - speechMs);
-    line("set-up (head, rig, GL, ffmpeg)", setupMs);
+    line("set-up (head, rig, GL)", setupMs);
     line("deform (muscle core)", paint.deformMs);
     line("subdivide (skin surface, normals)", r.subdivideMs);
     line("draw (upload, render, resolve)", r.drawMs);
     line("read back", r.readbackMs);
     line("compose (views side by side)", paint.composeMs);
-    line("encode (ffmpeg's pipe and its last frames)", sinkMs);
+    line("encode (ffmpeg: start, pipe, finish)", sinkMs);
   }
 };
 
