@@ -36,5 +36,4 @@ struct PlotTimeline {
 std::string plotLanesSvg(const std::vector<PlotLane>& lanes, const std::vector<PlotTimeline>& series,
                          const frontend::PhoneTrack& phones, const std::string& title);
 
-
 }  // namespace kouxing::coart

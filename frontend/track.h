@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "frontend/phones.h"
-#include "kouxing/error.h"
 #include "frontend/utterance.h"
+#include "kouxing/error.h"
 
 namespace kouxing::frontend {
 

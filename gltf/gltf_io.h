@@ -13,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
-#include "muscle/mesh.h"
 #include "kouxing/error.h"
+#include "muscle/mesh.h"
 
 namespace kouxing::gltf {
 

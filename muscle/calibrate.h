@@ -18,8 +18,8 @@
 #include <string_view>
 #include <vector>
 
-#include "muscle/controls.h"
 #include "kouxing/error.h"
+#include "muscle/controls.h"
 #include "muscle/mesh.h"
 #include "muscle/rig.h"
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <string_view>
 
-#include "render/renderer.h"
 #include "kouxing/error.h"
+#include "render/renderer.h"
 
 namespace kouxing::render {
 

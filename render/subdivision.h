@@ -16,8 +16,8 @@
 #include <memory>
 #include <vector>
 
-#include "muscle/mesh.h"
 #include "kouxing/error.h"
+#include "muscle/mesh.h"
 #include "muscle/rig.h"
 
 namespace kouxing::render {

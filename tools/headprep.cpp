@@ -24,8 +24,8 @@
 #include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
-#include "tools/mouth_parts.h"
 #include "muscle/rig.h"
+#include "tools/mouth_parts.h"
 
 using kouxing::muscle::Head;
 using kouxing::muscle::Mesh;
