@@ -8,16 +8,9 @@
 namespace kouxing::cli {
 
 muscle::FaceRig calibrateRig(const Args& a, const muscle::Head& head, const muscle::FaceRig& rig) {
-  const pipeline::AssetPaths paths = assetPaths(a);
-  const muscle::LipTargets targets = pipeline::loadLipTargets(paths);
-  const visemes::VisemeTable table = pipeline::loadVisemeTable(paths);
-  const auto poses = pipeline::targetPoses(targets, table, makeFrontend(), loadDurations(Args{}),
-                                           paths.orDefault(paths.targets, "lip_targets.yaml"));
-  const std::string source = pipeline::calibrationSource(paths.targets.value_or("lip_targets.yaml"),
-                                                         paths.table.value_or("visemes.yaml"), targets.rate);
   std::string residuals;
   try {
-    muscle::FaceRig fitted = pipeline::calibrateRig(head, rig, targets, poses, source, residuals);
+    muscle::FaceRig fitted = pipeline::calibrateRigTo(assetPaths(a), head, rig, residuals);
     std::cerr << "kouxing: " << residuals;
     return fitted;
   } catch (const Error&) {

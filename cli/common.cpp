@@ -203,11 +203,10 @@ std::optional<speech::VoiceOptions> voiceOptions(const Args& a, const std::strin
     return std::nullopt;
   }
   speech::VoiceOptions options;
-  if (voice != "espeak") {
-    if (!voice.starts_with("espeak+") || voice.size() == 7)
-      throw UsageError("--voice must be espeak, espeak+VARIANT (one of espeak-ng's variants, e.g. espeak+f2) or none");
-    options.variant = voice.substr(7);
-  }
+  const auto variant = speech::espeakVariant(voice);
+  if (!variant)
+    throw UsageError("--voice must be espeak, espeak+VARIANT (one of espeak-ng's variants, e.g. espeak+f2) or none");
+  options.variant = *variant;
   if (auto pitch = option(a, "--pitch")) {
     char* end = nullptr;
     const long value = std::strtol(pitch->c_str(), &end, 10);
@@ -341,20 +340,12 @@ pipeline::Picture pictureOptions(const Args& a, const std::string& defaultFrame)
     const unsigned long rgb = std::stoul(hex, nullptr, 16);
     p.options.background = {((rgb >> 16) & 255) / 255.0f, ((rgb >> 8) & 255) / 255.0f, (rgb & 255) / 255.0f};
   }
-  const std::string frame = option(a, "--frame").value_or(defaultFrame);
-  if (frame != "head" && frame != "face" && frame != "mouth") throw UsageError("--frame must be head, face or mouth");
-  p.frame = frame == "mouth"  ? pipeline::Picture::Frame::Mouth
-            : frame == "face" ? pipeline::Picture::Frame::Face
-                              : pipeline::Picture::Frame::Head;
-  const std::string view = option(a, "--view").value_or("front");
-  if (view == "both")
-    p.views = {render::View::Front, render::View::Side};
-  else if (view == "all")
-    p.views = {render::View::Front, render::View::ThreeQuarter, render::View::Side};
-  else if (view == "front" || view == "side" || view == "three-quarter")
-    p.views = {render::viewFromName(view)};
-  else
-    throw UsageError("--view must be front, side, three-quarter, both or all");
+  const auto frame = pipeline::frameNamed(option(a, "--frame").value_or(defaultFrame));
+  if (!frame) throw UsageError("--frame must be head, face or mouth");
+  p.frame = *frame;
+  const auto views = pipeline::viewsNamed(option(a, "--view").value_or("front"));
+  if (!views) throw UsageError("--view must be front, side, three-quarter, both or all");
+  p.views = *views;
   p.options.view = p.views.front();
   if (auto levels = option(a, "--subdivision")) {
     if (levels->size() != 1 || (*levels)[0] < '0' || (*levels)[0] > '3')

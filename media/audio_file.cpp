@@ -49,10 +49,7 @@ void writeWav(Output& output, int sampleRate, const std::string& pcm) {
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
   SNDFILE* file = sf_open_fd(output.fd(), SFM_WRITE, &info, SF_FALSE);
   if (!file) throw Error(ErrorKind::Input, std::string("cannot write (") + sf_strerror(nullptr) + ")", output.path());
-  std::vector<short> samples(pcm.size() / 2);
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    samples[i] = static_cast<short>(static_cast<std::uint16_t>(static_cast<unsigned char>(pcm[2 * i]) |
-                                                               (static_cast<unsigned char>(pcm[2 * i + 1]) << 8)));
+  const std::vector<std::int16_t> samples = speech::pcmSamples(pcm);
   const sf_count_t written = sf_write_short(file, samples.data(), static_cast<sf_count_t>(samples.size()));
   const std::string why = sf_strerror(file);
   const bool closed = sf_close(file) == 0;

@@ -53,11 +53,9 @@ Checked check(const Options& o, bool speakByDefault) {
   const std::string voice = o.voice.value_or(speakByDefault ? "espeak" : "none");
   if (voice != "none") {
     speech::VoiceOptions v;
-    if (voice != "espeak") {
-      if (!voice.starts_with("espeak+") || voice.size() == 7)
-        badOption("the voice must be espeak, espeak+VARIANT (one of espeak-ng's variants) or none");
-      v.variant = voice.substr(7);
-    }
+    const auto variant = speech::espeakVariant(voice);
+    if (!variant) badOption("the voice must be espeak, espeak+VARIANT (one of espeak-ng's variants) or none");
+    v.variant = *variant;
     if (o.pitch != -1 && (o.pitch < 0 || o.pitch > 100)) badOption("the pitch must be from 0 to 100 (or -1)");
     v.pitch = o.pitch;
     if (o.rate) v.rate = *o.rate;
@@ -93,23 +91,13 @@ pipeline::Picture pictureOf(const PictureOptions& o) {
   const auto size = render::parseImageSize(std::to_string(o.width) + "x" + std::to_string(o.height));
   if (!size) badOption("a picture's width and height must be from 16 to " + std::to_string(render::kMaxImageSide));
   p.options.size = *size;
-  if (o.view == "both")
-    p.views = {render::View::Front, render::View::Side};
-  else if (o.view == "all")
-    p.views = {render::View::Front, render::View::ThreeQuarter, render::View::Side};
-  else if (o.view == "front" || o.view == "side" || o.view == "three-quarter")
-    p.views = {render::viewFromName(o.view)};
-  else
-    badOption("the view must be front, side, three-quarter, both or all");
+  const auto views = pipeline::viewsNamed(o.view);
+  if (!views) badOption("the view must be front, side, three-quarter, both or all");
+  p.views = *views;
   p.options.view = p.views.front();
-  if (o.frame == "mouth")
-    p.frame = pipeline::Picture::Frame::Mouth;
-  else if (o.frame == "face")
-    p.frame = pipeline::Picture::Frame::Face;
-  else if (o.frame == "head")
-    p.frame = pipeline::Picture::Frame::Head;
-  else
-    badOption("the frame must be head, face or mouth");
+  const auto frame = pipeline::frameNamed(o.frame);
+  if (!frame) badOption("the frame must be head, face or mouth");
+  p.frame = *frame;
   if (o.subdivision < 0 || o.subdivision > 3) badOption("the subdivision must be 0, 1, 2 or 3");
   p.subdivisionLevels = o.subdivision;
   if (o.background > 0xffffff) badOption("the background must be an RGB colour, 0x000000 to 0xffffff");
@@ -255,10 +243,7 @@ class CallbackSink final : public media::Sink {
     if (onStart_) onStart_(StreamInfo{f.width, f.height, f.fps, f.frames, f.sampleRate});
   }
   bool frame(std::size_t index, const render::Image& image, std::string_view audio) override {
-    samples_.resize(audio.size() / 2);
-    for (std::size_t i = 0; i < samples_.size(); ++i)  // little-endian bytes → samples
-      samples_[i] = static_cast<std::int16_t>(static_cast<std::uint16_t>(
-          static_cast<unsigned char>(audio[2 * i]) | static_cast<unsigned char>(audio[2 * i + 1]) << 8));
+    samples_ = speech::pcmSamples(audio);
     return !onFrame_ || onFrame_(index, toPublic(image), samples_.data(), samples_.size());
   }
   void end() override {}

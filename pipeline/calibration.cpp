@@ -77,4 +77,14 @@ muscle::FaceRig calibrateRig(const muscle::Head& head, const muscle::FaceRig& ri
   return fitted;
 }
 
+muscle::FaceRig calibrateRigTo(const AssetPaths& paths, const muscle::Head& head, const muscle::FaceRig& rig,
+                               std::string& residuals) {
+  const muscle::LipTargets targets = loadLipTargets(paths);
+  const auto poses = targetPoses(targets, loadVisemeTable(paths), frontend::Frontend(loadLexicon(paths)),
+                                 loadDurations(paths), paths.orDefault(paths.targets, "lip_targets.yaml"));
+  const std::string source =
+      calibrationSource(paths.targets.value_or("lip_targets.yaml"), paths.table.value_or("visemes.yaml"), targets.rate);
+  return calibrateRig(head, rig, targets, poses, source, residuals);
+}
+
 }  // namespace kouxing::pipeline

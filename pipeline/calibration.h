@@ -9,6 +9,7 @@
 #include "frontend/track.h"
 #include "frontend/utterance.h"
 #include "muscle/calibrate.h"
+#include "pipeline/assets.h"
 #include "visemes/table.h"
 
 namespace kouxing::pipeline {
@@ -30,5 +31,11 @@ std::string calibrationSource(const std::string& targets, const std::string& tab
 muscle::FaceRig calibrateRig(const muscle::Head& head, const muscle::FaceRig& rig, const muscle::LipTargets& targets,
                              const std::vector<muscle::TargetPose>& poses, const std::string& source,
                              std::string& residuals);
+
+// The whole calibration from files: the lip targets and the viseme table of `paths` (their
+// defaults: lip_targets.yaml, visemes.yaml), the duration model and the lexicon, posed and fitted,
+// the source named after the files given. What `kouxing rig --calibrate` and tools/rigcal run.
+muscle::FaceRig calibrateRigTo(const AssetPaths& paths, const muscle::Head& head, const muscle::FaceRig& rig,
+                               std::string& residuals);
 
 }  // namespace kouxing::pipeline

@@ -180,6 +180,22 @@ coart::ControlCurves controlCurves(const frontend::PhoneTrack& track, const vise
   return coart::sampleCurves(visemes::assignVisemes(track, table), table, options);
 }
 
+std::optional<std::vector<render::View>> viewsNamed(std::string_view name) {
+  using render::View;
+  if (name == "both") return std::vector{View::Front, View::Side};
+  if (name == "all") return std::vector{View::Front, View::ThreeQuarter, View::Side};
+  if (name == "front" || name == "side" || name == "three-quarter")
+    return std::vector{render::viewFromName(std::string(name))};
+  return std::nullopt;
+}
+
+std::optional<Picture::Frame> frameNamed(std::string_view name) {
+  if (name == "head") return Picture::Frame::Head;
+  if (name == "face") return Picture::Frame::Face;
+  if (name == "mouth") return Picture::Frame::Mouth;
+  return std::nullopt;
+}
+
 Picture framedOn(Picture p, const muscle::FaceModel& model) {
   if (p.frame == Picture::Frame::Mouth) {
     p.options.framed = true;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "coart/blend.h"
@@ -95,6 +96,10 @@ struct Picture {
   int width() const { return options.size.width * static_cast<int>(views.size()); }
   int height() const { return options.size.height; }
 };
+// The views a name asks for: front, side, three-quarter, both (front and side) or all (front,
+// three-quarter and side); the framing: head, face or mouth. Nothing for another name.
+std::optional<std::vector<render::View>> viewsNamed(std::string_view name);
+std::optional<Picture::Frame> frameNamed(std::string_view name);
 // The picture with its camera aimed for `model` (its rest pose).
 Picture framedOn(Picture picture, const muscle::FaceModel& model);
 // The views of the renderer's current pose, side by side.

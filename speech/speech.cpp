@@ -199,6 +199,14 @@ frontend::PhoneTrack stretchTrack(const frontend::PhoneTrack& track, int totalMs
   return out;
 }
 
+std::vector<std::int16_t> pcmSamples(std::string_view pcm) {
+  std::vector<std::int16_t> samples(pcm.size() / 2);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    samples[i] = static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<unsigned char>(pcm[2 * i]) |
+                                                                      static_cast<unsigned char>(pcm[2 * i + 1]) << 8));
+  return samples;
+}
+
 std::string pcmBytes(const Speech& speech, int leadMs, int totalMs) {
   const auto rate = static_cast<long long>(speech.sampleRate);
   const auto lead = static_cast<std::size_t>(rate * leadMs / 1000),

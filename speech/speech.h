@@ -59,5 +59,7 @@ frontend::PhoneTrack stretchTrack(const frontend::PhoneTrack& track, int totalMs
 // The speech's samples after `leadMs` of silence, padded with silence to `totalMs`, as 16-bit
 // little-endian bytes (for ffmpeg's s16le input).
 std::string pcmBytes(const Speech& speech, int leadMs, int totalMs);
+// The samples of 16-bit little-endian bytes (pcmBytes' form) back; an odd last byte is dropped.
+std::vector<std::int16_t> pcmSamples(std::string_view pcm);
 
 }  // namespace kouxing::speech

@@ -34,6 +34,12 @@ constexpr std::size_t kMaxOutputBytes = std::size_t{1} << 30;
 
 }  // namespace
 
+std::optional<std::string> espeakVariant(std::string_view voice) {
+  if (voice == "espeak") return std::string();
+  if (voice.starts_with("espeak+") && voice.size() > 7) return std::string(voice.substr(7));
+  return std::nullopt;
+}
+
 std::string helperPath() {
   if (const char* env = std::getenv("KOUXING_SPEAK"); env && *env) return env;
   std::error_code ec;

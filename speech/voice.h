@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "frontend/track.h"
 #include "speech/speech.h"
@@ -28,6 +29,10 @@ struct VoiceError : SpeechError {
 struct UnknownVoice : SpeechError {
   explicit UnknownVoice(const std::string& message) : SpeechError(message, ErrorKind::Argument) {}
 };
+
+// The variant a voice's name asks for: "espeak" → "" (none), "espeak+f2" → "f2"; nothing for a
+// name that is not espeak's ("none" is the caller's to handle).
+std::optional<std::string> espeakVariant(std::string_view voice);
 
 // The helper: $KOUXING_SPEAK, or kouxing-speak beside the running executable, or the one installed
 // with the library (PREFIX/bin/kouxing-speak).

@@ -31,13 +31,7 @@ int main(int argc, char** argv) {
     } catch (const Error& e) {
       throw e.in(argv[3]);
     }
-    const muscle::LipTargets targets = pipeline::loadLipTargets(paths);
-    const auto poses = pipeline::targetPoses(targets, pipeline::loadVisemeTable(paths),
-                                             frontend::Frontend(pipeline::loadLexicon(paths)),
-                                             pipeline::loadDurations(paths), paths.orDefault({}, "lip_targets.yaml"));
-    const muscle::FaceRig fitted = pipeline::calibrateRig(
-        head, rig, targets, poses, pipeline::calibrationSource("lip_targets.yaml", "visemes.yaml", targets.rate),
-        residuals);
+    const muscle::FaceRig fitted = pipeline::calibrateRigTo(paths, head, rig, residuals);
     std::cout << residuals;
     const std::string temporary = out + ".partial";
     {
