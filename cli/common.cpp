@@ -66,6 +66,7 @@ pipeline::AssetPaths assetPaths(const Args& a) {
   p.head = option(a, "--head");
   p.rig = option(a, "--rig");
   p.targets = option(a, "--targets");
+  p.shapes = option(a, "--shape-table");
   return p;
 }
 

@@ -130,6 +130,11 @@ using support::shortest;  // the shortest form that reads back
 // Commands in their own files: the scripted regression (check.cpp), video (say.cpp).
 int cmdCheck(const Args& a);
 int cmdSay(const Args& a);
+int cmdExport(const Args& a);  // export.cpp
+// The performance `say` plays for these options (the track, the voice or the recording, the
+// curves): every command that exports a sentence uses it, so that all of them agree with the
+// video. `speechMs`, when given, gets the time the voice took.
+pipeline::Performance performanceOf(const Args& a, double* speechMs = nullptr);
 int cmdKeyframes(const Args& a);  // keyframes.cpp
 
 // Calibration (calibrate.cpp): the lip targets of --targets (default lip_targets.yaml) and the

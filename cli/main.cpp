@@ -52,6 +52,8 @@ const char* kMainHelp =
     "\n"
     "Mandarin text to a speaking head. Commands:\n"
     "  say TEXT|- -o OUT.mp4  the talking head: video (or PNG frames) of the sentence\n"
+    "  export TEXT -o OUT.glb  the same for other players: animated glTF, Live Link Face CSV,\n"
+    "                  Audio2Face or VRM weights, TalkingHead's speakAudio object\n"
     "  keyframes TEXT -o F.png  one key frame per syllable, front above side (the paper's figure 7)\n"
     "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
@@ -651,6 +653,13 @@ int runCommand(int argc, char** argv) {
                                  "--frame", "--background", "--subdivision", "--audio", "--wav", "--textgrid-out"}),
                            {"--timings"}),
                  {"-o", "--wav", "--textgrid-out"});
+    if (cmd == "export")
+      return run(cmdExport,
+                 parseArgs(argc, argv, 2,
+                           with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
+                                 "--frame", "--subdivision", "--audio", "--format", "--shapes", "--shape-table"}),
+                           {"--fit-table"}),
+                 {"-o"});
     if (cmd == "keyframes")
       return run(cmdKeyframes,
                  parseArgs(argc, argv, 2,

@@ -86,20 +86,10 @@ struct SayTimings {
 
 }  // namespace
 
-int cmdSay(const Args& a) {
-  if (a.help) return std::cout << kSayHelp, 0;
-  const auto started = Clock::now();
-  SayTimings timings;
-  const auto out = option(a, "-o");
-  if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
-  const bool frames = out->ends_with('/'), video = out->ends_with(".mp4") || out->ends_with(".MP4");
-  if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
-  const pipeline::Picture picture = pictureOptions(a, "face");
-  if (video && (picture.width() % 2 || picture.height() % 2))
-    throw UsageError("video needs an even width and height (--size)");
+pipeline::Performance performanceOf(const Args& a, double* speechMs) {
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
-  const auto recording = option(a, "--audio"), wavPath = option(a, "--wav");
+  const auto recording = option(a, "--audio");
   if (recording && (option(a, "--voice") || option(a, "--pitch")))
     throw UsageError("--audio is the voice: leave out --voice and --pitch");
   const auto voice = voiceOptions(a, recording ? "none" : "espeak");
@@ -137,7 +127,24 @@ int cmdSay(const Args& a) {
   } else {
     performance.spoken.track = std::move(track);
   }
-  timings.speechMs = msSince(speechStart);
+  if (speechMs) *speechMs = msSince(speechStart);
+  performance.curves = pipeline::controlCurves(performance.spoken.track, table, options);
+  return performance;
+}
+
+int cmdSay(const Args& a) {
+  if (a.help) return std::cout << kSayHelp, 0;
+  const auto started = Clock::now();
+  SayTimings timings;
+  const auto out = option(a, "-o");
+  if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
+  const bool frames = out->ends_with('/'), video = out->ends_with(".mp4") || out->ends_with(".MP4");
+  if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
+  const pipeline::Picture picture = pictureOptions(a, "face");
+  if (video && (picture.width() % 2 || picture.height() % 2))
+    throw UsageError("video needs an even width and height (--size)");
+  pipeline::Performance performance = performanceOf(a, &timings.speechMs);
+  const auto wavPath = option(a, "--wav");
   if (auto grid = option(a, "--textgrid-out")) {
     std::ostringstream text;
     frontend::writeTextGrid(text, performance.spoken.track);
@@ -145,7 +152,6 @@ int cmdSay(const Args& a) {
   }
   if (wavPath && !performance.spoken.speech)
     throw BadInput(*wavPath + ": no speech to write (--voice none, or no speech helper)");
-  performance.curves = pipeline::controlCurves(performance.spoken.track, table, options);
   timings.curvesMs = msSince(started);
   const auto setup = Clock::now();
   if (wavPath)
@@ -166,7 +172,7 @@ int cmdSay(const Args& a) {
   timings.totalMs = msSince(started);
   const auto& curves = performance.curves;
   if (option(a, "--timings")) timings.print(painter.timings(), curves.frames.size(), curves.timesMs.back());
-  std::cerr << "kouxing: " << shown(*out) << ": " << curves.frames.size() << " frames at " << options.fps << " fps ("
+  std::cerr << "kouxing: " << shown(*out) << ": " << curves.frames.size() << " frames at " << curves.fps << " fps ("
             << curves.timesMs.back() << " ms)\n";
   return 0;
 }

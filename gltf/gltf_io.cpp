@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "gltf/model_builder.h"
 #include "kouxing/error.h"
 
 namespace kouxing::gltf {
@@ -323,71 +324,30 @@ muscle::Head readHeadGltf(std::string_view bytes, const ExternalFiles& files) {
 }
 
 std::string writeHeadGlb(const muscle::Head& head) {
-  tinygltf::Model model;
-  model.asset.version = "2.0";
-  model.asset.generator = "kouxing";
-  model.buffers.emplace_back();
-  auto& data = model.buffers[0].data;
-  auto addView = [&](const void* p, std::size_t bytes, int target) {
-    while (data.size() % 4) data.push_back(0);
-    tinygltf::BufferView v;
-    v.buffer = 0;
-    v.byteOffset = data.size();
-    v.byteLength = bytes;
-    v.target = target;
-    data.insert(data.end(), static_cast<const unsigned char*>(p), static_cast<const unsigned char*>(p) + bytes);
-    model.bufferViews.push_back(v);
-    return static_cast<int>(model.bufferViews.size() - 1);
-  };
-  auto addVec3 = [&](const std::vector<glm::vec3>& v, bool bounds) {
-    tinygltf::Accessor a;
-    a.bufferView = addView(v.data(), v.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.type = TINYGLTF_TYPE_VEC3;
-    a.count = v.size();
-    if (bounds) {
-      glm::vec3 lo(1e30f), hi(-1e30f);
-      for (const auto& p : v) lo = glm::min(lo, p), hi = glm::max(hi, p);
-      a.minValues = {lo.x, lo.y, lo.z};
-      a.maxValues = {hi.x, hi.y, hi.z};
-    }
-    model.accessors.push_back(a);
-    return static_cast<int>(model.accessors.size() - 1);
-  };
+  ModelBuilder b;
   tinygltf::Scene scene;
   for (const auto& part : muscle::kHeadParts) {
-    const char* name = part.name;
-    const muscle::Mesh* mesh = &(head.*part.member);
-    if (mesh->positions.empty()) continue;
-    muscle::Mesh m = *mesh;
+    muscle::Mesh m = head.*part.member;
+    if (m.positions.empty()) continue;
     if (m.normals.size() != m.positions.size()) muscle::computeNormals(m);
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
-    prim.attributes["POSITION"] = addVec3(m.positions, true);
-    prim.attributes["NORMAL"] = addVec3(m.normals, false);
-    tinygltf::Accessor idx;
-    idx.bufferView = addView(m.indices.data(), m.indices.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    idx.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    idx.type = TINYGLTF_TYPE_SCALAR;
-    idx.count = m.indices.size();
-    model.accessors.push_back(idx);
-    prim.indices = static_cast<int>(model.accessors.size() - 1);
+    prim.attributes["POSITION"] = b.vec3s(m.positions, true);
+    prim.attributes["NORMAL"] = b.vec3s(m.normals, false);
+    prim.indices = b.triangleIndices(m.indices);
     tinygltf::Mesh gm;
-    gm.name = name;
+    gm.name = part.name;
     gm.primitives.push_back(prim);
-    model.meshes.push_back(gm);
+    b.model.meshes.push_back(gm);
     tinygltf::Node node;
-    node.name = name;
-    node.mesh = static_cast<int>(model.meshes.size() - 1);
-    model.nodes.push_back(node);
-    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+    node.name = part.name;
+    node.mesh = static_cast<int>(b.model.meshes.size() - 1);
+    b.model.nodes.push_back(node);
+    scene.nodes.push_back(static_cast<int>(b.model.nodes.size() - 1));
   }
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-  std::ostringstream out;
-  tinygltf::TinyGLTF writer;
-  writer.WriteGltfSceneToStream(&model, out, false, true);
-  return out.str();
+  b.model.scenes.push_back(scene);
+  b.model.defaultScene = 0;
+  return b.write(true);
 }
 
 }  // namespace kouxing::gltf

@@ -140,6 +140,11 @@ visemes::VisemeTable loadVisemeTable(const AssetPaths& paths) {
                   [](const std::string& text) { return visemes::parseVisemeTable(text); });
 }
 
+exporting::ShapeTable loadShapeTable(const AssetPaths& paths, const visemes::VisemeTable& table) {
+  return parsedIn(paths.orDefault(paths.shapes, "shapes.yaml"), readGiven(paths, paths.shapes, "shapes.yaml"),
+                  [&](const std::string& text) { return exporting::parseShapeTable(text, table); });
+}
+
 muscle::LipTargets loadLipTargets(const AssetPaths& paths) {
   return parsedIn(paths.orDefault(paths.targets, "lip_targets.yaml"),
                   readGiven(paths, paths.targets, "lip_targets.yaml"), muscle::parseLipTargetsYaml);

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "export/shapes.h"
 #include "frontend/lexicon.h"
 #include "frontend/track.h"
 #include "frontend/utterance.h"
@@ -29,7 +30,7 @@ std::filesystem::path defaultDataDir();
 // Which files to read: each one given, or the default one in `dataDir`.
 struct AssetPaths {
   std::filesystem::path dataDir = defaultDataDir();
-  std::optional<std::string> durations, table, head, rig, targets;  // paths; none: the default
+  std::optional<std::string> durations, table, head, rig, targets, shapes;  // paths; none: the default
   // The file that would be read for `name` (e.g. "visemes.yaml") when `given` is not set.
   std::string orDefault(const std::optional<std::string>& given, const char* name) const;
 };
@@ -38,6 +39,9 @@ frontend::Lexicon loadLexicon(const AssetPaths& paths);  // mapped, not copied
 frontend::DurationModel loadDurations(const AssetPaths& paths);
 visemes::VisemeTable loadVisemeTable(const AssetPaths& paths);
 muscle::LipTargets loadLipTargets(const AssetPaths& paths);
+// The named shapes for other rigs (shapes.yaml); a shape given as a viseme class takes its target
+// from `table`.
+exporting::ShapeTable loadShapeTable(const AssetPaths& paths, const visemes::VisemeTable& table);
 // A head in glTF (GLB, or .gltf with its buffers in its own folder: gltf::ExternalFiles that
 // refuse "..", absolute paths, links, anything but regular files and more than 16 MiB in all).
 muscle::Head loadHead(const std::string& path);

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "kouxing/error.h"
+#include "render/materials.h"
 #include "render/skin_paint.h"
 #include "render/subdivision.h"
 
@@ -27,7 +28,7 @@ namespace {
 // (moist) highlight; brows and lashes are painted hair colour. Lit per vertex: the skin is
 // refined where it curves most (render/subdivision.h), and per-pixel lighting cost llvmpipe a
 // fifth of each frame (render_bench at 640×480: 21.5 ms, 17.3 per vertex).
-const char* kVertexShader = R"(#version 330 core
+const char* kVertexShader = R"(
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in float occlusion;
@@ -51,18 +52,18 @@ void main() {
   vec3 n = normalize(normal);
   vec3 v = normalize(cameraPosition - position);
   if (dot(n, v) < 0.0) n = -n;  // thin parts (the eyelids' rims) are seen from behind
-  vec3 albedo = vec3(0.74, 0.50, 0.40) * tint;
+  vec3 albedo = kSkinAlbedo * tint;
   float wrap = 0.5, shininess = 14.0, specularStrength = 0.045;
   vec3 scatter = vec3(0.26, 0.06, 0.03);
   float inside = occlusion;
   if (material == 0) {
     float lip = paint.x;
-    albedo = mix(albedo, vec3(0.60, 0.27, 0.27), lip);
-    albedo *= 1.0 - 0.55 * paint.y;  // where the lips meet
+    albedo = mix(albedo, kLipAlbedo, lip);
+    albedo *= 1.0 - kLipLineDarkening * paint.y;  // where the lips meet
     shininess = mix(shininess, 55.0, lip);
     specularStrength = mix(specularStrength, 0.22, lip);
-    albedo = mix(albedo, vec3(0.075, 0.055, 0.045), paint.z * 0.92);  // brows
-    albedo = mix(albedo, vec3(0.05, 0.04, 0.035), paint.w * 0.9);     // lash line
+    albedo = mix(albedo, kBrowAlbedo, paint.z * 0.92);  // brows
+    albedo = mix(albedo, kLashAlbedo, paint.w * 0.9);     // lash line
     specularStrength *= 1.0 - 0.8 * max(paint.z, paint.w);
   }
   eyeForward = -2.0;
@@ -72,9 +73,9 @@ void main() {
     albedo = vec3(1.0);
     wrap = 0.1; shininess = 90.0; specularStrength = 0.6; scatter = vec3(0);
   }
-  if (material == 2) { albedo = vec3(0.88, 0.84, 0.74); wrap = 0.3; shininess = 50.0; specularStrength = 0.3; scatter = vec3(0.04, 0.03, 0.02); }
-  if (material == 3) { albedo = vec3(0.66, 0.28, 0.30); wrap = 0.4; shininess = 40.0; specularStrength = 0.18; scatter = vec3(0.15, 0.02, 0.02); }
-  if (material == 4) { albedo = vec3(0.70, 0.33, 0.34); wrap = 0.5; shininess = 40.0; specularStrength = 0.2; scatter = vec3(0.18, 0.03, 0.03); }
+  if (material == 2) { albedo = kTeethAlbedo; wrap = 0.3; shininess = 50.0; specularStrength = 0.3; scatter = vec3(0.04, 0.03, 0.02); }
+  if (material == 3) { albedo = kGumsAlbedo; wrap = 0.4; shininess = 40.0; specularStrength = 0.18; scatter = vec3(0.15, 0.02, 0.02); }
+  if (material == 4) { albedo = kTongueAlbedo; wrap = 0.5; shininess = 40.0; specularStrength = 0.2; scatter = vec3(0.18, 0.03, 0.03); }
   if (material >= 2) inside = 1.0 - (1.0 - inside) * mouthLight;  // teeth, gums, tongue: all inside
   else if (material == 0) inside = 1.0 - (1.0 - inside) * mix(1.0, mouthLight, step(0.01, inside));
   // key light: wrapped diffuse, the band past the terminator, a specular highlight
@@ -87,7 +88,7 @@ void main() {
   lit += vec3(0.35, 0.38, 0.45) * albedo * max(0.0, (dot(n, fillDirection) + wrap) / (1.0 + wrap));
   lit += vec3(0.35) * albedo * max(0.0, (dot(n, rimDirection) + wrap) / (1.0 + wrap));
   vec3 ambient = albedo * mix(vec3(0.10, 0.08, 0.08), vec3(0.20, 0.21, 0.24), n.y * 0.5 + 0.5);
-  float darken = mix(1.0, 0.04, inside);  // the mouth darkens with depth
+  float darken = mix(1.0, kDeepestMouth, inside);  // the mouth darkens with depth
   shade = (lit + ambient) * darken;
   encodedShade = pow(shade, vec3(1.0 / 2.2));
   highlight = vec3(specular) * darken;
@@ -97,7 +98,7 @@ void main() {
 // Gamma-encoded in the vertex shader, so the fragments only copy it (per pixel or per vertex made
 // no difference that say's timings could tell apart); the eyes' program encodes per pixel after
 // mixing in the iris.
-const char* kFragmentShader = R"(#version 330 core
+const char* kFragmentShader = R"(
 in vec3 encodedShade;
 out vec4 colour;
 void main() { colour = vec4(encodedShade, 1.0); }
@@ -106,7 +107,7 @@ void main() { colour = vec4(encodedShade, 1.0); }
 // The eyes: their iris and pupil per pixel (a disc of the eyeball's forward-facing cap: the eyes
 // look straight ahead), so that they are round at any mesh resolution. A program of their own:
 // the extra inputs cost every other pixel a tenth of its time under llvmpipe.
-const char* kEyeFragmentShader = R"(#version 330 core
+const char* kEyeFragmentShader = R"(
 in vec3 shade;
 in vec3 highlight;
 in float eyeForward;
@@ -114,7 +115,7 @@ out vec4 colour;
 void main() {
   vec3 c = shade;
   {
-    vec3 albedo = eyeForward > 0.984 ? vec3(0.02) : eyeForward > 0.925 ? vec3(0.20, 0.11, 0.05) : vec3(0.80, 0.77, 0.74);
+    vec3 albedo = eyeForward > kPupilEdge ? kPupilAlbedo : eyeForward > kIrisEdge ? kIrisAlbedo : kEyeWhiteAlbedo;
     albedo *= 1.0 - 0.35 * smoothstep(0.90, 0.925, eyeForward) * (1.0 - smoothstep(0.925, 0.95, eyeForward));  // limbal ring
     c = (shade - highlight) * albedo + highlight;
   }
@@ -136,8 +137,11 @@ GLuint compile(GLenum type, const char* source) {
   return s;
 }
 
-GLuint link(const char* vertexSource, const char* fragmentSource) {
-  GLuint vs = compile(GL_VERTEX_SHADER, vertexSource), fs = compile(GL_FRAGMENT_SHADER, fragmentSource);
+// Every shader starts with the version and the material colours (render/materials.h).
+GLuint link(const char* vertexBody, const char* fragmentBody) {
+  const std::string preamble = "#version 330 core\n" + glslMaterialConstants();
+  GLuint vs = compile(GL_VERTEX_SHADER, (preamble + vertexBody).c_str()),
+         fs = compile(GL_FRAGMENT_SHADER, (preamble + fragmentBody).c_str());
   GLuint program = glCreateProgram();
   glAttachShader(program, vs);
   glAttachShader(program, fs);
@@ -212,9 +216,7 @@ View viewFromName(const std::string& name) {
 struct Renderer::State {
   std::vector<GpuMesh> meshes;
   GLuint program = 0, eyeProgram = 0;  // the eyes' draws their iris per pixel
-  glm::vec3 centre{0};
-  float radius = 0.15f;     // of the bounding sphere
-  float halfHeight = 0.1f;  // of the bounding box
+  HeadBounds bounds;                   // of the rest skin
   // framebuffers: multisampled colour + depth, resolved into a plain colour target
   GLuint msFbo = 0, msColour = 0, msDepth = 0, fbo = 0, colour = 0;
   int width = 0, height = 0, samples = 0;
@@ -227,29 +229,32 @@ struct Renderer::State {
   explicit State(SubdivisionSurface surface) : skinSurface(std::move(surface)) {}
 };
 
-namespace {
-// The skin's smooth surface, or its mesh as it is where OpenSubdiv cannot refine the topology
-// (a head from elsewhere may have faces that share an edge three ways): still drawable.
-SubdivisionSurface skinSurface(const muscle::Mesh& skin, const muscle::FaceRig* rig, int levels) {
+SubdivisionSurface drawnSkinSurface(const muscle::Mesh& skin, const muscle::FaceRig* rig, int levels) {
   try {
     return SubdivisionSurface(skin, levels, levelsAroundTheMouth(rig, levels));
   } catch (const std::invalid_argument&) {
     return SubdivisionSurface(skin, 0);
   }
 }
-}  // namespace
+
+std::vector<float> mouthPartOcclusion(const muscle::Mesh& part, const muscle::Mesh& upperTeeth) {
+  float front = -1e30f;
+  for (const auto& p : upperTeeth.positions) front = std::max(front, p.z);
+  if (upperTeeth.positions.empty())
+    for (const auto& p : part.positions) front = std::max(front, p.z);
+  std::vector<float> occlusion(part.positions.size());
+  for (std::size_t i = 0; i < occlusion.size(); ++i)
+    occlusion[i] = 0.85f * std::clamp((front - part.positions[i].z - 0.004f) / 0.03f, 0.0f, 1.0f);
+  return occlusion;
+}
 
 Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int subdivisionLevels)
-    : state_(std::make_unique<State>(skinSurface(head.skin, rig, subdivisionLevels))) {
+    : state_(std::make_unique<State>(drawnSkinSurface(head.skin, rig, subdivisionLevels))) {
   auto& s = *state_;
   s.program = link(kVertexShader, kFragmentShader);
   s.eyeProgram = link(kVertexShader, kEyeFragmentShader);
 
-  glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : head.skin.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  s.centre = (lo + hi) * 0.5f;
-  s.radius = glm::length(hi - lo) * 0.5f;
-  s.halfHeight = (hi.y - lo.y) * 0.5f;
+  s.bounds = boundsOf(head.skin);
 
   if (rig) {
     s.mouthWidth = rig->mouthWidth;
@@ -279,12 +284,7 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     if (k == 0) {
       occlusion = paint.cavity;
     } else if (k >= 2) {
-      float front = -1e30f;
-      for (const auto& p : head.upperTeeth.positions) front = std::max(front, p.z);
-      if (head.upperTeeth.positions.empty())
-        for (const auto& p : mesh.positions) front = std::max(front, p.z);
-      for (std::size_t i = 0; i < n; ++i)
-        occlusion[i] = 0.85f * std::clamp((front - mesh.positions[i].z - 0.004f) / 0.03f, 0.0f, 1.0f);
+      occlusion = mouthPartOcclusion(mesh, head.upperTeeth);
     }
     g.occlusion = arrayBuffer(2, 1, occlusion.data(), n * sizeof(float), GL_STATIC_DRAW);
     if (k == 0) {
@@ -379,6 +379,31 @@ void Renderer::update(const muscle::Head& head) {
 const RenderTimings& Renderer::timings() const { return state_->timings; }
 std::size_t Renderer::skinTriangleCount() const { return state_->skinSurface.indices().size() / 3; }
 
+HeadBounds boundsOf(const muscle::Mesh& skin) {
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const auto& p : skin.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  return {(lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f, (hi.y - lo.y) * 0.5f};
+}
+
+Camera cameraFor(const RenderOptions& o, const HeadBounds& head) {
+  // Perspective, framing the head; the side view looks at the face's left profile.
+  Camera c;
+  const glm::vec3 direction = viewDirection(o.view);
+  c.fovY = glm::radians(22.0f);
+  c.aspect = static_cast<float>(o.size.width) / static_cast<float>(o.size.height);
+  c.target = o.framed ? o.frameCentre : head.centre;
+  // Filling the frame leaves a quarter more than the head's height: the face is nearer the
+  // camera than the centre, so it looks larger.
+  const float radius = o.framed ? o.frameRadius : o.fill ? head.halfHeight * 1.25f : head.radius;
+  const float distance = radius / std::sin(c.fovY * 0.5f) * (c.aspect < 1 ? 1.0f / c.aspect : 1.0f) * 0.92f;
+  c.eye = c.target + direction * distance;
+  // near and far planes around the whole head, wherever the camera looks
+  const float farthest = glm::distance(c.eye, head.centre) + head.radius;
+  c.zNear = std::max(0.005f, distance * 0.2f);
+  c.zFar = farthest * 1.5f;
+  return c;
+}
+
 Image Renderer::draw(const RenderOptions& o) {
   auto& s = *state_;
   const auto start = std::chrono::steady_clock::now();
@@ -415,20 +440,9 @@ Image Renderer::draw(const RenderOptions& o) {
     s.height = h;
     s.samples = o.samples;
   }
-  // Camera: perspective, framing the head; the side view looks at the face's left profile.
-  const glm::vec3 direction = viewDirection(o.view);
-  const float fov = glm::radians(22.0f);
-  const float aspect = static_cast<float>(w) / static_cast<float>(h);
-  const glm::vec3 target = o.framed ? o.frameCentre : s.centre;
-  // Filling the frame leaves a quarter more than the head's height: the face is nearer the
-  // camera than the centre, so it looks larger.
-  const float radius = o.framed ? o.frameRadius : o.fill ? s.halfHeight * 1.25f : s.radius;
-  const float distance = radius / std::sin(fov * 0.5f) * (aspect < 1 ? 1.0f / aspect : 1.0f) * 0.92f;
-  const glm::vec3 eye = target + direction * distance;
-  // near and far planes around the whole head, wherever the camera looks
-  const float farthest = glm::distance(eye, s.centre) + s.radius;
-  const glm::mat4 viewProjection = glm::perspective(fov, aspect, std::max(0.005f, distance * 0.2f), farthest * 1.5f) *
-                                   glm::lookAt(eye, target, glm::vec3(0, 1, 0));
+  const Camera camera = cameraFor(o, s.bounds);
+  const glm::mat4 viewProjection = glm::perspective(camera.fovY, camera.aspect, camera.zNear, camera.zFar) *
+                                   glm::lookAt(camera.eye, camera.target, glm::vec3(0, 1, 0));
 
   glBindFramebuffer(GL_FRAMEBUFFER, s.msFbo);
   glViewport(0, 0, w, h);
@@ -440,7 +454,7 @@ Image Renderer::draw(const RenderOptions& o) {
   for (GLuint program : {s.program, s.eyeProgram}) {
     glUseProgram(program);
     glUniformMatrix4fv(glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniform3fv(glGetUniformLocation(program, "cameraPosition"), 1, glm::value_ptr(eye));
+    glUniform3fv(glGetUniformLocation(program, "cameraPosition"), 1, glm::value_ptr(camera.eye));
     glUniform1f(glGetUniformLocation(program, "mouthLight"), s.mouthLight);
   }
   for (const auto& g : s.meshes) {

@@ -18,6 +18,7 @@
 #include "muscle/mesh.h"
 #include "muscle/rig.h"
 #include "render/image_size.h"
+#include "render/subdivision.h"
 
 namespace kouxing::render {
 
@@ -56,6 +57,21 @@ struct RenderTimings {
   int draws = 0;
 };
 
+// The rest skin's bounding box as the camera frames it: its centre, the radius of the sphere
+// around the box, half its height.
+struct HeadBounds {
+  glm::vec3 centre{0};
+  float radius = 0.15f, halfHeight = 0.1f;
+};
+HeadBounds boundsOf(const muscle::Mesh& skin);
+
+// The camera a picture is drawn through (perspective, +Y up; metres, radians).
+struct Camera {
+  glm::vec3 eye{0}, target{0};
+  float fovY = 0, aspect = 1, zNear = 0.01f, zFar = 10;
+};
+Camera cameraFor(const RenderOptions& options, const HeadBounds& head);
+
 class Renderer {
  public:
   // Catmull–Clark levels for the skin around the mouth (the rest of the face gets one less, the
@@ -83,6 +99,14 @@ class Renderer {
   struct State;
   std::unique_ptr<State> state_;
 };
+
+// The skin's surface as the renderer draws it: Catmull–Clark, `levels` around the mouth
+// (levelsAroundTheMouth), or the mesh as it is where OpenSubdiv cannot refine its topology (a
+// head from elsewhere may have faces that share an edge three ways): still drawable.
+SubdivisionSurface drawnSkinSurface(const muscle::Mesh& skin, const muscle::FaceRig* rig, int levels);
+// How dark the teeth, gums and tongue are drawn at each vertex (0 … 0.85): deeper behind the upper
+// incisors' front is darker.
+std::vector<float> mouthPartOcclusion(const muscle::Mesh& part, const muscle::Mesh& upperTeeth);
 
 // Places images side by side (same height).
 Image sideBySide(const Image& left, const Image& right);

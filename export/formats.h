@@ -1,0 +1,52 @@
+// Files other tools read, from the named shapes' weights per frame (export/solve.h) and the
+// phone track: Epic's Live Link Face CSV, the JSON NVIDIA Audio2Face exports, VRM 1.0 expression
+// curves, and the object TalkingHead's speakAudio takes. Pure: values in, the file's text out.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frontend/track.h"
+#include "visemes/assign.h"
+
+namespace kouxing::exporting {
+
+// Weights per frame of named shapes (frames × names), at a frame rate.
+struct WeightFrames {
+  std::vector<std::string_view> names;
+  std::vector<std::vector<float>> frames;
+  int fps = 30;
+};
+
+// Live Link Face's CSV: `Timecode,BlendShapeCount,` then the 52 ARKit shapes in PascalCase in
+// Epic's order (Apple's, but JawForward,JawRight,JawLeft and MouthPucker,MouthRight,MouthLeft),
+// then the nine head and eye rotations (0: kouxing's head and eyes hold still); one row per frame,
+// timecode HH:MM:SS:FF.mmm from 0 (FF the frame within its second, .mmm the sub-frame), count 61.
+// `arkit` holds the 52 in Apple's order.
+std::string liveLinkFaceCsv(const WeightFrames& arkit);
+// The header line alone (without its newline), for tests and readers.
+std::string liveLinkFaceHeader();
+
+// Audio2Face's blend shape export: exportFps, trackPath, numPoses, numFrames, facsNames,
+// weightMat (frames × poses).
+std::string audio2FaceJson(const WeightFrames& weights, std::string_view trackPath);
+
+// VRM 1.0 expressions (aa ih ou ee oh blink) per frame: fps, the names, times in seconds and the
+// weights, for a VRM player's expressionManager.
+std::string vrmExpressionsJson(const WeightFrames& vrm);
+
+// TalkingHead's speakAudio object: `audio` (16-bit little-endian mono PCM, base64, with its
+// `sampleRate`), `words`/`wtimes`/`wdurations` (one word per syllable, its characters),
+// `visemes`/`vtimes`/`vdurations` (Oculus codes: aa E I O U PP SS TH DD FF kk nn RR CH sil), and
+// `anim` (TalkingHead's blend shape animation: a name, `dt` in ms between frames, `vs` the weights
+// of each ARKit shape that moves). Times in ms from the audio's start: `pcm16` is the audio as
+// long as the video (pipeline::Performance::videoAudio), which starts with the track.
+std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::VisemeTrack& visemes,
+                            std::string_view pcm16, int sampleRate, const WeightFrames& arkit);
+
+// Base64 (RFC 4648, with padding).
+std::string base64(std::string_view bytes);
+
+}  // namespace kouxing::exporting

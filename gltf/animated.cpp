@@ -1,0 +1,178 @@
+// Animated glTF scenes (gltf/animated.h) through tinygltf's writer.
+#include "gltf/animated.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "gltf/model_builder.h"
+#include "kouxing/error.h"
+
+namespace kouxing::gltf {
+namespace {
+
+// A target is stored sparse when fewer than this share of its vertices move.
+constexpr double kSparseShare = 0.6;
+
+// Builds on ModelBuilder with what only the animated scenes store.
+class Builder : public ModelBuilder {
+ public:
+  // A morph target's offsets: all zeros (no buffer), sparse, or dense.
+  int offsets(const std::vector<glm::vec3>& v, std::size_t vertexCount) {
+    tinygltf::Accessor a;
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = TINYGLTF_TYPE_VEC3;
+    a.count = vertexCount;
+    std::vector<std::uint32_t> moved;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (v[k] != glm::vec3(0)) moved.push_back(static_cast<std::uint32_t>(k));
+    if (moved.empty()) {
+      a.minValues = {0, 0, 0};
+      a.maxValues = {0, 0, 0};
+      return accessor(std::move(a));  // no buffer view: zeros (glTF 2.0 §3.6.2.3)
+    }
+    if (static_cast<double>(moved.size()) >= kSparseShare * static_cast<double>(vertexCount)) {
+      a.bufferView = view(v.data(), v.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
+      bounds(a, v);
+      return accessor(std::move(a));
+    }
+    std::vector<glm::vec3> values;
+    values.reserve(moved.size());
+    for (auto k : moved) values.push_back(v[k]);
+    bounds(a, v);  // over every vertex, the zeros included
+    a.sparse.isSparse = true;
+    a.sparse.count = static_cast<int>(moved.size());
+    // tinygltf leaves the sparse offsets unset
+    a.sparse.indices.byteOffset = 0;
+    a.sparse.values.byteOffset = 0;
+    a.sparse.indices.bufferView = view(moved.data(), moved.size() * 4, 0);
+    a.sparse.indices.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    a.sparse.values.bufferView = view(values.data(), values.size() * sizeof(glm::vec3), 0);
+    return accessor(std::move(a));
+  }
+  int floats(const std::vector<float>& v, bool withBounds) {
+    tinygltf::Accessor a;
+    a.bufferView = view(v.data(), v.size() * sizeof(float), 0);
+    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.type = TINYGLTF_TYPE_SCALAR;
+    a.count = v.size();
+    if (withBounds && !v.empty()) {
+      float lo = v[0], hi = v[0];
+      for (float x : v) lo = std::min(lo, x), hi = std::max(hi, x);
+      a.minValues = {lo};
+      a.maxValues = {hi};
+    }
+    return accessor(std::move(a));
+  }
+};
+
+void check(bool ok, const std::string& what) {
+  if (!ok) throw Error(ErrorKind::Argument, "the animated scene: " + what);
+}
+
+}  // namespace
+
+std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary) {
+  const std::size_t targetCount = scene.targetNames.size();
+  check(!scene.primitives.empty(), "no primitives");
+  for (const auto& p : scene.primitives) {
+    check(p.targets.size() == targetCount,
+          p.name + " has " + std::to_string(p.targets.size()) + " targets, not " + std::to_string(targetCount));
+    check(p.colours.empty() || p.colours.size() == p.mesh.positions.size(), p.name + "'s colours");
+    for (const auto& t : p.targets) check(t.empty() || t.size() == p.mesh.positions.size(), p.name + "'s targets");
+  }
+  for (const auto& w : scene.weights) check(w.size() == targetCount, "a frame's weights");
+  check(scene.fps > 0, "the frame rate");
+
+  Builder b;
+  tinygltf::Model& model = b.model;
+  if (!scene.notes.empty()) {
+    tinygltf::Value::Object notes;
+    for (const auto& n : scene.notes)
+      notes[n.key] = n.numeric ? tinygltf::Value(std::stod(n.value)) : tinygltf::Value(n.value);
+    model.asset.extras = tinygltf::Value(tinygltf::Value::Object{{"kouxing", tinygltf::Value(notes)}});
+  }
+
+  tinygltf::Mesh mesh;
+  mesh.name = scene.meshName;
+  for (const auto& p : scene.primitives) {
+    muscle::Mesh m = p.mesh;
+    if (m.normals.size() != m.positions.size()) muscle::computeNormals(m);
+    tinygltf::Primitive prim;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    prim.attributes["POSITION"] = b.vec3s(m.positions, true);
+    prim.attributes["NORMAL"] = b.vec3s(m.normals, false);
+    if (!p.colours.empty()) prim.attributes["COLOR_0"] = b.vec3s(p.colours, false);
+    prim.indices = b.triangleIndices(m.indices);
+    for (const auto& t : p.targets) prim.targets.push_back({{"POSITION", b.offsets(t, m.positions.size())}});
+    tinygltf::Material material;
+    material.name = p.name;
+    material.pbrMetallicRoughness.baseColorFactor = {p.baseColour.r, p.baseColour.g, p.baseColour.b, p.baseColour.a};
+    material.pbrMetallicRoughness.metallicFactor = 0;
+    material.pbrMetallicRoughness.roughnessFactor = p.roughness;
+    model.materials.push_back(material);
+    prim.material = static_cast<int>(model.materials.size() - 1);
+    mesh.primitives.push_back(std::move(prim));
+  }
+  if (targetCount) {
+    mesh.weights.assign(targetCount, 0.0);
+    tinygltf::Value::Array names;
+    for (const auto& n : scene.targetNames) names.emplace_back(n);
+    mesh.extras = tinygltf::Value(tinygltf::Value::Object{{"targetNames", tinygltf::Value(names)}});
+  }
+  model.meshes.push_back(std::move(mesh));
+  tinygltf::Node node;
+  node.name = scene.meshName;
+  node.mesh = 0;
+  model.nodes.push_back(node);
+  tinygltf::Scene root;
+  root.name = "kouxing";
+  root.nodes.push_back(0);
+
+  if (scene.camera) {
+    const GltfCamera& c = *scene.camera;
+    tinygltf::Camera camera;
+    camera.name = "face";
+    camera.type = "perspective";
+    camera.perspective.yfov = c.yfovRadians;
+    camera.perspective.aspectRatio = c.aspectRatio;
+    camera.perspective.znear = c.znear;
+    camera.perspective.zfar = c.zfar;
+    model.cameras.push_back(camera);
+    tinygltf::Node eye;
+    eye.name = "camera";
+    eye.camera = 0;
+    // a glTF camera looks down its own −Z with +Y up
+    const glm::quat turn = glm::quatLookAtRH(glm::normalize(c.target - c.position), glm::vec3(0, 1, 0));
+    eye.translation = {c.position.x, c.position.y, c.position.z};
+    eye.rotation = {turn.x, turn.y, turn.z, turn.w};
+    model.nodes.push_back(eye);
+    root.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+  }
+  model.scenes.push_back(root);
+  model.defaultScene = 0;
+
+  if (!scene.weights.empty() && targetCount) {
+    std::vector<float> times(scene.weights.size()), values;
+    values.reserve(scene.weights.size() * targetCount);
+    for (std::size_t f = 0; f < scene.weights.size(); ++f) {
+      times[f] = static_cast<float>(static_cast<double>(f) / scene.fps);
+      values.insert(values.end(), scene.weights[f].begin(), scene.weights[f].end());
+    }
+    tinygltf::Animation animation;
+    animation.name = scene.animationName;
+    tinygltf::AnimationSampler sampler;
+    sampler.input = b.floats(times, true);
+    sampler.output = b.floats(values, false);
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = 0;
+    channel.target_node = 0;
+    channel.target_path = "weights";
+    animation.channels.push_back(channel);
+    model.animations.push_back(animation);
+  }
+
+  return b.write(binary);
+}
+
+}  // namespace kouxing::gltf

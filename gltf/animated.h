@@ -1,0 +1,55 @@
+// glTF 2.0 scenes with morph targets and their animation, for players other than kouxing
+// (three.js, Blender, game engines): one mesh whose primitives share one list of targets, a
+// `weights` animation on its node at a fixed frame rate, `extras.targetNames` on the mesh (how
+// three.js and Blender name the targets), a camera node, and the file's own notes in
+// `asset.extras`. Pure: the value in, the file's bytes out (GLB, or .gltf JSON with its buffer
+// embedded as a data URI).
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "muscle/mesh.h"
+
+namespace kouxing::gltf {
+
+struct AnimatedPrimitive {
+  std::string name;  // the material's name
+  muscle::Mesh mesh;
+  std::vector<glm::vec3> colours;    // linear RGB per vertex (COLOR_0), or empty
+  glm::vec4 baseColour{1, 1, 1, 1};  // linear RGBA, times the vertex colour
+  float roughness = 0.6f;
+  // One offset list per target (the mesh's vertex count each, or empty for a target that does not
+  // move this primitive). Stored sparse where most vertices stay still.
+  std::vector<std::vector<glm::vec3>> targets;
+};
+
+struct GltfCamera {
+  glm::vec3 position{0, 0, 1}, target{0};
+  float yfovRadians = 0.4f, aspectRatio = 4.0f / 3.0f, znear = 0.01f, zfar = 10;
+};
+
+struct AnimatedScene {
+  std::string meshName = "head";
+  std::vector<AnimatedPrimitive> primitives;
+  std::vector<std::string> targetNames;
+  int fps = 30;
+  std::vector<std::vector<float>> weights;  // frames × targets; none: no animation
+  std::string animationName = "speech";
+  std::optional<GltfCamera> camera;
+  // Notes in asset.extras.kouxing: each value a string, or a number when `numeric`.
+  struct Note {
+    std::string key, value;
+    bool numeric = false;
+  };
+  std::vector<Note> notes;
+};
+
+// Throws kouxing::Error (ErrorKind::Argument) for a scene whose counts disagree.
+std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary);
+
+}  // namespace kouxing::gltf

@@ -1,0 +1,41 @@
+// The colours kouxing paints its head with (linear reflectances), in one place: the renderer's
+// shaders take them as GLSL constants (glslMaterialConstants), and exporters bake the same
+// colours into the vertex colours and materials other players draw (paintedAlbedo).
+#pragma once
+
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+#include "render/skin_paint.h"
+
+namespace kouxing::render {
+
+inline constexpr glm::vec3 kSkinAlbedo{0.74f, 0.50f, 0.40f};
+inline constexpr glm::vec3 kLipAlbedo{0.60f, 0.27f, 0.27f};
+inline constexpr float kLipLineDarkening = 0.55f;  // where the lips meet
+inline constexpr glm::vec3 kBrowAlbedo{0.075f, 0.055f, 0.045f};
+inline constexpr glm::vec3 kLashAlbedo{0.05f, 0.04f, 0.035f};
+inline constexpr glm::vec3 kTeethAlbedo{0.88f, 0.84f, 0.74f};
+inline constexpr glm::vec3 kGumsAlbedo{0.66f, 0.28f, 0.30f};
+inline constexpr glm::vec3 kTongueAlbedo{0.70f, 0.33f, 0.34f};
+inline constexpr glm::vec3 kEyeWhiteAlbedo{0.80f, 0.77f, 0.74f};
+inline constexpr glm::vec3 kIrisAlbedo{0.20f, 0.11f, 0.05f};
+inline constexpr glm::vec3 kPupilAlbedo{0.02f, 0.02f, 0.02f};
+// The iris and pupil are the eyeball's forward-facing cap: where its normal's z exceeds these.
+inline constexpr float kIrisEdge = 0.925f, kPupilEdge = 0.984f;
+inline constexpr float kDeepestMouth = 0.04f;  // what is left of the light deepest in the mouth
+
+// `const vec3 NAME = vec3(…);` for each constant above, for the shaders.
+std::string glslMaterialConstants();
+
+// Each refined skin vertex's albedo as the skin shader computes it at rest (the tint, the lips'
+// vermilion and line, brows and lashes), darkened with the cavity as the shader does with the
+// mouth open: for players that draw vertex colours.
+std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint);
+// The eyeball's albedo where its normal's z (how far it faces forward) is `forward`.
+glm::vec3 eyeAlbedo(float forward);
+// An albedo darkened by how deep in the mouth it is (0 … 1).
+glm::vec3 darkenedInMouth(glm::vec3 albedo, float depth);
+
+}  // namespace kouxing::render
