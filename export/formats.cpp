@@ -51,6 +51,15 @@ support::Json weightsArray(const std::vector<float>& frame) {
   return row;
 }
 
+// OVRLipSync names its last vowels ih, oh, ou; TalkingHead (and Ready Player Me's morphs,
+// viseme_I …) I, O, U.
+std::string talkingHeadCode(std::string_view oculus) {
+  if (oculus == "ih") return "I";
+  if (oculus == "oh") return "O";
+  if (oculus == "ou") return "U";
+  return std::string(oculus);
+}
+
 }  // namespace
 
 std::string liveLinkFaceHeader() {
@@ -142,7 +151,7 @@ std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::Vi
   support::Json codes = support::Json::array(), vtimes = support::Json::array(), vdurations = support::Json::array();
   for (const auto& v : visemeTrack) {
     if (v.viseme == visemes::VisemeClass::SIL) continue;  // silence is where no viseme is
-    codes.push_back(std::string(visemes::oculusViseme(v.viseme)));
+    codes.push_back(talkingHeadCode(visemes::oculusViseme(v.viseme)));
     vtimes.push_back(v.startMs);
     vdurations.push_back(v.endMs - v.startMs);
   }

@@ -11,10 +11,18 @@
 #include "render/materials.h"
 #include "render/skin_paint.h"
 #include "render/subdivision.h"
+#include "support/numbers.h"
 
 namespace kouxing::pipeline {
 
 namespace {
+
+// The renderer lights the mouth's inside by how far the lips are apart (render/renderer.cpp: 0.15
+// shut … 1 wide open); a glTF's colours cannot change, so they are baked halfway, at 0.5: the
+// lips' meeting line as dark as kouxing draws it when they are closed, the cavity a little darker
+// than kouxing's when wide open (tests/js/threejs_frames.mjs measures both against kouxing's own
+// frames).
+constexpr float kBakedMouthLight = 0.5f;
 
 // Every syllable of the inventory in tone 1, in the order given (indices into the inventory).
 std::string inventoryText(const std::vector<std::size_t>& order) {
@@ -102,7 +110,7 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
     prim.name = muscle::kHeadParts[p].name;
     if (p == 0) {
       prim.mesh = skin;
-      prim.colours = render::paintedAlbedo(paint);
+      prim.colours = render::paintedAlbedo(paint, kBakedMouthLight);
       prim.roughness = 0.55f;
     } else {
       prim.mesh = part;
@@ -151,6 +159,12 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
   note("fps", std::to_string(curves.fps), true);
   note("frames", std::to_string(curves.frames.size()), true);
   note("fittedTargets", std::to_string(basis.targetCount()), true);
+  // where the mouth is (metres): for a camera of one's own, and for measuring the lips on a picture
+  const glm::vec3 mouth = model.rig().mouth.p3Centre;
+  note("mouthCentreX", support::shortest(mouth.x), true);
+  note("mouthCentreY", support::shortest(mouth.y), true);
+  note("mouthCentreZ", support::shortest(mouth.z), true);
+  note("mouthWidthM", support::shortest(model.rig().mouthWidth), true);
   if (options.audioFile) {
     note("audio", *options.audioFile, false);
     note("audioStartMs", std::to_string(options.audioStartMs), true);

@@ -34,7 +34,7 @@ glm::vec3 eyeAlbedo(float forward) {
 
 glm::vec3 darkenedInMouth(glm::vec3 albedo, float depth) { return albedo * glm::mix(1.0f, kDeepestMouth, depth); }
 
-std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint) {
+std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint, float mouthLight) {
   std::vector<glm::vec3> out(paint.marks.size());
   for (std::size_t v = 0; v < out.size(); ++v) {
     const glm::vec4 m = paint.marks[v];
@@ -43,7 +43,8 @@ std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint) {
     a *= 1.0f - kLipLineDarkening * m.y;
     a = glm::mix(a, kBrowAlbedo, m.z * 0.92f);
     a = glm::mix(a, kLashAlbedo, m.w * 0.9f);
-    out[v] = darkenedInMouth(a, v < paint.cavity.size() ? paint.cavity[v] : 0.0f);
+    const float cavity = v < paint.cavity.size() ? paint.cavity[v] : 0.0f;
+    out[v] = darkenedInMouth(a, cavity > 0.01f ? 1 - (1 - cavity) * mouthLight : cavity);
   }
   return out;
 }

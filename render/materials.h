@@ -29,10 +29,10 @@ inline constexpr float kDeepestMouth = 0.04f;  // what is left of the light deep
 // `const vec3 NAME = vec3(…);` for each constant above, for the shaders.
 std::string glslMaterialConstants();
 
-// Each refined skin vertex's albedo as the skin shader computes it at rest (the tint, the lips'
-// vermilion and line, brows and lashes), darkened with the cavity as the shader does with the
-// mouth open: for players that draw vertex colours.
-std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint);
+// Each refined skin vertex's albedo as the skin shader computes it (the tint, the lips' vermilion
+// and line, brows and lashes), darkened with the cavity as the shader does when `mouthLight` of
+// the light gets into the mouth (1 wide open … 0.15 shut): for players that draw vertex colours.
+std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint, float mouthLight = 1);
 // The eyeball's albedo where its normal's z (how far it faces forward) is `forward`.
 glm::vec3 eyeAlbedo(float forward);
 // An albedo darkened by how deep in the mouth it is (0 … 1).

@@ -27,8 +27,9 @@ kouxing_test_executable(frontend_tests frontend_syllable_test.cpp frontend_pinyi
   frontend_timing_test.cpp frontend_io_test.cpp support_test.cpp)
 target_link_libraries(frontend_tests PRIVATE kouxing_support)
 kouxing_test_executable(stage_tests coart_test.cpp rig_test.cpp muscle_test.cpp lips_test.cpp speech_test.cpp sync_test.cpp
-  gltf_hostile_test.cpp recording_test.cpp contracts_test.cpp)
-target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_speech kouxing_voice kouxing_recording kouxing_gltf yaml-cpp)
+  gltf_hostile_test.cpp recording_test.cpp contracts_test.cpp export_test.cpp)
+target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_speech kouxing_voice kouxing_recording kouxing_gltf
+  kouxing_export TinyGLTF::TinyGLTF yaml-cpp)
 kouxing_test_executable(render_tests render_test.cpp subdivision_test.cpp modules_test.cpp)
 target_link_libraries(render_tests PRIVATE kouxing_coart kouxing_gltf kouxing_render)
 # The public API as a program sees it: <kouxing/kouxing.h> and libkouxing.so, nothing else.
@@ -93,6 +94,17 @@ if(NOT KOUXING_SANITIZE)
   add_test(NAME frame_sync COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/frame_sync.sh $<TARGET_FILE:kouxing>
            $<TARGET_FILE:frame-sync> ${PROJECT_SOURCE_DIR}/assets/durations.yaml ${CMAKE_CURRENT_BINARY_DIR}/frame-sync.txt)
   set_tests_properties(frame_sync PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# kouxing export end to end (tests/export_test.sh): every format, one timing, the glTF validator.
+add_test(NAME export_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_test.sh $<TARGET_FILE:kouxing>
+         ${CMAKE_CURRENT_SOURCE_DIR})
+# A real client plays the export: three.js in headless Chromium against kouxing's own frames
+# (tests/threejs_test.sh; the pictures are left in build/tests/threejs/). The release pass only.
+if(NOT KOUXING_SANITIZE)
+  add_test(NAME export_threejs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threejs_test.sh $<TARGET_FILE:kouxing>
+           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/threejs)
+  set_tests_properties(export_threejs PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The streaming API against the whole-file run (tests/stream_test.sh): frames, audio and the MP4.

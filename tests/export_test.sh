@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# kouxing export end to end: every format of one sentence, one timing for all of them and the
+# video, the same bytes each run, the Khronos validator on the glTF (when tests/js has its
+# packages: scripts/setup installs them), and bad options refused with nothing left behind.
+# usage: export_test.sh PATH/TO/kouxing SOURCE/tests
+set -u
+kx=$1
+here=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+source "$here/lib.sh"
+js=$here/js
+validator=false
+if command -v node >/dev/null && [ -d "$js/node_modules/gltf-validator" ]; then validator=true
+elif [ "${CI:-}" = true ]; then echo "FAIL: CI without tests/js/node_modules (scripts/setup installs them)"; exit 1
+else echo "note: no tests/js/node_modules: the validator's checks are skipped (bash scripts/setup installs them)"; fi
+
+text=中国科大
+"$kx" export "$text" -o "$tmp/z.glb" --fit-table 2>"$tmp/fit.txt"
+check "export writes a .glb and its speech beside it" $?
+[ -s "$tmp/z.glb" ] && [ -s "$tmp/z.wav" ]
+check "the .glb and z.wav are there" $?
+grep -q "^kouxing: morph basis: jawOpen and [0-9]* components" "$tmp/fit.txt" && grep -q $'^components\tmax_mm\trms_mm' "$tmp/fit.txt"
+check "the fitting is reported, with its table" $?
+mkdir "$tmp/again" && "$kx" export "$text" -o "$tmp/again/z.glb" 2>/dev/null && cmp -s "$tmp/z.glb" "$tmp/again/z.glb" &&
+  cmp -s "$tmp/z.wav" "$tmp/again/z.wav"
+check "the same bytes each run" $?
+"$kx" export "$text" -o "$tmp/z.gltf" --shapes arkit,oculus 2>/dev/null && grep -q '"viseme_PP"' "$tmp/z.gltf" &&
+  grep -q '"mouthSmileLeft"' "$tmp/z.gltf" && grep -q '"targetNames"' "$tmp/z.gltf"
+check "--shapes arkit,oculus names the targets, in a .gltf with its buffer embedded" $?
+
+# One timing everywhere: the video's frames, the glTF's animation, the CSV's rows, the JSONs'.
+"$kx" say "$text" -o "$tmp/z.mp4" 2>/dev/null
+video_frames=$(ffprobe -v error -count_frames -select_streams v -show_entries stream=nb_read_frames -of csv=p=0 "$tmp/z.mp4")
+"$kx" export "$text" -o "$tmp/z.csv" 2>"$tmp/csv.err"
+"$kx" export "$text" -o "$tmp/a2f.json" --format a2f 2>/dev/null
+"$kx" export "$text" -o "$tmp/vrm.json" --format vrm 2>/dev/null
+"$kx" export "$text" -o "$tmp/th.json" --format talkinghead 2>/dev/null
+csv_rows=$(($(wc -l <"$tmp/z.csv") - 1))
+frames_of() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
+[ "$csv_rows" = "$video_frames" ] && [ "$(frames_of "$tmp/a2f.json" 'd["numFrames"]')" = "$video_frames" ] &&
+  [ "$(frames_of "$tmp/vrm.json" 'len(d["frames"])')" = "$video_frames" ] &&
+  [ "$(frames_of "$tmp/th.json" 'len(d["anim"]["dt"])')" = "$video_frames" ] &&
+  grep -Eq "\"frames\": *$video_frames\b" "$tmp/z.gltf"
+check "one frame count everywhere: the video's $video_frames = CSV rows $csv_rows = Audio2Face = VRM = TalkingHead = glTF" $?
+head -1 "$tmp/z.csv" | grep -q '^Timecode,BlendShapeCount,EyeBlinkLeft,.*,JawForward,JawRight,JawLeft,JawOpen,MouthClose,MouthFunnel,MouthPucker,MouthRight,MouthLeft,.*,TongueOut,HeadYaw,HeadPitch,HeadRoll,LeftEyeYaw,LeftEyePitch,LeftEyeRoll,RightEyeYaw,RightEyePitch,RightEyeRoll$' &&
+  [ "$(head -1 "$tmp/z.csv" | tr ',' '\n' | wc -l)" = 63 ] && sed -n 2p "$tmp/z.csv" | grep -q '^00:00:00:00.000,61,'
+check "the Live Link Face CSV: Epic's header, 61 values a row, timecodes from 00:00:00:00.000" $?
+grep -q "arkit weights: landmarks missed by" "$tmp/csv.err"
+check "the ARKit solve's residual is reported" $?
+# the jaw opens in the ARKit weights where the video's mouth opens (the a of 大: a large JawOpen)
+python3 - "$tmp/z.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+jaw = [float(r["JawOpen"]) for r in rows]
+assert max(jaw) > 0.4 and jaw[0] == 0 and jaw[-1] < 0.05, (max(jaw), jaw[0], jaw[-1])
+PY
+check "JawOpen rises from 0 to an open vowel and returns" $?
+python3 - "$tmp/th.json" "$tmp/z.wav" <<'PY'
+import base64, json, sys, wave
+d = json.load(open(sys.argv[1]))
+assert d["words"] == ["中", "国", "科", "大"], d["words"]
+assert len(d["words"]) == len(d["wtimes"]) == len(d["wdurations"])
+assert set(d["visemes"]) <= set("aa E I O U PP SS TH DD FF kk nn RR CH sil".split()), d["visemes"]
+assert len(d["visemes"]) == len(d["vtimes"]) == len(d["vdurations"])
+with wave.open(sys.argv[2]) as w:
+    assert d["sampleRate"] == w.getframerate()
+    assert base64.b64decode(d["audio"]) == w.readframes(w.getnframes())
+assert "jawOpen" in d["anim"]["vs"] and d["anim"]["dt"][0] == 0
+PY
+check "the TalkingHead object: words, Oculus visemes, the glTF's audio, the ARKit anim" $?
+
+if $validator; then
+  node "$js/validate.mjs" "$tmp/z.glb" >"$tmp/validator.txt" 2>&1 && node "$js/validate.mjs" "$tmp/z.gltf" >>"$tmp/validator.txt" 2>&1
+  check "the Khronos glTF validator: 0 errors, 0 unexplained warnings (.glb, and .gltf with shapes)" $? || cat "$tmp/validator.txt"
+fi
+
+# Refused, with nothing written.
+expect_exit "an unknown format" 2 "--format must be" -- "$kx" export "$text" -o "$tmp/x.glb" --format fbx
+expect_exit ".json without --format" 2 "say which format" -- "$kx" export "$text" -o "$tmp/x.json"
+expect_exit "--shapes vrm" 2 "--shapes takes arkit, oculus" -- "$kx" export "$text" -o "$tmp/x.glb" --shapes vrm
+expect_exit "--shapes with a CSV" 2 "--shapes is for glb and gltf" -- "$kx" export "$text" -o "$tmp/x.csv" --shapes arkit
+printf 'source: x\narkit: {jawOpen: {pose: {jaw_open: 1}}}\n' >"$tmp/bad_shapes.yaml"
+expect_exit "a broken shape table" 2 "bad_shapes.yaml:2:.*needs a reason" -- "$kx" export "$text" -o "$tmp/x.csv" --shape-table "$tmp/bad_shapes.yaml"
+expect_exit "no -o" 2 "export needs -o" -- "$kx" export "$text"
+expect_exit "text without a syllable" 2 "" -- "$kx" export "hello" -o "$tmp/x.glb"
+left=$(ls -A "$tmp" | grep -E '^(x\.|\.x)' || true)
+[ -z "$left" ]
+check "no output left by a refused run ($left)" $?
+
+echo "export_test: $pass passed, $fail failed"
+[ "$fail" = 0 ]

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# A real client plays the export: the .glb in three.js (GLTFLoader, an AnimationMixer on its
+# weights animation) in headless Chromium, through the exported camera, at the a of 八 and at the
+# second p of 爸爸 (and at rest and at the a of the second 爸), against kouxing's own render of
+# the same frames: the lip gap at the midline within 20 % or 2 px (tests/js/threejs_frames.mjs).
+# The frames are found on kouxing's own measure of the sentence: the a where the aperture peaks,
+# the p where it is smallest within the second b's phone.
+# usage: threejs_test.sh PATH/TO/kouxing SOURCE/tests OUT_DIR   (pictures left in OUT_DIR)
+set -u
+kx=$1
+here=$2
+out=$3
+js=$here/js
+if ! command -v node >/dev/null || [ ! -d "$js/node_modules/three" ] || [ ! -x "${CHROMIUM:-/usr/bin/chromium}" ]; then
+  [ "${CI:-}" = true ] && { echo "FAIL: CI without node, tests/js/node_modules or chromium (scripts/setup installs them)"; exit 1; }
+  echo "skipped: needs node, tests/js/node_modules and chromium (bash scripts/setup installs them)"
+  exit 77
+fi
+rm -rf "$out" && mkdir -p "$out"
+picture=(--frame mouth --view front --size 640x480)
+status=0
+for text in 八 爸爸; do
+  dir=$out/$text
+  mkdir -p "$dir"
+  "$kx" export "$text" -o "$dir/head.glb" "${picture[@]}" 2>"$dir/export.txt" || { cat "$dir/export.txt"; exit 1; }
+  "$kx" say "$text" -o "$dir/frames/" "${picture[@]}" 2>/dev/null || exit 1
+  "$kx" measure "$text" --voice espeak >"$dir/measure.csv" 2>/dev/null || exit 1
+  "$kx" phones "$text" --voice espeak >"$dir/phones.tsv" 2>/dev/null || exit 1
+done
+# 八: the frame where the lips are widest apart
+a=$(awk -F, 'NR > 1 && $2 + 0 > best { best = $2 + 0; frame = NR - 2 } END { print frame }' "$out/八/measure.csv")
+# 爸爸: the second b's phone (the fourth row after the header: sil, p, a, p), its tightest frame
+read -r p_start p_end < <(awk -F'\t' '$3 == "p" { n++; if (n == 2) print $1, $2 }' "$out/爸爸/phones.tsv")
+p=$(awk -F, -v s="$p_start" -v e="$p_end" 'NR > 1 && $1 >= s && $1 < e && (frame == "" || $2 + 0 < best) { best = $2 + 0; frame = NR - 2 } END { print frame }' "$out/爸爸/measure.csv")
+a2=$(awk -F, -v e="$p_end" 'NR > 1 && $1 >= e && $2 + 0 > best { best = $2 + 0; frame = NR - 2 } END { print frame }' "$out/爸爸/measure.csv")
+echo "frames: the a of 八 $a; the second p of 爸爸 $p (its phone $p_start–$p_end ms), the a after it $a2"
+node "$js/threejs_frames.mjs" "$out/八/head.glb" "$out/八/frames" "$out/八" 640 480 30 "a_of_ba=$a" rest=0 || status=1
+node "$js/threejs_frames.mjs" "$out/爸爸/head.glb" "$out/爸爸/frames" "$out/爸爸" 640 480 30 "second_p=$p" "a_after=$a2" || status=1
+exit $status
