@@ -163,7 +163,9 @@ TEST(ShapeSolver, FindsAShapeFromItsOwnPoseAndKeepsLeftFromRight) {
     for (std::size_t k = 0; k < frame.weights.size(); ++k) {
       EXPECT_GE(frame.weights[k], 0.0f);
       EXPECT_LE(frame.weights[k], 1.0f);
-      if (!arkit[k].pose) EXPECT_EQ(frame.weights[k], 0.0f) << arkit[k].name;
+      if (!arkit[k].pose) {
+        EXPECT_EQ(frame.weights[k], 0.0f) << arkit[k].name;
+      }
     }
   for (float w : solver.solve(Controls{}).weights) EXPECT_EQ(w, 0.0f);
 }
