@@ -20,7 +20,8 @@ namespace {
 
 const char* kExportHelp =
     "usage: kouxing export TEXT|- -o OUT [--format glb|gltf|livelink|a2f|vrm|talkinghead]\n"
-    "                     [--shapes arkit,oculus] [--subdivision N] [--fps N] [--head HEAD.glb]\n"
+    "                     [--shapes arkit,oculus] [--armature rpm] [--subdivision N] [--fps N]\n"
+    "                     [--head HEAD.glb] [--lipsync anim|visemes]\n"
     "                     [--rig RIG.yaml] [--shape-table F.yaml] [--fit-table]\n"
     "                     [--voice espeak[+VARIANT]|none] [--pitch P] [--audio REC.wav]\n"
     "                     [--coart METHOD] [--table F.yaml] [--jaw A] [--lips A] [--rate S]\n"
@@ -39,12 +40,16 @@ const char* kExportHelp =
     "  --shapes S   also ARKit's 52 blend shapes (arkit) and the Oculus visemes viseme_sil …\n"
     "               viseme_U (oculus) as morph targets, each a pose of kouxing's controls\n"
     "               (assets/shapes.yaml), weight 0 in the animation\n"
+    "  --armature rpm  a Ready Player Me skeleton (Hips … Head, LeftEye, arms, fingers, legs) with\n"
+    "               the head skinned to Head, and ARKit's shapes: what TalkingHead asks of an avatar\n"
     "  livelink     ARKit weights per frame, solved from the posed head (least squares on the lip\n"
     "               and jaw landmarks, 0 … 1), as Epic's Live Link Face CSV\n"
     "  a2f          the same as Audio2Face's JSON export (exportFps, facsNames, weightMat)\n"
     "  vrm          VRM 1.0 expressions aa ih ou ee oh blink per frame (JSON), solved the same way\n"
-    "  talkinghead  TalkingHead's speakAudio object (JSON): audio, words, Oculus visemes, and the\n"
-    "               ARKit weights as its `anim`\n"
+    "  talkinghead  TalkingHead's speakAudio object (JSON): the audio, the words, and the ARKit\n"
+    "               weights as its `anim` (--lipsync anim, the default; its viseme lists empty, so\n"
+    "               that TalkingHead adds none of its own) or the Oculus visemes instead (--lipsync\n"
+    "               visemes, for avatars without ARKit's shapes)\n"
     "  --fit-table  print the basis fitting's table (size, held-out landmark error in mm)\n";
 
 std::string formatOf(const Args& a, const std::string& out) {
@@ -91,7 +96,15 @@ int cmdExport(const Args& a) {
   if (!out || *out == "-") throw UsageError("export needs -o OUT (a file)");
   const std::string format = formatOf(a, *out);
   const auto sets = shapeSets(a);
-  if (!sets.empty() && format != "glb" && format != "gltf") throw UsageError("--shapes is for glb and gltf");
+  const auto armature = option(a, "--armature");
+  if (armature && *armature != "rpm") throw UsageError("--armature takes rpm (a Ready Player Me skeleton)");
+  if ((!sets.empty() || armature) && format != "glb" && format != "gltf")
+    throw UsageError("--shapes and --armature are for glb and gltf");
+  const std::string lipSyncName = option(a, "--lipsync").value_or("anim");
+  if (lipSyncName != "anim" && lipSyncName != "visemes") throw UsageError("--lipsync takes anim or visemes");
+  if (option(a, "--lipsync") && format != "talkinghead") throw UsageError("--lipsync is for talkinghead");
+  const auto lipSync =
+      lipSyncName == "anim" ? exporting::TalkingHeadLipSync::Anim : exporting::TalkingHeadLipSync::Visemes;
   const pipeline::Picture picture = pictureOptions(a, "face");
   const pipeline::Performance performance = performanceOf(a);
   const auto& curves = performance.curves;
@@ -117,6 +130,13 @@ int cmdExport(const Args& a) {
     pipeline::SceneOptions options;
     options.subdivisionLevels = picture.subdivisionLevels;
     options.shapeSets = sets;
+    if (armature) {
+      options.readyPlayerMeArmature = true;
+      // TalkingHead's avatars carry ARKit's shapes (it mixes its own from them)
+      if (std::find(options.shapeSets.begin(), options.shapeSets.end(), exporting::ShapeSet::Arkit) ==
+          options.shapeSets.end())
+        options.shapeSets.push_back(exporting::ShapeSet::Arkit);
+    }
     options.picture = picture;
     std::optional<std::string> wavPath;
     if (performance.spoken.speech) {
@@ -146,7 +166,7 @@ int cmdExport(const Args& a) {
         throw BadInput("talkinghead: no speech to send (--voice none, or no speech helper)");
       const auto visemeTrack = visemes::assignVisemes(performance.spoken.track, table);
       emit(out, exporting::talkingHeadJson(performance.spoken.track, visemeTrack, performance.videoAudio(),
-                                           performance.spoken.speech->sampleRate, arkit));
+                                           performance.spoken.speech->sampleRate, arkit, lipSync));
     }
   }
   std::cerr << "kouxing: " << shown(*out) << ": " << curves.frames.size() << " frames at " << curves.fps << " fps\n";

@@ -657,7 +657,8 @@ int runCommand(int argc, char** argv) {
       return run(cmdExport,
                  parseArgs(argc, argv, 2,
                            with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                 "--frame", "--subdivision", "--audio", "--format", "--shapes", "--shape-table"}),
+                                 "--frame", "--subdivision", "--audio", "--format", "--shapes", "--shape-table",
+                                 "--armature", "--lipsync"}),
                            {"--fit-table"}),
                  {"-o"});
     if (cmd == "keyframes")

@@ -4,5 +4,5 @@
 # Gram matrix of the poses and its symmetric eigendecomposition, which would otherwise be
 # hand-written numerics.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-add_library(kouxing_export STATIC shapes.cpp basis.cpp solve.cpp formats.cpp)
+add_library(kouxing_export STATIC shapes.cpp basis.cpp solve.cpp formats.cpp armature.cpp)
 target_link_libraries(kouxing_export PUBLIC kouxing_muscle kouxing_visemes kouxing_frontend PRIVATE Eigen3::Eigen yaml-cpp kouxing_support kouxing_warnings)

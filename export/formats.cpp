@@ -135,7 +135,8 @@ std::string base64(std::string_view bytes) {
 }
 
 std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::VisemeTrack& visemeTrack,
-                            std::string_view pcm16, int sampleRate, const WeightFrames& arkit) {
+                            std::string_view pcm16, int sampleRate, const WeightFrames& arkit,
+                            TalkingHeadLipSync lipSync) {
   support::Json doc;
   doc["sampleRate"] = sampleRate;
   doc["audio"] = base64(pcm16);
@@ -150,6 +151,7 @@ std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::Vi
   doc["wdurations"] = wdurations;
   support::Json codes = support::Json::array(), vtimes = support::Json::array(), vdurations = support::Json::array();
   for (const auto& v : visemeTrack) {
+    if (lipSync != TalkingHeadLipSync::Visemes) break;
     if (v.viseme == visemes::VisemeClass::SIL) continue;  // silence is where no viseme is
     codes.push_back(talkingHeadCode(visemes::oculusViseme(v.viseme)));
     vtimes.push_back(v.startMs);
@@ -158,6 +160,7 @@ std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::Vi
   doc["visemes"] = codes;
   doc["vtimes"] = vtimes;
   doc["vdurations"] = vdurations;
+  if (lipSync != TalkingHeadLipSync::Anim) return support::writeJson(doc);
   support::Json anim;
   anim["name"] = "kouxing";
   support::Json dt = support::Json::array();

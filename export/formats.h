@@ -43,8 +43,13 @@ std::string vrmExpressionsJson(const WeightFrames& vrm);
 // `anim` (TalkingHead's blend shape animation: a name, `dt` in ms between frames, `vs` the weights
 // of each ARKit shape that moves). Times in ms from the audio's start: `pcm16` is the audio as
 // long as the video (pipeline::Performance::videoAudio), which starts with the track.
+// Which of its lip syncs TalkingHead is to play (it adds up all it is given): kouxing's motion as
+// ARKit weights (`anim`, with empty viseme lists so that it does not make its own from the
+// words), or the Oculus visemes alone (for avatars without ARKit's shapes).
+enum class TalkingHeadLipSync { Anim, Visemes };
 std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::VisemeTrack& visemes,
-                            std::string_view pcm16, int sampleRate, const WeightFrames& arkit);
+                            std::string_view pcm16, int sampleRate, const WeightFrames& arkit,
+                            TalkingHeadLipSync lipSync = TalkingHeadLipSync::Anim);
 
 // Base64 (RFC 4648, with padding).
 std::string base64(std::string_view bytes);

@@ -64,6 +64,69 @@ class Builder : public ModelBuilder {
   }
 };
 
+// The armature's nodes (its root, returned, then its bones), the mesh node `meshNode` under the root and
+// skinned to one bone: every vertex of every primitive joint 0 = that bone, weight 1.
+int addArmature(Builder& b, const GltfArmature& armature, int meshNode) {
+  tinygltf::Model& model = b.model;
+  const int rootIndex = static_cast<int>(model.nodes.size());
+  tinygltf::Node rootNode;
+  rootNode.name = armature.rootName;
+  rootNode.children.push_back(meshNode);
+  model.nodes.push_back(rootNode);
+  const int first = static_cast<int>(model.nodes.size());
+  tinygltf::Skin skin;
+  skin.name = armature.rootName;
+  std::vector<float> inverseBind;
+  for (std::size_t k = 0; k < armature.bones.size(); ++k) {
+    const auto& bone = armature.bones[k];
+    tinygltf::Node n;
+    n.name = bone.name;
+    const glm::vec3 parentAt =
+        bone.parent >= 0 ? armature.bones[static_cast<std::size_t>(bone.parent)].position : glm::vec3(0);
+    const glm::vec3 local = bone.position - parentAt;
+    n.translation = {local.x, local.y, local.z};
+    model.nodes.push_back(n);
+    auto& parent = bone.parent >= 0 ? model.nodes[static_cast<std::size_t>(first + bone.parent)]
+                                    : model.nodes[static_cast<std::size_t>(rootIndex)];
+    parent.children.push_back(first + static_cast<int>(k));
+    skin.joints.push_back(first + static_cast<int>(k));
+    // column-major: identity with the translation negated
+    const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -bone.position.x, -bone.position.y, -bone.position.z, 1};
+    inverseBind.insert(inverseBind.end(), std::begin(m), std::end(m));
+  }
+  tinygltf::Accessor ibm;
+  ibm.bufferView = b.view(inverseBind.data(), inverseBind.size() * sizeof(float), 0);
+  ibm.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+  ibm.type = TINYGLTF_TYPE_MAT4;
+  ibm.count = armature.bones.size();
+  skin.inverseBindMatrices = b.accessor(std::move(ibm));
+  skin.skeleton = first;
+  model.skins.push_back(skin);
+  model.nodes[static_cast<std::size_t>(meshNode)].skin = 0;
+  for (auto& prim : model.meshes[0].primitives) {
+    const std::size_t n = model.accessors[static_cast<std::size_t>(prim.attributes.at("POSITION"))].count;
+    std::vector<std::uint8_t> joints(4 * n, 0);
+    std::vector<float> weights(4 * n, 0.0f);
+    for (std::size_t v = 0; v < n; ++v) {
+      joints[4 * v] = static_cast<std::uint8_t>(armature.skinnedTo);
+      weights[4 * v] = 1;
+    }
+    tinygltf::Accessor j;
+    j.bufferView = b.view(joints.data(), joints.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
+    j.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    j.type = TINYGLTF_TYPE_VEC4;
+    j.count = n;
+    prim.attributes["JOINTS_0"] = b.accessor(std::move(j));
+    tinygltf::Accessor w;
+    w.bufferView = b.view(weights.data(), weights.size() * sizeof(float), TINYGLTF_TARGET_ARRAY_BUFFER);
+    w.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    w.type = TINYGLTF_TYPE_VEC4;
+    w.count = n;
+    prim.attributes["WEIGHTS_0"] = b.accessor(std::move(w));
+  }
+  return rootIndex;
+}
+
 void check(bool ok, const std::string& what) {
   if (!ok) throw Error(ErrorKind::Argument, "the animated scene: " + what);
 }
@@ -80,6 +143,14 @@ std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary) {
     for (const auto& t : p.targets) check(t.empty() || t.size() == p.mesh.positions.size(), p.name + "'s targets");
   }
   for (const auto& w : scene.weights) check(w.size() == targetCount, "a frame's weights");
+  if (scene.armature) {
+    const auto& bones = scene.armature->bones;
+    check(!bones.empty() && bones.size() <= 255 && scene.armature->skinnedTo >= 0 &&
+              static_cast<std::size_t>(scene.armature->skinnedTo) < bones.size(),
+          "the armature's bones");
+    for (std::size_t k = 0; k < bones.size(); ++k)
+      check(bones[k].parent < static_cast<int>(k), "a bone's parent comes after it");
+  }
   check(scene.fps > 0, "the frame rate");
 
   Builder b;
@@ -125,7 +196,11 @@ std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary) {
   model.nodes.push_back(node);
   tinygltf::Scene root;
   root.name = "kouxing";
-  root.nodes.push_back(0);
+  if (scene.armature) {
+    root.nodes.push_back(addArmature(b, *scene.armature, 0));
+  } else {
+    root.nodes.push_back(0);
+  }
 
   if (scene.camera) {
     const GltfCamera& c = *scene.camera;

@@ -33,6 +33,19 @@ struct GltfCamera {
   float yfovRadians = 0.4f, aspectRatio = 4.0f / 3.0f, znear = 0.01f, zfar = 10;
 };
 
+// A skeleton the mesh is skinned to, wholly to one bone: for players that want bones by name.
+// Bones in bind pose (no rotations), parents before children, under a root node of its own name.
+struct GltfArmature {
+  std::string rootName = "Armature";
+  struct Bone {
+    std::string name;
+    int parent = -1;        // -1: a child of the root node
+    glm::vec3 position{0};  // metres, in the scene
+  };
+  std::vector<Bone> bones;
+  int skinnedTo = 0;
+};
+
 struct AnimatedScene {
   std::string meshName = "head";
   std::vector<AnimatedPrimitive> primitives;
@@ -41,6 +54,7 @@ struct AnimatedScene {
   std::vector<std::vector<float>> weights;  // frames × targets; none: no animation
   std::string animationName = "speech";
   std::optional<GltfCamera> camera;
+  std::optional<GltfArmature> armature;  // none: the mesh's node is a root of the scene
   // Notes in asset.extras.kouxing: each value a string, or a number when `numeric`.
   struct Note {
     std::string key, value;

@@ -149,6 +149,14 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
     scene.weights.push_back(std::move(w));
   }
 
+  if (options.readyPlayerMeArmature) {
+    const exporting::Armature armature = exporting::readyPlayerMeArmature(model);
+    gltf::GltfArmature skeleton;
+    for (const auto& bone : armature.bones) skeleton.bones.push_back({bone.name, bone.parent, bone.position});
+    skeleton.skinnedTo = armature.head;
+    scene.armature = std::move(skeleton);
+  }
+
   const Picture picture = framedOn(options.picture, model);
   const render::Camera camera = render::cameraFor(picture.options, render::boundsOf(rest.skin));
   scene.camera = gltf::GltfCamera{camera.eye, camera.target, camera.fovY, camera.aspect, camera.zNear, camera.zFar};

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coart/blend.h"
+#include "export/armature.h"
 #include "export/basis.h"
 #include "export/shapes.h"
 #include "export/solve.h"
@@ -33,6 +34,8 @@ struct SceneOptions {
   int subdivisionLevels = render::Renderer::kDefaultSubdivisionLevels;
   // Named shape sets exported as morph targets besides the fitted ones (weights 0 throughout).
   std::vector<exporting::ShapeSet> shapeSets;
+  // A Ready Player Me armature around the head (export/armature.h), the head skinned to Head.
+  bool readyPlayerMeArmature = false;
   // The camera: the picture `say` would draw (framed on the model at rest).
   Picture picture;
   // What asset.extras.kouxing says about the audio: the WAV's file name beside the scene, and

@@ -99,12 +99,13 @@ endif()
 # kouxing export end to end (tests/export_test.sh): every format, one timing, the glTF validator.
 add_test(NAME export_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_test.sh $<TARGET_FILE:kouxing>
          ${CMAKE_CURRENT_SOURCE_DIR})
-# A real client plays the export: three.js in headless Chromium against kouxing's own frames
-# (tests/threejs_test.sh; the pictures are left in build/tests/threejs/). The release pass only.
+# Real clients play the export in headless Chromium: three.js against kouxing's own frames, and
+# TalkingHead with kouxing's speakAudio object on its RPM avatar (tests/players_test.sh; the
+# pictures are left in build/tests/players/). The release pass only.
 if(NOT KOUXING_SANITIZE)
-  add_test(NAME export_threejs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threejs_test.sh $<TARGET_FILE:kouxing>
-           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/threejs)
-  set_tests_properties(export_threejs PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME export_players COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/players_test.sh $<TARGET_FILE:kouxing>
+           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/players)
+  set_tests_properties(export_players PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The streaming API against the whole-file run (tests/stream_test.sh): frames, audio and the MP4.

@@ -36,6 +36,7 @@ video_frames=$(ffprobe -v error -count_frames -select_streams v -show_entries st
 "$kx" export "$text" -o "$tmp/a2f.json" --format a2f 2>/dev/null
 "$kx" export "$text" -o "$tmp/vrm.json" --format vrm 2>/dev/null
 "$kx" export "$text" -o "$tmp/th.json" --format talkinghead 2>/dev/null
+"$kx" export "$text" -o "$tmp/thv.json" --format talkinghead --lipsync visemes 2>/dev/null
 csv_rows=$(($(wc -l <"$tmp/z.csv") - 1))
 frames_of() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"; }
 [ "$csv_rows" = "$video_frames" ] && [ "$(frames_of "$tmp/a2f.json" 'd["numFrames"]')" = "$video_frames" ] &&
@@ -56,30 +57,51 @@ jaw = [float(r["JawOpen"]) for r in rows]
 assert max(jaw) > 0.4 and jaw[0] == 0 and jaw[-1] < 0.05, (max(jaw), jaw[0], jaw[-1])
 PY
 check "JawOpen rises from 0 to an open vowel and returns" $?
-python3 - "$tmp/th.json" "$tmp/z.wav" <<'PY'
+python3 - "$tmp/th.json" "$tmp/thv.json" "$tmp/z.wav" <<'PY'
 import base64, json, sys, wave
-d = json.load(open(sys.argv[1]))
-assert d["words"] == ["中", "国", "科", "大"], d["words"]
-assert len(d["words"]) == len(d["wtimes"]) == len(d["wdurations"])
-assert set(d["visemes"]) <= set("aa E I O U PP SS TH DD FF kk nn RR CH sil".split()), d["visemes"]
-assert len(d["visemes"]) == len(d["vtimes"]) == len(d["vdurations"])
-with wave.open(sys.argv[2]) as w:
-    assert d["sampleRate"] == w.getframerate()
-    assert base64.b64decode(d["audio"]) == w.readframes(w.getnframes())
-assert "jawOpen" in d["anim"]["vs"] and d["anim"]["dt"][0] == 0
+d, v = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+for o in (d, v):
+    assert o["words"] == ["中", "国", "科", "大"], o["words"]
+    assert len(o["words"]) == len(o["wtimes"]) == len(o["wdurations"])
+    with wave.open(sys.argv[3]) as w:
+        assert o["sampleRate"] == w.getframerate()
+        assert base64.b64decode(o["audio"]) == w.readframes(w.getnframes())
+# anim: kouxing's ARKit weights, and empty viseme lists (TalkingHead makes none of its own)
+assert "jawOpen" in d["anim"]["vs"] and d["anim"]["dt"][0] == 0 and d["visemes"] == []
+# visemes: Oculus codes in TalkingHead's spelling, no anim
+assert "anim" not in v and v["visemes"], v
+assert set(v["visemes"]) <= set("aa E I O U PP SS TH DD FF kk nn RR CH sil".split()), v["visemes"]
+assert len(v["visemes"]) == len(v["vtimes"]) == len(v["vdurations"])
+assert v["visemes"][:3] == ["CH", "U", "kk"], v["visemes"]  # zh o ng …: CH, then the rounded vowel
 PY
-check "the TalkingHead object: words, Oculus visemes, the glTF's audio, the ARKit anim" $?
+check "the TalkingHead object: words, the video's audio, the ARKit anim (or the Oculus visemes)" $?
 
 if $validator; then
   node "$js/validate.mjs" "$tmp/z.glb" >"$tmp/validator.txt" 2>&1 && node "$js/validate.mjs" "$tmp/z.gltf" >>"$tmp/validator.txt" 2>&1
   check "the Khronos glTF validator: 0 errors, 0 unexplained warnings (.glb, and .gltf with shapes)" $? || cat "$tmp/validator.txt"
 fi
 
+# Any head kouxing rig accepts exports the same way: a reshaped head (wider, taller, deeper), its
+# rig derived and calibrated, with the RPM armature.
+assets=$(dirname "$kx")/assets
+"$(dirname "$kx")/tools/headprep" --reshape 1.25,1.1,1.15 "$assets/head.glb" "$assets/head.uncalibrated.rig.yaml" \
+  "$tmp/wide.glb" "$tmp/wide.uncalibrated.rig.yaml" >/dev/null 2>&1 &&
+  "$kx" rig "$tmp/wide.glb" --rig "$tmp/wide.uncalibrated.rig.yaml" --calibrate -o "$tmp/wide.rig.yaml" 2>/dev/null &&
+  "$kx" export 爸爸 --head "$tmp/wide.glb" --rig "$tmp/wide.rig.yaml" --armature rpm -o "$tmp/wide_avatar.glb" 2>"$tmp/wide.err" &&
+  grep -q "lip landmarks within 0\.[0-4]" "$tmp/wide.err"
+check "a reshaped head exports, its basis within 0.5 mm too" $? || cat "$tmp/wide.err"
+if $validator; then
+  node "$js/validate.mjs" "$tmp/wide_avatar.glb" >"$tmp/validator.txt" 2>&1
+  check "the reshaped head's avatar passes the validator" $? || cat "$tmp/validator.txt"
+fi
+
 # Refused, with nothing written.
 expect_exit "an unknown format" 2 "--format must be" -- "$kx" export "$text" -o "$tmp/x.glb" --format fbx
 expect_exit ".json without --format" 2 "say which format" -- "$kx" export "$text" -o "$tmp/x.json"
 expect_exit "--shapes vrm" 2 "--shapes takes arkit, oculus" -- "$kx" export "$text" -o "$tmp/x.glb" --shapes vrm
-expect_exit "--shapes with a CSV" 2 "--shapes is for glb and gltf" -- "$kx" export "$text" -o "$tmp/x.csv" --shapes arkit
+expect_exit "--shapes with a CSV" 2 "--shapes and --armature are for glb and gltf" -- "$kx" export "$text" -o "$tmp/x.csv" --shapes arkit
+expect_exit "an unknown armature" 2 "--armature takes rpm" -- "$kx" export "$text" -o "$tmp/x.glb" --armature mixamo
+expect_exit "--lipsync for a glb" 2 "--lipsync is for talkinghead" -- "$kx" export "$text" -o "$tmp/x.glb" --lipsync anim
 printf 'source: x\narkit: {jawOpen: {pose: {jaw_open: 1}}}\n' >"$tmp/bad_shapes.yaml"
 expect_exit "a broken shape table" 2 "bad_shapes.yaml:2:.*needs a reason" -- "$kx" export "$text" -o "$tmp/x.csv" --shape-table "$tmp/bad_shapes.yaml"
 expect_exit "no -o" 2 "export needs -o" -- "$kx" export "$text"

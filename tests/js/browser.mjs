@@ -39,11 +39,23 @@ export async function launch() {
   });
 }
 
+// Until the page's module says it is ready (its title), or fails: its error, thrown here.
+export async function waitReady(page) {
+  await page.waitForFunction(() => document.title === 'ready' || document.title.startsWith('error'), { timeout: 120000 });
+  const title = await page.title();
+  if (title !== 'ready') throw new Error(`the page failed: ${title}`);
+}
+
 // A page that prints its console and fails on its errors.
 export async function openPage(browser, url) {
   const page = await browser.newPage();
   page.on('console', (m) => console.log(`  [page] ${m.text()}`));
   page.on('pageerror', (e) => console.log(`  [page error] ${e.message}`));
+  // a module that throws at the top leaves its title unset: say so in it
+  await page.evaluateOnNewDocument(() => {
+    window.addEventListener('error', (e) => { document.title = `error: ${e.message}`; });
+    window.addEventListener('unhandledrejection', (e) => { document.title = `error: ${e.reason}`; });
+  });
   await page.goto(url, { waitUntil: 'load' });
   return page;
 }

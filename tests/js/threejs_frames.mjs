@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launch, openPage, serve } from './browser.mjs';
+import { launch, openPage, serve, waitReady } from './browser.mjs';
 
 const [glb, framesDir, shotsDir, width, height, fps, ...wanted] = process.argv.slice(2);
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -16,7 +16,7 @@ let failed = false;
 try {
   const url = `http://127.0.0.1:${server.address().port}/tests/threejs_page.html?width=${width}&height=${height}&glb=/out/${path.basename(glb)}`;
   const page = await openPage(browser, url);
-  await page.waitForFunction(() => document.title === 'ready', { timeout: 120000 });
+  await waitReady(page);
   const info = await page.evaluate(() => ({ names: window.kouxing.targetNames, seconds: window.kouxing.clipSeconds, tracks: window.kouxing.tracks }));
   console.log(`three.js: ${info.names.length} morph targets (${info.names.slice(0, 3).join(', ')}, …), a ${info.seconds.toFixed(3)} s clip, tracks ${info.tracks.join(', ')}`);
   if (!info.names.includes('jawOpen')) throw new Error('three.js did not name the targets from extras.targetNames');

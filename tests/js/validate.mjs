@@ -5,8 +5,13 @@ import fs from 'node:fs';
 import path from 'node:path';
 import validator from 'gltf-validator';
 
-// Warning codes kouxing's exports may carry, each with why it is harmless. None so far.
-const explained = {};
+// Warning codes kouxing's exports may carry, each with why it is harmless.
+const explained = {
+  // --armature rpm: TalkingHead looks for an avatar's meshes under its `Armature` node, so the
+  // skinned head is a child of it; kouxing gives that node no transform, so the parent transform
+  // the warning says would be ignored is the identity.
+  NODE_SKINNED_MESH_NON_ROOT: 'the skinned head is under Armature, as TalkingHead wants, and Armature has no transform',
+};
 
 const file = process.argv[2];
 const report = await validator.validateBytes(new Uint8Array(fs.readFileSync(file)), {

@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
-# A real client plays the export: the .glb in three.js (GLTFLoader, an AnimationMixer on its
-# weights animation) in headless Chromium, through the exported camera, at the a of 八 and at the
-# second p of 爸爸 (and at rest and at the a of the second 爸), against kouxing's own render of
-# the same frames: the lip gap at the midline within 20 % or 2 px (tests/js/threejs_frames.mjs).
-# The frames are found on kouxing's own measure of the sentence: the a where the aperture peaks,
+# Real clients play the export, in headless Chromium:
+# - three.js: the .glb (GLTFLoader, an AnimationMixer on its weights animation) through the
+#   exported camera at the a of 八 and at the second p of 爸爸 (and at rest, and at the a after that
+#   p), against kouxing's own render of the same frames: the lip gap at the midline within 20 % or
+#   2 px (tests/js/threejs_frames.mjs);
+# - TalkingHead: kouxing's speakAudio object (export --format talkinghead) on kouxing's avatar
+#   (export --armature rpm), stepped to the a of the first 爸 and the second p: the mouth open,
+#   then closed (tests/js/talkinghead_frames.mjs).
+# The frames are found on kouxing's own measure of the sentence: an a where the aperture peaks,
 # the p where it is smallest within the second b's phone.
-# usage: threejs_test.sh PATH/TO/kouxing SOURCE/tests OUT_DIR   (pictures left in OUT_DIR)
+# usage: players_test.sh PATH/TO/kouxing SOURCE/tests OUT_DIR   (pictures left in OUT_DIR)
 set -u
 kx=$1
 here=$2
 out=$3
 js=$here/js
-if ! command -v node >/dev/null || [ ! -d "$js/node_modules/three" ] || [ ! -x "${CHROMIUM:-/usr/bin/chromium}" ]; then
+if ! command -v node >/dev/null || [ ! -d "$js/node_modules/three" ] || [ ! -d "$js/node_modules/@met4citizen/talkinghead" ] ||
+  [ ! -x "${CHROMIUM:-/usr/bin/chromium}" ]; then
   [ "${CI:-}" = true ] && { echo "FAIL: CI without node, tests/js/node_modules or chromium (scripts/setup installs them)"; exit 1; }
   echo "skipped: needs node, tests/js/node_modules and chromium (bash scripts/setup installs them)"
   exit 77
@@ -36,4 +41,17 @@ a2=$(awk -F, -v e="$p_end" 'NR > 1 && $1 >= e && $2 + 0 > best { best = $2 + 0; 
 echo "frames: the a of 八 $a; the second p of 爸爸 $p (its phone $p_start–$p_end ms), the a after it $a2"
 node "$js/threejs_frames.mjs" "$out/八/head.glb" "$out/八/frames" "$out/八" 640 480 30 "a_of_ba=$a" rest=0 || status=1
 node "$js/threejs_frames.mjs" "$out/爸爸/head.glb" "$out/爸爸/frames" "$out/爸爸" 640 480 30 "second_p=$p" "a_after=$a2" || status=1
+
+# TalkingHead: the avatar and the speakAudio object of 爸爸; the first a's widest frame (before
+# the second p) and the p's tightest, in ms.
+th=$out/talkinghead
+mkdir -p "$th"
+"$kx" export 爸爸 -o "$th/avatar.glb" --armature rpm "${picture[@]}" 2>/dev/null || exit 1
+"$kx" export 爸爸 -o "$th/speech.json" --format talkinghead 2>/dev/null || exit 1
+node "$js/validate.mjs" "$th/avatar.glb" || status=1
+rate=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['sampleRate'])" "$th/speech.json")
+a_ms=$(awk -F, -v s="$p_start" 'NR > 1 && $1 < s && $2 + 0 > best { best = $2 + 0; t = $1 } END { print t }' "$out/爸爸/measure.csv")
+p_ms=$((p * 1000 / 30))
+echo "TalkingHead: the a at $a_ms ms, the p at $p_ms ms"
+node "$js/talkinghead_frames.mjs" "$th/avatar.glb" "$th/speech.json" "$rate" "$th" "$a_ms" "$p_ms" || status=1
 exit $status
