@@ -140,7 +140,10 @@ MorphBasis fitMorphBasis(const muscle::FaceModel& model, const std::vector<Contr
   // Scale each kept component by its training weights' largest magnitude, so weights are −1 … 1.
   for (int k = 0; k < chosen; ++k) {
     const Eigen::VectorXf& d = directions[static_cast<std::size_t>(k)];
-    const float scale = std::max((d.transpose() * train).cwiseAbs().maxCoeff(), 1e-12f);
+    const Eigen::RowVectorXf weights = d.transpose() * train;
+    const float scale = std::max(weights.cwiseAbs().maxCoeff(), 1e-12f);
+    basis.trainingLowest.push_back(weights.minCoeff() / scale);
+    basis.trainingHighest.push_back(weights.maxCoeff() / scale);
     HeadOffsets component(basis.jaw.size());
     for (std::size_t v = 0; v < component.size(); ++v)
       component[v] = glm::vec3(d(static_cast<Eigen::Index>(3 * v)), d(static_cast<Eigen::Index>(3 * v + 1)),

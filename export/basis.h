@@ -42,6 +42,8 @@ struct MorphBasis {
   HeadOffsets jaw;                      // the head at jaw_open 1, minus rest
   std::vector<HeadOffsets> components;  // principal components, scaled (see above)
   std::vector<float> scales;            // each component's scale (its training weights' largest magnitude)
+  // Each component's weights over the training poses, lowest and highest (−1 … 1; one of them ±1).
+  std::vector<float> trainingLowest, trainingHighest;
   // For each basis size tried (1 … the components kept, then as many more as were computed):
   // the held-out poses' landmark error, largest and root mean square, in millimetres.
   struct Fit {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include "frontend/syllable.h"
 #include "render/materials.h"
@@ -85,20 +86,45 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
 
   gltf::AnimatedScene scene;
   scene.fps = curves.fps;
-  // The targets, each as offsets of the whole head.
+  // The basis's weights at every frame: the jaw's, then the components'.
+  std::vector<std::vector<float>> basisWeights;
+  for (const muscle::Controls& frame : curves.frames)
+    basisWeights.push_back(exporting::morphWeights(basis, model, frame));
+
+  // The targets, each as offsets of the whole head, and how each frame's weights make theirs.
+  // Players clamp weights (Blender's shape keys to 0 … 1), so every exported weight is 0 … 1: a
+  // component whose weight takes both signs (over the training poses and this sentence) becomes
+  // two targets, its positive and its negative side, each scaled so its largest weight is 1.
+  std::vector<exporting::HeadOffsets> owned;  // scaled components and named shapes
+  owned.reserve(2 * basis.components.size() + 128);
   std::vector<const exporting::HeadOffsets*> targets{&basis.jaw};
+  struct WeightSource {
+    int weight;    // index into a frame's basis weights, or −1: always 0
+    float factor;  // the exported weight = max(0, weight × factor)
+  };
+  std::vector<WeightSource> sources{{0, 1.0f}};
   scene.targetNames.push_back("jawOpen");
   for (std::size_t k = 0; k < basis.components.size(); ++k) {
-    targets.push_back(&basis.components[k]);
-    scene.targetNames.push_back("kouxing_pc" + std::string(k < 9 ? "0" : "") + std::to_string(k + 1));
+    float highest = std::max(0.0f, basis.trainingHighest[k]), lowest = std::min(0.0f, basis.trainingLowest[k]);
+    for (const auto& w : basisWeights) highest = std::max(highest, w[k + 1]), lowest = std::min(lowest, w[k + 1]);
+    const std::string name = "kouxing_pc" + std::string(k < 9 ? "0" : "") + std::to_string(k + 1);
+    for (const auto& [side, extent, suffix] : {std::tuple{1.0f, highest, ""}, std::tuple{-1.0f, -lowest, "_neg"}}) {
+      if (extent < 1e-6f) continue;
+      exporting::HeadOffsets scaled = basis.components[k];
+      for (auto& v : scaled) v *= side * extent;
+      owned.push_back(std::move(scaled));
+      targets.push_back(&owned.back());
+      sources.push_back({static_cast<int>(k + 1), side / extent});
+      scene.targetNames.push_back(name + suffix);
+    }
   }
-  std::vector<exporting::HeadOffsets> named;  // kept alive for `targets`
   for (exporting::ShapeSet set : options.shapeSets)
     for (const auto& shape : shapes[set]) {
-      named.push_back(exporting::namedShapeOffsets(model, shape));
+      owned.push_back(exporting::namedShapeOffsets(model, shape));
+      targets.push_back(&owned.back());
+      sources.push_back({-1, 0.0f});
       scene.targetNames.push_back(shape.name);
     }
-  for (std::size_t k = 0; k < named.size(); ++k) targets.push_back(&named[k]);
 
   // One primitive per part, each with its colours and its share of every target.
   constexpr glm::vec3 kAlbedo[] = {glm::vec3(1),        glm::vec3(1),        render::kTeethAlbedo, render::kTeethAlbedo,
@@ -143,10 +169,14 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
   }
 
   // The weights of every frame: the fitted targets' from the posed head, the named shapes' 0.
-  for (const muscle::Controls& frame : curves.frames) {
-    std::vector<float> w = exporting::morphWeights(basis, model, frame);
-    w.resize(scene.targetNames.size(), 0.0f);
-    scene.weights.push_back(std::move(w));
+  for (const auto& w : basisWeights) {
+    std::vector<float> frame;
+    for (const WeightSource& source : sources)
+      // (+ 0.0f: no negative zeros in the file)
+      frame.push_back(source.weight < 0
+                          ? 0.0f
+                          : std::clamp(w[static_cast<std::size_t>(source.weight)] * source.factor, 0.0f, 1.0f) + 0.0f);
+    scene.weights.push_back(std::move(frame));
   }
 
   if (options.readyPlayerMeArmature) {

@@ -106,6 +106,11 @@ if(NOT KOUXING_SANITIZE)
   add_test(NAME export_players COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/players_test.sh $<TARGET_FILE:kouxing>
            ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/players)
   set_tests_properties(export_players PROPERTIES SKIP_RETURN_CODE 77)
+  # Blender's importer reads the shape keys and their action (tests/blender_test.sh); skipped
+  # where Blender is not installed (set-up does not install it).
+  add_test(NAME export_blender COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender_test.sh $<TARGET_FILE:kouxing>
+           ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(export_blender PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The streaming API against the whole-file run (tests/stream_test.sh): frames, audio and the MP4.
