@@ -34,8 +34,8 @@ arkit:
   jawRight: {zero: true, reason: "kouxing's jaw only turns about its joints (no sideways movement)"}
   jawOpen: {pose: {jaw_open: 1}, reason: "the jaw turned open as far as the rig goes"}
   mouthClose: {pose: {jaw_open: 1, lip_close: 1}, relative_to: {jaw_open: 1}, reason: "ARKit's corrective closure: the lips brought together (D_Clo) over the open jaw, as offsets from jawOpen, so that jawOpen plus mouthClose is a closed mouth with the jaw down"}
-  mouthFunnel: {pose: {lip_protrude: 0.7, lip_radial: 0.4, lip_tilt: 0.4}, reason: "lips forward in an open O: protrusion D_Ptr with the ring half contracted and the lips flared (D_Til)"}
-  mouthPucker: {pose: {lip_radial: 1, lip_protrude: 0.6}, reason: "lips gathered and pushed forward: the ring contracted fully (D_Rad) with protrusion"}
+  mouthFunnel: {pose: {jaw_open: 0.4, lip_protrude: 0.65, lip_radial: 0.5}, relative_to: {jaw_open: 0.4}, reason: "lips forward in an open O: protrusion D_Ptr with the ring half contracted, over the jaw as open as for o (the rounding opens the lips differently over an open jaw than over a closed one), as offsets from that jaw"}
+  mouthPucker: {pose: {jaw_open: 0.16, lip_protrude: 1, lip_radial: 1}, relative_to: {jaw_open: 0.16}, reason: "lips gathered and pushed forward: the ring contracted fully (D_Rad) with protrusion, over the jaw as open as for u, as offsets from that jaw"}
   mouthLeft: {pose: {zygomatic_major_l: 0.3, risorius_l: 0.5, depressor_anguli_l: 0.2}, reason: "both lips toward the face's left: the left corner's pulls together (kouxing has no lateral shift of its own)"}
   mouthRight: {pose: {zygomatic_major_r: 0.3, risorius_r: 0.5, depressor_anguli_r: 0.2}, reason: "both lips toward the face's right: the right corner's pulls together"}
   mouthSmileLeft: {pose: {zygomatic_major_l: 1}, reason: "zygomaticus major raises and draws back the left corner"}

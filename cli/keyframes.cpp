@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "cli/common.h"
+#include "export/solve.h"
 #include "render/png.h"
 
 namespace kouxing::cli {
@@ -16,7 +18,7 @@ namespace {
 const char* kKeyframesHelp =
     "usage: kouxing keyframes TEXT|- -o SHEET.png [--size WxH] [--frame mouth|face|head]\n"
     "                        [--background RRGGBB] [--coart METHOD] [--table F.yaml] [--jaw A] [--lips A]\n"
-    "                        [--head HEAD.glb] [--rig RIG.yaml]\n"
+    "                        [--head HEAD.glb] [--rig RIG.yaml] [--compare arkit|vrm]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
     "Key frames of a sentence, as in the paper's figure 7: one column per syllable, at the moment\n"
@@ -25,7 +27,11 @@ const char* kKeyframesHelp =
     "side view, the syllable (tone-numbered pinyin) and the phone at that moment with its time\n"
     "underneath. --size is one view's size (default 240x180); --frame mouth (default) frames\n"
     "the lips. `kouxing keyframes 中国科大 --rate 2` is the paper's figure. A sheet holds at most\n"
-    "100 syllables and 16384 px across.\n";
+    "100 syllables and 16384 px across.\n"
+    "  --compare S  the front view as kouxing poses it above the front view as S's named shapes\n"
+    "              show it (arkit: ARKit's 52, vrm: VRM's vowels; assets/shapes.yaml), their weights\n"
+    "              solved from the posed head as `kouxing export` solves them, and what they miss\n"
+    "              at the lip and jaw landmarks (mm, root mean square) under each column\n";
 
 }  // namespace
 
@@ -53,9 +59,26 @@ int cmdKeyframes(const Args& a) {
                    std::to_string(picture.options.size.height) + "): split the text or make --size smaller");
   const muscle::FaceModel model = loadFaceModel(a);
   const auto keys = pipeline::keyFrames(phones, table, options, model);
+  std::vector<pipeline::SheetRow> rows;
+  std::optional<exporting::ShapeSolver> solver;
+  if (const auto compare = option(a, "--compare")) {
+    const auto set = exporting::shapeSetNamed(*compare);
+    if (!set || *set == exporting::ShapeSet::Oculus) throw UsageError("--compare takes arkit or vrm");
+    const exporting::ShapeTable shapes = pipeline::loadShapeTable(assetPaths(a), table);
+    solver.emplace(model, shapes[*set]);
+    const std::string name = *set == exporting::ShapeSet::Arkit ? "ARKit" : "VRM";
+    rows.push_back({render::View::Front, [&](const pipeline::KeyFrame& k) { return model.deform(k.controls); }, {}});
+    rows.push_back({render::View::Front,
+                    [&](const pipeline::KeyFrame& k) {
+                      return exporting::offsetHead(model.rest(), solver->offsetsOf(solver->solve(k.controls).weights));
+                    },
+                    [&, name](const pipeline::KeyFrame& k) {
+                      return name + " misses " + support::fixed3(solver->solve(k.controls).rmsMm).substr(0, 4) + " mm";
+                    }});
+  }
   render::Image sheet;
   try {
-    sheet = pipeline::keyframeSheet(keys, model, picture);
+    sheet = pipeline::keyframeSheet(keys, model, picture, rows);
   } catch (const Error& e) {
     throw BadInput("keyframes: " + e.message());
   }

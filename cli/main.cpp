@@ -17,6 +17,7 @@
 #include "coart/blend.h"
 #include "coart/plot.h"
 #include "coart/rhythm.h"
+#include "export/solve.h"
 #include "frontend/errors.h"
 #include "frontend/text.h"
 #include "frontend/track_io.h"
@@ -221,12 +222,15 @@ const char* kMeasureHelp =
 
 const char* kVisemesHelp =
     "usage: kouxing visemes TEXT|- [--table F.yaml] [--format tsv|json|oculus|azure|arkit]\n"
+    "                      [--head HEAD.glb] [--rig RIG.yaml] [--shape-table F.yaml]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
     "The viseme timeline: one segment per phone, its Mandarin viseme class (assets/visemes.yaml\n"
     "or --table). tsv: start_ms end_ms viseme phone; oculus: start_ms end_ms and the OVRLipSync\n"
     "viseme; azure: start_ms and the Azure/SAPI viseme id; arkit: start_ms,end_ms and the 52 ARKit\n"
-    "blend shape weights.\n";
+    "blend shape weights of each segment's class, solved from the head (--head, --rig) posed at the\n"
+    "class's target against the shapes of assets/shapes.yaml (--shape-table), as `kouxing export`\n"
+    "solves each frame.\n";
 
 const char* kCurvesHelp =
     "usage: kouxing curves TEXT|- [--coart cohen-massaro|linear] [--fps N | --times MS,MS,...]\n"
@@ -270,14 +274,20 @@ int cmdVisemes(const Args& a) {
     o << "audio_offset_ms\tviseme_id\n";
     for (const auto& s : track) o << s.startMs << '\t' << visemes::azureVisemeId(s.viseme) << '\n';
   } else {
+    // Each class's ARKit weights: solved from the head posed at the class's target, against the
+    // shapes of assets/shapes.yaml, as `kouxing export` solves every frame.
+    const muscle::FaceModel model = loadFaceModel(a);
+    const exporting::ShapeSolver solver(model,
+                                        pipeline::loadShapeTable(assetPaths(a), table)[exporting::ShapeSet::Arkit]);
+    std::array<std::optional<std::vector<float>>, visemes::kVisemeClassCount> solved;
     o << "start_ms,end_ms";
     for (auto name : visemes::arkitShapeNames()) o << ',' << name;
     o << '\n';
     for (const auto& s : track) {
-      std::array<float, 52> w{};
-      for (auto [k, v] : visemes::arkitWeights(s.viseme)) w[static_cast<std::size_t>(k)] = v;
+      auto& w = solved[static_cast<std::size_t>(s.viseme)];
+      if (!w) w = solver.solve(table.classes[static_cast<std::size_t>(s.viseme)].target).weights;
       o << s.startMs << ',' << s.endMs;
-      for (float v : w) o << ',' << shortest(v);
+      for (float v : *w) o << ',' << shortest(std::round(v * 1e4f) / 1e4f);
       o << '\n';
     }
   }
@@ -625,7 +635,8 @@ int runCommand(int argc, char** argv) {
                                  "--compare-coart", "--plot"}),
                            {"--centres"}),
                  {"-o", "--plot"});
-    if (cmd == "visemes") return run(cmdVisemes, parseArgs(argc, argv, 2, with({"--format"})), {"-o"});
+    if (cmd == "visemes")
+      return run(cmdVisemes, parseArgs(argc, argv, 2, with({"--format", "--head", "--rig", "--shape-table"})), {"-o"});
     if (cmd == "check")
       return run(cmdCheck,
                  parseArgs(argc, argv, 2,
@@ -665,7 +676,7 @@ int runCommand(int argc, char** argv) {
       return run(cmdKeyframes,
                  parseArgs(argc, argv, 2,
                            with({"--coart", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
-                                 "--background", "--subdivision"})),
+                                 "--background", "--subdivision", "--compare", "--shape-table"})),
                  {"-o"});
     if (cmd == "rig")
       return run(cmdRig,

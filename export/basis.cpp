@@ -34,6 +34,18 @@ HeadOffsets headOffsets(const Head& posed, const Head& rest) {
   return out;
 }
 
+muscle::Head offsetHead(const Head& rest, const HeadOffsets& offsets) {
+  const auto at = partOffsets(rest);
+  if (offsets.size() != at.back()) throw Error(ErrorKind::Argument, "offsets of another head");
+  Head out = rest;
+  for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {
+    muscle::Mesh& mesh = out.*muscle::kHeadParts[k].member;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) mesh.positions[v] += offsets[at[k] + v];
+    if (!mesh.positions.empty()) muscle::computeNormals(mesh);
+  }
+  return out;
+}
+
 std::vector<std::uint32_t> lipAndJawLandmarks(const muscle::FaceModel& model) {
   const auto& rig = model.rig();
   std::vector<std::uint32_t> skin = {rig.mouth.p0LeftCorner, rig.mouth.p1UpperLipTop, rig.mouth.p2LowerLipBottom,
@@ -140,10 +152,10 @@ MorphBasis fitMorphBasis(const muscle::FaceModel& model, const std::vector<Contr
   // Scale each kept component by its training weights' largest magnitude, so weights are −1 … 1.
   for (int k = 0; k < chosen; ++k) {
     const Eigen::VectorXf& d = directions[static_cast<std::size_t>(k)];
-    const Eigen::RowVectorXf weights = d.transpose() * train;
-    const float scale = std::max(weights.cwiseAbs().maxCoeff(), 1e-12f);
-    basis.trainingLowest.push_back(weights.minCoeff() / scale);
-    basis.trainingHighest.push_back(weights.maxCoeff() / scale);
+    const Eigen::RowVectorXf trained = d.transpose() * train;
+    const float scale = std::max(trained.cwiseAbs().maxCoeff(), 1e-12f);
+    basis.trainingLowest.push_back(trained.minCoeff() / scale);
+    basis.trainingHighest.push_back(trained.maxCoeff() / scale);
     HeadOffsets component(basis.jaw.size());
     for (std::size_t v = 0; v < component.size(); ++v)
       component[v] = glm::vec3(d(static_cast<Eigen::Index>(3 * v)), d(static_cast<Eigen::Index>(3 * v + 1)),

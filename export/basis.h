@@ -29,6 +29,8 @@ namespace kouxing::exporting {
 using HeadOffsets = std::vector<glm::vec3>;
 // The posed head's offsets from the rest head (same topology).
 HeadOffsets headOffsets(const muscle::Head& posed, const muscle::Head& rest);
+// The rest head moved by `offsets` (normals recomputed): what a player shows for those offsets.
+muscle::Head offsetHead(const muscle::Head& rest, const HeadOffsets& offsets);
 // Where each part's vertices start in a HeadOffsets, and how many vertices in all.
 std::array<std::size_t, std::size(muscle::kHeadParts) + 1> partOffsets(const muscle::Head& head);
 

@@ -79,6 +79,14 @@ ShapeSolver::Solution ShapeSolver::solve(const HeadOffsets& posed) const {
   return out;
 }
 
+HeadOffsets ShapeSolver::offsetsOf(const std::vector<float>& weights) const {
+  HeadOffsets out(partOffsets(model_.rest()).back(), glm::vec3(0));
+  for (std::size_t i = 0; i < offsets_.size() && i < weights.size(); ++i)
+    if (!offsets_[i].empty() && weights[i] != 0)
+      for (std::size_t v = 0; v < out.size(); ++v) out[v] += weights[i] * offsets_[i][v];
+  return out;
+}
+
 ShapeSolver::Solution ShapeSolver::solve(const muscle::Controls& pose) const {
   return solve(headOffsets(model_.deform(pose), model_.rest()));
 }

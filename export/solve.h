@@ -28,6 +28,8 @@ class ShapeSolver {
   Solution solve(const HeadOffsets& posed) const;
   Solution solve(const muscle::Controls& pose) const;
 
+  // The weighted shapes' offsets of the whole head: what a rig made of these shapes shows.
+  HeadOffsets offsetsOf(const std::vector<float>& weights) const;
   // Each shape's offsets of the whole head (zero shapes: empty), for the morph targets.
   const std::vector<HeadOffsets>& shapeOffsets() const { return offsets_; }
   std::size_t landmarkCount() const { return landmarks_.size(); }

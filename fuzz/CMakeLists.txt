@@ -24,3 +24,8 @@ target_link_options(fuzz_speech PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_recording fuzz_recording.cpp)
 target_link_libraries(fuzz_recording PRIVATE kouxing_recording kouxing_warnings)
 target_link_options(fuzz_recording PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_shapes fuzz_shapes.cpp)
+target_link_libraries(fuzz_shapes PRIVATE kouxing_export kouxing_warnings)
+target_link_options(fuzz_shapes PRIVATE -fsanitize=fuzzer)
+add_dependencies(fuzz_shapes kouxing_data)

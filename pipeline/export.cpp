@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <numeric>
 #include <sstream>
 #include <tuple>
@@ -95,8 +96,7 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
   // Players clamp weights (Blender's shape keys to 0 … 1), so every exported weight is 0 … 1: a
   // component whose weight takes both signs (over the training poses and this sentence) becomes
   // two targets, its positive and its negative side, each scaled so its largest weight is 1.
-  std::vector<exporting::HeadOffsets> owned;  // scaled components and named shapes
-  owned.reserve(2 * basis.components.size() + 128);
+  std::deque<exporting::HeadOffsets> owned;  // scaled components and named shapes (stay put as it grows)
   std::vector<const exporting::HeadOffsets*> targets{&basis.jaw};
   struct WeightSource {
     int weight;    // index into a frame's basis weights, or −1: always 0

@@ -51,11 +51,16 @@ std::vector<KeyFrame> keyFrames(const frontend::PhoneTrack& phones, const viseme
   return keys;
 }
 
-render::Image keyframeSheet(const std::vector<KeyFrame>& keys, const muscle::FaceModel& model, Picture picture) {
+render::Image keyframeSheet(const std::vector<KeyFrame>& keys, const muscle::FaceModel& model, Picture picture,
+                            std::vector<SheetRow> rows) {
   const long long sheetWidth = static_cast<long long>(picture.options.size.width) * static_cast<long long>(keys.size());
   if (keys.size() > kMaxSheetSyllables || sheetWidth > kMaxSheetWidth)
     throw Error(ErrorKind::Limit, "a sheet holds at most " + std::to_string(kMaxSheetSyllables) + " syllables and " +
                                       std::to_string(kMaxSheetWidth) + " px across");
+  if (rows.empty()) {
+    const auto posed = [&model](const KeyFrame& key) { return model.deform(key.controls); };
+    rows = {{render::View::Front, posed, {}}, {render::View::Side, posed, {}}};
+  }
   picture = framedOn(picture, model);
   std::optional<render::TextPainter> text;
   try {
@@ -64,21 +69,32 @@ render::Image keyframeSheet(const std::vector<KeyFrame>& keys, const muscle::Fac
     throw Error(ErrorKind::Data, std::string(e.what()) + " (scripts/setup installs fonts-dejavu-core)");
   }
   const int w = picture.options.size.width, h = picture.options.size.height, label = std::max(44, h / 4);
+  const int big = std::max(12, label * 2 / 5), small = std::max(10, label * 3 / 10);
+  const bool notes = std::any_of(rows.begin(), rows.end(), [](const SheetRow& r) { return bool(r.note); });
+  const int rowsHeight = h * static_cast<int>(rows.size());
   const std::array<std::uint8_t, 3> paper{255, 255, 255}, ink{30, 30, 30}, grey{110, 110, 110};
-  render::Image sheet = render::blankImage(w * static_cast<int>(keys.size()), 2 * h + label, paper);
+  render::Image sheet =
+      render::blankImage(w * static_cast<int>(keys.size()), rowsHeight + label + (notes ? small + 6 : 0), paper);
   render::EglHeadlessContext context;
   render::Renderer renderer(model.rest(), &model.rig(), picture.subdivisionLevels);
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    renderer.update(model.deform(keys[k].controls));
     const int x = w * static_cast<int>(k);
-    picture.options.view = render::View::Front;
-    render::paste(sheet, renderer.draw(picture.options), x, 0);
-    picture.options.view = render::View::Side;
-    render::paste(sheet, renderer.draw(picture.options), x, h);
-    const int big = std::max(12, label * 2 / 5), small = std::max(10, label * 3 / 10);
-    text->draw(sheet, x + (w - text->measure(keys[k].syllable, big)) / 2, 2 * h + big + 4, keys[k].syllable, big, ink);
+    int baseline = rowsHeight + big + small + 10;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      renderer.update(rows[r].pose(keys[k]));
+      picture.options.view = rows[r].view;
+      render::paste(sheet, renderer.draw(picture.options), x, h * static_cast<int>(r));
+    }
+    text->draw(sheet, x + (w - text->measure(keys[k].syllable, big)) / 2, rowsHeight + big + 4, keys[k].syllable, big,
+               ink);
     const std::string under = keys[k].phone + "  " + std::to_string(keys[k].timeMs) + " ms";
-    text->draw(sheet, x + (w - text->measure(under, small)) / 2, 2 * h + big + small + 10, under, small, grey);
+    text->draw(sheet, x + (w - text->measure(under, small)) / 2, baseline, under, small, grey);
+    for (const SheetRow& row : rows)
+      if (row.note) {
+        baseline += small + 6;
+        const std::string line = row.note(keys[k]);
+        text->draw(sheet, x + (w - text->measure(line, small)) / 2, baseline, line, small, grey);
+      }
   }
   return sheet;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,18 @@ struct KeyFrame {
 std::vector<KeyFrame> keyFrames(const frontend::PhoneTrack& phones, const visemes::VisemeTable& table,
                                 const coart::Options& options, const muscle::FaceModel& model);
 
-// The sheet: a column of `picture.options.size` per key frame, front above side, labelled. An
-// Error (ErrorKind::Limit) past the largest sheet; ErrorKind::Data without a font for the labels.
-render::Image keyframeSheet(const std::vector<KeyFrame>& keys, const muscle::FaceModel& model, Picture picture);
+// One row of a sheet: each key frame's head, drawn from `view`, and a line about it under the
+// column (none: nothing).
+struct SheetRow {
+  render::View view = render::View::Front;
+  std::function<muscle::Head(const KeyFrame&)> pose;
+  std::function<std::string(const KeyFrame&)> note;
+};
+
+// The sheet: a column of `picture.options.size` per key frame, a picture per row (the front view
+// above the side view, posed by the muscle core, unless `rows` say otherwise), labelled. An Error
+// (ErrorKind::Limit) past the largest sheet; ErrorKind::Data without a font for the labels.
+render::Image keyframeSheet(const std::vector<KeyFrame>& keys, const muscle::FaceModel& model, Picture picture,
+                            std::vector<SheetRow> rows = {});
 
 }  // namespace kouxing::pipeline

@@ -30,8 +30,8 @@ kouxing_test_executable(stage_tests coart_test.cpp rig_test.cpp muscle_test.cpp 
   gltf_hostile_test.cpp recording_test.cpp contracts_test.cpp export_test.cpp)
 target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_speech kouxing_voice kouxing_recording kouxing_gltf
   kouxing_export TinyGLTF::TinyGLTF yaml-cpp)
-kouxing_test_executable(render_tests render_test.cpp subdivision_test.cpp modules_test.cpp)
-target_link_libraries(render_tests PRIVATE kouxing_coart kouxing_gltf kouxing_render)
+kouxing_test_executable(render_tests render_test.cpp subdivision_test.cpp modules_test.cpp export_scene_test.cpp)
+target_link_libraries(render_tests PRIVATE kouxing_coart kouxing_gltf kouxing_render kouxing_pipeline TinyGLTF::TinyGLTF)
 # The public API as a program sees it: <kouxing/kouxing.h> and libkouxing.so, nothing else.
 add_executable(api_tests api_test.cpp)
 target_link_libraries(api_tests PRIVATE kouxing_shared GTest::gtest GTest::gtest_main)

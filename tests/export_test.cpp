@@ -13,6 +13,7 @@
 #include "export/solve.h"
 #include "frontend/errors.h"
 #include "gltf/animated.h"
+#include "muscle/measure.h"
 #include "read_file.h"
 #include "test_data.h"
 
@@ -239,6 +240,31 @@ TEST(AnimatedGltf, TinygltfReadsBackTargetsNamesAndAnimation) {
   EXPECT_DOUBLE_EQ(input.maxValues[0], static_cast<double>(2.0f / 25));
   ASSERT_EQ(model.cameras.size(), 1u);
   EXPECT_TRUE(mesh.primitives[0].attributes.count("COLOR_0"));
+}
+
+}  // namespace
+}  // namespace kouxing
+
+namespace kouxing {
+namespace {
+
+// What an ARKit rig made of kouxing's shapes shows for each vowel's target: the lips' aperture,
+// width and protrusion as kouxing measures them, near the muscle core's own.
+TEST(ShapeSolver, ArkitShapesKeepTheVowelsLips) {
+  const auto& model = test::faceModel();
+  const exporting::ShapeSolver solver(model, shapeTable()[ShapeSet::Arkit]);
+  const muscle::LipMeter meter(model);
+  for (auto v : {visemes::VisemeClass::A, visemes::VisemeClass::O, visemes::VisemeClass::U, visemes::VisemeClass::I,
+                 visemes::VisemeClass::BPM}) {
+    const Controls& target = test::visemeTable().classes[static_cast<int>(v)].target;
+    const auto direct = meter.measure(model.deform(target));
+    const auto weights = solver.solve(target).weights;
+    const auto shown = meter.measure(exporting::offsetHead(model.rest(), solver.offsetsOf(weights)));
+    const std::string name(visemes::visemeClassName(v));
+    EXPECT_NEAR(shown.apertureMm, direct.apertureMm, 1.0f) << name;
+    EXPECT_NEAR(shown.widthMm, direct.widthMm, 1.0f) << name;
+    EXPECT_NEAR(shown.protrusionUpperMm, direct.protrusionUpperMm, 1.0f) << name;
+  }
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
-// Mappings from MODELS.md §5.2 (columns Oculus, Azure ID, ARKit main shapes). Standards:
-// OpenXR XR_META_face_tracking_visemes / OVRLipSync order; Azure Speech viseme IDs = SAPI
-// SPVISEMES; ARKit ARFaceAnchor.BlendShapeLocation.
+// Mappings from MODELS.md §5.2 (columns Oculus, Azure ID). Standards: OpenXR
+// XR_META_face_tracking_visemes / OVRLipSync order; Azure Speech viseme IDs = SAPI SPVISEMES;
+// ARKit ARFaceAnchor.BlendShapeLocation (the names; the shapes themselves are poses in
+// assets/shapes.yaml, export/shapes.h).
 #include "visemes/standards.h"
-
-#include <algorithm>
 
 namespace kouxing::visemes {
 namespace {
@@ -11,38 +10,29 @@ namespace {
 struct Standard {
   std::string_view oculus;
   int azure;
-  std::vector<std::pair<std::string_view, float>> arkit;
 };
 
 const std::array<Standard, kVisemeClassCount>& standards() {
   static const std::array<Standard, kVisemeClassCount> table = {{
-      {"sil", 0, {}},                                                                           // SIL
-      {"PP", 21, {{"mouthClose", 1.0f}, {"mouthPressLeft", 0.5f}, {"mouthPressRight", 0.5f}}},  // BPM
-      {"FF",
-       18,
-       {{"mouthRollLower", 0.6f}, {"mouthUpperUpLeft", 0.3f}, {"mouthUpperUpRight", 0.3f}, {"jawOpen", 0.1f}}},
-      {"DD", 19, {{"jawOpen", 0.15f}}},                                                           // DTN (n: nn)
-      {"nn", 14, {{"jawOpen", 0.2f}}},                                                            // L
-      {"kk", 20, {{"jawOpen", 0.2f}}},                                                            // GKH
-      {"CH", 16, {{"mouthStretchLeft", 0.4f}, {"mouthStretchRight", 0.4f}, {"jawOpen", 0.05f}}},  // JQX
-      {"SS", 15, {{"mouthStretchLeft", 0.2f}, {"mouthStretchRight", 0.2f}}},                      // ZCS
-      {"CH", 16, {{"mouthFunnel", 0.3f}, {"mouthPucker", 0.2f}}},                                 // ZHCHSH
-      {"RR", 13, {{"mouthFunnel", 0.4f}, {"mouthPucker", 0.3f}}},                                 // R
-      {"aa", 2, {{"jawOpen", 0.7f}}},                                                             // A
-      {"oh", 8, {{"mouthFunnel", 0.5f}, {"jawOpen", 0.35f}}},                                     // O
-      {"E", 1, {{"jawOpen", 0.35f}}},                                                             // E
-      {"E", 4, {{"jawOpen", 0.3f}, {"mouthStretchLeft", 0.15f}, {"mouthStretchRight", 0.15f}}},   // EH
-      {"ih",
-       6,
-       {{"mouthStretchLeft", 0.4f},
-        {"mouthStretchRight", 0.4f},
-        {"mouthSmileLeft", 0.2f},
-        {"mouthSmileRight", 0.2f},
-        {"jawOpen", 0.1f}}},
-      {"ou", 7, {{"mouthPucker", 0.8f}, {"mouthFunnel", 0.4f}}},  // U
-      {"ou", 7, {{"mouthPucker", 0.6f}}},                         // UE
-      {"RR", 5, {{"mouthFunnel", 0.3f}, {"jawOpen", 0.25f}}},     // ER
-      {"SS", 15, {{"jawOpen", 0.05f}}},                           // API
+      {"sil", 0},  // SIL
+      {"PP", 21},  // BPM
+      {"FF", 18},  // F
+      {"DD", 19},  // DTN
+      {"nn", 14},  // L
+      {"kk", 20},  // GKH
+      {"CH", 16},  // JQX
+      {"SS", 15},  // ZCS
+      {"CH", 16},  // ZHCHSH
+      {"RR", 13},  // R
+      {"aa", 2},   // A
+      {"oh", 8},   // O
+      {"E", 1},    // E
+      {"E", 4},    // EH
+      {"ih", 6},   // I
+      {"ou", 7},   // U
+      {"ou", 7},   // UE
+      {"RR", 5},   // ER
+      {"SS", 15},  // API
   }};
   return table;
 }
@@ -73,14 +63,6 @@ const std::array<std::string_view, 52>& arkitShapeNames() {
       "cheekSquintRight",  "noseSneerLeft",      "noseSneerRight",
       "tongueOut"};
   return names;
-}
-
-std::vector<std::pair<int, float>> arkitWeights(VisemeClass v) {
-  std::vector<std::pair<int, float>> out;
-  const auto& names = arkitShapeNames();
-  for (const auto& [name, w] : standards()[static_cast<int>(v)].arkit)
-    out.emplace_back(static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin()), w);
-  return out;
 }
 
 }  // namespace kouxing::visemes
