@@ -98,7 +98,7 @@ endif()
 
 # kouxing export end to end (tests/export_test.sh): every format, one timing, the glTF validator.
 add_test(NAME export_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_test.sh $<TARGET_FILE:kouxing>
-         ${CMAKE_CURRENT_SOURCE_DIR})
+         ${CMAKE_CURRENT_SOURCE_DIR} $<$<BOOL:${KOUXING_SANITIZE}>:sanitized>)
 # Real clients play the export in headless Chromium: three.js against kouxing's own frames, and
 # TalkingHead with kouxing's speakAudio object on its RPM avatar (tests/players_test.sh; the
 # pictures are left in build/tests/players/). The release pass only.

@@ -2,10 +2,14 @@
 # kouxing export end to end: every format of one sentence, one timing for all of them and the
 # video, the same bytes each run, the Khronos validator on the glTF (when tests/js has its
 # packages: scripts/setup installs them), and bad options refused with nothing left behind.
-# usage: export_test.sh PATH/TO/kouxing SOURCE/tests
+# usage: export_test.sh PATH/TO/kouxing SOURCE/tests [sanitized]
+# With `sanitized` (the ASan/UBSan pass, where a fit takes a minute) one glTF is fitted, not five:
+# the second run's bytes, the .gltf with shapes and the reshaped head are the release pass's.
 set -u
 kx=$1
 here=$2
+full=true
+[ "${3:-}" = sanitized ] && full=false
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 source "$here/lib.sh"
@@ -22,12 +26,14 @@ check "export writes a .glb and its speech beside it" $?
 check "the .glb and z.wav are there" $?
 grep -q "^kouxing: morph basis: jawOpen and [0-9]* components" "$tmp/fit.txt" && grep -q $'^components\tmax_mm\trms_mm' "$tmp/fit.txt"
 check "the fitting is reported, with its table" $?
-mkdir "$tmp/again" && "$kx" export "$text" -o "$tmp/again/z.glb" 2>/dev/null && cmp -s "$tmp/z.glb" "$tmp/again/z.glb" &&
-  cmp -s "$tmp/z.wav" "$tmp/again/z.wav"
-check "the same bytes each run" $?
-"$kx" export "$text" -o "$tmp/z.gltf" --shapes arkit,oculus 2>/dev/null && grep -q '"viseme_PP"' "$tmp/z.gltf" &&
-  grep -q '"mouthSmileLeft"' "$tmp/z.gltf" && grep -q '"targetNames"' "$tmp/z.gltf"
-check "--shapes arkit,oculus names the targets, in a .gltf with its buffer embedded" $?
+if $full; then
+  mkdir "$tmp/again" && "$kx" export "$text" -o "$tmp/again/z.glb" 2>/dev/null && cmp -s "$tmp/z.glb" "$tmp/again/z.glb" &&
+    cmp -s "$tmp/z.wav" "$tmp/again/z.wav"
+  check "the same bytes each run" $?
+  "$kx" export "$text" -o "$tmp/z.gltf" --shapes arkit,oculus 2>/dev/null && grep -q '"viseme_PP"' "$tmp/z.gltf" &&
+    grep -q '"mouthSmileLeft"' "$tmp/z.gltf" && grep -q '"targetNames"' "$tmp/z.gltf"
+  check "--shapes arkit,oculus names the targets, in a .gltf with its buffer embedded" $?
+fi
 
 # One timing everywhere: the video's frames, the glTF's animation, the CSV's rows, the JSONs'.
 "$kx" say "$text" -o "$tmp/z.mp4" 2>/dev/null
@@ -42,7 +48,7 @@ frames_of() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print
 [ "$csv_rows" = "$video_frames" ] && [ "$(frames_of "$tmp/a2f.json" 'd["numFrames"]')" = "$video_frames" ] &&
   [ "$(frames_of "$tmp/vrm.json" 'len(d["frames"])')" = "$video_frames" ] &&
   [ "$(frames_of "$tmp/th.json" 'len(d["anim"]["dt"])')" = "$video_frames" ] &&
-  grep -Eq "\"frames\": *$video_frames\b" "$tmp/z.gltf"
+  LC_ALL=C grep -aEq "\"frames\": *$video_frames\b" "$tmp/z.glb"
 check "one frame count everywhere: the video's $video_frames = CSV rows $csv_rows = Audio2Face = VRM = TalkingHead = glTF" $?
 head -1 "$tmp/z.csv" | grep -q '^Timecode,BlendShapeCount,EyeBlinkLeft,.*,JawForward,JawRight,JawLeft,JawOpen,MouthClose,MouthFunnel,MouthPucker,MouthRight,MouthLeft,.*,TongueOut,HeadYaw,HeadPitch,HeadRoll,LeftEyeYaw,LeftEyePitch,LeftEyeRoll,RightEyeYaw,RightEyePitch,RightEyeRoll$' &&
   [ "$(head -1 "$tmp/z.csv" | tr ',' '\n' | wc -l)" = 63 ] && sed -n 2p "$tmp/z.csv" | grep -q '^00:00:00:00.000,61,'
@@ -77,22 +83,25 @@ PY
 check "the TalkingHead object: words, the video's audio, the ARKit anim (or the Oculus visemes)" $?
 
 if $validator; then
-  node "$js/validate.mjs" "$tmp/z.glb" >"$tmp/validator.txt" 2>&1 && node "$js/validate.mjs" "$tmp/z.gltf" >>"$tmp/validator.txt" 2>&1
+  node "$js/validate.mjs" "$tmp/z.glb" >"$tmp/validator.txt" 2>&1 &&
+    { ! $full || node "$js/validate.mjs" "$tmp/z.gltf" >>"$tmp/validator.txt" 2>&1; }
   check "the Khronos glTF validator: 0 errors, 0 unexplained warnings (.glb, and .gltf with shapes)" $? || cat "$tmp/validator.txt"
 fi
 
 # Any head kouxing rig accepts exports the same way: a reshaped head (wider, taller, deeper), its
 # rig derived and calibrated, with the RPM armature.
 assets=$(dirname "$kx")/assets
-"$(dirname "$kx")/tools/headprep" --reshape 1.25,1.1,1.15 "$assets/head.glb" "$assets/head.uncalibrated.rig.yaml" \
-  "$tmp/wide.glb" "$tmp/wide.uncalibrated.rig.yaml" >/dev/null 2>&1 &&
-  "$kx" rig "$tmp/wide.glb" --rig "$tmp/wide.uncalibrated.rig.yaml" --calibrate -o "$tmp/wide.rig.yaml" 2>/dev/null &&
-  "$kx" export 爸爸 --head "$tmp/wide.glb" --rig "$tmp/wide.rig.yaml" --armature rpm -o "$tmp/wide_avatar.glb" 2>"$tmp/wide.err" &&
-  grep -q "lip landmarks within 0\.[0-4]" "$tmp/wide.err"
-check "a reshaped head exports, its basis within 0.5 mm too" $? || cat "$tmp/wide.err"
-if $validator; then
-  node "$js/validate.mjs" "$tmp/wide_avatar.glb" >"$tmp/validator.txt" 2>&1
-  check "the reshaped head's avatar passes the validator" $? || cat "$tmp/validator.txt"
+if $full; then
+  "$(dirname "$kx")/tools/headprep" --reshape 1.25,1.1,1.15 "$assets/head.glb" "$assets/head.uncalibrated.rig.yaml" \
+    "$tmp/wide.glb" "$tmp/wide.uncalibrated.rig.yaml" >/dev/null 2>&1 &&
+    "$kx" rig "$tmp/wide.glb" --rig "$tmp/wide.uncalibrated.rig.yaml" --calibrate -o "$tmp/wide.rig.yaml" 2>/dev/null &&
+    "$kx" export 爸爸 --head "$tmp/wide.glb" --rig "$tmp/wide.rig.yaml" --armature rpm -o "$tmp/wide_avatar.glb" 2>"$tmp/wide.err" &&
+    grep -q "lip landmarks within 0\.[0-4]" "$tmp/wide.err"
+  check "a reshaped head exports, its basis within 0.5 mm too" $? || cat "$tmp/wide.err"
+  if $validator; then
+    node "$js/validate.mjs" "$tmp/wide_avatar.glb" >"$tmp/validator.txt" 2>&1
+    check "the reshaped head's avatar passes the validator" $? || cat "$tmp/validator.txt"
+  fi
 fi
 
 # Refused, with nothing written.
