@@ -20,9 +20,9 @@ namespace {
 
 const char* kExportHelp =
     "usage: kouxing export TEXT|- -o OUT [--format glb|gltf|livelink|a2f|vrm|talkinghead]\n"
-    "                     [--shapes arkit,oculus] [--armature rpm] [--subdivision N] [--fps N]\n"
-    "                     [--head HEAD.glb] [--lipsync anim|visemes]\n"
-    "                     [--rig RIG.yaml] [--shape-table F.yaml] [--fit-table]\n"
+    "                     [--shapes arkit,oculus] [--armature rpm] [--lipsync anim|visemes]\n"
+    "                     [--fps N] [--subdivision N] [--frame F] [--view V] [--size WxH]\n"
+    "                     [--head HEAD.glb] [--rig RIG.yaml] [--shape-table F.yaml] [--fit-table]\n"
     "                     [--voice espeak[+VARIANT]|none] [--pitch P] [--audio REC.wav]\n"
     "                     [--coart METHOD] [--table F.yaml] [--jaw A] [--lips A] [--rate S]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT)\n"
@@ -35,8 +35,9 @@ const char* kExportHelp =
     "               kouxing_pc01 …, a basis fitted to the muscle core over a corpus of poses (the\n"
     "               fewest that keep the lip landmarks within 0.5 mm on held-out poses); a `weights`\n"
     "               animation at --fps; extras.targetNames; a camera framing the face as `say`\n"
-    "               does. The speech goes beside it as OUT.wav (16-bit, starting with the first\n"
-    "               frame; asset.extras.kouxing says its name). .gltf embeds its buffer.\n"
+    "               does (--frame, --view, --size). The speech goes beside it as OUT.wav (16-bit,\n"
+    "               from the first frame; asset.extras.kouxing says its name). .gltf embeds its\n"
+    "               buffer.\n"
     "  --shapes S   also ARKit's 52 blend shapes (arkit) and the Oculus visemes viseme_sil …\n"
     "               viseme_U (oculus) as morph targets, each a pose of kouxing's controls\n"
     "               (assets/shapes.yaml), weight 0 in the animation\n"
@@ -141,6 +142,7 @@ int cmdExport(const Args& a) {
     std::optional<std::string> wavPath;
     if (performance.spoken.speech) {
       wavPath = std::filesystem::path(*out).replace_extension(".wav").string();
+      if (*wavPath == *out) throw UsageError("-o names the speech's own file (OUT.wav): give the glTF another name");
       options.audioFile = std::filesystem::path(*wavPath).filename().string();
       options.audioStartMs = performance.spoken.audioStartMs;
     }

@@ -8,4 +8,4 @@ add_library(kouxing_export STATIC shapes.cpp basis.cpp solve.cpp formats.cpp arm
 target_link_libraries(kouxing_export PUBLIC kouxing_muscle kouxing_visemes kouxing_frontend PRIVATE Eigen3::Eigen yaml-cpp kouxing_support kouxing_warnings)
 # Eigen's templates are some hundred times slower unoptimised: the fit stays optimised in Debug
 # and sanitizer builds (which still instrument it), or the sanitizer pass's exports take minutes.
-set_source_files_properties(basis.cpp PROPERTIES COMPILE_OPTIONS "-O2")
+set_source_files_properties(basis.cpp solve.cpp PROPERTIES COMPILE_OPTIONS "-O2")

@@ -21,6 +21,13 @@ std::array<std::size_t, std::size(muscle::kHeadParts) + 1> partOffsets(const Hea
   return at;
 }
 
+std::size_t partStart(const Head& head, muscle::Mesh Head::*part) {
+  const auto at = partOffsets(head);
+  for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k)
+    if (muscle::kHeadParts[k].member == part) return at[k];
+  throw Error(ErrorKind::Argument, "not a part of the head");
+}
+
 HeadOffsets headOffsets(const Head& posed, const Head& rest) {
   HeadOffsets out;
   out.reserve(partOffsets(rest).back());
@@ -58,12 +65,12 @@ std::vector<std::uint32_t> lipAndJawLandmarks(const muscle::FaceModel& model) {
   // 3 mm of the mouth's centre line).
   const auto& teeth = model.rest().lowerTeeth.positions;
   if (!teeth.empty()) {
-    const auto at = partOffsets(model.rest());
     const float midX = rig.mouth.p3Centre.x;
     std::size_t best = teeth.size();
     for (std::size_t v = 0; v < teeth.size(); ++v)
       if (std::abs(teeth[v].x - midX) < 0.003f && (best == teeth.size() || teeth[v].y > teeth[best].y)) best = v;
-    if (best < teeth.size()) skin.push_back(static_cast<std::uint32_t>(at[3] + best));  // lower_teeth is part 3
+    if (best < teeth.size())
+      skin.push_back(static_cast<std::uint32_t>(partStart(model.rest(), &Head::lowerTeeth) + best));
   }
   return skin;
 }

@@ -33,6 +33,8 @@ HeadOffsets headOffsets(const muscle::Head& posed, const muscle::Head& rest);
 muscle::Head offsetHead(const muscle::Head& rest, const HeadOffsets& offsets);
 // Where each part's vertices start in a HeadOffsets, and how many vertices in all.
 std::array<std::size_t, std::size(muscle::kHeadParts) + 1> partOffsets(const muscle::Head& head);
+// Where one part's vertices start (`part`: e.g. &Head::tongue).
+std::size_t partStart(const muscle::Head& head, muscle::Mesh muscle::Head::*part);
 
 struct FitOptions {
   float toleranceMm = 0.5f;  // the largest landmark error allowed on a held-out pose

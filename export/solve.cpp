@@ -1,17 +1,36 @@
 // Bounded least squares for named shapes (export/solve.h): min |A w − b|² with 0 ≤ w ≤ 1,
 // by projected Gauss–Seidel sweeps over the normal equations (each step minimises exactly along
-// one weight, then clamps: the classic method for box-constrained convex quadratics).
+// one weight, then clamps: the classic method for box-constrained convex quadratics). Eigen
+// holds the matrices.
 #include "export/solve.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
 namespace kouxing::exporting {
 
+namespace {
+
+// The offsets of the landmark vertices, x, y, z of each in turn.
+Eigen::VectorXd landmarkVector(const HeadOffsets& offsets, const std::vector<std::uint32_t>& landmarks) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(3 * landmarks.size()));
+  for (std::size_t l = 0; l < landmarks.size(); ++l)
+    for (int k = 0; k < 3; ++k) v(static_cast<Eigen::Index>(3 * l) + k) = offsets[landmarks[l]][k];
+  return v;
+}
+
+}  // namespace
+
 HeadOffsets namedShapeOffsets(const muscle::FaceModel& model, const NamedShape& shape) {
   if (!shape.pose) return {};
   return headOffsets(model.deform(*shape.pose), shape.relativeTo ? model.deform(*shape.relativeTo) : model.rest());
 }
+
+struct ShapeSolver::Matrices {
+  Eigen::MatrixXd shapes;  // 3 × landmarks rows, a column per shape
+  Eigen::MatrixXd normal;  // shapesᵀ shapes
+};
 
 ShapeSolver::ShapeSolver(const muscle::FaceModel& model, const std::vector<NamedShape>& shapes)
     : model_(model), landmarks_(lipAndJawLandmarks(model)), lipAndJaw_(landmarks_.size()) {
@@ -19,59 +38,48 @@ ShapeSolver::ShapeSolver(const muscle::FaceModel& model, const std::vector<Named
   const auto& tongue = model.rest().tongue.positions;
   if (!tongue.empty()) {
     const auto tip = std::max_element(tongue.begin(), tongue.end(), [](auto& a, auto& b) { return a.z < b.z; });
-    landmarks_.push_back(static_cast<std::uint32_t>(partOffsets(model.rest())[6] + (tip - tongue.begin())));
+    landmarks_.push_back(
+        static_cast<std::uint32_t>(partStart(model.rest(), &muscle::Head::tongue) + (tip - tongue.begin())));
   }
-  for (const NamedShape& shape : shapes) {
-    offsets_.push_back(namedShapeOffsets(model, shape));
-    std::vector<float> column(3 * landmarks_.size(), 0.0f);
+  auto m = std::make_shared<Matrices>();
+  m->shapes =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(3 * landmarks_.size()), static_cast<Eigen::Index>(shapes.size()));
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    offsets_.push_back(namedShapeOffsets(model, shapes[i]));
     if (!offsets_.back().empty())
-      for (std::size_t l = 0; l < landmarks_.size(); ++l)
-        for (int k = 0; k < 3; ++k) column[3 * l + static_cast<std::size_t>(k)] = offsets_.back()[landmarks_[l]][k];
-    columns_.push_back(std::move(column));
+      m->shapes.col(static_cast<Eigen::Index>(i)) = landmarkVector(offsets_.back(), landmarks_);
   }
-  normal_.assign(shapes.size(), std::vector<double>(shapes.size(), 0.0));
-  for (std::size_t i = 0; i < shapes.size(); ++i)
-    for (std::size_t j = 0; j < shapes.size(); ++j) {
-      double sum = 0;
-      for (std::size_t r = 0; r < columns_[i].size(); ++r) sum += static_cast<double>(columns_[i][r]) * columns_[j][r];
-      normal_[i][j] = sum;
-    }
+  m->normal = m->shapes.transpose() * m->shapes;
+  matrices_ = std::move(m);
 }
 
 ShapeSolver::Solution ShapeSolver::solve(const HeadOffsets& posed) const {
-  const std::size_t n = columns_.size();
-  std::vector<double> target(3 * landmarks_.size());
-  for (std::size_t l = 0; l < landmarks_.size(); ++l)
-    for (int k = 0; k < 3; ++k) target[3 * l + static_cast<std::size_t>(k)] = posed[landmarks_[l]][k];
-  std::vector<double> rhs(n, 0.0), w(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t r = 0; r < target.size(); ++r) rhs[i] += columns_[i][r] * target[r];
+  const Eigen::MatrixXd& a = matrices_->shapes;
+  const Eigen::MatrixXd& normal = matrices_->normal;
+  const Eigen::VectorXd target = landmarkVector(posed, landmarks_);
+  const Eigen::VectorXd rhs = a.transpose() * target;
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(a.cols());
   // Sweeps until no weight moves by more than 1e-6 (or 500 sweeps: the default shapes settle
   // in far fewer).
   for (int sweep = 0; sweep < 500; ++sweep) {
     double moved = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (normal_[i][i] <= 1e-18) continue;
-      double gradient = -rhs[i];
-      for (std::size_t j = 0; j < n; ++j) gradient += normal_[i][j] * w[j];
-      const double next = std::clamp(w[i] - gradient / normal_[i][i], 0.0, 1.0);
-      moved = std::max(moved, std::abs(next - w[i]));
-      w[i] = next;
+    for (Eigen::Index i = 0; i < w.size(); ++i) {
+      if (normal(i, i) <= 1e-18) continue;  // a shape that does not move the landmarks stays 0
+      const double gradient = normal.row(i).dot(w) - rhs(i);
+      const double next = std::clamp(w(i) - gradient / normal(i, i), 0.0, 1.0);
+      moved = std::max(moved, std::abs(next - w(i)));
+      w(i) = next;
     }
     if (moved < 1e-6) break;
   }
   Solution out;
-  out.weights.assign(w.begin(), w.end());
+  out.weights.assign(w.data(), w.data() + w.size());
   // What the shapes miss, on the lips and the jaw (ARKit has no shape for the tongue's tip and
   // back rising: the tip is fitted, for tongueOut, but not counted).
+  const Eigen::VectorXd miss = (a * w - target).head(static_cast<Eigen::Index>(3 * lipAndJaw_));
   double sum = 0;
   for (std::size_t l = 0; l < lipAndJaw_; ++l) {
-    double e2 = 0;
-    for (std::size_t k = 0; k < 3; ++k) {
-      double fitted = 0;
-      for (std::size_t i = 0; i < n; ++i) fitted += w[i] * columns_[i][3 * l + k];
-      e2 += (fitted - target[3 * l + k]) * (fitted - target[3 * l + k]);
-    }
+    const double e2 = miss.segment(static_cast<Eigen::Index>(3 * l), 3).squaredNorm();
     sum += e2;
     out.maxMm = std::max(out.maxMm, static_cast<float>(1000 * std::sqrt(e2)));
   }

@@ -4,6 +4,7 @@
 // coordinate descent on its normal equations: convex, so it converges to the minimum).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "export/basis.h"
@@ -35,12 +36,12 @@ class ShapeSolver {
   std::size_t landmarkCount() const { return landmarks_.size(); }
 
  private:
+  struct Matrices;  // the shapes' offsets at the landmarks (A) and AᵀA, in Eigen's types
   const muscle::FaceModel& model_;
   std::vector<std::uint32_t> landmarks_;  // the lips' and the jaw's, then the tongue's tip
   std::size_t lipAndJaw_ = 0;
   std::vector<HeadOffsets> offsets_;
-  std::vector<std::vector<float>> columns_;  // each shape's offsets at the landmarks (x, y, z)
-  std::vector<std::vector<double>> normal_;  // AᵀA
+  std::shared_ptr<const Matrices> matrices_;
 };
 
 }  // namespace kouxing::exporting
