@@ -1,26 +1,18 @@
 // kouxing's avatar (--armature rpm) in TalkingHead, playing kouxing's speakAudio object, with
 // time stepped by the page rather than the clock: TalkingHead's avatar-only mode, whose
 // animate(dt) the page calls, in a three.js scene and through a camera of the page's own (the
-// one the .glb exports). window.kouxing.seek(ms) advances TalkingHead to that time of the speech.
+// one the .glb exports). window.kouxing.frame(ms) advances TalkingHead to that time of the speech.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { TalkingHead } from 'talkinghead';
 import { lipGap } from '/tests/lip_gap.js';
+import { makeStage, readPicture } from '/tests/stage.js';
 
 const params = new URLSearchParams(location.search);
 const width = 640, height = 480;
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(1);
-renderer.setSize(width, height);
-document.body.appendChild(renderer.domElement);
-const scene = new THREE.Scene();
-scene.background = new THREE.Color().setRGB(0.16, 0.17, 0.19, THREE.SRGBColorSpace);
-scene.add(new THREE.HemisphereLight(0xffffff, 0xe0c8b8, 2.0));
-const key = new THREE.DirectionalLight(0xfff7ea, 1.5);
-key.position.set(0.45, 0.55, 0.7);
-scene.add(key);
+const { renderer, scene } = makeStage(width, height);
 
-// The exported camera and where the mouth is (asset.extras.kouxing), from the same file.
+// The exported camera, from the same file.
 const file = await new GLTFLoader().loadAsync(params.get('glb'));
 const camera = file.cameras[0];
 file.scene.updateMatrixWorld(true);
@@ -69,11 +61,7 @@ window.kouxing = {
       .decompose(camera.position, camera.quaternion, camera.scale);
     camera.updateMatrixWorld(true);
     renderer.render(scene, camera);
-    const gl = renderer.getContext();
-    const pixels = new Uint8Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    const rows = new Uint8Array(width * height * 4);  // top row first
-    for (let y = 0; y < height; ++y) rows.set(pixels.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+    const rows = readPicture(renderer);
     const jaw = head.mtAvatar.jawOpen;
     return { gap: lipGap(rows, width, height), jawOpen: jaw ? jaw.applied : null,
       png: renderer.domElement.toDataURL('image/png') };
