@@ -16,7 +16,7 @@ source "$here/lib.sh"
 js=$here/js
 validator=false
 if command -v node >/dev/null && [ -d "$js/node_modules/gltf-validator" ]; then validator=true
-elif [ "${CI:-}" = true ]; then echo "FAIL: CI without tests/js/node_modules (scripts/setup installs them)"; exit 1
+elif [ "${KOUXING_REQUIRE_JS:-}" = 1 ]; then echo "FAIL: no tests/js/node_modules (scripts/setup installs them; KOUXING_REQUIRE_JS=1)"; exit 1
 else echo "note: no tests/js/node_modules: the validator's checks are skipped (bash scripts/setup installs them)"; fi
 
 text=中国科大

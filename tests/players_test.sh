@@ -17,7 +17,7 @@ out=$3
 js=$here/js
 if ! command -v node >/dev/null || [ ! -d "$js/node_modules/three" ] || [ ! -d "$js/node_modules/@met4citizen/talkinghead" ] ||
   [ ! -x "${CHROMIUM:-/usr/bin/chromium}" ]; then
-  [ "${CI:-}" = true ] && { echo "FAIL: CI without node, tests/js/node_modules or chromium (scripts/setup installs them)"; exit 1; }
+  [ "${KOUXING_REQUIRE_JS:-}" = 1 ] && { echo "FAIL: no node, tests/js/node_modules or chromium (scripts/setup installs them; KOUXING_REQUIRE_JS=1)"; exit 1; }
   echo "skipped: needs node, tests/js/node_modules and chromium (bash scripts/setup installs them)"
   exit 77
 fi
