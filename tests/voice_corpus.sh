@@ -40,7 +40,8 @@ while IFS= read -r line && [ "$n" -lt "$says" ]; do
   n=$((n + 1))
   if ! "$kx" say -o "$tmp/say.mp4" --size 96x64 -- "$line" 2>"$tmp/say.err" ||
     [ "$(ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$tmp/say.mp4" | tr '\n' ' ')" != "h264 aac " ]; then
-    echo "FAIL: say $line: $(grep -v warning "$tmp/say.err" | head -1)"
+    echo "FAIL: say $line: streams '$(ffprobe -v error -show_entries stream=codec_name -of csv=p=0 "$tmp/say.mp4" 2>&1 | tr '\n' ' ')'; it said:"
+    sed 's/^/  /' "$tmp/say.err"
     silent=$((silent + 1))
   fi
 done < <([ "$says" -gt 0 ] && awk -v k="$count" -v s="$says" 'NR % int(k / s) == 1' "$tmp/sentences")
