@@ -54,6 +54,7 @@ add_subdirectory(speech)
 add_subdirectory(helper)
 add_subdirectory(media)
 add_subdirectory(pipeline)
+add_subdirectory(viewer)
 add_subdirectory(tools)
 add_subdirectory(cli)
 

@@ -17,6 +17,7 @@
 #include "media/output.h"
 #include "pipeline/pipeline.h"
 #include "support/files.h"
+#include "visemes/assign.h"
 
 namespace kouxing::cli {
 
@@ -354,6 +355,25 @@ pipeline::Picture pictureOptions(const Args& a, const std::string& defaultFrame)
     p.subdivisionLevels = (*levels)[0] - '0';
   }
   return p;
+}
+
+std::string describeRun(const std::optional<std::string>& tablePath, coart::Method method) {
+  return (tablePath ? *tablePath : std::string("default table")) +
+         (method == coart::Method::Linear ? ", linear" : ", Cohen-Massaro");
+}
+
+std::optional<Comparison> compareCurves(const Args& a, const frontend::PhoneTrack& phones,
+                                        const std::vector<int>& timesMs) {
+  const auto compareTable = option(a, "--compare-table"), compareCoart = option(a, "--compare-coart");
+  if (!compareTable && !compareCoart) return std::nullopt;
+  const auto options = compareCoart ? coartOptions(a, *compareCoart) : coartOptions(a);
+  const auto tablePath = compareTable ? compareTable : option(a, "--table");
+  const auto table = loadVisemeTableAt(tablePath);
+  Comparison c;
+  c.curves.timesMs = timesMs;
+  c.curves.frames = coart::Sampler(visemes::assignVisemes(phones, table), table, options).at(timesMs);
+  c.label = describeRun(tablePath, options.method);
+  return c;
 }
 
 }  // namespace kouxing::cli

@@ -121,6 +121,17 @@ visemes::VisemeTable loadVisemeTable(const Args& a);
 // The coarticulation options; `method` names the method instead of --coart.
 coart::Options coartOptions(const Args& a, const std::optional<std::string>& method = std::nullopt);
 
+// "assets/visemes.yaml, Cohen-Massaro": which table and method a run used.
+std::string describeRun(const std::optional<std::string>& tablePath, coart::Method method);
+// The same phones through the table of --compare-table and/or the method of --compare-coart, at
+// the same times: what an edit changes. Nothing when neither is given.
+struct Comparison {
+  coart::ControlCurves curves;
+  std::string label;
+};
+std::optional<Comparison> compareCurves(const Args& a, const frontend::PhoneTrack& phones,
+                                        const std::vector<int>& timesMs);
+
 // A message made safe for a terminal: controls and ill-formed bytes escaped, long runs cut.
 std::string shown(std::string_view message);
 
@@ -136,6 +147,7 @@ int cmdExport(const Args& a);  // export.cpp
 // video. `speechMs`, when given, gets the time the voice took.
 pipeline::Performance performanceOf(const Args& a, double* speechMs = nullptr);
 int cmdKeyframes(const Args& a);  // keyframes.cpp
+int cmdView(const Args& a);       // view.cpp: the live viewer
 
 // Calibration (calibrate.cpp): the lip targets of --targets (default lip_targets.yaml) and the
 // viseme table of --table fitted (pipeline/calibration.h), the residual table on stderr.

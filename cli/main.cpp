@@ -295,32 +295,6 @@ int cmdVisemes(const Args& a) {
   return 0;
 }
 
-// "assets/visemes.yaml, Cohen-Massaro": which table and method a run used.
-std::string describeRun(const std::optional<std::string>& tablePath, coart::Method method) {
-  return (tablePath ? *tablePath : std::string("default table")) +
-         (method == coart::Method::Linear ? ", linear" : ", Cohen-Massaro");
-}
-
-// The same phones through the table of --compare-table and/or the method of --compare-coart, at
-// the same times: what an edit changes. Nothing when neither is given.
-struct Comparison {
-  coart::ControlCurves curves;
-  std::string label;
-};
-std::optional<Comparison> compareCurves(const Args& a, const frontend::PhoneTrack& phones,
-                                        const std::vector<int>& timesMs) {
-  const auto compareTable = option(a, "--compare-table"), compareCoart = option(a, "--compare-coart");
-  if (!compareTable && !compareCoart) return std::nullopt;
-  const auto options = compareCoart ? coartOptions(a, *compareCoart) : coartOptions(a);
-  const auto tablePath = compareTable ? compareTable : option(a, "--table");
-  const auto table = loadVisemeTableAt(tablePath);
-  Comparison c;
-  c.curves.timesMs = timesMs;
-  c.curves.frames = coart::Sampler(visemes::assignVisemes(phones, table), table, options).at(timesMs);
-  c.label = describeRun(tablePath, options.method);
-  return c;
-}
-
 // One stderr line per quantity whose values differ between two runs over the same times (its
 // largest difference and when), then how many did not.
 template <typename Row>
@@ -678,6 +652,15 @@ int runCommand(int argc, char** argv) {
                            with({"--coart", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
                                  "--background", "--subdivision", "--compare", "--shape-table"})),
                  {"-o"});
+    if (cmd == "view")
+      return run(cmdView,
+                 parseArgs(argc, argv, 2,
+                           with({"--coart",       "--fps",           "--jaw",           "--lips",   "--head",
+                                 "--rig",         "--size",          "--view",          "--frame",  "--background",
+                                 "--subdivision", "--compare-table", "--compare-coart", "--window", "--speed",
+                                 "--frames",      "--screenshot",    "--window-shot",   "--script", "--log"}),
+                           {"--loop", "--mute", "--no-vsync", "--once"}),
+                 {});
     if (cmd == "rig")
       return run(cmdRig,
                  parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}),

@@ -156,17 +156,14 @@ GLuint link(const char* vertexBody, const char* fragmentBody) {
 
 struct GpuMesh {
   GLuint vao = 0, positions = 0, normals = 0, occlusion = 0, marks = 0, tint = 0, indices = 0;
-  // The index buffer holds one list of triangles per view (front, side, three-quarter).
-  std::array<GLsizei, 3> first{}, count{};
+  // The index buffer holds one list of triangles per view (front, side, three-quarter), then
+  // every triangle, for a camera anywhere (RenderOptions::direction).
+  std::array<GLsizei, 4> first{}, count{};
   int material = 0;
 };
 
-// Where the camera looks from, for each view: the side view looks at the face's left profile.
-glm::vec3 viewDirection(View view) {
-  return view == View::Front  ? glm::vec3(0, 0, 1)
-         : view == View::Side ? glm::vec3(1, 0, 0)
-                              : glm::normalize(glm::vec3(0.6f, 0.05f, 0.8f));
-}
+// The index list a camera from anywhere draws (GpuMesh::first, count).
+constexpr std::size_t kEveryTriangle = 3;
 
 // The triangles a view can show: those with a vertex whose rest normal is less than about 115°
 // from the camera. The rest are the far side of the head, which no pose brings round (the jaw
@@ -310,6 +307,9 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
       g.count[static_cast<std::size_t>(view)] = static_cast<GLsizei>(subset.size());
       perView.insert(perView.end(), subset.begin(), subset.end());
     }
+    g.first[kEveryTriangle] = static_cast<GLsizei>(perView.size());
+    g.count[kEveryTriangle] = static_cast<GLsizei>(indices.size());
+    perView.insert(perView.end(), indices.begin(), indices.end());
     glGenBuffers(1, &g.indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(perView.size() * 4), perView.data(), GL_STATIC_DRAW);
@@ -379,6 +379,12 @@ void Renderer::update(const muscle::Head& head) {
 const RenderTimings& Renderer::timings() const { return state_->timings; }
 std::size_t Renderer::skinTriangleCount() const { return state_->skinSurface.indices().size() / 3; }
 
+glm::vec3 viewDirection(View view) {
+  return view == View::Front  ? glm::vec3(0, 0, 1)
+         : view == View::Side ? glm::vec3(1, 0, 0)
+                              : glm::normalize(glm::vec3(0.6f, 0.05f, 0.8f));
+}
+
 HeadBounds boundsOf(const muscle::Mesh& skin) {
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const auto& p : skin.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -388,14 +394,15 @@ HeadBounds boundsOf(const muscle::Mesh& skin) {
 Camera cameraFor(const RenderOptions& o, const HeadBounds& head) {
   // Perspective, framing the head; the side view looks at the face's left profile.
   Camera c;
-  const glm::vec3 direction = viewDirection(o.view);
+  const glm::vec3 direction = o.direction ? glm::normalize(*o.direction) : viewDirection(o.view);
   c.fovY = glm::radians(22.0f);
   c.aspect = static_cast<float>(o.size.width) / static_cast<float>(o.size.height);
   c.target = o.framed ? o.frameCentre : head.centre;
   // Filling the frame leaves a quarter more than the head's height: the face is nearer the
   // camera than the centre, so it looks larger.
   const float radius = o.framed ? o.frameRadius : o.fill ? head.halfHeight * 1.25f : head.radius;
-  const float distance = radius / std::sin(c.fovY * 0.5f) * (c.aspect < 1 ? 1.0f / c.aspect : 1.0f) * 0.92f;
+  const float distance =
+      radius / std::sin(c.fovY * 0.5f) * (c.aspect < 1 ? 1.0f / c.aspect : 1.0f) * 0.92f / std::max(o.zoom, 0.05f);
   c.eye = c.target + direction * distance;
   // near and far planes around the whole head, wherever the camera looks
   const float farthest = glm::distance(c.eye, head.centre) + head.radius;
@@ -404,9 +411,8 @@ Camera cameraFor(const RenderOptions& o, const HeadBounds& head) {
   return c;
 }
 
-Image Renderer::draw(const RenderOptions& o) {
+void Renderer::drawOffscreen(const RenderOptions& o) {
   auto& s = *state_;
-  const auto start = std::chrono::steady_clock::now();
   const int w = o.size.width, h = o.size.height;
   if (w != s.width || h != s.height || o.samples != s.samples) {
     glDeleteFramebuffers(1, &s.msFbo);
@@ -458,7 +464,7 @@ Image Renderer::draw(const RenderOptions& o) {
     glUniform1f(glGetUniformLocation(program, "mouthLight"), s.mouthLight);
   }
   for (const auto& g : s.meshes) {
-    const auto view = static_cast<std::size_t>(o.view);
+    const auto view = o.direction ? kEveryTriangle : static_cast<std::size_t>(o.view);
     if (g.count[view] == 0) continue;
     const GLuint program = g.material == 1 ? s.eyeProgram : s.program;
     glUseProgram(program);
@@ -471,9 +477,26 @@ Image Renderer::draw(const RenderOptions& o) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msFbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.fbo);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void Renderer::blitTo(unsigned framebuffer, int x, int y, int width, int height) const {
+  const auto& s = *state_;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  const bool sameSize = width == s.width && height == s.height;
+  glBlitFramebuffer(0, 0, s.width, s.height, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
+                    sameSize ? GL_NEAREST : GL_LINEAR);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
+Image Renderer::draw(const RenderOptions& o) {
+  auto& s = *state_;
+  const auto start = std::chrono::steady_clock::now();
+  drawOffscreen(o);
   glFinish();  // the drawing done, so that the read-back time is the read-back's
   s.timings.drawMs += millisecondsSince(start);
   const auto readStart = std::chrono::steady_clock::now();
+  const int w = o.size.width, h = o.size.height;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
   Image img;
   img.width = w;

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,7 +30,10 @@ enum class View { Front, Side, ThreeQuarter };
 struct RenderLimit : Error {
   explicit RenderLimit(const std::string& message) : Error(ErrorKind::Limit, message) {}
 };
-View viewFromName(const std::string& name);  // "front", "side", "three-quarter"; throws otherwise
+View viewFromName(const std::string& name);
+// Where the camera looks from, for each view (unit, from the head towards the eye): the side view
+// looks at the face's left profile.
+glm::vec3 viewDirection(View view);  // "front", "side", "three-quarter"; throws otherwise
 
 struct Image {
   int width = 0, height = 0;
@@ -48,6 +52,10 @@ struct RenderOptions {
   bool framed = false;
   glm::vec3 frameCentre{0};
   float frameRadius = 0.05f;
+  // A camera anywhere (the viewer's orbit): the direction from what is framed to the eye, which
+  // replaces the view's, and every triangle drawn; `zoom` > 1 brings the camera nearer.
+  std::optional<glm::vec3> direction;
+  float zoom = 1;
 };
 
 // Where a renderer's time went, summed over its frames (milliseconds): refining the skin and
@@ -91,6 +99,11 @@ class Renderer {
   // Replaces vertex positions and normals (same topology), e.g. a posed frame.
   void update(const muscle::Head& posed);
   Image draw(const RenderOptions& options);
+  // The picture drawn into the renderer's own framebuffer and left there (no read-back), then
+  // copied, scaled, into `framebuffer` (a window's: 0) at (x, y), width × height, GL's
+  // bottom-left origin. What a window shows each frame.
+  void drawOffscreen(const RenderOptions& options);
+  void blitTo(unsigned framebuffer, int x, int y, int width, int height) const;
 
   const RenderTimings& timings() const;
   std::size_t skinTriangleCount() const;  // as drawn, after subdivision

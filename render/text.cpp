@@ -38,7 +38,7 @@ struct TextPainter::State {
   std::string file;
 };
 
-TextPainter::TextPainter(const std::string& family) : state_(std::make_unique<State>()) {
+std::string fontFileFor(const std::string& family) {
   FcConfig* config = FcInitLoadConfigAndFonts();
   FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(family.c_str()));
   FcConfigSubstitute(config, pattern, FcMatchPattern);
@@ -46,12 +46,18 @@ TextPainter::TextPainter(const std::string& family) : state_(std::make_unique<St
   FcResult result;
   FcPattern* match = FcFontMatch(config, pattern, &result);
   FcChar8* file = nullptr;
+  std::string path;
   if (match && FcPatternGetString(match, FC_FILE, 0, &file) == FcResultMatch)
-    state_->file = reinterpret_cast<const char*>(file);
+    path = reinterpret_cast<const char*>(file);
   if (match) FcPatternDestroy(match);
   FcPatternDestroy(pattern);
   FcConfigDestroy(config);
-  if (state_->file.empty()) throw NoFont("no font found for '" + family + "' (fontconfig)");
+  if (path.empty()) throw NoFont("no font found for '" + family + "' (fontconfig)");
+  return path;
+}
+
+TextPainter::TextPainter(const std::string& family) : state_(std::make_unique<State>()) {
+  state_->file = fontFileFor(family);
   if (FT_Init_FreeType(&state_->library) != 0) throw NoFont("FreeType did not start");
   if (FT_New_Face(state_->library, state_->file.c_str(), 0, &state_->face) != 0) {
     FT_Done_FreeType(state_->library);

@@ -18,6 +18,10 @@ struct NoFont : Error {
   explicit NoFont(const std::string& message) : Error(ErrorKind::Data, message) {}
 };
 
+// The file of the font fontconfig picks for `family` (its nearest match: another family when that
+// one is not installed). Throws NoFont when it finds none.
+std::string fontFileFor(const std::string& family);
+
 class TextPainter {
  public:
   // Throws NoFont when fontconfig finds no font for `family`.

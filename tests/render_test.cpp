@@ -13,6 +13,7 @@
 
 #include "coart/blend.h"
 #include "gltf/gltf_io.h"
+#include "image_difference.h"
 #include "muscle/face_model.h"
 #include "muscle/landmarks.h"
 #include "muscle/mesh.h"
@@ -85,23 +86,8 @@ TEST(DefaultHead, BrokenGlbIsRefused) {
   EXPECT_THROW(gltf::readGltfMeshes(bytes), std::runtime_error);
 }
 
-// Rest-pose renders against committed images. Tolerance: llvmpipe is deterministic for one
-// Mesa build, but another Mesa version or CPU feature set (AVX2 vs AVX-512 paths) may round
-// shading and MSAA coverage differently at silhouettes; so a pixel may differ by up to 16/255
-// in any channel, at most 1 % of pixels may differ by more, and the mean difference stays
-// under 1/255. A change of framing, shading or geometry exceeds all three.
-// Mean per-pixel difference (max over channels) and the count above 16/255.
-std::pair<double, std::size_t> difference(const render::Image& a, const render::Image& b) {
-  std::size_t far = 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a.rgba[i + c] - b.rgba[i + c]));
-    far += worst > 16;
-    sum += worst;
-  }
-  return {sum / (a.rgba.size() / 4.0), far};
-}
+// Rest-pose renders against committed images, within the render tolerance (image_difference.h).
+using test::difference;
 
 void compareImageWithGolden(const render::Image& image, const char* name) {
   const std::string goldenPath = std::string(KOUXING_SOURCE_DIR) + "/tests/golden/" + name;
@@ -110,8 +96,7 @@ void compareImageWithGolden(const render::Image& image, const char* name) {
   ASSERT_EQ(golden.width, image.width);
   ASSERT_EQ(golden.height, image.height);
   const auto [mean, far] = difference(image, golden);
-  EXPECT_LE(far, image.rgba.size() / 4.0 * 0.01) << name;
-  EXPECT_LT(mean, 1.0) << name;
+  EXPECT_TRUE(test::withinRenderTolerance(image, golden)) << name << ": mean " << mean << ", " << far << " pixels far";
 }
 
 void compareWithGolden(render::View view, const char* name) {

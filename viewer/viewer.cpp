@@ -1,0 +1,904 @@
+// The live viewer's window, loop and panels (viewer/viewer.h). GLFW gives the window and its
+// OpenGL 3.3 core context, the renderer draws the head into its own framebuffer, which is copied
+// into the window, and Dear ImGui draws the panels over the rest.
+#include "viewer/viewer.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <epoxy/gl.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "frontend/text.h"
+#include "media/output.h"
+#include "render/png.h"
+#include "render/renderer.h"
+#include "render/text.h"
+#include "support/json.h"
+#include "viewer/audio.h"
+#include "viewer/timeline.h"
+
+namespace kouxing::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using support::Json;
+
+std::atomic<bool> stopRequested{false};
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+std::int64_t steadyMicros() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
+}
+std::int64_t epochMillis() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The log of a run (--log): one JSON object a line, flushed as written, so a test can follow it.
+class EventLog {
+ public:
+  explicit EventLog(const std::optional<std::string>& path) {
+    if (path) file_.open(*path, std::ios::trunc);
+    if (path && !file_) throw Error(ErrorKind::Input, *path + ": cannot write the log");
+  }
+  bool on() const { return file_.is_open(); }
+  void write(Json event) {
+    if (!on()) return;
+    event["epoch_ms"] = epochMillis();
+    file_ << event.dump(-1, ' ', false, Json::error_handler_t::replace) << '\n';
+    file_.flush();
+  }
+
+ private:
+  std::ofstream file_;
+};
+
+// A sentence ready to show: the performance, its timeline and audio, the comparison's curves.
+struct Sentence {
+  std::string text;
+  pipeline::Performance performance;
+  std::vector<TimelineItem> timeline;
+  std::optional<coart::ControlCurves> compare;
+  std::shared_ptr<const std::vector<std::int16_t>> audio;  // as long as the curves, from time 0
+  int sampleRate = 0;
+};
+
+Sentence prepare(const Hooks& hooks, const std::string& text) {
+  Sentence s;
+  s.text = text;
+  s.performance = hooks.perform(text);
+  s.timeline = timelineOf(s.performance.spoken.track, hooks.table());
+  if (hooks.compare) s.compare = hooks.compare(s.performance.spoken.track, s.performance.curves.timesMs);
+  if (s.performance.spoken.speech) {
+    const std::string bytes = s.performance.videoAudio();
+    auto samples = std::make_shared<std::vector<std::int16_t>>(bytes.size() / 2);
+    for (std::size_t i = 0; i < samples->size(); ++i)
+      (*samples)[i] = static_cast<std::int16_t>(static_cast<unsigned char>(bytes[2 * i]) |
+                                                (static_cast<unsigned char>(bytes[2 * i + 1]) << 8));
+    s.audio = std::move(samples);
+    s.sampleRate = s.performance.spoken.speech->sampleRate;
+  }
+  return s;
+}
+
+// What a file watch sees: each file's last change, polled (three stat calls every 100 ms cost
+// nothing, and need no inotify, which copies of files edited by renaming would escape).
+class FileWatch {
+ public:
+  explicit FileWatch(std::vector<std::string> files) : files_(std::move(files)) {
+    for (const auto& f : files_) stamps_[f] = stamp(f);
+  }
+  // The files changed since the last call.
+  std::vector<std::string> changed() {
+    std::vector<std::string> out;
+    for (const auto& f : files_) {
+      const auto now = stamp(f);
+      if (now != stamps_[f]) out.push_back(f), stamps_[f] = now;
+    }
+    return out;
+  }
+
+ private:
+  static std::pair<fs::file_time_type, std::uintmax_t> stamp(const std::string& path) {
+    std::error_code ec;
+    const auto time = fs::last_write_time(path, ec);
+    const auto size = fs::file_size(path, ec);
+    return {ec ? fs::file_time_type{} : time, ec ? 0 : size};
+  }
+  std::vector<std::string> files_;
+  std::map<std::string, std::pair<fs::file_time_type, std::uintmax_t>> stamps_;
+};
+
+// The glyphs the panels can show: DejaVu Sans (Latin, pinyin's tone marks, IPA) and, merged into
+// it, a CJK font (WenQuanYi Micro Hei or Noto Sans CJK) with only the Han characters the texts
+// have used, since all of CJK would make a 4096² atlas and take seconds.
+class Fonts {
+ public:
+  Fonts() {
+    latin_ = fontFile("DejaVu Sans");
+    for (const char* family : {"WenQuanYi Micro Hei", "Noto Sans CJK SC", "Noto Sans SC"}) {
+      cjk_ = fontFile(family);
+      if (!cjk_.empty() && cjk_.find("DejaVu") == std::string::npos) break;
+      cjk_.clear();
+    }
+    // CJK punctuation and full-width forms, always
+    for (char32_t c = 0x3000; c < 0x3040; ++c) han_.insert(c);
+    for (char32_t c = 0xff00; c < 0xfff0; ++c) han_.insert(c);
+  }
+  bool hasCjk() const { return !cjk_.empty(); }
+  // Adds the characters of `utf8` the atlas lacks; true when it must be built again.
+  bool need(std::string_view utf8) {
+    bool added = false;
+    for (char32_t c : codePointsOf(utf8))
+      if (c >= 0x2e80 && c <= 0xffff && han_.insert(c).second) added = true;
+    return added && hasCjk();
+  }
+  // Builds the atlas (between frames: the old texture goes, the new one is uploaded).
+  void build(float pixels, bool uploaded) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    static const ImWchar latinRanges[] = {0x0020, 0x024f, 0x0250, 0x02ff, 0x0300, 0x036f, 0x0370,
+                                          0x03ff, 0x1e00, 0x1eff, 0x2000, 0x206f, 0x2190, 0x21ff,
+                                          0x2212, 0x2212, 0x25a0, 0x25ff, 0};
+    ImFontConfig config;
+    config.OversampleH = 1;  // sharp enough at 1×, and a quarter of the atlas
+    if (!latin_.empty())
+      io.Fonts->AddFontFromFileTTF(latin_.c_str(), pixels, &config, latinRanges);
+    else
+      io.Fonts->AddFontDefault();
+    if (hasCjk()) {
+      ranges_.clear();
+      ImFontGlyphRangesBuilder builder;
+      for (char32_t c : han_) builder.AddChar(static_cast<ImWchar>(c));
+      builder.BuildRanges(&ranges_);
+      config.MergeMode = true;
+      io.Fonts->AddFontFromFileTTF(cjk_.c_str(), pixels, &config, ranges_.Data);
+    }
+    io.Fonts->Build();
+    if (uploaded) {
+      ImGui_ImplOpenGL3_DestroyFontsTexture();
+      ImGui_ImplOpenGL3_CreateFontsTexture();
+    }
+  }
+
+ private:
+  static std::string fontFile(const std::string& family) {
+    try {
+      return render::fontFileFor(family);
+    } catch (const render::NoFont&) {
+      return {};
+    }
+  }
+  std::string latin_, cjk_;
+  std::set<char32_t> han_;
+  ImVector<ImWchar> ranges_;
+};
+
+// A line of scripted input (--script): at loop iteration `frame`, `command` with its argument.
+struct ScriptStep {
+  int frame = 0;
+  std::string command, argument;
+  int line = 0;
+};
+
+std::vector<ScriptStep> readScript(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(ErrorKind::Input, path + ": cannot read the script");
+  static const std::set<std::string> known = {"type",        "enter", "play", "pause", "seek",
+                                              "speed",       "view",  "loop", "quit",  "screenshot",
+                                              "window-shot", "orbit", "zoom", "pose",  "pose-command"};
+  std::vector<ScriptStep> steps;
+  std::string text;
+  for (int line = 1; std::getline(in, text); ++line) {
+    if (text.empty() || text[0] == '#') continue;
+    std::istringstream words(text);
+    ScriptStep step;
+    step.line = line;
+    if (!(words >> step.frame) || step.frame < 0 || !(words >> step.command))
+      throw Error(ErrorKind::Input, path + ":" + std::to_string(line) + ":1: want FRAME COMMAND [ARGUMENT]");
+    if (!known.count(step.command))
+      throw Error(ErrorKind::Input, path + ":" + std::to_string(line) + ": unknown command '" + step.command + "'");
+    std::getline(words >> std::ws, step.argument);
+    steps.push_back(step);
+  }
+  std::stable_sort(steps.begin(), steps.end(), [](const auto& a, const auto& b) { return a.frame < b.frame; });
+  return steps;
+}
+
+// The camera: one of say's views (framed as say frames them), or anywhere around the head.
+struct CameraState {
+  render::View view = render::View::Front;
+  bool mouth = false;
+  bool orbiting = false;
+  float yaw = 0, pitch = 0, zoom = 1;  // radians; zoom > 1 nearer
+  void preset(render::View v, bool closeUp) {
+    view = v;
+    mouth = closeUp;
+    orbiting = false;
+    zoom = 1;
+    const glm::vec3 d = render::viewDirection(v);
+    yaw = std::atan2(d.x, d.z);
+    pitch = std::asin(d.y);
+  }
+  glm::vec3 direction() const {
+    return {std::sin(yaw) * std::cos(pitch), std::sin(pitch), std::cos(yaw) * std::cos(pitch)};
+  }
+};
+
+const char* kViewNames[] = {"front", "side", "three-quarter", "mouth"};
+
+// The colours of the curves' plot, one a control drawn.
+const ImU32 kPlotColours[] = {IM_COL32(235, 120, 90, 255),  IM_COL32(110, 190, 240, 255), IM_COL32(240, 210, 90, 255),
+                              IM_COL32(150, 220, 130, 255), IM_COL32(210, 140, 230, 255), IM_COL32(90, 220, 200, 255),
+                              IM_COL32(240, 160, 200, 255), IM_COL32(200, 200, 200, 255)};
+
+void writeWhole(const std::string& path, const std::string& bytes) {
+  media::Output out(path);
+  out.write(bytes);
+  out.commit();
+}
+
+// The window's back buffer as an image (top row first).
+render::Image readWindow(int width, int height) {
+  render::Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(static_cast<std::size_t>(width) * height * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadBuffer(GL_BACK);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height / 2; ++y)
+    std::swap_ranges(image.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     image.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     image.rgba.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row));
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  return image;
+}
+
+class Viewer {
+ public:
+  Viewer(const ViewOptions& options, const Hooks& hooks, GLFWwindow* window)
+      : o_(options), hooks_(hooks), window_(window), log_(options.log), watch_(watchedFiles(hooks)) {
+    speed_ = std::clamp(options.speed, 0.25, 2.0);
+    loop_ = options.loop;
+    if (options.script) script_ = readScript(*options.script);
+    camera_.preset(options.picture.views.front(), options.picture.frame == pipeline::Picture::Frame::Mouth);
+    loadModel(hooks_.model());
+    fonts_.need(options.text);
+    fonts_.need("口型 你好");
+    fonts_.build(16, false);
+    Json start = {{"event", "start"}, {"renderer", reinterpret_cast<const char*>(glGetString(GL_RENDERER))}};
+    log_.write(start);
+    if (!fonts_.hasCjk()) note("no CJK font found (fonts-wqy-microhei): Han characters show as '?'");
+    input_ = o_.text;
+    if (!o_.text.empty()) submit(o_.text, /*wait=*/true);
+  }
+
+  int loop() {
+    const auto started = Clock::now();
+    auto lastPoll = Clock::now();
+    auto lastFrame = Clock::now();
+    for (frame_ = 0; !glfwWindowShouldClose(window_) && !stopRequested; ++frame_) {
+      if (o_.frames && frame_ >= *o_.frames) break;
+      runScript();
+      if (quit_) break;
+      glfwPollEvents();
+      collectWork(o_.frames.has_value());
+      if (secondsSince(lastPoll) > 0.1) {
+        lastPoll = Clock::now();
+        reloadChanged();
+      }
+      const double wallDelta = secondsSince(lastFrame);
+      lastFrame = Clock::now();
+      advance(wallDelta);
+      if (fontsDirty_) fonts_.build(16, true), fontsDirty_ = false;
+      drawFrame();
+      if (o_.once && sentence_ && finishedOnce_) break;
+    }
+    const double seconds = secondsSince(started);
+    log_.write(
+        {{"event", "quit"}, {"frames", frame_}, {"seconds", seconds}, {"fps", seconds > 0 ? frame_ / seconds : 0.0}});
+    if (work_.valid()) work_.wait();
+    return 0;
+  }
+
+ private:
+  static std::vector<std::string> watchedFiles(const Hooks& hooks) {
+    std::vector<std::string> all = hooks.sentenceFiles;
+    all.insert(all.end(), hooks.modelFiles.begin(), hooks.modelFiles.end());
+    return all;
+  }
+
+  void note(const std::string& message) {
+    std::cerr << "kouxing: view: " << message << "\n";
+    notes_.push_back(message);
+    log_.write({{"event", "note"}, {"message", message}});
+  }
+
+  void showError(const std::string& message) {
+    error_ = message;
+    std::cerr << "kouxing: view: " << message << "\n";
+    log_.write({{"event", "error"}, {"message", message}});
+  }
+
+  void loadModel(std::shared_ptr<const muscle::FaceModel> model) {
+    model_ = std::move(model);
+    renderer_ = std::make_unique<render::Renderer>(model_->rest(), &model_->rig(), o_.picture.subdivisionLevels);
+    pipeline::Picture face = o_.picture, mouth = o_.picture;
+    if (face.frame == pipeline::Picture::Frame::Mouth) face.frame = pipeline::Picture::Frame::Face;
+    mouth.frame = pipeline::Picture::Frame::Mouth;
+    faceFraming_ = pipeline::framedOn(face, *model_).options;
+    mouthFraming_ = pipeline::framedOn(mouth, *model_).options;
+  }
+
+  // A sentence to make: now (a scripted or stepped run, so that frame N is the same every time)
+  // or on a worker thread while the window goes on drawing.
+  void submit(const std::string& text, bool wait) {
+    enterMicros_ = steadyMicros();
+    firstFrameLogged_ = firstMovingLogged_ = firstSoundLogged_ = false;
+    log_.write({{"event", "enter"}, {"text", text}});
+    if (work_.valid()) work_.wait();
+    const Hooks hooks = hooks_;
+    work_ = std::async(std::launch::async, [hooks, text] { return prepare(hooks, text); });
+    workIsModel_ = false;
+    if (wait) collectWork(true);
+  }
+
+  void collectWork(bool wait) {
+    if (modelWork_.valid() && (wait || modelWork_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)) {
+      try {
+        loadModel(modelWork_.get());
+        error_.clear();
+        log_.write({{"event", "model"}, {"ok", true}});
+      } catch (const Error& e) {
+        showError(e.what());
+      }
+    }
+    if (!work_.valid()) return;
+    if (!wait && work_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    try {
+      Sentence next = work_.get();
+      const bool sameText = sentence_ && sentence_->text == next.text;
+      install(std::move(next), sameText);
+      error_.clear();
+    } catch (const Error& e) {
+      showError(e.what());
+    }
+  }
+
+  void install(Sentence next, bool keepTime) {
+    const auto& c = next.performance.curves;
+    Json timeline = Json::array();
+    for (const auto& item : next.timeline) timeline.push_back({item.startMs, item.endMs, item.phone, item.viseme});
+    char digest[32];
+    std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(curvesDigest(c)));
+    log_.write({{"event", "sentence"},
+                {"text", next.text},
+                {"frames", c.frames.size()},
+                {"duration_ms", durationMs(c)},
+                {"audio", next.audio ? next.sampleRate : 0},
+                {"curves", digest},
+                {"ready_after_enter_ms", (steadyMicros() - enterMicros_) / 1000.0},
+                {"timeline", timeline}});
+    fontsDirty_ |= fonts_.need(next.text);
+    sentence_ = std::make_unique<Sentence>(std::move(next));
+    curvesShownLogged_ = false;
+    shownDigest_ = digest;
+    if (!keepTime) timeMs_ = 0;
+    timeMs_ = std::min(timeMs_, durationMs(sentence_->performance.curves));
+    playing_ = true;
+    steppedFrame_ = 0;
+    finishedOnce_ = false;
+    startAudio();
+  }
+
+  // The audio from the current time: at 0.5–2× (as tape), silent at slower speeds and in
+  // stepped runs.
+  void startAudio() {
+    audio_.reset();
+    if (!sentence_ || !sentence_->audio || o_.mute || o_.frames || !playing_) return;
+    if (speed_ < 0.5) {
+      if (!saidSlowSilent_) note("audio plays at 0.5-2x; slower is silent"), saidSlowSilent_ = true;
+      return;
+    }
+    std::string whyNot;
+    audio_ = AudioOut::open(sentence_->sampleRate, speed_, whyNot);
+    if (!audio_) {
+      if (!saidNoAudio_) note(whyNot + ": playing silently"), saidNoAudio_ = true;
+      return;
+    }
+    if (!saidDriver_) {
+      log_.write({{"event", "audio"}, {"driver", audio_->driverName()}, {"sample_rate", sentence_->sampleRate}});
+      saidDriver_ = true;
+    }
+    audio_->play(sentence_->audio, static_cast<std::size_t>(timeMs_ * sentence_->sampleRate / 1000.0));
+  }
+
+  void setPlaying(bool playing) {
+    if (playing && sentence_ && timeMs_ >= durationMs(sentence_->performance.curves)) timeMs_ = 0;
+    playing_ = playing;
+    if (playing)
+      startAudio();
+    else
+      audio_.reset();
+  }
+
+  void seek(double ms) {
+    timeMs_ = std::clamp(ms, 0.0, sentence_ ? durationMs(sentence_->performance.curves) : 0.0);
+    steppedFrame_ = static_cast<long>(std::lround(timeMs_ * o_.fps / 1000.0));
+    if (playing_) startAudio();
+  }
+
+  void setSpeed(double speed) {
+    speed_ = std::clamp(speed, 0.25, 2.0);
+    if (playing_) startAudio();
+  }
+
+  // Moves the clock: the audio's when it plays (the picture follows the sound), else the wall
+  // clock times the speed, or one frame of the sentence a loop in a stepped run.
+  void advance(double wallSeconds) {
+    if (!sentence_ || !playing_ || posing_) return;
+    const double end = durationMs(sentence_->performance.curves);
+    const auto& curves = sentence_->performance.curves;
+    if (o_.frames)  // the curves' own frame times, so that frame k is say's frame k
+      timeMs_ = curves.timesMs[std::min(static_cast<std::size_t>(steppedFrame_++), curves.frames.size() - 1)];
+    else if (audio_)
+      timeMs_ = audio_->heardSamples() * 1000.0 / audio_->sampleRate();
+    else
+      timeMs_ += wallSeconds * 1000.0 * speed_;
+    if (timeMs_ >= end) {
+      timeMs_ = end;
+      finishedOnce_ = true;
+      if (loop_ && !o_.frames) {
+        timeMs_ = 0;
+        startAudio();
+      } else if (!o_.frames) {
+        playing_ = false;
+        audio_.reset();
+      }
+    }
+  }
+
+  void reloadChanged() {
+    const auto changed = watch_.changed();
+    if (changed.empty()) return;
+    bool sentence = false, model = false;
+    for (const auto& f : changed) {
+      const bool isModel = std::find(hooks_.modelFiles.begin(), hooks_.modelFiles.end(), f) != hooks_.modelFiles.end();
+      (isModel ? model : sentence) = true;
+      log_.write({{"event", "changed"}, {"file", f}});
+    }
+    if (model && !modelWork_.valid()) {
+      const Hooks hooks = hooks_;
+      modelWork_ = std::async(std::launch::async, [hooks] { return hooks.model(); });
+    }
+    if (sentence && sentence_) {
+      const bool wasPlaying = playing_;
+      const double t = timeMs_;
+      if (work_.valid()) work_.wait();
+      const Hooks hooks = hooks_;
+      const std::string text = sentence_->text;
+      work_ = std::async(std::launch::async, [hooks, text] { return prepare(hooks, text); });
+      collectWork(o_.frames.has_value());
+      timeMs_ = t;
+      if (!wasPlaying) setPlaying(false);
+    }
+  }
+
+  void runScript() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (releaseEnter_) io.KeysDown[GLFW_KEY_ENTER] = false, releaseEnter_ = false;
+    if (!typing_.empty() && frame_ >= typeAt_) io.AddInputCharactersUTF8(typing_.c_str()), typing_.clear();
+    while (nextStep_ < script_.size() && script_[nextStep_].frame <= frame_) {
+      const ScriptStep& step = script_[nextStep_++];
+      const std::string& arg = step.argument;
+      if (step.command == "type") {
+        focusText_ = true;  // the box takes the focus with all selected: what is typed replaces it
+        typing_ = arg;
+        typeAt_ = frame_ + 2;
+        fontsDirty_ |= fonts_.need(arg);
+      } else if (step.command == "enter") {
+        io.KeysDown[GLFW_KEY_ENTER] = true;
+        releaseEnter_ = true;
+      } else if (step.command == "play") {
+        setPlaying(true);
+      } else if (step.command == "pause") {
+        setPlaying(false);
+      } else if (step.command == "seek") {
+        seek(std::atof(arg.c_str()));
+      } else if (step.command == "speed") {
+        setSpeed(std::atof(arg.c_str()));
+      } else if (step.command == "loop") {
+        loop_ = arg != "off";
+      } else if (step.command == "view") {
+        for (int v = 0; v < 4; ++v)
+          if (arg == kViewNames[v]) camera_.preset(v == 3 ? render::View::Front : static_cast<render::View>(v), v == 3);
+      } else if (step.command == "orbit") {
+        float dx = 0, dy = 0;
+        std::sscanf(arg.c_str(), "%f %f", &dx, &dy);
+        orbit(dx, dy);
+      } else if (step.command == "zoom") {
+        camera_.zoom = std::clamp(static_cast<float>(std::atof(arg.c_str())), 0.3f, 8.0f);
+      } else if (step.command == "pose") {
+        // CONTROL=VALUE …: the sliders set, the face posed
+        posing_ = true;
+        std::istringstream words(arg);
+        for (std::string w; words >> w;) {
+          const auto eq = w.find('=');
+          if (eq == std::string::npos) continue;
+          if (auto c = muscle::controlFromName(w.substr(0, eq)))
+            pose_[static_cast<std::size_t>(*c)] = static_cast<float>(std::atof(w.c_str() + eq + 1));
+        }
+      } else if (step.command == "pose-command") {
+        printPose();
+      } else if (step.command == "screenshot") {
+        pendingScreenshot_ = arg;
+      } else if (step.command == "window-shot") {
+        pendingWindowShot_ = arg;
+      } else if (step.command == "quit") {
+        quit_ = true;
+      }
+    }
+  }
+
+  void orbit(float dxPixels, float dyPixels) {
+    camera_.orbiting = true;
+    camera_.yaw -= dxPixels * 0.01f;
+    camera_.pitch = std::clamp(camera_.pitch + dyPixels * 0.01f, -1.3f, 1.3f);
+  }
+
+  void printPose() {
+    poseText_ = poseCommand(controls_);
+    std::cout << poseText_ << std::endl;
+    glfwSetClipboardString(window_, poseText_.c_str());
+    log_.write({{"event", "pose_command"}, {"command", poseText_}});
+  }
+
+  render::RenderOptions renderOptions(int width, int height) const {
+    render::RenderOptions r = camera_.mouth ? mouthFraming_ : faceFraming_;
+    r.size = o_.size ? *o_.size : render::ImageSize{std::max(16, width & ~1), std::max(16, height & ~1)};
+    r.view = camera_.view;
+    if (camera_.orbiting) r.direction = camera_.direction();
+    r.zoom = camera_.zoom;
+    return r;
+  }
+
+  void drawFrame() {
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    const float side = std::clamp(width * 0.28f, 250.0f, 360.0f);
+    const float bottom = std::clamp(height * 0.36f, 200.0f, 300.0f);
+    const int viewWidth = std::max(16, width - static_cast<int>(side));
+    const int viewHeight = std::max(16, height - static_cast<int>(bottom));
+
+    // the face: a sentence's controls at the clock's time, or the sliders' pose
+    const muscle::Controls previous = controls_;
+    if (posing_)
+      controls_ = pose_;
+    else
+      controls_ = sentence_ ? controlsAt(sentence_->performance.curves, timeMs_) : muscle::Controls{};
+    renderer_->update(model_->deform(controls_));
+    const render::RenderOptions view = renderOptions(viewWidth, viewHeight);
+    const bool shootNow = (o_.frames && frame_ + 1 == *o_.frames && o_.screenshot) || pendingScreenshot_;
+    if (shootNow) {
+      const render::Image image = renderer_->draw(view);
+      writeWhole(pendingScreenshot_ ? *pendingScreenshot_ : *o_.screenshot, render::encodePng(image));
+      log_.write({{"event", "screenshot"}, {"frame", frame_}, {"time_ms", timeMs_}});
+      pendingScreenshot_.reset();
+    } else {
+      renderer_->drawOffscreen(view);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.11f, 0.12f, 0.13f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // the picture keeps its aspect in the room it has, centred
+    const float scale = std::min(static_cast<float>(viewWidth) / static_cast<float>(view.size.width),
+                                 static_cast<float>(viewHeight) / static_cast<float>(view.size.height));
+    const int shownWidth = static_cast<int>(static_cast<float>(view.size.width) * scale);
+    const int shownHeight = static_cast<int>(static_cast<float>(view.size.height) * scale);
+    const int x = (viewWidth - shownWidth) / 2, yTop = (viewHeight - shownHeight) / 2;
+    renderer_->blitTo(0, x, height - yTop - shownHeight, shownWidth, shownHeight);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    handleMouse(viewWidth, viewHeight);
+    sentencePanel(0, static_cast<float>(viewHeight), static_cast<float>(width), bottom);
+    controlPanel(static_cast<float>(viewWidth), 0, side, static_cast<float>(viewHeight));
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if ((o_.frames && frame_ + 1 == *o_.frames && o_.windowShot) || pendingWindowShot_) {
+      writeWhole(pendingWindowShot_ ? *pendingWindowShot_ : *o_.windowShot,
+                 render::encodePng(readWindow(width, height)));
+      pendingWindowShot_.reset();
+    }
+    glfwSwapBuffers(window_);
+    logFrame(previous);
+  }
+
+  void logFrame(const muscle::Controls& previous) {
+    const double afterEnter = (steadyMicros() - enterMicros_) / 1000.0;
+    if (sentence_ && !firstFrameLogged_) {
+      log_.write({{"event", "first_frame"}, {"after_enter_ms", afterEnter}});
+      firstFrameLogged_ = true;
+    }
+    if (sentence_ && !firstMovingLogged_ && previous != controls_ && timeMs_ > 0) {
+      log_.write({{"event", "first_moving_frame"}, {"after_enter_ms", afterEnter}, {"time_ms", timeMs_}});
+      firstMovingLogged_ = true;
+    }
+    if (audio_ && !firstSoundLogged_ && audio_->firstSoundMicros() > 0) {
+      log_.write({{"event", "first_sound"}, {"after_enter_ms", (audio_->firstSoundMicros() - enterMicros_) / 1000.0}});
+      firstSoundLogged_ = true;
+    }
+    if (sentence_ && !curvesShownLogged_) {
+      log_.write({{"event", "curves_shown"}, {"curves", shownDigest_}});
+      curvesShownLogged_ = true;
+    }
+    if (!log_.on()) return;
+    Json frame = {{"event", "frame"}, {"frame", frame_}, {"time_ms", timeMs_}, {"playing", playing_}};
+    // the clock the picture was meant for, read again now that the frame is on screen
+    if (audio_) frame["audio_ms"] = audio_->heardSamples() * 1000.0 / audio_->sampleRate();
+    log_.write(frame);
+  }
+
+  void handleMouse(int viewWidth, int viewHeight) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse) return;
+    const ImVec2 m = io.MousePos;
+    if (m.x < 0 || m.y < 0 || m.x >= static_cast<float>(viewWidth) || m.y >= static_cast<float>(viewHeight)) return;
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0)) orbit(io.MouseDelta.x, io.MouseDelta.y);
+    if (io.MouseWheel != 0) camera_.zoom = std::clamp(camera_.zoom * std::pow(1.12f, io.MouseWheel), 0.3f, 8.0f);
+  }
+
+  static void fixedWindow(const char* name, float x, float y, float w, float h) {
+    ImGui::SetNextWindowPos(ImVec2(x, y));
+    ImGui::SetNextWindowSize(ImVec2(w, h));
+    ImGui::Begin(name, nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings);
+  }
+
+  void sentencePanel(float x, float y, float w, float h) {
+    fixedWindow("Sentence", x, y, w, h);
+    if (focusText_) ImGui::SetKeyboardFocusHere(), focusText_ = false;
+    ImGui::SetNextItemWidth(-90);
+    const bool entered =
+        ImGui::InputTextWithHint("##text", "type a sentence (Han or pinyin), then Enter", &input_,
+                                 ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+    if (ImGui::IsItemEdited()) fontsDirty_ |= fonts_.need(input_);
+    ImGui::SameLine();
+    if ((ImGui::Button("Speak") || entered) && !input_.empty())
+      submit(input_, o_.frames.has_value() || !script_.empty());
+    if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", error_.c_str());
+    if (work_.valid()) ImGui::TextDisabled("making the sentence…");
+    if (!sentence_) {
+      ImGui::End();
+      return;
+    }
+    const double end = durationMs(sentence_->performance.curves);
+    if (ImGui::Button(playing_ ? "Pause" : "Play")) setPlaying(!playing_);
+    ImGui::SameLine();
+    float t = static_cast<float>(timeMs_);
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderFloat("##time", &t, 0, static_cast<float>(end), "%.0f ms")) seek(t);
+    timelineAndCurves(static_cast<float>(end));
+    ImGui::End();
+  }
+
+  // Two rows of boxes (phones, visemes) over the sentence's time, the current one lit, and the
+  // curves under them; clicking or dragging in either scrubs.
+  void timelineAndCurves(float end) {
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float width = ImGui::GetContentRegionAvail().x;
+    const float rowHeight = ImGui::GetTextLineHeight() + 6;
+    const float plotHeight = std::max(40.0f, ImGui::GetContentRegionAvail().y - 2 * rowHeight - 8);
+    const auto xOf = [&](double ms) { return origin.x + static_cast<float>(ms / std::max(1.0f, end)) * width; };
+    const int current = itemAt(sentence_->timeline, timeMs_);
+    for (std::size_t i = 0; i < sentence_->timeline.size(); ++i) {
+      const TimelineItem& item = sentence_->timeline[i];
+      const float x0 = xOf(item.startMs), x1 = std::max(xOf(item.endMs), x0 + 1);
+      const bool lit = static_cast<int>(i) == current;
+      for (int row = 0; row < 2; ++row) {
+        const float y0 = origin.y + static_cast<float>(row) * rowHeight;
+        const ImU32 fill = item.phone.empty() ? IM_COL32(50, 52, 58, 255)
+                           : lit              ? IM_COL32(230, 150, 60, 255)
+                                              : IM_COL32(70, 90, 120, 255);
+        draw->AddRectFilled(ImVec2(x0, y0), ImVec2(x1 - 1, y0 + rowHeight - 2), fill);
+        const std::string& label = row == 0 ? item.phone : item.viseme;
+        if (label.empty() || item.phone.empty()) continue;
+        const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+        if (size.x < x1 - x0 - 2)
+          draw->AddText(ImVec2(x0 + (x1 - x0 - size.x) / 2, y0 + 2),
+                        lit ? IM_COL32(20, 20, 20, 255) : IM_COL32(230, 230, 230, 255), label.c_str());
+      }
+    }
+    const float plotTop = origin.y + 2 * rowHeight + 4;
+    draw->AddRectFilled(ImVec2(origin.x, plotTop), ImVec2(origin.x + width, plotTop + plotHeight),
+                        IM_COL32(30, 32, 36, 255));
+    // the controls that move in this sentence (or in the comparison), up to eight
+    const auto& frames = sentence_->performance.curves.frames;
+    const auto& times = sentence_->performance.curves.timesMs;
+    std::vector<int> drawn;
+    for (int c = 0; c < muscle::kControlCount && drawn.size() < std::size(kPlotColours); ++c) {
+      float lo = 0, hi = 0;
+      for (const auto& f : frames)
+        lo = std::min(lo, f[static_cast<std::size_t>(c)]), hi = std::max(hi, f[static_cast<std::size_t>(c)]);
+      if (sentence_->compare)
+        for (const auto& f : sentence_->compare->frames)
+          lo = std::min(lo, f[static_cast<std::size_t>(c)]), hi = std::max(hi, f[static_cast<std::size_t>(c)]);
+      if (hi - lo > 0.02f) drawn.push_back(c);
+    }
+    const auto yOf = [&](float v) {
+      return plotTop + plotHeight - 2 - (std::clamp(v, -1.0f, 1.0f) + 0.0f) * (plotHeight - 4);
+    };
+    float legendX = origin.x + 4;
+    for (std::size_t k = 0; k < drawn.size(); ++k) {
+      const auto c = static_cast<std::size_t>(drawn[k]);
+      const ImU32 colour = kPlotColours[k];
+      for (std::size_t f = 1; f < frames.size(); ++f)
+        draw->AddLine(ImVec2(xOf(times[f - 1]), yOf(frames[f - 1][c])), ImVec2(xOf(times[f]), yOf(frames[f][c])),
+                      colour, 1.5f);
+      if (sentence_->compare)  // dashed: every other segment, as curves --plot draws it
+        for (std::size_t f = 1; f < sentence_->compare->frames.size(); f += 2)
+          draw->AddLine(ImVec2(xOf(times[f - 1]), yOf(sentence_->compare->frames[f - 1][c])),
+                        ImVec2(xOf(times[f]), yOf(sentence_->compare->frames[f][c])), colour, 1.0f);
+      const std::string name(muscle::controlName(static_cast<muscle::Control>(c)));
+      draw->AddText(ImVec2(legendX, plotTop + 2), colour, name.c_str());
+      legendX += ImGui::CalcTextSize(name.c_str()).x + 10;
+    }
+    const float cursor = xOf(timeMs_);
+    draw->AddLine(ImVec2(cursor, origin.y), ImVec2(cursor, plotTop + plotHeight), IM_COL32(255, 255, 255, 200), 1.0f);
+    ImGui::InvisibleButton("##timeline", ImVec2(width, plotTop + plotHeight - origin.y));
+    if (ImGui::IsItemActive()) seek((ImGui::GetIO().MousePos.x - origin.x) / width * end);
+  }
+
+  void controlPanel(float x, float y, float w, float h) {
+    fixedWindow("Controls", x, y, w, h);
+    ImGui::Checkbox("Loop", &loop_);
+    ImGui::SameLine();
+    float speed = static_cast<float>(speed_);
+    ImGui::SetNextItemWidth(-40);
+    if (ImGui::SliderFloat("speed", &speed, 0.25f, 2.0f, "%.2fx")) setSpeed(speed);
+    for (int v = 0; v < 4; ++v) {
+      if (v) ImGui::SameLine();
+      if (ImGui::Button(kViewNames[v]))
+        camera_.preset(v == 3 ? render::View::Front : static_cast<render::View>(v), v == 3);
+    }
+    ImGui::TextDisabled("drag to orbit, wheel to zoom");
+    if (ImGui::Checkbox("Pose the face", &posing_) && posing_) pose_ = controls_;
+    ImGui::SameLine();
+    if (ImGui::Button("Print pose")) printPose();
+    if (!poseText_.empty()) ImGui::TextWrapped("%s", poseText_.c_str());
+    ImGui::Separator();
+    ImGui::BeginChild("sliders", ImVec2(0, std::max(60.0f, ImGui::GetContentRegionAvail().y - 70)));
+    for (int i = 0; i < muscle::kControlCount; ++i) {
+      const auto c = static_cast<muscle::Control>(i);
+      const std::string name(muscle::controlName(c));
+      float& value = posing_ ? pose_[static_cast<std::size_t>(i)] : controls_[static_cast<std::size_t>(i)];
+      ImGui::SetNextItemWidth(w * 0.45f);
+      if (ImGui::SliderFloat(name.c_str(), &value, muscle::controlMinimum(c), 1.0f, "%.3f") && !posing_) {
+        posing_ = true;
+        pose_ = controls_;
+      }
+    }
+    ImGui::EndChild();
+    ImGui::Separator();
+    ImGui::TextDisabled("audio: %s", audio_      ? audio_->driverName().c_str()
+                                     : o_.frames ? "off (--frames steps the time)"
+                                     : o_.mute   ? "muted"
+                                                 : "silent");
+    for (const auto& n : notes_) ImGui::TextWrapped("%s", n.c_str());
+    ImGui::End();
+  }
+
+  ViewOptions o_;
+  Hooks hooks_;
+  GLFWwindow* window_;
+  EventLog log_;
+  FileWatch watch_;
+  Fonts fonts_;
+  bool fontsDirty_ = false;
+  std::shared_ptr<const muscle::FaceModel> model_;
+  std::unique_ptr<render::Renderer> renderer_;
+  render::RenderOptions faceFraming_, mouthFraming_;
+  CameraState camera_;
+  std::unique_ptr<Sentence> sentence_;
+  std::future<Sentence> work_;
+  std::future<std::shared_ptr<const muscle::FaceModel>> modelWork_;
+  bool workIsModel_ = false;
+  std::unique_ptr<AudioOut> audio_;
+  double timeMs_ = 0, speed_ = 1;
+  long steppedFrame_ = 0;
+  bool playing_ = false, loop_ = false, posing_ = false, finishedOnce_ = false, quit_ = false;
+  muscle::Controls controls_{}, pose_{};
+  std::string input_, error_, poseText_, shownDigest_;
+  std::vector<std::string> notes_;
+  bool saidNoAudio_ = false, saidSlowSilent_ = false, saidDriver_ = false;
+  std::int64_t enterMicros_ = 0;
+  bool firstFrameLogged_ = false, firstMovingLogged_ = false, firstSoundLogged_ = false, curvesShownLogged_ = false;
+  std::vector<ScriptStep> script_;
+  std::size_t nextStep_ = 0;
+  long frame_ = 0;
+  std::string typing_;
+  long typeAt_ = 0;
+  bool focusText_ = false, releaseEnter_ = false;
+  std::optional<std::string> pendingScreenshot_, pendingWindowShot_;
+};
+
+}  // namespace
+
+int run(const ViewOptions& options, const Hooks& hooks) {
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  const std::string advice =
+      ": run it on a virtual display (xvfb-run -a kouxing view …), or make files instead: kouxing say TEXT -o "
+      "OUT.mp4 (video with speech), kouxing pose CONTROL=VALUE … -o OUT.png (one pose)";
+  if ((!display || !*display) && (!wayland || !*wayland))
+    throw NoDisplay("view needs a display and DISPLAY is not set" + advice);
+  glfwSetErrorCallback([](int, const char* message) { std::cerr << "kouxing: view: GLFW: " << message << "\n"; });
+  if (!glfwInit()) throw NoDisplay("view could not open the display" + advice);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 0);  // the renderer multisamples its own framebuffer
+  GLFWwindow* window = glfwCreateWindow(options.windowWidth, options.windowHeight, "kouxing view", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    throw NoDisplay("view could not make an OpenGL 3.3 window" + advice);
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(options.vsync ? 1 : 0);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini: a run writes only what it is asked to
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  stopRequested = false;
+  const auto onSignal = [](int) { stopRequested = true; };
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  int status = 0;
+  {
+    struct Teardown {
+      GLFWwindow* window;
+      ~Teardown() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        glfwDestroyWindow(window);
+        glfwTerminate();
+      }
+    } teardown{window};
+    Viewer viewer(options, hooks, window);
+    status = viewer.loop();
+  }
+  return status;
+}
+
+}  // namespace kouxing::viewer
