@@ -119,6 +119,17 @@ if(NOT KOUXING_SANITIZE)
   set_tests_properties(export_blender PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
+# kouxing view in a window on a virtual display (tests/viewer_test.sh, under xvfb-run): frames,
+# typing, reloading and the sound. The release pass only, and alone (its frames are timed against
+# the audio clock); the pictures and logs are left in build/tests/viewer/.
+find_program(XVFB_RUN xvfb-run)
+if(NOT KOUXING_SANITIZE AND XVFB_RUN)
+  add_test(NAME viewer_window COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" bash
+           ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh $<TARGET_FILE:kouxing> $<TARGET_FILE:image-compare>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer)
+  set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+
 # The streaming API against the whole-file run (tests/stream_test.sh): frames, audio and the MP4.
 add_executable(stream-dump stream_dump.cpp)
 target_link_libraries(stream-dump PRIVATE kouxing_shared kouxing_warnings)

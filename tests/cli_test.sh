@@ -60,6 +60,14 @@ for sub in phones pinyin; do "$kx" "$sub" --help | grep -q "usage: kouxing $sub"
 "$kx" --version | grep -q '^kouxing '; check "--version" $?
 
 # Bad input: exit 2, a message with the place, and no output file left behind.
+# The viewer without a display: exit 2, naming what to do instead (xvfb-run, say, pose), no window.
+expect_exit "view without a display" 2 "xvfb-run -a kouxing view" -- env -u DISPLAY -u WAYLAND_DISPLAY "$kx" view 你好
+check "and it names say and pose" "$(grep -q "kouxing say TEXT -o OUT.mp4" "$tmp/err" && grep -q "kouxing pose" "$tmp/err"; echo $?)"
+expect_exit "view with two views" 2 "one view at a time" -- "$kx" view 你好 --view both
+expect_exit "view --screenshot without --frames" 2 "need --frames N" -- "$kx" view 你好 --screenshot "$tmp/v.png"
+expect_exit "view --speed out of range" 2 "--speed must be from 0.25 to 2" -- "$kx" view 你好 --speed 3
+printf "classes: [\n" >"$tmp/view-table.yaml"
+expect_exit "view with a broken table" 2 "view-table.yaml:2:" -- "$kx" view 你好 --table "$tmp/view-table.yaml"
 expect_exit "invalid UTF-8" 2 "<text>:1:3: invalid UTF-8" -- "$kx" phones "$(printf 'ab\xff')"
 expect_exit "illegal syllable" 2 "<text>:1:8: unknown syllable 'ja'" -- "$kx" phones "zhong1 ja3"
 expect_exit "empty input" 2 "nothing to say" -- "$kx" phones ""

@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# kouxing view in a window on a virtual display (run under xvfb-run by CTest): the 3D view of a
+# stepped frame against say's own frame and a golden; a sentence typed into the text box changes
+# the timeline; a viseme table edited while the window runs changes the curves, a broken edit is
+# shown and the window goes on; the sound SDL's disk driver played is the sentence's speech, and
+# each frame was drawn within a frame of the audio clock. Pictures and logs stay in OUT_DIR.
+#   viewer_test.sh KOUXING IMAGE_COMPARE SOURCE_DIR OUT_DIR
+set -u
+kx=$1 compare=$2 src=$3 out=$4
+rm -rf "$out" && mkdir -p "$out"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"; [ -n "${viewer:-}" ] && kill "$viewer" 2>/dev/null' EXIT
+# shellcheck source=tests/lib.sh
+source "$src/tests/lib.sh"
+if [ -z "${DISPLAY:-}" ]; then echo "viewer_test: no DISPLAY (run it under xvfb-run)"; exit 77; fi
+
+# JSON lines: `jq`-like questions asked of a log with Python's json module.
+ask() {  # ask LOG PYTHON-EXPRESSION-OVER-events
+  python3 -c 'import json,sys; events=[json.loads(l) for l in open(sys.argv[1]) if l.strip()]; print(eval(sys.argv[2]))' "$1" "$2"
+}
+# wait_for LOG EXPRESSION SECONDS: until the expression over the log's events is True
+wait_for() {
+  local i
+  for ((i = 0; i < $3 * 10; i++)); do
+    [ -f "$1" ] && [ "$(ask "$1" "$2" 2>/dev/null)" = True ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
+
+# 1. A stepped frame is say's frame (one renderer, two contexts), and a golden.
+frames=20
+timeout 120 "$kx" view 中国科大 --frames $frames --size 320x240 --frame mouth --screenshot "$out/view-frame.png" \
+  --window-shot "$out/window.png" --log "$out/stepped.jsonl" 2>"$tmp/err"
+check "view --frames writes the 3D view and the window (exit $?)" \
+  "$([ -s "$out/view-frame.png" ] && [ -s "$out/window.png" ]; echo $?)" || cat "$tmp/err"
+"$kx" say 中国科大 -o "$tmp/say/" --size 320x240 --frame mouth 2>/dev/null
+last=$(printf 'frame_%05d.png' $((frames - 1)))
+"$compare" "$out/view-frame.png" "$tmp/say/$last" >"$tmp/cmp"
+check "the viewer's frame $((frames - 1)) is say's ($(cat "$tmp/cmp"))" $?
+"$compare" "$out/view-frame.png" "$tmp/say/frame_00030.png" >/dev/null
+check "and not say's frame 30 (the comparison tells frames apart)" "$([ $? = 1 ]; echo $?)"
+"$compare" "$out/view-frame.png" "$src/tests/golden/viewer_zhongguokeda_19.png" >"$tmp/cmp"
+check "the viewer's frame matches its golden ($(cat "$tmp/cmp"))" $?
+timeout 120 "$kx" view 中国科大 --frames $frames --size 320x240 --frame mouth --screenshot "$tmp/again.png" 2>/dev/null
+check "a stepped frame is the same bytes every run" "$(cmp -s "$tmp/again.png" "$out/view-frame.png"; echo $?)"
+
+# 2. Typing a sentence (pinyin, then Han) into the text box: the timeline changes.
+printf '%s\n' '# the text box takes the focus and what is typed replaces its text' '4 type ba1 ba4 ma1' '8 enter' \
+  '14 type 妈妈' '18 enter' >"$tmp/script"
+timeout 120 "$kx" view 中国科大 --frames 26 --script "$tmp/script" --log "$out/typed.jsonl" \
+  --window-shot "$out/typed.png" 2>"$tmp/err"
+check "view with a script runs (exit $?)" $? || cat "$tmp/err"
+phones() {  # phones LOG TEXT: the phones of that sentence's timeline
+  ask "$1" "' '.join(i[2] for e in events if e['event']=='sentence' and e['text']=='$2' for i in e['timeline'] if i[2])"
+}
+check "the first sentence's timeline ($(phones "$out/typed.jsonl" 中国科大))" \
+  "$([ "$(phones "$out/typed.jsonl" 中国科大)" = "ʈʂ ʊ ŋ k w o kʰ ɤ t a" ]; echo $?)"
+check "typed pinyin becomes the timeline ($(phones "$out/typed.jsonl" "ba1 ba4 ma1"))" \
+  "$([ "$(phones "$out/typed.jsonl" "ba1 ba4 ma1")" = "p a p a m a" ]; echo $?)"
+check "typed Han becomes the timeline ($(phones "$out/typed.jsonl" 妈妈))" \
+  "$([ "$(phones "$out/typed.jsonl" 妈妈)" = "m a m a" ]; echo $?)"
+
+# 3. The viseme table edited while the window runs: the curves change; a broken edit is shown, the
+# window goes on, and the mended table is used again.
+cp "$src/assets/visemes.yaml" "$tmp/table.yaml"
+"$kx" view 八八 --table "$tmp/table.yaml" --loop --mute --log "$out/reload.jsonl" 2>"$tmp/reload-err" &
+viewer=$!
+sentences="[e['curves'] for e in events if e['event']=='sentence']"
+wait_for "$out/reload.jsonl" "len($sentences) >= 1" 60
+check "the window shows the first sentence" $?
+first=$(ask "$out/reload.jsonl" "$sentences[0]")
+sed -i 's/target: {jaw_open: 0.75}/target: {jaw_open: 0.3}/' "$tmp/table.yaml"
+wait_for "$out/reload.jsonl" "len($sentences) >= 2 and $sentences[-1] != '$first' and \
+[e for e in events if e['event']=='curves_shown'][-1]['curves'] == $sentences[-1]" 30
+check "an edit of the table changes the curves on screen" $?
+sed -i 's/target: {jaw_open: 0.3}/target: {jaw_open: [0.3}/' "$tmp/table.yaml"
+wait_for "$out/reload.jsonl" "any(e['event']=='error' and 'table.yaml:' in e['message'] for e in events)" 30
+check "a broken edit is shown as an error" $?
+error=$(ask "$out/reload.jsonl" "[e['message'] for e in events if e['event']=='error'][-1]")
+check "the error names the file, line and column ($error)" "$([[ $error =~ table\.yaml:[0-9]+:[0-9]+ ]]; echo $?)"
+drawn=$(ask "$out/reload.jsonl" "len([e for e in events if e['event']=='frame'])")
+wait_for "$out/reload.jsonl" "len([e for e in events if e['event']=='frame']) > $drawn + 10" 30
+check "the window goes on drawing after the error" $?
+cp "$src/assets/visemes.yaml" "$tmp/table.yaml"
+wait_for "$out/reload.jsonl" "$sentences[-1] == '$first'" 30
+check "the mended table gives the first curves again" $?
+kill -TERM $viewer
+wait $viewer
+check "SIGTERM closes the window cleanly (exit $?)" $?
+viewer=
+check "the log ends with quit" "$([ "$(ask "$out/reload.jsonl" "events[-1]['event']")" = quit ]; echo $?)"
+
+# 4. The sound: SDL's disk driver writes what the device played. It is say's speech (say --wav,
+# which is padded with silence to the video's length, as the viewer's sound is), then silence
+# to the end of the device's last buffer; and every frame was drawn within one frame (33 ms at
+# 30 fps) of the audio clock, read again once the frame was on screen.
+"$kx" say 中国科大 -o "$tmp/say.mp4" --wav "$tmp/say.wav" 2>/dev/null
+SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE="$tmp/played.raw" timeout 60 "$kx" view 中国科大 --once \
+  --window 640x480 --log "$out/audio.jsonl" 2>"$tmp/err"
+check "view --once plays the sentence through and quits (exit $?)" $? || cat "$tmp/err"
+python3 - "$tmp/say.wav" "$tmp/played.raw" "$out/audio.jsonl" >"$tmp/audio" <<'EOF'
+import json, sys, wave
+speech = wave.open(sys.argv[1]).readframes(1 << 30)
+played = open(sys.argv[2], 'rb').read()
+same = played[:len(speech)] == speech and not any(played[len(speech):])
+events = [json.loads(l) for l in open(sys.argv[3])]
+frames = [e for e in events if e['event'] == 'frame' and e['playing'] and 'audio_ms' in e]
+late = [e for e in frames if abs(e['audio_ms'] - e['time_ms']) > 1000 / 30]
+worst = max(abs(e['audio_ms'] - e['time_ms']) for e in frames)
+print(f"{len(speech)} bytes of speech, {len(played)} played; {len(frames)} frames, {len(late)} more than a frame "
+      f"from the clock (worst {worst:.1f} ms)")
+sys.exit(0 if same and frames and not late else 1)
+EOF
+check "the sound played is the speech, every frame within a frame of it: $(cat "$tmp/audio")" $?
+
+echo "viewer_test: $pass passed, $fail failed"
+[ "$fail" = 0 ]
