@@ -659,7 +659,7 @@ int runCommand(int argc, char** argv) {
                                  "--rig",         "--size",          "--view",          "--frame",  "--background",
                                  "--subdivision", "--compare-table", "--compare-coart", "--window", "--speed",
                                  "--frames",      "--screenshot",    "--window-shot",   "--script", "--log"}),
-                           {"--loop", "--mute", "--no-vsync", "--once"}),
+                           {"--loop", "--mute", "--no-vsync", "--once", "--timings"}),
                  {});
     if (cmd == "rig")
       return run(cmdRig,

@@ -16,7 +16,7 @@ const char* kViewHelp =
     "                    [--rate S] [--voice espeak[+VARIANT]|none] [--pitch P] [--table F.yaml]\n"
     "                    [--durations F.yaml] [--compare-table G.yaml] [--coart METHOD]\n"
     "                    [--jaw A] [--lips A] [--head HEAD.glb] [--rig RIG.yaml] [--speed X]\n"
-    "                    [--loop] [--mute] [--no-vsync] [--once] [--log FILE.jsonl]\n"
+    "                    [--loop] [--mute] [--no-vsync] [--once] [--log FILE.jsonl] [--timings]\n"
     "                    [--frames N [--screenshot VIEW.png] [--window-shot WINDOW.png]]\n"
     "                    [--script FILE]\n"
     "\n"
@@ -36,7 +36,9 @@ const char* kViewHelp =
     "  --view, --frame, --subdivision, --background, the voice and coarticulation options as for say\n"
     "  --speed X      start at X times real time; --loop plays the sentence over and over\n"
     "  --mute         no sound; --no-vsync draws as fast as it can (for measuring)\n"
-    "  --once         quit when the first sentence has played through\n"
+    "  --once         quit when the sentences asked for (the first, and those of a script) have\n"
+    "                 played through\n"
+    "  --timings      where a frame's time went, at the end (each stage waits for the drawing)\n"
     "  --frames N     draw N frames with time stepped by 1/fps (not the audio clock, and silent),\n"
     "                 then quit: frame N-1 is say's frame N-1 and the same every run; --screenshot\n"
     "                 writes its 3D view (PNG), --window-shot the whole window\n"
@@ -92,6 +94,7 @@ int cmdView(const Args& a) {
   o.mute = option(a, "--mute").has_value();
   o.vsync = !option(a, "--no-vsync");
   o.once = option(a, "--once").has_value();
+  o.timings = option(a, "--timings").has_value();
   // Loaded once here, so that a bad option or file is said before any window opens.
   loadVisemeTable(a);
   loadDurations(a);

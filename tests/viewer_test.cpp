@@ -74,3 +74,55 @@ TEST(ViewerCurves, DigestChangesWithAValue) {
 }
 
 }  // namespace
+
+namespace {
+
+coart::ControlCurves rampCurves() {
+  coart::ControlCurves c;
+  c.fps = 30;
+  for (int f = 0; f < 10; ++f) {
+    c.timesMs.push_back(f * 100);
+    c.frames.emplace_back();
+    c.frames.back()[0] = f >= 3 ? 1.0f : 0.0f;  // jaw_open moves at the fourth frame
+  }
+  return c;
+}
+
+TEST(ViewerPlayback, StartsAFrameBeforeTheFaceMovesOrTheVoiceSounds) {
+  const auto c = rampCurves();
+  EXPECT_NEAR(viewer::playbackStartMs(c, nullptr, 0), 200 - 1000.0 / 30, 1e-9);
+  std::vector<std::int16_t> samples(1000, 0);
+  samples[100] = 5;  // sound at 100 ms (1 kHz), before the face moves
+  EXPECT_NEAR(viewer::playbackStartMs(c, &samples, 1000), 100 - 1000.0 / 30, 1e-9);
+  samples.assign(1000, 0);
+  EXPECT_NEAR(viewer::playbackStartMs(c, &samples, 1000), 200 - 1000.0 / 30, 1e-9);  // silence: the face
+  EXPECT_EQ(viewer::playbackStartMs(coart::ControlCurves{}, nullptr, 0), 0);
+}
+
+TEST(ViewerPlot, OnlyMovingControlsAreDrawnInTheirColours) {
+  auto c = rampCurves();
+  EXPECT_EQ(viewer::movingControls(c, nullptr, 8), std::vector<int>{0});
+  auto other = c;
+  for (auto& f : other.frames) f[2] = 0.5f;  // lip_close in the comparison only (a constant 0.5 from 0)
+  EXPECT_EQ(viewer::movingControls(c, &other, 8), (std::vector<int>{0, 2}));
+  EXPECT_EQ(viewer::movingControls(c, &other, 1), std::vector<int>{0});
+
+  const auto plot = viewer::plotCurves(c, nullptr, {0}, {0xff0000}, 100, 50);
+  ASSERT_EQ(plot.rgba.size(), 100u * 50u * 4u);
+  const auto pixel = [&](int x, int y) { return &plot.rgba[(static_cast<std::size_t>(y) * 100 + x) * 4]; };
+  // jaw_open at 0 runs along the bottom on the left, at 1 along the top on the right
+  int redBottomLeft = 0, redTopRight = 0, redTopLeft = 0;
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 50; ++y) {
+      const bool red = pixel(x, y)[0] > 200 && pixel(x, y)[1] < 100;
+      redBottomLeft += red && y > 40, redTopLeft += red && y < 10;
+    }
+  for (int x = 60; x < 100; ++x)
+    for (int y = 0; y < 10; ++y) redTopRight += pixel(x, y)[0] > 200 && pixel(x, y)[1] < 100;
+  EXPECT_GT(redBottomLeft, 10);
+  EXPECT_GT(redTopRight, 20);
+  EXPECT_EQ(redTopLeft, 0);
+  EXPECT_EQ(pixel(50, 25)[3], 255);  // opaque everywhere
+}
+
+}  // namespace

@@ -92,7 +92,8 @@ viewer=
 check "the log ends with quit" "$([ "$(ask "$out/reload.jsonl" "events[-1]['event']")" = quit ]; echo $?)"
 
 # 4. The sound: SDL's disk driver writes what the device played. It is say's speech (say --wav,
-# which is padded with silence to the video's length, as the viewer's sound is), then silence
+# which is padded with silence to the video's length, as the viewer's sound is) from where the
+# viewer starts (a frame before the face first moves or the voice sounds), then silence
 # to the end of the device's last buffer; and every frame was drawn within one frame (33 ms at
 # 30 fps) of the audio clock, read again once the frame was on screen.
 "$kx" say 中国科大 -o "$tmp/say.mp4" --wav "$tmp/say.wav" 2>/dev/null
@@ -101,14 +102,17 @@ SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE="$tmp/played.raw" timeout 60 "$kx" view �
 check "view --once plays the sentence through and quits (exit $?)" $? || cat "$tmp/err"
 python3 - "$tmp/say.wav" "$tmp/played.raw" "$out/audio.jsonl" >"$tmp/audio" <<'EOF'
 import json, sys, wave
-speech = wave.open(sys.argv[1]).readframes(1 << 30)
+events = [json.loads(l) for l in open(sys.argv[3])]
+wav = wave.open(sys.argv[1])
+# the viewer starts a frame before the face first moves or the voice sounds (start_ms)
+start = [e['start_ms'] for e in events if e['event'] == 'sentence'][0]
+speech = wav.readframes(1 << 30)[2 * int(start * wav.getframerate() / 1000):]
 played = open(sys.argv[2], 'rb').read()
 same = played[:len(speech)] == speech and not any(played[len(speech):])
-events = [json.loads(l) for l in open(sys.argv[3])]
 frames = [e for e in events if e['event'] == 'frame' and e['playing'] and 'audio_ms' in e]
 late = [e for e in frames if abs(e['audio_ms'] - e['time_ms']) > 1000 / 30]
 worst = max(abs(e['audio_ms'] - e['time_ms']) for e in frames)
-print(f"{len(speech)} bytes of speech, {len(played)} played; {len(frames)} frames, {len(late)} more than a frame "
+print(f"{len(speech)} bytes of speech from {start:.0f} ms, {len(played)} played{'' if same else ' (not the same)'}; {len(frames)} frames, {len(late)} more than a frame "
       f"from the clock (worst {worst:.1f} ms)")
 sys.exit(0 if same and frames and not late else 1)
 EOF

@@ -26,7 +26,7 @@ struct AudioOut::State {
   std::shared_ptr<const std::vector<std::int16_t>> samples;
   std::size_t position = 0;  // the next sample handed over
   std::int64_t lastRequestMicros = 0;
-  std::atomic<std::int64_t> firstSound{0};
+  std::atomic<std::int64_t> firstSound{0}, firstAudible{0};
   bool playing = false;
 };
 
@@ -58,6 +58,12 @@ std::unique_ptr<AudioOut> AudioOut::open(int sampleRate, double speed, std::stri
       copied = std::min(wanted, st.samples->size() - st.position);
       std::memcpy(out16, st.samples->data() + st.position, copied * sizeof(std::int16_t));
       if (copied > 0 && st.firstSound.load() == 0) st.firstSound = steadyMicros();
+      if (st.firstAudible.load() == 0) {
+        const auto* begin = out16;
+        const auto* sound = std::find_if(begin, begin + copied, [](std::int16_t v) { return v != 0; });
+        if (sound != begin + copied)
+          st.firstAudible = steadyMicros() + static_cast<std::int64_t>((sound - begin) * 1e6 / st.deviceRate);
+      }
     }
     std::fill(out16 + copied, out16 + wanted, std::int16_t{0});
     if (st.playing) st.position += wanted;  // past the end too: silence is heard as time going on
@@ -81,7 +87,7 @@ void AudioOut::play(std::shared_ptr<const std::vector<std::int16_t>> samples, st
   State& s = *state_;
   {
     std::lock_guard lock(s.mutex);
-    if (samples != s.samples) s.firstSound = 0;
+    if (samples != s.samples) s.firstSound = 0, s.firstAudible = 0;
     s.samples = std::move(samples);
     s.position = from;
     s.playing = true;
@@ -111,8 +117,17 @@ double AudioOut::heardSamples() const {
   return std::clamp(heard, 0.0, static_cast<double>(length));
 }
 
-bool AudioOut::finished() const { return state_->samples && heardSamples() >= state_->samples->size(); }
+bool AudioOut::finished() const {
+  std::size_t length = 0;
+  {
+    std::lock_guard lock(state_->mutex);
+    if (!state_->samples) return false;
+    length = state_->samples->size();
+  }
+  return heardSamples() >= static_cast<double>(length);
+}
 std::int64_t AudioOut::firstSoundMicros() const { return state_->firstSound.load(); }
+std::int64_t AudioOut::firstAudibleMicros() const { return state_->firstAudible.load(); }
 int AudioOut::sampleRate() const { return state_->sampleRate; }
 double AudioOut::speed() const { return state_->speed; }
 std::string AudioOut::driverName() const {

@@ -32,6 +32,9 @@ class AudioOut {
   // When the device first handed over samples of what play() gave it, in steady_clock
   // microseconds (0: not yet): the first sound after an Enter.
   std::int64_t firstSoundMicros() const;
+  // When the first sample that is not silence was handed over (its place in the device's buffer
+  // counted in): the first sound one can hear. 0: not yet.
+  std::int64_t firstAudibleMicros() const;
   int sampleRate() const;
   double speed() const;
   std::string driverName() const;

@@ -33,6 +33,30 @@ muscle::Controls controlsAt(const coart::ControlCurves& curves, double timeMs);
 // The sentence's length on screen: its last frame's time (0 when empty).
 double durationMs(const coart::ControlCurves& curves);
 
+// Where a live playback starts (milliseconds): a frame before the first of the face's movement
+// and the voice's sound, whichever comes first, so that Enter is answered at once and the lead
+// silence the voice and the duration model put before a sentence is not waited through. 0 when
+// either begins at once. `samples` are at `sampleRate` from time 0 (none: silent).
+double playbackStartMs(const coart::ControlCurves& curves, const std::vector<std::int16_t>* samples, int sampleRate);
+
+// The controls worth plotting for a sentence: those whose values span more than 0.02 in its
+// curves or in the comparison's, in the schema's order, at most `most`.
+std::vector<int> movingControls(const coart::ControlCurves& curves, const coart::ControlCurves* compare,
+                                std::size_t most);
+
+// The curves as a picture (RGBA, top row first), drawn once a sentence and shown as a texture:
+// under llvmpipe, the plot's thousands of line segments drawn every frame cost the viewer more
+// than the head. Time runs from 0 to the curves' last frame across the width, values from
+// min(0, lowest) to max(1, highest) up; each control in `controls` in its colour (0xRRGGBB),
+// solid, and the comparison's dashed (every other frame's segment), as `curves --plot` draws it.
+struct PlotImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+PlotImage plotCurves(const coart::ControlCurves& curves, const coart::ControlCurves* compare,
+                     const std::vector<int>& controls, const std::vector<std::uint32_t>& colours, int width,
+                     int height);
+
 // The Unicode code points of `utf8` (ill-formed bytes skipped), sorted, each once.
 std::vector<char32_t> codePointsOf(std::string_view utf8);
 

@@ -12,6 +12,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -25,6 +26,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "frontend/text.h"
 #include "media/output.h"
@@ -246,10 +248,8 @@ struct CameraState {
 
 const char* kViewNames[] = {"front", "side", "three-quarter", "mouth"};
 
-// The colours of the curves' plot, one a control drawn.
-const ImU32 kPlotColours[] = {IM_COL32(235, 120, 90, 255),  IM_COL32(110, 190, 240, 255), IM_COL32(240, 210, 90, 255),
-                              IM_COL32(150, 220, 130, 255), IM_COL32(210, 140, 230, 255), IM_COL32(90, 220, 200, 255),
-                              IM_COL32(240, 160, 200, 255), IM_COL32(200, 200, 200, 255)};
+// The colours of the curves' plot, one a control drawn (0xRRGGBB).
+const std::uint32_t kPlotColours[] = {0xeb785a, 0x6ebef0, 0xf0d25a, 0x96dc82, 0xd28ce6, 0x5adcc8, 0xf0a0c8, 0xc8c8c8};
 
 void writeWhole(const std::string& path, const std::string& bytes) {
   media::Output out(path);
@@ -276,6 +276,41 @@ render::Image readWindow(int width, int height) {
   return image;
 }
 
+// Where a frame's time goes (--timings): each stage ended by glFinish, so that the GPU's (or
+// llvmpipe's) work is counted where it was asked for; without --timings nothing waits.
+enum class FrameStage { Deform, Update, Draw, Copy, Panels, Swap, Count };
+const char* kStageNames[] = {"deform (muscle core)", "subdivide and upload", "draw the head",
+                             "copy into the window", "panels (ImGui)",       "swap (to the display)"};
+
+class StageTimer {
+ public:
+  explicit StageTimer(bool on) : on_(on) {}
+  void begin() {
+    if (on_) last_ = Clock::now();
+  }
+  void end(FrameStage stage) {
+    if (!on_) return;
+    glFinish();
+    const auto now = Clock::now();
+    totals_[static_cast<std::size_t>(stage)] += std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    if (stage == FrameStage::Swap) ++frames_;
+  }
+  bool on() const { return on_; }
+  // Milliseconds a frame in each stage.
+  Json perFrame() const {
+    Json out = Json::object();
+    for (std::size_t i = 0; i < totals_.size(); ++i) out[kStageNames[i]] = frames_ ? totals_[i] / frames_ : 0.0;
+    return out;
+  }
+
+ private:
+  bool on_;
+  Clock::time_point last_;
+  std::array<double, static_cast<std::size_t>(FrameStage::Count)> totals_{};
+  long frames_ = 0;
+};
+
 class Viewer {
  public:
   Viewer(const ViewOptions& options, const Hooks& hooks, GLFWwindow* window)
@@ -294,6 +329,12 @@ class Viewer {
     input_ = o_.text;
     if (!o_.text.empty()) submit(o_.text, /*wait=*/true);
   }
+
+  ~Viewer() {
+    if (plotTexture_) glDeleteTextures(1, &plotTexture_);
+  }
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
 
   int loop() {
     const auto started = Clock::now();
@@ -314,9 +355,19 @@ class Viewer {
       advance(wallDelta);
       if (fontsDirty_) fonts_.build(16, true), fontsDirty_ = false;
       drawFrame();
-      if (o_.once && sentence_ && finishedOnce_) break;
+      // --once: the last sentence asked for has played through, and nothing more is to come
+      if (o_.once && sentence_ && finishedOnce_ && !work_.valid() && nextStep_ >= script_.size() && typing_.empty())
+        break;
     }
     const double seconds = secondsSince(started);
+    if (stage_.on()) {
+      std::fprintf(stderr, "kouxing: view: %ld frames in %.2f s (%.1f a second); a frame's stages:\n", frame_, seconds,
+                   seconds > 0 ? frame_ / seconds : 0.0);
+      const Json perFrame = stage_.perFrame();
+      for (const auto& [name, ms] : perFrame.items())
+        std::fprintf(stderr, "  %-24s %7.2f ms\n", name.c_str(), ms.get<double>());
+      log_.write({{"event", "timings"}, {"ms_per_frame", perFrame}});
+    }
     log_.write(
         {{"event", "quit"}, {"frames", frame_}, {"seconds", seconds}, {"fps", seconds > 0 ? frame_ / seconds : 0.0}});
     if (work_.valid()) work_.wait();
@@ -356,7 +407,7 @@ class Viewer {
   // or on a worker thread while the window goes on drawing.
   void submit(const std::string& text, bool wait) {
     enterMicros_ = steadyMicros();
-    firstFrameLogged_ = firstMovingLogged_ = firstSoundLogged_ = false;
+    firstFrameLogged_ = firstMovingLogged_ = firstSoundLogged_ = firstAudibleLogged_ = false;
     log_.write({{"event", "enter"}, {"text", text}});
     if (work_.valid()) work_.wait();
     const Hooks hooks = hooks_;
@@ -393,19 +444,25 @@ class Viewer {
     for (const auto& item : next.timeline) timeline.push_back({item.startMs, item.endMs, item.phone, item.viseme});
     char digest[32];
     std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(curvesDigest(c)));
-    log_.write({{"event", "sentence"},
-                {"text", next.text},
-                {"frames", c.frames.size()},
-                {"duration_ms", durationMs(c)},
-                {"audio", next.audio ? next.sampleRate : 0},
-                {"curves", digest},
-                {"ready_after_enter_ms", (steadyMicros() - enterMicros_) / 1000.0},
-                {"timeline", timeline}});
+    log_.write(
+        {{"event", "sentence"},
+         {"text", next.text},
+         {"frames", c.frames.size()},
+         {"duration_ms", durationMs(c)},
+         {"audio", next.audio ? next.sampleRate : 0},
+         {"curves", digest},
+         {"start_ms", o_.frames ? 0.0 : playbackStartMs(next.performance.curves, next.audio.get(), next.sampleRate)},
+         {"ready_after_enter_ms", (steadyMicros() - enterMicros_) / 1000.0},
+         {"timeline", timeline}});
     fontsDirty_ |= fonts_.need(next.text);
     sentence_ = std::make_unique<Sentence>(std::move(next));
+    ++generation_;
     curvesShownLogged_ = false;
     shownDigest_ = digest;
-    if (!keepTime) timeMs_ = 0;
+    // a new sentence starts where it starts to move or sound (a stepped run: at frame 0, as say)
+    startMs_ =
+        o_.frames ? 0.0 : playbackStartMs(sentence_->performance.curves, sentence_->audio.get(), sentence_->sampleRate);
+    if (!keepTime) timeMs_ = startMs_;
     timeMs_ = std::min(timeMs_, durationMs(sentence_->performance.curves));
     playing_ = true;
     steppedFrame_ = 0;
@@ -436,7 +493,7 @@ class Viewer {
   }
 
   void setPlaying(bool playing) {
-    if (playing && sentence_ && timeMs_ >= durationMs(sentence_->performance.curves)) timeMs_ = 0;
+    if (playing && sentence_ && timeMs_ >= durationMs(sentence_->performance.curves)) timeMs_ = startMs_;
     playing_ = playing;
     if (playing)
       startAudio();
@@ -471,7 +528,7 @@ class Viewer {
       timeMs_ = end;
       finishedOnce_ = true;
       if (loop_ && !o_.frames) {
-        timeMs_ = 0;
+        timeMs_ = startMs_;
         startAudio();
       } else if (!o_.frames) {
         playing_ = false;
@@ -598,7 +655,11 @@ class Viewer {
       controls_ = pose_;
     else
       controls_ = sentence_ ? controlsAt(sentence_->performance.curves, timeMs_) : muscle::Controls{};
-    renderer_->update(model_->deform(controls_));
+    stage_.begin();
+    const muscle::Head posed = model_->deform(controls_);
+    stage_.end(FrameStage::Deform);
+    renderer_->update(posed);
+    stage_.end(FrameStage::Update);
     const render::RenderOptions view = renderOptions(viewWidth, viewHeight);
     const bool shootNow = (o_.frames && frame_ + 1 == *o_.frames && o_.screenshot) || pendingScreenshot_;
     if (shootNow) {
@@ -609,6 +670,7 @@ class Viewer {
     } else {
       renderer_->drawOffscreen(view);
     }
+    stage_.end(FrameStage::Draw);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
@@ -622,6 +684,7 @@ class Viewer {
     const int x = (viewWidth - shownWidth) / 2, yTop = (viewHeight - shownHeight) / 2;
     renderer_->blitTo(0, x, height - yTop - shownHeight, shownWidth, shownHeight);
 
+    stage_.end(FrameStage::Copy);
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -630,12 +693,14 @@ class Viewer {
     controlPanel(static_cast<float>(viewWidth), 0, side, static_cast<float>(viewHeight));
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    stage_.end(FrameStage::Panels);
     if ((o_.frames && frame_ + 1 == *o_.frames && o_.windowShot) || pendingWindowShot_) {
       writeWhole(pendingWindowShot_ ? *pendingWindowShot_ : *o_.windowShot,
                  render::encodePng(readWindow(width, height)));
       pendingWindowShot_.reset();
     }
     glfwSwapBuffers(window_);
+    stage_.end(FrameStage::Swap);
     logFrame(previous);
   }
 
@@ -652,6 +717,11 @@ class Viewer {
     if (audio_ && !firstSoundLogged_ && audio_->firstSoundMicros() > 0) {
       log_.write({{"event", "first_sound"}, {"after_enter_ms", (audio_->firstSoundMicros() - enterMicros_) / 1000.0}});
       firstSoundLogged_ = true;
+    }
+    if (audio_ && !firstAudibleLogged_ && audio_->firstAudibleMicros() > 0) {
+      log_.write(
+          {{"event", "first_audible"}, {"after_enter_ms", (audio_->firstAudibleMicros() - enterMicros_) / 1000.0}});
+      firstAudibleLogged_ = true;
     }
     if (sentence_ && !curvesShownLogged_) {
       log_.write({{"event", "curves_shown"}, {"curves", shownDigest_}});
@@ -690,8 +760,7 @@ class Viewer {
                                  ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
     if (ImGui::IsItemEdited()) fontsDirty_ |= fonts_.need(input_);
     ImGui::SameLine();
-    if ((ImGui::Button("Speak") || entered) && !input_.empty())
-      submit(input_, o_.frames.has_value() || !script_.empty());
+    if ((ImGui::Button("Speak") || entered) && !input_.empty()) submit(input_, o_.frames.has_value());
     if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", error_.c_str());
     if (work_.valid()) ImGui::TextDisabled("making the sentence…");
     if (!sentence_) {
@@ -737,39 +806,31 @@ class Viewer {
       }
     }
     const float plotTop = origin.y + 2 * rowHeight + 4;
-    draw->AddRectFilled(ImVec2(origin.x, plotTop), ImVec2(origin.x + width, plotTop + plotHeight),
-                        IM_COL32(30, 32, 36, 255));
-    // the controls that move in this sentence (or in the comparison), up to eight
-    const auto& frames = sentence_->performance.curves.frames;
-    const auto& times = sentence_->performance.curves.timesMs;
-    std::vector<int> drawn;
-    for (int c = 0; c < muscle::kControlCount && drawn.size() < std::size(kPlotColours); ++c) {
-      float lo = 0, hi = 0;
-      for (const auto& f : frames)
-        lo = std::min(lo, f[static_cast<std::size_t>(c)]), hi = std::max(hi, f[static_cast<std::size_t>(c)]);
-      if (sentence_->compare)
-        for (const auto& f : sentence_->compare->frames)
-          lo = std::min(lo, f[static_cast<std::size_t>(c)]), hi = std::max(hi, f[static_cast<std::size_t>(c)]);
-      if (hi - lo > 0.02f) drawn.push_back(c);
+    // the curves: a picture made once a sentence (viewer/timeline.h says why), the legend over it
+    const coart::ControlCurves* compare = sentence_->compare ? &*sentence_->compare : nullptr;
+    const std::vector<int> drawn = movingControls(sentence_->performance.curves, compare, std::size(kPlotColours));
+    const int plotWidth = std::max(1, static_cast<int>(width)), plotPixels = std::max(1, static_cast<int>(plotHeight));
+    if (plotFor_ != std::make_tuple(generation_, plotWidth, plotPixels)) {
+      const std::vector<std::uint32_t> colours(std::begin(kPlotColours), std::end(kPlotColours));
+      const PlotImage plot = plotCurves(sentence_->performance.curves, compare, drawn, colours, plotWidth, plotPixels);
+      if (!plotTexture_) glGenTextures(1, &plotTexture_);
+      glBindTexture(GL_TEXTURE_2D, plotTexture_);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, plot.width, plot.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, plot.rgba.data());
+      plotFor_ = {generation_, plotWidth, plotPixels};
     }
-    const auto yOf = [&](float v) {
-      return plotTop + plotHeight - 2 - (std::clamp(v, -1.0f, 1.0f) + 0.0f) * (plotHeight - 4);
-    };
+    draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(plotTexture_)), ImVec2(origin.x, plotTop),
+                   ImVec2(origin.x + static_cast<float>(plotWidth), plotTop + static_cast<float>(plotPixels)));
     float legendX = origin.x + 4;
     for (std::size_t k = 0; k < drawn.size(); ++k) {
-      const auto c = static_cast<std::size_t>(drawn[k]);
-      const ImU32 colour = kPlotColours[k];
-      for (std::size_t f = 1; f < frames.size(); ++f)
-        draw->AddLine(ImVec2(xOf(times[f - 1]), yOf(frames[f - 1][c])), ImVec2(xOf(times[f]), yOf(frames[f][c])),
-                      colour, 1.5f);
-      if (sentence_->compare)  // dashed: every other segment, as curves --plot draws it
-        for (std::size_t f = 1; f < sentence_->compare->frames.size(); f += 2)
-          draw->AddLine(ImVec2(xOf(times[f - 1]), yOf(sentence_->compare->frames[f - 1][c])),
-                        ImVec2(xOf(times[f]), yOf(sentence_->compare->frames[f][c])), colour, 1.0f);
-      const std::string name(muscle::controlName(static_cast<muscle::Control>(c)));
-      draw->AddText(ImVec2(legendX, plotTop + 2), colour, name.c_str());
+      const std::uint32_t rgb = kPlotColours[k];
+      const std::string name(muscle::controlName(static_cast<muscle::Control>(drawn[k])));
+      draw->AddText(ImVec2(legendX, plotTop + 2), IM_COL32(rgb >> 16, (rgb >> 8) & 255, rgb & 255, 255), name.c_str());
       legendX += ImGui::CalcTextSize(name.c_str()).x + 10;
     }
+    if (compare) draw->AddText(ImVec2(legendX, plotTop + 2), IM_COL32(160, 160, 160, 255), "(dashed: --compare-table)");
     const float cursor = xOf(timeMs_);
     draw->AddLine(ImVec2(cursor, origin.y), ImVec2(cursor, plotTop + plotHeight), IM_COL32(255, 255, 255, 200), 1.0f);
     ImGui::InvisibleButton("##timeline", ImVec2(width, plotTop + plotHeight - origin.y));
@@ -820,6 +881,7 @@ class Viewer {
   GLFWwindow* window_;
   EventLog log_;
   FileWatch watch_;
+  StageTimer stage_{o_.timings};
   Fonts fonts_;
   bool fontsDirty_ = false;
   std::shared_ptr<const muscle::FaceModel> model_;
@@ -827,11 +889,14 @@ class Viewer {
   render::RenderOptions faceFraming_, mouthFraming_;
   CameraState camera_;
   std::unique_ptr<Sentence> sentence_;
+  long generation_ = 0;  // of sentence_, for the plot's texture
+  GLuint plotTexture_ = 0;
+  std::tuple<long, int, int> plotFor_{-1, 0, 0};
   std::future<Sentence> work_;
   std::future<std::shared_ptr<const muscle::FaceModel>> modelWork_;
   bool workIsModel_ = false;
   std::unique_ptr<AudioOut> audio_;
-  double timeMs_ = 0, speed_ = 1;
+  double timeMs_ = 0, startMs_ = 0, speed_ = 1;
   long steppedFrame_ = 0;
   bool playing_ = false, loop_ = false, posing_ = false, finishedOnce_ = false, quit_ = false;
   muscle::Controls controls_{}, pose_{};
@@ -839,7 +904,8 @@ class Viewer {
   std::vector<std::string> notes_;
   bool saidNoAudio_ = false, saidSlowSilent_ = false, saidDriver_ = false;
   std::int64_t enterMicros_ = 0;
-  bool firstFrameLogged_ = false, firstMovingLogged_ = false, firstSoundLogged_ = false, curvesShownLogged_ = false;
+  bool firstFrameLogged_ = false, firstMovingLogged_ = false, firstSoundLogged_ = false, firstAudibleLogged_ = false,
+       curvesShownLogged_ = false;
   std::vector<ScriptStep> script_;
   std::size_t nextStep_ = 0;
   long frame_ = 0;

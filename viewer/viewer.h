@@ -55,7 +55,8 @@ struct ViewOptions {
   std::optional<std::string> screenshot, windowShot;
   std::optional<std::string> script;  // scripted input (docs/viewer.md): "FRAME type TEXT", …
   std::optional<std::string> log;     // JSON lines: sentences, reloads, errors, each frame's clocks
-  bool once = false;                  // quit when the first sentence has played through
+  bool once = false;                  // quit when the sentences asked for have played through
+  bool timings = false;               // where a frame's time goes, said at the end (each stage waits for the GPU)
 };
 
 // Runs the window until it is closed (or `frames`, `once`, a script's quit, SIGINT, SIGTERM).
