@@ -107,15 +107,18 @@ int cmdView(const Args& a) {
     return performanceOf(typed);
   };
   hooks.table = [a] { return loadVisemeTable(a); };
+  hooks.curves = [a](const frontend::PhoneTrack& track) {
+    return pipeline::controlCurves(track, loadVisemeTable(a), coartOptions(a));
+  };
   if (option(a, "--compare-table") || option(a, "--compare-coart"))
     hooks.compare = [a](const frontend::PhoneTrack& track, const std::vector<int>& timesMs) {
       return std::optional<coart::ControlCurves>(compareCurves(a, track, timesMs)->curves);
     };
   hooks.model = [a] { return std::make_shared<const muscle::FaceModel>(loadFaceModel(a)); };
   const pipeline::AssetPaths paths = assetPaths(a);
-  hooks.sentenceFiles = {paths.orDefault(paths.table, "visemes.yaml"),
-                         paths.orDefault(paths.durations, "durations.yaml")};
-  if (auto compare = option(a, "--compare-table")) hooks.sentenceFiles.push_back(*compare);
+  hooks.curveFiles = {paths.orDefault(paths.table, "visemes.yaml")};
+  if (auto compare = option(a, "--compare-table")) hooks.curveFiles.push_back(*compare);
+  hooks.timingFiles = {paths.orDefault(paths.durations, "durations.yaml")};
   hooks.modelFiles = {paths.orDefault(paths.head, "head.glb")};
   if (paths.rig || !paths.head)
     hooks.modelFiles.push_back(paths.rig ? *paths.rig : (paths.dataDir / "head.rig.yaml").string());

@@ -84,12 +84,25 @@ struct Sentence {
   int sampleRate = 0;
 };
 
+// The timeline and the comparison of a sentence's track, with the tables as they are now.
+void describe(const Hooks& hooks, Sentence& s) {
+  s.timeline = timelineOf(s.performance.spoken.track, hooks.table());
+  s.compare.reset();
+  if (hooks.compare) s.compare = hooks.compare(s.performance.spoken.track, s.performance.curves.timesMs);
+}
+
+// The same sentence, spoken as it was, with the curves of the viseme table as it is now.
+Sentence recurve(const Hooks& hooks, Sentence s) {
+  s.performance.curves = hooks.curves(s.performance.spoken.track);
+  describe(hooks, s);
+  return s;
+}
+
 Sentence prepare(const Hooks& hooks, const std::string& text) {
   Sentence s;
   s.text = text;
   s.performance = hooks.perform(text);
-  s.timeline = timelineOf(s.performance.spoken.track, hooks.table());
-  if (hooks.compare) s.compare = hooks.compare(s.performance.spoken.track, s.performance.curves.timesMs);
+  describe(hooks, s);
   if (s.performance.spoken.speech) {
     const std::string bytes = s.performance.videoAudio();
     auto samples = std::make_shared<std::vector<std::int16_t>>(bytes.size() / 2);
@@ -102,7 +115,7 @@ Sentence prepare(const Hooks& hooks, const std::string& text) {
   return s;
 }
 
-// What a file watch sees: each file's last change, polled (three stat calls every 100 ms cost
+// What a file watch sees: each file's last change, polled (four stat calls every 50 ms cost
 // nothing, and need no inotify, which copies of files edited by renaming would escape).
 class FileWatch {
  public:
@@ -346,7 +359,7 @@ class Viewer {
       if (quit_) break;
       glfwPollEvents();
       collectWork(o_.frames.has_value());
-      if (secondsSince(lastPoll) > 0.1) {
+      if (secondsSince(lastPoll) > 0.05) {
         lastPoll = Clock::now();
         reloadChanged();
       }
@@ -376,8 +389,8 @@ class Viewer {
 
  private:
   static std::vector<std::string> watchedFiles(const Hooks& hooks) {
-    std::vector<std::string> all = hooks.sentenceFiles;
-    all.insert(all.end(), hooks.modelFiles.begin(), hooks.modelFiles.end());
+    std::vector<std::string> all = hooks.curveFiles;
+    for (const auto* more : {&hooks.timingFiles, &hooks.modelFiles}) all.insert(all.end(), more->begin(), more->end());
     return all;
   }
 
@@ -407,7 +420,6 @@ class Viewer {
   // or on a worker thread while the window goes on drawing.
   void submit(const std::string& text, bool wait) {
     enterMicros_ = steadyMicros();
-    firstFrameLogged_ = firstMovingLogged_ = firstSoundLogged_ = firstAudibleLogged_ = false;
     log_.write({{"event", "enter"}, {"text", text}});
     if (work_.valid()) work_.wait();
     const Hooks hooks = hooks_;
@@ -456,6 +468,8 @@ class Viewer {
          {"timeline", timeline}});
     fontsDirty_ |= fonts_.need(next.text);
     sentence_ = std::make_unique<Sentence>(std::move(next));
+    // the first frame, movement and sound from here on are the new sentence's
+    firstFrameLogged_ = firstMovingLogged_ = firstSoundLogged_ = firstAudibleLogged_ = false;
     ++generation_;
     curvesShownLogged_ = false;
     shownDigest_ = digest;
@@ -464,7 +478,7 @@ class Viewer {
         o_.frames ? 0.0 : playbackStartMs(sentence_->performance.curves, sentence_->audio.get(), sentence_->sampleRate);
     if (!keepTime) timeMs_ = startMs_;
     timeMs_ = std::min(timeMs_, durationMs(sentence_->performance.curves));
-    playing_ = true;
+    if (!keepTime) playing_ = true;  // a new sentence plays; the same one, made again, goes on as it was
     steppedFrame_ = 0;
     finishedOnce_ = false;
     startAudio();
@@ -540,26 +554,30 @@ class Viewer {
   void reloadChanged() {
     const auto changed = watch_.changed();
     if (changed.empty()) return;
-    bool sentence = false, model = false;
+    const auto among = [](const std::vector<std::string>& files, const std::string& f) {
+      return std::find(files.begin(), files.end(), f) != files.end();
+    };
+    bool curves = false, timing = false, model = false;
     for (const auto& f : changed) {
-      const bool isModel = std::find(hooks_.modelFiles.begin(), hooks_.modelFiles.end(), f) != hooks_.modelFiles.end();
-      (isModel ? model : sentence) = true;
+      model |= among(hooks_.modelFiles, f);
+      timing |= among(hooks_.timingFiles, f);
+      curves |= among(hooks_.curveFiles, f);
       log_.write({{"event", "changed"}, {"file", f}});
     }
     if (model && !modelWork_.valid()) {
       const Hooks hooks = hooks_;
       modelWork_ = std::async(std::launch::async, [hooks] { return hooks.model(); });
     }
-    if (sentence && sentence_) {
-      const bool wasPlaying = playing_;
-      const double t = timeMs_;
+    if ((curves || timing) && sentence_) {
       if (work_.valid()) work_.wait();
       const Hooks hooks = hooks_;
-      const std::string text = sentence_->text;
-      work_ = std::async(std::launch::async, [hooks, text] { return prepare(hooks, text); });
+      if (timing) {
+        const std::string text = sentence_->text;
+        work_ = std::async(std::launch::async, [hooks, text] { return prepare(hooks, text); });
+      } else {
+        work_ = std::async(std::launch::async, [hooks, old = *sentence_] { return recurve(hooks, old); });
+      }
       collectWork(o_.frames.has_value());
-      timeMs_ = t;
-      if (!wasPlaying) setPlaying(false);
     }
   }
 

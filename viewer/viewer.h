@@ -36,9 +36,13 @@ struct Hooks {
   // The same phones through the comparison table (--compare-table), or nothing.
   std::function<std::optional<coart::ControlCurves>(const frontend::PhoneTrack&, const std::vector<int>& timesMs)>
       compare;
+  // The control curves of phones already timed, through the viseme table as it is on disk now:
+  // what a table's edit changes (the voice need not speak again).
+  std::function<coart::ControlCurves(const frontend::PhoneTrack&)> curves;
   std::function<std::shared_ptr<const muscle::FaceModel>()> model;
-  // Files whose change re-runs the sentence (tables) or reloads the head (the rig, the head).
-  std::vector<std::string> sentenceFiles, modelFiles;
+  // Files whose change makes the curves again (the viseme tables), the whole sentence again (the
+  // duration model), or reloads the head (the head, its rig).
+  std::vector<std::string> curveFiles, timingFiles, modelFiles;
 };
 
 struct ViewOptions {
