@@ -24,6 +24,10 @@ TEST(ViewerTimeline, NamesEachPhoneItsVisemeAndSyllable) {
   EXPECT_EQ(phones, (std::vector<std::string>{"p", "a", "f", "u"}));
   EXPECT_EQ(visemes, (std::vector<std::string>{"BPM", "A", "F", "U"}));
   EXPECT_EQ(syllables, (std::vector<std::string>{"ba1", "ba1", "fu4", "fu4"}));
+  const auto han = viewer::timelineOf(track("八"), test::visemeTable());
+  ASSERT_GE(han.size(), 2u);
+  EXPECT_EQ(han[1].written, "八");
+  EXPECT_EQ(han[1].syllableIndex, 0);
   for (std::size_t i = 1; i < items.size(); ++i) EXPECT_EQ(items[i].startMs, items[i - 1].endMs);
 }
 

@@ -20,8 +20,12 @@ std::vector<TimelineItem> timelineOf(const frontend::PhoneTrack& track, const vi
     item.endMs = segment.endMs;
     if (segment.phone != frontend::Phone::Silence) item.phone = std::string(frontend::ipa(segment.phone));
     item.viseme = std::string(visemes::visemeClassName(segment.viseme));
-    if (segment.syllable >= 0 && static_cast<std::size_t>(segment.syllable) < track.syllables.size())
-      item.syllable = frontend::toNumbered(track.syllables[static_cast<std::size_t>(segment.syllable)].spoken.syllable);
+    if (segment.syllable >= 0 && static_cast<std::size_t>(segment.syllable) < track.syllables.size()) {
+      const auto& spoken = track.syllables[static_cast<std::size_t>(segment.syllable)].spoken;
+      item.syllable = frontend::toNumbered(spoken.syllable);
+      item.written = spoken.text;
+      item.syllableIndex = segment.syllable;
+    }
     items.push_back(std::move(item));
   }
   return items;

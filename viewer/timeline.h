@@ -17,10 +17,12 @@
 namespace kouxing::viewer {
 
 // One box of the timeline: a phone (its IPA, or "" for a pause) and the viseme class the table
-// gives it, with the syllable's pinyin.
+// gives it, with its syllable (index into the track's syllables, -1 for a pause), that
+// syllable's pinyin and the text it was written with ("爸", or the pinyin typed).
 struct TimelineItem {
   int startMs = 0, endMs = 0;
-  std::string phone, viseme, syllable;
+  std::string phone, viseme, syllable, written;
+  int syllableIndex = -1;
 };
 std::vector<TimelineItem> timelineOf(const frontend::PhoneTrack& track, const visemes::VisemeTable& table);
 // The item under `timeMs` (start inclusive, end exclusive), or -1.

@@ -239,6 +239,18 @@ std::vector<ScriptStep> readScript(const std::string& path) {
   return steps;
 }
 
+// What a picture of the head shows: when nothing of it changed, the one drawn last is shown again.
+struct PictureKey {
+  muscle::Controls controls{};
+  int width = 0, height = 0;
+  render::View view = render::View::Front;
+  bool mouth = false;
+  glm::vec3 direction{0};
+  float zoom = 0;
+  long model = -1;
+  friend bool operator==(const PictureKey&, const PictureKey&) = default;
+};
+
 // The camera: one of say's views (framed as say frames them), or anywhere around the head.
 struct CameraState {
   render::View view = render::View::Front;
@@ -324,6 +336,14 @@ class StageTimer {
   long frames_ = 0;
 };
 
+// A worker's result, with the window's loop woken to take it (glfwPostEmptyEvent may be called
+// from any thread).
+template <typename T>
+T wake(T result) {
+  glfwPostEmptyEvent();
+  return result;
+}
+
 class Viewer {
  public:
   Viewer(const ViewOptions& options, const Hooks& hooks, GLFWwindow* window)
@@ -357,7 +377,14 @@ class Viewer {
       if (o_.frames && frame_ >= *o_.frames) break;
       runScript();
       if (quit_) break;
-      glfwPollEvents();
+      // Idle (nothing plays, no stepped run, no script to feed): wait for input, a worker's
+      // result (it posts an empty event) or the next poll of the files, instead of drawing the
+      // same picture as fast as the machine can, which would also slow the worker down.
+      const bool scripted = nextStep_ < script_.size() || !typing_.empty() || releaseEnter_;
+      if (!playing_ && !o_.frames && !scripted)
+        glfwWaitEventsTimeout(0.05);
+      else
+        glfwPollEvents();
       collectWork(o_.frames.has_value());
       if (secondsSince(lastPoll) > 0.05) {
         lastPoll = Clock::now();
@@ -408,6 +435,7 @@ class Viewer {
 
   void loadModel(std::shared_ptr<const muscle::FaceModel> model) {
     model_ = std::move(model);
+    ++modelGeneration_;
     renderer_ = std::make_unique<render::Renderer>(model_->rest(), &model_->rig(), o_.picture.subdivisionLevels);
     pipeline::Picture face = o_.picture, mouth = o_.picture;
     if (face.frame == pipeline::Picture::Frame::Mouth) face.frame = pipeline::Picture::Frame::Face;
@@ -423,8 +451,7 @@ class Viewer {
     log_.write({{"event", "enter"}, {"text", text}});
     if (work_.valid()) work_.wait();
     const Hooks hooks = hooks_;
-    work_ = std::async(std::launch::async, [hooks, text] { return prepare(hooks, text); });
-    workIsModel_ = false;
+    work_ = std::async(std::launch::async, [hooks, text] { return wake(prepare(hooks, text)); });
     if (wait) collectWork(true);
   }
 
@@ -566,16 +593,16 @@ class Viewer {
     }
     if (model && !modelWork_.valid()) {
       const Hooks hooks = hooks_;
-      modelWork_ = std::async(std::launch::async, [hooks] { return hooks.model(); });
+      modelWork_ = std::async(std::launch::async, [hooks] { return wake(hooks.model()); });
     }
     if ((curves || timing) && sentence_) {
       if (work_.valid()) work_.wait();
       const Hooks hooks = hooks_;
       if (timing) {
         const std::string text = sentence_->text;
-        work_ = std::async(std::launch::async, [hooks, text] { return prepare(hooks, text); });
+        work_ = std::async(std::launch::async, [hooks, text] { return wake(prepare(hooks, text)); });
       } else {
-        work_ = std::async(std::launch::async, [hooks, old = *sentence_] { return recurve(hooks, old); });
+        work_ = std::async(std::launch::async, [hooks, old = *sentence_] { return wake(recurve(hooks, old)); });
       }
       collectWork(o_.frames.has_value());
     }
@@ -673,14 +700,23 @@ class Viewer {
       controls_ = pose_;
     else
       controls_ = sentence_ ? controlsAt(sentence_->performance.curves, timeMs_) : muscle::Controls{};
-    stage_.begin();
-    const muscle::Head posed = model_->deform(controls_);
-    stage_.end(FrameStage::Deform);
-    renderer_->update(posed);
-    stage_.end(FrameStage::Update);
     const render::RenderOptions view = renderOptions(viewWidth, viewHeight);
     const bool shootNow = (o_.frames && frame_ + 1 == *o_.frames && o_.screenshot) || pendingScreenshot_;
-    if (shootNow) {
+    // the same face from the same camera is the picture already in the renderer's framebuffer
+    const PictureKey key{controls_,    view.size.width, view.size.height,
+                         camera_.view, camera_.mouth,   camera_.orbiting ? camera_.direction() : glm::vec3(0),
+                         camera_.zoom, modelGeneration_};
+    const bool redraw = shootNow || key != drawnPicture_;
+    stage_.begin();
+    if (redraw) {
+      const muscle::Head posed = model_->deform(controls_);
+      stage_.end(FrameStage::Deform);
+      renderer_->update(posed);
+      stage_.end(FrameStage::Update);
+      drawnPicture_ = key;
+    }
+    if (!redraw) {
+    } else if (shootNow) {
       const render::Image image = renderer_->draw(view);
       writeWhole(pendingScreenshot_ ? *pendingScreenshot_ : *o_.screenshot, render::encodePng(image));
       log_.write({{"event", "screenshot"}, {"frame", frame_}, {"time_ms", timeMs_}});
@@ -795,35 +831,48 @@ class Viewer {
     ImGui::End();
   }
 
-  // Two rows of boxes (phones, visemes) over the sentence's time, the current one lit, and the
+  // Three rows of boxes (syllables, phones, visemes) over the sentence's time, the current one lit, and the
   // curves under them; clicking or dragging in either scrubs.
   void timelineAndCurves(float end) {
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float width = ImGui::GetContentRegionAvail().x;
     const float rowHeight = ImGui::GetTextLineHeight() + 6;
-    const float plotHeight = std::max(40.0f, ImGui::GetContentRegionAvail().y - 2 * rowHeight - 8);
+    const float legendHeight = ImGui::GetTextLineHeight() + 2;
+    const float plotHeight = std::max(40.0f, ImGui::GetContentRegionAvail().y - 3 * rowHeight - legendHeight - 8);
     const auto xOf = [&](double ms) { return origin.x + static_cast<float>(ms / std::max(1.0f, end)) * width; };
     const int current = itemAt(sentence_->timeline, timeMs_);
-    for (std::size_t i = 0; i < sentence_->timeline.size(); ++i) {
-      const TimelineItem& item = sentence_->timeline[i];
+    const auto& items = sentence_->timeline;
+    const int currentSyllable = current >= 0 ? items[static_cast<std::size_t>(current)].syllableIndex : -1;
+    const auto box = [&](float x0, float x1, float y0, bool pause, bool lit, const std::string& label) {
+      const ImU32 fill = pause ? IM_COL32(50, 52, 58, 255)
+                         : lit ? IM_COL32(230, 150, 60, 255)
+                               : IM_COL32(70, 90, 120, 255);
+      draw->AddRectFilled(ImVec2(x0, y0), ImVec2(x1 - 1, y0 + rowHeight - 2), fill);
+      const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+      if (!pause && !label.empty() && size.x < x1 - x0 - 2)
+        draw->AddText(ImVec2(x0 + (x1 - x0 - size.x) / 2, y0 + 2),
+                      lit ? IM_COL32(20, 20, 20, 255) : IM_COL32(230, 230, 230, 255), label.c_str());
+    };
+    // row 0: the syllables (as written, and in pinyin where there is room); 1: phones; 2: visemes
+    for (std::size_t i = 0; i < items.size();) {
+      std::size_t j = i + 1;
+      while (j < items.size() && items[j].syllableIndex == items[i].syllableIndex) ++j;
+      const float x0 = xOf(items[i].startMs), x1 = std::max(xOf(items[j - 1].endMs), x0 + 1);
+      const std::string both = items[i].written + " " + items[i].syllable;
+      const std::string& label = ImGui::CalcTextSize(both.c_str()).x < x1 - x0 - 2 ? both : items[i].written;
+      box(x0, x1, origin.y, items[i].syllableIndex < 0,
+          items[i].syllableIndex >= 0 && items[i].syllableIndex == currentSyllable, label);
+      i = j;
+    }
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const TimelineItem& item = items[i];
       const float x0 = xOf(item.startMs), x1 = std::max(xOf(item.endMs), x0 + 1);
       const bool lit = static_cast<int>(i) == current;
-      for (int row = 0; row < 2; ++row) {
-        const float y0 = origin.y + static_cast<float>(row) * rowHeight;
-        const ImU32 fill = item.phone.empty() ? IM_COL32(50, 52, 58, 255)
-                           : lit              ? IM_COL32(230, 150, 60, 255)
-                                              : IM_COL32(70, 90, 120, 255);
-        draw->AddRectFilled(ImVec2(x0, y0), ImVec2(x1 - 1, y0 + rowHeight - 2), fill);
-        const std::string& label = row == 0 ? item.phone : item.viseme;
-        if (label.empty() || item.phone.empty()) continue;
-        const ImVec2 size = ImGui::CalcTextSize(label.c_str());
-        if (size.x < x1 - x0 - 2)
-          draw->AddText(ImVec2(x0 + (x1 - x0 - size.x) / 2, y0 + 2),
-                        lit ? IM_COL32(20, 20, 20, 255) : IM_COL32(230, 230, 230, 255), label.c_str());
-      }
+      box(x0, x1, origin.y + rowHeight, item.phone.empty(), lit, item.phone);
+      box(x0, x1, origin.y + 2 * rowHeight, item.phone.empty(), lit, item.viseme);
     }
-    const float plotTop = origin.y + 2 * rowHeight + 4;
+    const float legendTop = origin.y + 3 * rowHeight + 2, plotTop = legendTop + legendHeight;
     // the curves: a picture made once a sentence (viewer/timeline.h says why), the legend over it
     const coart::ControlCurves* compare = sentence_->compare ? &*sentence_->compare : nullptr;
     const std::vector<int> drawn = movingControls(sentence_->performance.curves, compare, std::size(kPlotColours));
@@ -845,10 +894,10 @@ class Viewer {
     for (std::size_t k = 0; k < drawn.size(); ++k) {
       const std::uint32_t rgb = kPlotColours[k];
       const std::string name(muscle::controlName(static_cast<muscle::Control>(drawn[k])));
-      draw->AddText(ImVec2(legendX, plotTop + 2), IM_COL32(rgb >> 16, (rgb >> 8) & 255, rgb & 255, 255), name.c_str());
+      draw->AddText(ImVec2(legendX, legendTop), IM_COL32(rgb >> 16, (rgb >> 8) & 255, rgb & 255, 255), name.c_str());
       legendX += ImGui::CalcTextSize(name.c_str()).x + 10;
     }
-    if (compare) draw->AddText(ImVec2(legendX, plotTop + 2), IM_COL32(160, 160, 160, 255), "(dashed: --compare-table)");
+    if (compare) draw->AddText(ImVec2(legendX, legendTop), IM_COL32(160, 160, 160, 255), "(dashed: --compare-table)");
     const float cursor = xOf(timeMs_);
     draw->AddLine(ImVec2(cursor, origin.y), ImVec2(cursor, plotTop + plotHeight), IM_COL32(255, 255, 255, 200), 1.0f);
     ImGui::InvisibleButton("##timeline", ImVec2(width, plotTop + plotHeight - origin.y));
@@ -904,6 +953,8 @@ class Viewer {
   bool fontsDirty_ = false;
   std::shared_ptr<const muscle::FaceModel> model_;
   std::unique_ptr<render::Renderer> renderer_;
+  long modelGeneration_ = 0;
+  PictureKey drawnPicture_;
   render::RenderOptions faceFraming_, mouthFraming_;
   CameraState camera_;
   std::unique_ptr<Sentence> sentence_;
@@ -912,7 +963,6 @@ class Viewer {
   std::tuple<long, int, int> plotFor_{-1, 0, 0};
   std::future<Sentence> work_;
   std::future<std::shared_ptr<const muscle::FaceModel>> modelWork_;
-  bool workIsModel_ = false;
   std::unique_ptr<AudioOut> audio_;
   double timeMs_ = 0, startMs_ = 0, speed_ = 1;
   long steppedFrame_ = 0;
