@@ -159,7 +159,7 @@ double rateOption(const Args& a) {
 }
 
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
-PhoneTrack phoneTrack(const Args& a) {
+PhoneTrack phoneTrack(const Args& a, const Frontend* frontend) {
   const double rate = rateOption(a);
   const DurationModel model = loadDurations(a);
   const int fps = coartOptions(a).fps;
@@ -179,8 +179,10 @@ PhoneTrack phoneTrack(const Args& a) {
     source.name = name;
   }
   pipeline::Notes notes;
-  const Frontend fe = source.kind == pipeline::Source::Kind::Text ? makeFrontend(a) : Frontend(Lexicon{});
-  PhoneTrack track = pipeline::timedPhones(fe, model, source, rate, fps, notes);
+  std::optional<Frontend> made;
+  if (!frontend)
+    frontend = &made.emplace(source.kind == pipeline::Source::Kind::Text ? makeFrontend(a) : Frontend(Lexicon{}));
+  PhoneTrack track = pipeline::timedPhones(*frontend, model, source, rate, fps, notes);
   printNotes(notes);
   return track;
 }

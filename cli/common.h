@@ -82,7 +82,9 @@ std::optional<double> decimalNumber(std::string_view text);
 // --rate: syllables a second (default 4.5), checked (UsageError).
 double rateOption(const Args& a);
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.
-frontend::PhoneTrack phoneTrack(const Args& a);
+// Text goes through `frontend` when given (one made for --latin once, for many sentences; its
+// start-up is about 25 ms), else through one made for this call.
+frontend::PhoneTrack phoneTrack(const Args& a, const frontend::Frontend* frontend = nullptr);
 // phoneTrack, timed as the voice speaks it with --voice espeak[+VARIANT] (--pitch, --rate): what
 // say shows, for curves, visemes, measure and keyframes. The voice is asked for, so a missing
 // helper is an error (exit 2).
@@ -144,8 +146,9 @@ int cmdSay(const Args& a);
 int cmdExport(const Args& a);  // export.cpp
 // The performance `say` plays for these options (the track, the voice or the recording, the
 // curves): every command that exports a sentence uses it, so that all of them agree with the
-// video. `speechMs`, when given, gets the time the voice took.
-pipeline::Performance performanceOf(const Args& a, double* speechMs = nullptr);
+// video. `speechMs`, when given, gets the time the voice took; `frontend` as for phoneTrack.
+pipeline::Performance performanceOf(const Args& a, double* speechMs = nullptr,
+                                    const frontend::Frontend* frontend = nullptr);
 int cmdKeyframes(const Args& a);  // keyframes.cpp
 int cmdView(const Args& a);       // view.cpp: the live viewer
 

@@ -86,14 +86,14 @@ struct SayTimings {
 
 }  // namespace
 
-pipeline::Performance performanceOf(const Args& a, double* speechMs) {
+pipeline::Performance performanceOf(const Args& a, double* speechMs, const frontend::Frontend* frontend) {
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
   const auto recording = option(a, "--audio");
   if (recording && (option(a, "--voice") || option(a, "--pitch")))
     throw UsageError("--audio is the voice: leave out --voice and --pitch");
   const auto voice = voiceOptions(a, recording ? "none" : "espeak");
-  frontend::PhoneTrack track = phoneTrack(a);
+  frontend::PhoneTrack track = phoneTrack(a, frontend);
   const bool fromText = !option(a, "--syllables") && !option(a, "--textgrid");
   // The audio to put with the face, and where in the video it starts.
   pipeline::Performance performance;

@@ -64,6 +64,8 @@ std::optional<int> positiveOption(const Args& a, const char* key, int most) {
 int cmdView(const Args& a) {
   if (a.help) return std::cout << kViewHelp, 0;
   if (a.positional.size() > 1) throw UsageError("view takes one TEXT (quote a sentence with spaces)");
+  if (option(a, "--syllables") || option(a, "--textgrid"))
+    throw UsageError("view speaks what is typed: --syllables and --textgrid are for say and the other commands");
   viewer::ViewOptions o;
   if (!a.positional.empty()) o.text = a.positional[0] == "-" ? readPath("-") : a.positional[0];
   o.picture = pictureOptions(a, "face");
@@ -100,11 +102,15 @@ int cmdView(const Args& a) {
   loadDurations(a);
 
   viewer::Hooks hooks;
-  hooks.perform = [a](const std::string& text) {
+  // One frontend for every sentence typed, made by the first (the hooks run on one worker at a
+  // time, never two at once).
+  auto frontend = std::make_shared<std::optional<frontend::Frontend>>();
+  hooks.perform = [a, frontend](const std::string& text) {
     if (text.empty() || text == "-") throw BadInput("<text>: type a sentence (Han characters or pinyin)");
     Args typed = a;
     typed.positional = {text};
-    return performanceOf(typed);
+    if (!*frontend) frontend->emplace(makeFrontend(a));
+    return performanceOf(typed, nullptr, &**frontend);
   };
   hooks.table = [a] { return loadVisemeTable(a); };
   hooks.curves = [a](const frontend::PhoneTrack& track) {

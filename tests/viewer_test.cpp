@@ -92,14 +92,14 @@ coart::ControlCurves rampCurves() {
   return c;
 }
 
-TEST(ViewerPlayback, StartsAFrameBeforeTheFaceMovesOrTheVoiceSounds) {
+TEST(ViewerPlayback, StartsWhereTheFaceMovesOrAFrameBeforeTheVoiceSounds) {
   const auto c = rampCurves();
-  EXPECT_NEAR(viewer::playbackStartMs(c, nullptr, 0), 200 - 1000.0 / 30, 1e-9);
+  EXPECT_NEAR(viewer::playbackStartMs(c, nullptr, 0), 200, 1e-9);  // the last frame at rest
   std::vector<std::int16_t> samples(1000, 0);
   samples[100] = 5;  // sound at 100 ms (1 kHz), before the face moves
   EXPECT_NEAR(viewer::playbackStartMs(c, &samples, 1000), 100 - 1000.0 / 30, 1e-9);
   samples.assign(1000, 0);
-  EXPECT_NEAR(viewer::playbackStartMs(c, &samples, 1000), 200 - 1000.0 / 30, 1e-9);  // silence: the face
+  EXPECT_NEAR(viewer::playbackStartMs(c, &samples, 1000), 200, 1e-9);  // silence: the face
   EXPECT_EQ(viewer::playbackStartMs(coart::ControlCurves{}, nullptr, 0), 0);
 }
 

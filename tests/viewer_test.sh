@@ -93,7 +93,7 @@ check "the log ends with quit" "$([ "$(ask "$out/reload.jsonl" "events[-1]['even
 
 # 4. The sound: SDL's disk driver writes what the device played. It is say's speech (say --wav,
 # which is padded with silence to the video's length, as the viewer's sound is) from where the
-# viewer starts (a frame before the face first moves or the voice sounds), then silence
+# viewer starts (where the face first moves, or a frame before the voice sounds), then silence
 # to the end of the device's last buffer; and every frame was drawn within one frame (33 ms at
 # 30 fps) of the audio clock, read again once the frame was on screen.
 "$kx" say 中国科大 -o "$tmp/say.mp4" --wav "$tmp/say.wav" 2>/dev/null
@@ -104,7 +104,7 @@ python3 - "$tmp/say.wav" "$tmp/played.raw" "$out/audio.jsonl" >"$tmp/audio" <<'E
 import json, sys, wave
 events = [json.loads(l) for l in open(sys.argv[3])]
 wav = wave.open(sys.argv[1])
-# the viewer starts a frame before the face first moves or the voice sounds (start_ms)
+# where the viewer starts (start_ms): where the face first moves, or a frame before the voice
 start = [e['start_ms'] for e in events if e['event'] == 'sentence'][0]
 speech = wav.readframes(1 << 30)[2 * int(start * wav.getframerate() / 1000):]
 played = open(sys.argv[2], 'rb').read()

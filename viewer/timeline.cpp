@@ -58,23 +58,25 @@ double durationMs(const coart::ControlCurves& curves) { return curves.timesMs.em
 
 double playbackStartMs(const coart::ControlCurves& curves, const std::vector<std::int16_t>* samples, int sampleRate) {
   if (curves.frames.empty()) return 0;
-  double onset = curves.timesMs.back();
+  // the face: the last frame before one that is 1 % of a control's range away from the first
+  double start = curves.timesMs.back();
   for (std::size_t f = 1; f < curves.frames.size(); ++f) {
     bool moved = false;
     for (std::size_t c = 0; c < curves.frames[f].size() && !moved; ++c)
-      moved = std::abs(curves.frames[f][c] - curves.frames[0][c]) > 0.01f;  // 1 % of a control's range
+      moved = std::abs(curves.frames[f][c] - curves.frames[0][c]) > 0.01f;
     if (moved) {
-      onset = curves.timesMs[f - 1];
+      start = curves.timesMs[f - 1];
       break;
     }
   }
+  // the voice: a frame before its first sample that is not silence
   if (samples && sampleRate > 0) {
     const auto sound = std::find_if(samples->begin(), samples->end(), [](std::int16_t v) { return v != 0; });
     if (sound != samples->end())
-      onset = std::min(onset, static_cast<double>(sound - samples->begin()) * 1000.0 / sampleRate);
+      start = std::min(start, static_cast<double>(sound - samples->begin()) * 1000.0 / sampleRate -
+                                  1000.0 / std::max(1, curves.fps));
   }
-  const double frameMs = 1000.0 / std::max(1, curves.fps);
-  return std::max(0.0, onset - frameMs);
+  return std::max(0.0, start);
 }
 
 std::vector<int> movingControls(const coart::ControlCurves& curves, const coart::ControlCurves* compare,

@@ -35,10 +35,10 @@ muscle::Controls controlsAt(const coart::ControlCurves& curves, double timeMs);
 // The sentence's length on screen: its last frame's time (0 when empty).
 double durationMs(const coart::ControlCurves& curves);
 
-// Where a live playback starts (milliseconds): a frame before the first of the face's movement
-// and the voice's sound, whichever comes first, so that Enter is answered at once and the lead
-// silence the voice and the duration model put before a sentence is not waited through. 0 when
-// either begins at once. `samples` are at `sampleRate` from time 0 (none: silent).
+// Where a live playback starts (milliseconds): at the last frame before the face first moves (1 %
+// of a control's range), or a frame before the voice first sounds, whichever comes first, so that
+// Enter is answered at once and the lead silence before a sentence is not waited through. 0
+// when either begins at once. `samples` are at `sampleRate` from time 0 (none: silent).
 double playbackStartMs(const coart::ControlCurves& curves, const std::vector<std::int16_t>* samples, int sampleRate);
 
 // The controls worth plotting for a sentence: those whose values span more than 0.02 in its
