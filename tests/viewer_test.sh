@@ -91,6 +91,22 @@ check "SIGTERM closes the window cleanly (exit $?)" $?
 viewer=
 check "the log ends with quit" "$([ "$(ask "$out/reload.jsonl" "events[-1]['event']")" = quit ]; echo $?)"
 
+# 3b. The rig: a broken edit is shown, the mended rig loads the head again.
+cp "$(dirname "$kx")/assets/head.rig.yaml" "$tmp/rig.yaml"
+"$kx" view 八八 --rig "$tmp/rig.yaml" --loop --mute --log "$out/rig.jsonl" 2>"$tmp/rig-err" &
+viewer=$!
+wait_for "$out/rig.jsonl" "any(e['event']=='curves_shown' for e in events)" 60
+sed -i 's/^kouxing_rig: 2/kouxing_rig: [2/' "$tmp/rig.yaml"
+wait_for "$out/rig.jsonl" "any(e['event']=='error' and 'rig.yaml:' in e['message'] for e in events)" 30
+check "a broken rig is shown as an error ($(ask "$out/rig.jsonl" "[e['message'] for e in events if e['event']=='error'][-1:]"))" $?
+cp "$(dirname "$kx")/assets/head.rig.yaml" "$tmp/rig.yaml"
+wait_for "$out/rig.jsonl" "any(e['event']=='model' and e['ok'] for e in events)" 30
+check "the mended rig loads the head again" $?
+kill -TERM $viewer
+wait $viewer
+check "and the window closes cleanly (exit $?)" $?
+viewer=
+
 # 4. The sound: SDL's disk driver writes what the device played. It is say's speech (say --wav,
 # which is padded with silence to the video's length, as the viewer's sound is) from where the
 # viewer starts (where the face first moves, or a frame before the voice sounds), then silence
@@ -98,7 +114,7 @@ check "the log ends with quit" "$([ "$(ask "$out/reload.jsonl" "events[-1]['even
 # 30 fps) of the audio clock, read again once the frame was on screen.
 "$kx" say 中国科大 -o "$tmp/say.mp4" --wav "$tmp/say.wav" 2>/dev/null
 SDL_AUDIODRIVER=disk SDL_DISKAUDIOFILE="$tmp/played.raw" timeout 60 "$kx" view 中国科大 --once \
-  --window 640x480 --log "$out/audio.jsonl" 2>"$tmp/err"
+  --window 480x360 --log "$out/audio.jsonl" 2>"$tmp/err"
 check "view --once plays the sentence through and quits (exit $?)" $? || cat "$tmp/err"
 python3 - "$tmp/say.wav" "$tmp/played.raw" "$out/audio.jsonl" >"$tmp/audio" <<'EOF'
 import json, sys, wave
