@@ -28,7 +28,6 @@
 #include <sstream>
 #include <tuple>
 
-#include "frontend/text.h"
 #include "media/output.h"
 #include "render/png.h"
 #include "render/renderer.h"
