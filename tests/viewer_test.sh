@@ -37,11 +37,13 @@ check "view --frames writes the 3D view and the window (exit $?)" \
 "$kx" say 中国科大 -o "$tmp/say/" --size 320x240 --frame mouth 2>/dev/null
 last=$(printf 'frame_%05d.png' $((frames - 1)))
 "$compare" "$out/view-frame.png" "$tmp/say/$last" >"$tmp/cmp"
-check "the viewer's frame $((frames - 1)) is say's ($(cat "$tmp/cmp"))" $?
+rc=$?  # (taken before the message's $(…), which would set $? anew)
+check "the viewer's frame $((frames - 1)) is say's ($(cat "$tmp/cmp"))" $rc
 "$compare" "$out/view-frame.png" "$tmp/say/frame_00030.png" >/dev/null
 check "and not say's frame 30 (the comparison tells frames apart)" "$([ $? = 1 ]; echo $?)"
 "$compare" "$out/view-frame.png" "$src/tests/golden/viewer_zhongguokeda_19.png" >"$tmp/cmp"
-check "the viewer's frame matches its golden ($(cat "$tmp/cmp"))" $?
+rc=$?
+check "the viewer's frame matches its golden ($(cat "$tmp/cmp"))" $rc
 timeout 120 "$kx" view 中国科大 --frames $frames --size 320x240 --frame mouth --screenshot "$tmp/again.png" 2>/dev/null
 check "a stepped frame is the same bytes every run" "$(cmp -s "$tmp/again.png" "$out/view-frame.png"; echo $?)"
 
@@ -98,7 +100,8 @@ viewer=$!
 wait_for "$out/rig.jsonl" "any(e['event']=='curves_shown' for e in events)" 60
 sed -i 's/^kouxing_rig: 2/kouxing_rig: [2/' "$tmp/rig.yaml"
 wait_for "$out/rig.jsonl" "any(e['event']=='error' and 'rig.yaml:' in e['message'] for e in events)" 30
-check "a broken rig is shown as an error ($(ask "$out/rig.jsonl" "[e['message'] for e in events if e['event']=='error'][-1:]"))" $?
+rc=$?
+check "a broken rig is shown as an error ($(ask "$out/rig.jsonl" "[e['message'] for e in events if e['event']=='error'][-1:]"))" $rc
 cp "$(dirname "$kx")/assets/head.rig.yaml" "$tmp/rig.yaml"
 wait_for "$out/rig.jsonl" "any(e['event']=='model' and e['ok'] for e in events)" 30
 check "the mended rig loads the head again" $?
@@ -132,7 +135,9 @@ print(f"{len(speech)} bytes of speech from {start:.0f} ms, {len(played)} played{
       f"from the clock (worst {worst:.1f} ms)")
 sys.exit(0 if same and frames and not late else 1)
 EOF
-check "the sound played is the speech, every frame within a frame of it: $(cat "$tmp/audio")" $?
+rc=$?
+check "the sound played is the speech, every frame within a frame of it: $(cat "$tmp/audio")" $rc
+cat "$tmp/audio"
 
 echo "viewer_test: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -126,6 +126,12 @@ bool AudioOut::finished() const {
   }
   return heardSamples() >= static_cast<double>(length);
 }
+bool AudioOut::drained() const {
+  std::lock_guard lock(state_->mutex);
+  return state_->samples &&
+         state_->position >= state_->samples->size() + static_cast<std::size_t>(state_->bufferSamples);
+}
+
 std::int64_t AudioOut::firstSoundMicros() const { return state_->firstSound.load(); }
 std::int64_t AudioOut::firstAudibleMicros() const { return state_->firstAudible.load(); }
 int AudioOut::sampleRate() const { return state_->sampleRate; }

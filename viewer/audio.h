@@ -29,6 +29,9 @@ class AudioOut {
   // between its requests). Past the end: the sound's length.
   double heardSamples() const;
   bool finished() const;  // the last sample has been heard
+  // Every sample has gone to the device, and the device has asked again since: closing it now cuts
+  // nothing off.
+  bool drained() const;
   // When the device first handed over samples of what play() gave it, in steady_clock
   // microseconds (0: not yet): the first sound after an Enter.
   std::int64_t firstSoundMicros() const;

@@ -394,8 +394,14 @@ class Viewer {
       advance(wallDelta);
       if (fontsDirty_) fonts_.build(16, true), fontsDirty_ = false;
       drawFrame();
+      if (audioAfterFrame_) {
+        audioAfterFrame_ = false;
+        startAudio();
+      }
+      if (!playing_ && audio_ && audio_->drained()) audio_.reset();
       // --once: the last sentence asked for has played through, and nothing more is to come
-      if (o_.once && sentence_ && finishedOnce_ && !work_.valid() && nextStep_ >= script_.size() && typing_.empty())
+      if (o_.once && sentence_ && finishedOnce_ && !audio_ && !work_.valid() && nextStep_ >= script_.size() &&
+          typing_.empty())
         break;
     }
     const double seconds = secondsSince(started);
@@ -507,7 +513,10 @@ class Viewer {
     if (!keepTime) playing_ = true;  // a new sentence plays; the same one, made again, goes on as it was
     steppedFrame_ = 0;
     finishedOnce_ = false;
-    startAudio();
+    // The sound starts once the sentence's first frame is on screen: that frame can take a while
+    // (its plot, the fonts, the first draw's shaders), and the picture must not start behind it.
+    audio_.reset();
+    audioAfterFrame_ = true;
   }
 
   // The audio from the current time: at 0.5–2× (as tape), silent at slower speeds and in
@@ -556,6 +565,7 @@ class Viewer {
   // clock times the speed, or one frame of the sentence a loop in a stepped run.
   void advance(double wallSeconds) {
     if (!sentence_ || !playing_ || posing_) return;
+    if (audioAfterFrame_ && !o_.frames) return;  // the sentence starts once its first frame is shown
     const double end = durationMs(sentence_->performance.curves);
     const auto& curves = sentence_->performance.curves;
     if (o_.frames)  // the curves' own frame times, so that frame k is say's frame k
@@ -571,8 +581,7 @@ class Viewer {
         timeMs_ = startMs_;
         startAudio();
       } else if (!o_.frames) {
-        playing_ = false;
-        audio_.reset();
+        playing_ = false;  // the device plays out what it has (the loop closes it when drained)
       }
     }
   }
@@ -963,6 +972,7 @@ class Viewer {
   std::future<Sentence> work_;
   std::future<std::shared_ptr<const muscle::FaceModel>> modelWork_;
   std::unique_ptr<AudioOut> audio_;
+  bool audioAfterFrame_ = false;
   double timeMs_ = 0, startMs_ = 0, speed_ = 1;
   long steppedFrame_ = 0;
   bool playing_ = false, loop_ = false, posing_ = false, finishedOnce_ = false, quit_ = false;
