@@ -504,15 +504,18 @@ Image Renderer::draw(const RenderOptions& o) {
   img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-  // GL's rows run bottom-up; images run top-down.
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h / 2; ++y)
-    std::swap_ranges(img.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
-                     img.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                     img.rgba.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+  flipRows(img);  // GL's rows run bottom-up; images run top-down
   s.timings.readbackMs += millisecondsSince(readStart);
   ++s.timings.draws;
   return img;
+}
+
+void flipRows(Image& image) {
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  for (int y = 0; y < image.height / 2; ++y)
+    std::swap_ranges(image.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
+                     image.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                     image.rgba.begin() + static_cast<std::ptrdiff_t>((image.height - 1 - y) * row));
 }
 
 Image blankImage(int width, int height, std::array<std::uint8_t, 3> rgb) {

@@ -121,6 +121,8 @@ SubdivisionSurface drawnSkinSurface(const muscle::Mesh& skin, const muscle::Face
 // incisors' front is darker.
 std::vector<float> mouthPartOcclusion(const muscle::Mesh& part, const muscle::Mesh& upperTeeth);
 
+// Turns an image upside down (GL reads rows bottom-up; images run top-down).
+void flipRows(Image& image);
 // Places images side by side (same height).
 Image sideBySide(const Image& left, const Image& right);
 // An opaque image of one colour, and another image copied into it at (x, y), clipped.

@@ -127,6 +127,14 @@ wav = wave.open(sys.argv[1])
 start = [e['start_ms'] for e in events if e['event'] == 'sentence'][0]
 speech = wav.readframes(1 << 30)[2 * int(start * wav.getframerate() / 1000):]
 played = open(sys.argv[2], 'rb').read()
+# SDL's thread may write a buffer of silence while the device opens paused: silence before the
+# speech's first sound is not compared, the sound from there on is
+def from_sound(pcm):
+    k = 0
+    while k + 1 < len(pcm) and pcm[k] == 0 and pcm[k + 1] == 0:
+        k += 2
+    return pcm[k:]
+speech, played = from_sound(speech), from_sound(played)
 same = played[:len(speech)] == speech and not any(played[len(speech):])
 frames = [e for e in events if e['event'] == 'frame' and e['playing'] and 'audio_ms' in e]
 late = [e for e in frames if abs(e['audio_ms'] - e['time_ms']) > 1000 / 30]

@@ -291,11 +291,7 @@ render::Image readWindow(int width, int height) {
   glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-  const std::size_t row = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height / 2; ++y)
-    std::swap_ranges(image.rgba.begin() + static_cast<std::ptrdiff_t>(y * row),
-                     image.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                     image.rgba.begin() + static_cast<std::ptrdiff_t>((height - 1 - y) * row));
+  render::flipRows(image);
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   return image;
 }
