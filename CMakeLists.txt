@@ -55,6 +55,7 @@ add_subdirectory(helper)
 add_subdirectory(media)
 add_subdirectory(pipeline)
 add_subdirectory(viewer)
+add_subdirectory(serve)
 add_subdirectory(tools)
 add_subdirectory(cli)
 

@@ -151,6 +151,7 @@ pipeline::Performance performanceOf(const Args& a, double* speechMs = nullptr,
                                     const frontend::Frontend* frontend = nullptr);
 int cmdKeyframes(const Args& a);  // keyframes.cpp
 int cmdView(const Args& a);       // view.cpp: the live viewer
+int cmdServe(const Args& a);      // serve.cpp: the live service
 
 // Calibration (calibrate.cpp): the lip targets of --targets (default lip_targets.yaml) and the
 // viseme table of --table fitted (pipeline/calibration.h), the residual table on stderr.

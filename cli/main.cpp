@@ -55,6 +55,8 @@ const char* kMainHelp =
     "  say TEXT|- -o OUT.mp4  the talking head: video (or PNG frames) of the sentence\n"
     "  export TEXT -o OUT.glb  the same for other players: animated glTF, Live Link Face CSV,\n"
     "                  Audio2Face or VRM weights, TalkingHead's speakAudio object\n"
+    "  serve           a local service: sentences in over WebSocket, audio and weights streamed\n"
+    "                  back as they are made (TalkingHead, ARKit), files over HTTP, a web page\n"
     "  keyframes TEXT -o F.png  one key frame per syllable, front above side (the paper's figure 7)\n"
     "  phones TEXT|-   timed phones of Han, pinyin or mixed text\n"
     "  pinyin TEXT|-   tone-numbered pinyin, one line per input line\n"
@@ -660,6 +662,14 @@ int runCommand(int argc, char** argv) {
                                  "--subdivision", "--compare-table", "--compare-coart", "--window", "--speed",
                                  "--frames",      "--screenshot",    "--window-shot",   "--script", "--log"}),
                            {"--loop", "--mute", "--no-vsync", "--once", "--timings"}),
+                 {});
+    if (cmd == "serve")
+      return run(cmdServe,
+                 parseArgs(argc, argv, 2,
+                           with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
+                                 "--frame", "--background", "--subdivision", "--port", "--listen", "--token",
+                                 "--allow-origin", "--port-file", "--workers", "--max-text", "--max-connections",
+                                 "--max-buffered", "--idle-timeout"})),
                  {});
     if (cmd == "rig")
       return run(cmdRig,

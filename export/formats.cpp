@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "support/json.h"
 #include "support/numbers.h"
@@ -51,6 +52,8 @@ support::Json weightsArray(const std::vector<float>& frame) {
   return row;
 }
 
+}  // namespace
+
 // OVRLipSync names its last vowels ih, oh, ou; TalkingHead (and Ready Player Me's morphs,
 // viseme_I …) I, O, U.
 std::string talkingHeadCode(std::string_view oculus) {
@@ -59,8 +62,6 @@ std::string talkingHeadCode(std::string_view oculus) {
   if (oculus == "ou") return "U";
   return std::string(oculus);
 }
-
-}  // namespace
 
 std::string liveLinkFaceHeader() {
   std::string header = "Timecode,BlendShapeCount";
@@ -134,14 +135,10 @@ std::string base64(std::string_view bytes) {
   return out;
 }
 
-std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::VisemeTrack& visemeTrack,
-                            std::string_view pcm16, int sampleRate, const WeightFrames& arkit,
-                            TalkingHeadLipSync lipSync) {
-  support::Json doc;
-  doc["sampleRate"] = sampleRate;
-  doc["audio"] = base64(pcm16);
+void addTalkingHeadWords(support::Json& doc, const frontend::PhoneTrack& track, int fromMs, int toMs) {
   support::Json words = support::Json::array(), wtimes = support::Json::array(), wdurations = support::Json::array();
   for (const auto& s : track.syllables) {
+    if (s.startMs < fromMs || s.startMs >= toMs) continue;
     words.push_back(s.spoken.text);
     wtimes.push_back(s.startMs);
     wdurations.push_back(s.endMs - s.startMs);
@@ -149,10 +146,13 @@ std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::Vi
   doc["words"] = words;
   doc["wtimes"] = wtimes;
   doc["wdurations"] = wdurations;
+}
+
+void addTalkingHeadVisemes(support::Json& doc, const visemes::VisemeTrack& visemeTrack, int fromMs, int toMs) {
   support::Json codes = support::Json::array(), vtimes = support::Json::array(), vdurations = support::Json::array();
   for (const auto& v : visemeTrack) {
-    if (lipSync != TalkingHeadLipSync::Visemes) break;
     if (v.viseme == visemes::VisemeClass::SIL) continue;  // silence is where no viseme is
+    if (v.startMs < fromMs || v.startMs >= toMs) continue;
     codes.push_back(talkingHeadCode(visemes::oculusViseme(v.viseme)));
     vtimes.push_back(v.startMs);
     vdurations.push_back(v.endMs - v.startMs);
@@ -160,6 +160,17 @@ std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::Vi
   doc["visemes"] = codes;
   doc["vtimes"] = vtimes;
   doc["vdurations"] = vdurations;
+}
+
+std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::VisemeTrack& visemeTrack,
+                            std::string_view pcm16, int sampleRate, const WeightFrames& arkit,
+                            TalkingHeadLipSync lipSync) {
+  support::Json doc;
+  doc["sampleRate"] = sampleRate;
+  doc["audio"] = base64(pcm16);
+  constexpr int kAll = std::numeric_limits<int>::max();
+  addTalkingHeadWords(doc, track, 0, kAll);
+  addTalkingHeadVisemes(doc, visemeTrack, 0, lipSync == TalkingHeadLipSync::Visemes ? kAll : 0);
   if (lipSync != TalkingHeadLipSync::Anim) return support::writeJson(doc);
   support::Json anim;
   anim["name"] = "kouxing";

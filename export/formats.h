@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "frontend/track.h"
+#include "support/json.h"
 #include "visemes/assign.h"
 
 namespace kouxing::exporting {
@@ -50,6 +51,15 @@ enum class TalkingHeadLipSync { Anim, Visemes };
 std::string talkingHeadJson(const frontend::PhoneTrack& track, const visemes::VisemeTrack& visemes,
                             std::string_view pcm16, int sampleRate, const WeightFrames& arkit,
                             TalkingHeadLipSync lipSync = TalkingHeadLipSync::Anim);
+
+// TalkingHead's word lists (words, wtimes, wdurations: one word a syllable, its characters) and
+// viseme lists (visemes, vtimes, vdurations: Oculus codes, silence left out) of the syllables and
+// visemes that start from `fromMs` to before `toMs`, set in `doc` (ms from the audio's start).
+void addTalkingHeadWords(support::Json& doc, const frontend::PhoneTrack& track, int fromMs, int toMs);
+void addTalkingHeadVisemes(support::Json& doc, const visemes::VisemeTrack& visemes, int fromMs, int toMs);
+
+// An Oculus viseme's name as TalkingHead spells it ("ih" → "I", "oh" → "O", "ou" → "U").
+std::string talkingHeadCode(std::string_view oculus);
 
 // Base64 (RFC 4648, with padding).
 std::string base64(std::string_view bytes);

@@ -145,3 +145,17 @@ if(NOT KOUXING_SANITIZE)
   add_test(NAME installed_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_test.sh ${CMAKE_BINARY_DIR}
            ${PROJECT_SOURCE_DIR} "$<$<TARGET_EXISTS:kouxing_python>:${Python3_EXECUTABLE}>")
 endif()
+
+# kouxing serve on a free loopback port (tests/serve_test.sh): a sentence over WebSocket against
+# say's WAV and phones, an interrupted one, 8 clients at once with one that never reads and one
+# that sends garbage, foreign Origin and Host refused, POST /say, SIGTERM. serve-client is its
+# WebSocket client (and bench/serve's).
+find_package(Boost 1.81 REQUIRED CONFIG COMPONENTS headers)
+find_package(Threads REQUIRED)
+add_executable(serve-client serve_client.cpp)
+target_link_libraries(serve-client PRIVATE Boost::headers Threads::Threads kouxing_warnings)
+kouxing_test_executable(serve_tests serve_test.cpp)
+target_link_libraries(serve_tests PRIVATE kouxing_serve)
+add_test(NAME serve_live COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.sh $<TARGET_FILE:kouxing>
+         $<TARGET_FILE:serve-client> ${CMAKE_CURRENT_BINARY_DIR}/serve)
+set_tests_properties(serve_live PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# kouxing serve on a free loopback port, driven by serve-client (tests/serve_client.cpp): a
+# sentence's streamed audio is say --wav's (up to the padding to the video's length, which is
+# silence) and its phones are `phones --voice espeak`'s; a sentence stopped mid-stream ends early;
+# 8 clients × 3 sentences at once, with one that never reads and one that sends garbage, all
+# answered whole and alike; a foreign Origin, a foreign Host and a missing token refused; POST
+# /say's files; SIGTERM closes it with exit 0. Logs stay in OUT_DIR.
+#   serve_test.sh KOUXING SERVE_CLIENT OUT_DIR
+set -u
+kx=$1 client=$2 out=$3
+rm -rf "$out" && mkdir -p "$out"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"; [ -n "${server:-}" ] && kill "$server" 2>/dev/null' EXIT
+# shellcheck source=tests/lib.sh
+source "$(dirname "$0")/lib.sh"
+if ! "$kx" phones ni3 --voice espeak >/dev/null 2>&1; then echo "serve_test: no voice (kouxing-speak)"; exit 77; fi
+
+# start_server LOG ARGS…: on a free port, $port set once it listens
+start_server() {
+  local log=$1
+  shift
+  rm -f "$tmp/port"
+  "$kx" serve --port 0 --port-file "$tmp/port" "$@" 2>"$log" &
+  server=$!
+  for _ in $(seq 100); do [ -s "$tmp/port" ] && break; sleep 0.1; done
+  port=$(cat "$tmp/port" 2>/dev/null)
+}
+
+start_server "$out/serve.log" --max-buffered 128
+check "serve listens and writes its port" "$([ -n "$port" ]; echo $?)" || { cat "$out/serve.log"; exit 1; }
+
+# 1. One sentence: the audio is say's, the phones are the voice's.
+text=中国科大
+timeout 60 "$client" "$port" "$text" --pcm "$tmp/stream.pcm" --phones "$tmp/stream.phones" \
+  --messages "$out/one.jsonl" >"$out/one.txt"
+check "a sentence over WebSocket is answered whole (exit $?)" "$(grep -qx ok "$out/one.txt"; echo $?)" ||
+  cat "$out/one.txt"
+"$kx" say "$text" -o "$tmp/say.mp4" --wav "$tmp/say.wav" 2>/dev/null
+ffmpeg -v error -y -i "$tmp/say.wav" -f s16le "$tmp/say.pcm"
+n=$(stat -c %s "$tmp/stream.pcm")
+cmp -s -n "$n" "$tmp/stream.pcm" "$tmp/say.pcm"
+rc=$?
+check "the streamed audio ($n bytes) is say --wav's PCM from its start" "$rc"
+rest=$(tail -c +$((n + 1)) "$tmp/say.pcm" | tr -d '\0' | wc -c)
+check "say --wav's $(($(stat -c %s "$tmp/say.pcm") - n)) bytes after it are its padding to the video (silence)" \
+  "$([ "$rest" = 0 ] && [ "$n" -gt 40000 ]; echo $?)"
+"$kx" phones "$text" --voice espeak | tail -n +2 | cut -f1-3 >"$tmp/phones"
+diff "$tmp/phones" "$tmp/stream.phones" >"$tmp/diff"
+rc=$?
+check "the streamed phones are phones --voice espeak's" "$rc" || cat "$tmp/diff"
+check "its first message is start, then chunks, then end" \
+  "$(head -1 "$out/one.jsonl" | grep -q '"type":"start"' && tail -1 "$out/one.jsonl" | grep -q '"type":"end"'; echo $?)"
+timeout 60 "$client" "$port" "$text" --pcm "$tmp/again.pcm" --options '{"chunkMs": 40}' >/dev/null
+check "smaller chunks carry the same audio" "$(cmp -s "$tmp/again.pcm" "$tmp/stream.pcm"; echo $?)"
+timeout 60 "$client" "$port" "$text" --pcm "$tmp/16k.pcm" --options '{"sampleRate": 16000}' >/dev/null
+n16=$(stat -c %s "$tmp/16k.pcm")
+check "sampleRate 16000: $n16 bytes for $n at 22050" \
+  "$([ $((n16 * 22050 / 16000 / 2)) -ge $((n / 2 - 30)) ] && [ $((n16 * 22050 / 16000 / 2)) -le $((n / 2 + 30)) ]; echo $?)"
+
+# 2. Stopped after two chunks, at the voice's pace: it ends early, saying so.
+long="今天天气很好，我们一起去公园散步吧。你觉得怎么样？"
+timeout 60 "$client" "$port" "$long" --stop-after 2 --options '{"pace": "realtime"}' >"$out/stop.txt"
+read -r _ _ _ _ _ _ _ chunks _ interrupted < <(grep '^sentence' "$out/stop.txt")
+check "a stopped sentence ends after the chunks already on their way ($chunks) and says it was interrupted" \
+  "$(grep -qx ok "$out/stop.txt" && [ "$interrupted" = 1 ] && [ "$chunks" -lt 10 ]; echo $?)" || cat "$out/stop.txt"
+
+# 3. Load: 8 clients × 3 sentences, one client that never reads, one that sends garbage.
+timeout 300 "$client" "$port" "$text" "$long" 爸爸妈妈不怕麻烦 --clients 8 --idle-client --garbage-client \
+  >"$out/load.txt"
+rc=$?
+answered=$(grep -c '^sentence' "$out/load.txt")
+check "8 clients × 3 sentences answered whole and alike beside a silent reader and a garbage sender (exit $rc)" \
+  "$([ "$rc" = 0 ] && [ "$answered" = 24 ]; echo $?)" || grep FAIL "$out/load.txt"
+check "the client that never read lost its sentences, said in the log" \
+  "$(grep -q 'the client is not reading' "$out/serve.log"; echo $?)"
+check "the garbage was answered with errors and logged" \
+  "$(grep -q 'bad-json' "$out/serve.log" && grep -q 'not UTF-8' "$out/serve.log"; echo $?)"
+
+# 4. Other sites: a foreign Origin (a page elsewhere) and a foreign Host (DNS rebinding).
+check "a WebSocket from a foreign Origin is refused" \
+  "$("$client" "$port" x --origin https://evil.example --expect-refused >/dev/null; echo $?)"
+check "a WebSocket with a foreign Host is refused" \
+  "$("$client" "$port" x --host "evil.example:$port" --expect-refused >/dev/null; echo $?)"
+check "a WebSocket from the service's own page is not" \
+  "$("$client" "$port" ni3 --origin "http://localhost:$port" | grep -qx ok; echo $?)"
+check "GET / from a foreign Host is refused (403)" \
+  "$([ "$("$client" "$port" --http GET / --host "evil.example:$port")" = 403 ]; echo $?)"
+
+# 5. Files over HTTP, and bad requests answered.
+status=$("$client" "$port" --http POST /say --body '{"text": "中国科大", "format": "wav"}' --out "$tmp/post.wav")
+check "POST /say wav is say --wav's file ($status)" "$([ "$status" = 200 ] && cmp -s "$tmp/post.wav" "$tmp/say.wav"; echo $?)"
+status=$("$client" "$port" --http POST /say --body '{"text": "ni3 hao3", "format": "mp4"}' --out "$tmp/post.mp4")
+streams=$(ffprobe -v error -show_entries stream=codec_type -of csv=p=0 "$tmp/post.mp4" 2>/dev/null | sort | tr '\n' ' ')
+check "POST /say mp4 is a video with its voice ($status: $streams)" \
+  "$([ "$status" = 200 ] && [ "$streams" = "audio video " ]; echo $?)"
+status=$("$client" "$port" --http POST /say --body '{"text": "xyz", "format": "wav"}' --out "$tmp/bad.json")
+check "POST /say of text without a syllable is a 400 naming the text ($status)" \
+  "$([ "$status" = 400 ] && grep -q 'bad-text' "$tmp/bad.json"; echo $?)" || cat "$tmp/bad.json"
+check "POST /say of broken JSON is a 400" \
+  "$([ "$("$client" "$port" --http POST /say --body '{"text": ')" = 400 ]; echo $?)"
+check "GET of a file that is not the page's is a 404" \
+  "$([ "$("$client" "$port" --http GET /../../etc/passwd)" = 404 ]; echo $?)"
+
+# 6. SIGTERM: closed, exit 0.
+kill -TERM "$server"
+wait "$server"
+rc=$?
+server=
+check "SIGTERM stops the service with exit 0 ($rc)" "$([ "$rc" = 0 ] && grep -q 'stopped' "$out/serve.log"; echo $?)"
+
+# 7. A token, when given, is required.
+start_server "$out/token.log" --token s3cret
+check "without its token a WebSocket is refused" \
+  "$("$client" "$port" ni3 --expect-refused >/dev/null; echo $?)"
+check "with it, it is answered" "$("$client" "$port" ni3 --token s3cret | grep -qx ok; echo $?)"
+kill -TERM "$server" && wait "$server"
+server=
+expect_exit "serve --listen on a network needs a token" 2 "needs\|--token" -- "$kx" serve --listen 0.0.0.0 --port 0
+
+echo "serve_test: $pass passed, $fail failed"
+[ "$fail" = 0 ]
