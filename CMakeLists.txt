@@ -134,6 +134,30 @@ foreach(table ${KOUXING_ASSET_TABLES})
     DEPENDS ${table})
   list(APPEND copied_tables ${KOUXING_DATA_DIR}/${name})
 endforeach()
+# The page `kouxing serve` serves (serve/web/), with three.js beside it: npm's `three`, the version
+# tests/js/package-lock.json pins (scripts/setup installs it), copied into the build and installed
+# with the data, so that nothing is fetched when the page runs. Without it the page cannot load.
+set(THREE_DIR ${CMAKE_SOURCE_DIR}/tests/js/node_modules/three CACHE PATH "three.js (npm) for kouxing serve's page")
+file(GLOB KOUXING_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/serve/web/*)
+set(web_files)
+foreach(file ${KOUXING_WEB_FILES})
+  get_filename_component(name ${file} NAME)
+  add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${KOUXING_DATA_DIR}/web/${name} DEPENDS ${file})
+  list(APPEND web_files ${KOUXING_DATA_DIR}/web/${name})
+endforeach()
+if(EXISTS ${THREE_DIR}/build/three.module.js)
+  foreach(part LICENSE build/three.module.js build/three.core.js examples/jsm/loaders/GLTFLoader.js
+          examples/jsm/utils/BufferGeometryUtils.js)
+    add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/three/${part}
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${THREE_DIR}/${part} ${KOUXING_DATA_DIR}/web/three/${part}
+      DEPENDS ${THREE_DIR}/${part})
+    list(APPEND web_files ${KOUXING_DATA_DIR}/web/three/${part})
+  endforeach()
+else()
+  message(STATUS "three.js not found in ${THREE_DIR} (npm ci in tests/js): kouxing serve's page will not load")
+endif()
+add_custom_target(kouxing_web ALL DEPENDS ${web_files})
 add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb
   ${KOUXING_DATA_DIR}/head.uncalibrated.rig.yaml ${copied_tables})
 # The default head's rig, calibrated to measured lips (docs/lips-measured.md) with the

@@ -531,6 +531,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (request_.method() != http::verb::get && request_.method() != http::verb::head)
       return respond(http::status::method_not_allowed, "GET only\n");
     if (path == "/health") return respond(http::status::ok, "{\"ok\": true}\n", "application/json");
+    if (path == "/favicon.ico") return respond(http::status::no_content, "");
     if (path == "/head.glb") return sendHead();
     const auto file = shared_.files.find(path == "/" ? "/index.html" : path);
     if (file == shared_.files.end()) return respond(http::status::not_found, "not found\n");

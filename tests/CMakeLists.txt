@@ -159,3 +159,10 @@ target_link_libraries(serve_tests PRIVATE kouxing_serve)
 add_test(NAME serve_live COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.sh $<TARGET_FILE:kouxing>
          $<TARGET_FILE:serve-client> ${CMAKE_CURRENT_BINARY_DIR}/serve)
 set_tests_properties(serve_live PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+# Its page in headless Chromium (tests/serve_page.sh): typed, spoken, open at /a/ and closed at
+# /p/. The release pass only, as the other browser tests.
+if(NOT KOUXING_SANITIZE)
+  add_test(NAME serve_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/serve_page.sh $<TARGET_FILE:kouxing>
+           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/serve-page)
+  set_tests_properties(serve_page PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,53 @@
+// kouxing serve's own page in headless Chromium, with the service running: a sentence typed into
+// its box and Speak pressed, the stream received, then the face set (the page's test hook, instead
+// of playing in real time) to the middle of an /a/ and of a /p/; the lip gap of each picture
+// (lip_gap.js) must be open at the /a/ and closed at the /p/. The pictures go to OUT_DIR.
+//   node serve_page.mjs PORT OUT_DIR [TEXT]
+import fs from 'node:fs';
+import path from 'node:path';
+import { launch } from './browser.mjs';
+import { lipGap } from './lip_gap.js';
+
+const [port, outDir, text = 'ba1 ba4 ma1'] = process.argv.slice(2);
+const browser = await launch();
+let failed = false;
+try {
+  const page = await browser.newPage();
+  page.on('console', (m) => console.log(`  [page] ${m.text()}`));
+  page.on('pageerror', (e) => console.log(`  [page error] ${e.message}`));
+  await page.goto(`http://127.0.0.1:${port}/?test&width=320&height=240`, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.kouxing?.ready, { timeout: 120000 });
+  // typed, as a person would
+  await page.click('#text', { clickCount: 3 });
+  await page.keyboard.type(text);
+  await page.click('#speak');
+  const result = await page.evaluate(async () => window.kouxing.lastSentence);
+  if (!result.end) throw new Error(`the sentence did not end: ${JSON.stringify(result)}`);
+  const phones = result.start.phones;
+  console.log(`serve_page: "${text}": ${phones.map((p) => p.ipa || 'sil').join(' ')}, ${result.end.chunks} chunks`);
+  const middleOf = (ipa, nth = 0) => {
+    const found = phones.filter((p) => p.ipa === ipa)[nth];
+    if (!found) throw new Error(`no /${ipa}/ in ${text}`);
+    return Math.round((found.startMs + found.endMs) / 2);
+  };
+  const shots = { a: middleOf('a'), p: middleOf('p', 1) };  // the second /p/: between two vowels
+  const gaps = {};
+  for (const [name, ms] of Object.entries(shots)) {
+    const frame = await page.evaluate((t) => window.kouxing.seek(t), ms);
+    const { width, height, rgba } = await page.evaluate(() => window.kouxing.pixels());
+    gaps[name] = lipGap(rgba, width, height);
+    const png = await page.evaluate(() => window.kouxing.png());
+    fs.writeFileSync(path.join(outDir, `page_${name}.png`), Buffer.from(png.split(',')[1], 'base64'));
+    console.log(`serve_page: /${name}/ at ${ms} ms (frame ${frame}): lip gap ${gaps[name]} px`);
+  }
+  if (!(gaps.a >= 2 * Math.max(gaps.p, 1) && gaps.a >= 6)) {
+    console.log(`FAIL: the mouth is not open at /a/ (${gaps.a} px) and closed at /p/ (${gaps.p} px)`);
+    failed = true;
+  }
+} catch (e) {
+  console.log(`FAIL: ${e.message}`);
+  failed = true;
+} finally {
+  await browser.close();
+}
+process.exit(failed ? 1 : 0);
