@@ -147,8 +147,12 @@ foreach(file ${KOUXING_WEB_FILES})
   list(APPEND web_files ${KOUXING_DATA_DIR}/web/${name})
 endforeach()
 if(EXISTS ${THREE_DIR}/build/three.module.js)
+  # what GLTFLoader needs, and what TalkingHead imports besides
   foreach(part LICENSE build/three.module.js build/three.core.js examples/jsm/loaders/GLTFLoader.js
-          examples/jsm/utils/BufferGeometryUtils.js)
+          examples/jsm/utils/BufferGeometryUtils.js examples/jsm/controls/OrbitControls.js
+          examples/jsm/loaders/DRACOLoader.js examples/jsm/loaders/FBXLoader.js examples/jsm/libs/fflate.module.js
+          examples/jsm/curves/NURBSCurve.js examples/jsm/curves/NURBSUtils.js
+          examples/jsm/environments/RoomEnvironment.js examples/jsm/libs/stats.module.js)
     add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/three/${part}
       COMMAND ${CMAKE_COMMAND} -E copy_if_different ${THREE_DIR}/${part} ${KOUXING_DATA_DIR}/web/three/${part}
       DEPENDS ${THREE_DIR}/${part})
@@ -156,6 +160,17 @@ if(EXISTS ${THREE_DIR}/build/three.module.js)
   endforeach()
 else()
   message(STATUS "three.js not found in ${THREE_DIR} (npm ci in tests/js): kouxing serve's page will not load")
+endif()
+# TalkingHead (npm @met4citizen/talkinghead, MIT), for the page that plays the stream on kouxing's
+# avatar in a Ready Player Me armature (serve/web/talkinghead.html).
+set(TALKINGHEAD_DIR ${CMAKE_SOURCE_DIR}/tests/js/node_modules/@met4citizen/talkinghead CACHE PATH "TalkingHead (npm)")
+if(EXISTS ${TALKINGHEAD_DIR}/modules/talkinghead.mjs)
+  foreach(part LICENSE modules/talkinghead.mjs modules/dynamicbones.mjs modules/playback-worklet.js)
+    add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/talkinghead/${part}
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${TALKINGHEAD_DIR}/${part} ${KOUXING_DATA_DIR}/web/talkinghead/${part}
+      DEPENDS ${TALKINGHEAD_DIR}/${part})
+    list(APPEND web_files ${KOUXING_DATA_DIR}/web/talkinghead/${part})
+  endforeach()
 endif()
 add_custom_target(kouxing_web ALL DEPENDS ${web_files})
 add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb

@@ -155,24 +155,25 @@ int cmdServe(const Args& a) {
     return **basis;
   };
   const pipeline::Picture picture = pictureOptions(a, "face");
-  auto glb = [model, shapes, picture, fittedBasis](const coart::ControlCurves& curves) {
+  auto glb = [model, shapes, picture, fittedBasis](const coart::ControlCurves& curves, bool armature) {
     pipeline::SceneOptions options;
     options.shapeSets = {exporting::ShapeSet::Arkit};
+    options.readyPlayerMeArmature = armature;
     options.picture = picture;
     return gltf::writeAnimatedGltf(pipeline::animatedScene(*model, fittedBasis(), curves, shapes, options), true);
   };
-  hooks.head = [glb, coart] {
+  hooks.head = [glb, coart](bool armature) {
     coart::ControlCurves rest;
     rest.fps = coart.fps;
     rest.timesMs = {0};
     rest.frames = {muscle::Controls{}};
-    return glb(rest);
+    return glb(rest, armature);
   };
   // Files are made one at a time: the media code's temporary files and ffmpeg are per process.
   auto fileMutex = std::make_shared<std::mutex>();
   hooks.file = [a, hooks, glb, model, picture, fileMutex](const serve::FileRequest& r) {
     const pipeline::Performance performance = hooks.perform(r.say);
-    if (r.format == "glb") return glb(performance.curves);
+    if (r.format == "glb") return glb(performance.curves, false);
     if (!performance.spoken.speech && r.format == "wav") throw BadInput("<text>: no speech to send (no voice)");
     const std::lock_guard lock(*fileMutex);
     if (r.format == "wav")

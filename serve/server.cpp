@@ -127,7 +127,7 @@ struct Shared {
   bool stopping = false;
   std::list<std::weak_ptr<WsSession>> sockets;  // for the shutdown
   std::mutex headMutex;
-  std::optional<std::string> headGlb;  // made on the first GET /head.glb
+  std::optional<std::string> headGlb, avatarGlb;  // made on the first GET /head.glb, /avatar.glb
 };
 
 // One open connection, counted against Limits::connections while it lives.
@@ -532,7 +532,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return respond(http::status::method_not_allowed, "GET only\n");
     if (path == "/health") return respond(http::status::ok, "{\"ok\": true}\n", "application/json");
     if (path == "/favicon.ico") return respond(http::status::no_content, "");
-    if (path == "/head.glb") return sendHead();
+    if (path == "/head.glb" || path == "/avatar.glb") return sendHead(path == "/avatar.glb");
     const auto file = shared_.files.find(path == "/" ? "/index.html" : path);
     if (file == shared_.files.end()) return respond(http::status::not_found, "not found\n");
     try {
@@ -590,12 +590,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     });
   }
 
-  void sendHead() {
+  void sendHead(bool armature) {
     Shared& shared = shared_;
-    work([&shared] {
+    work([&shared, armature] {
       const std::lock_guard lock(shared.headMutex);
-      if (!shared.headGlb) shared.headGlb = shared.hooks.head();
-      return std::pair<std::string, std::string>{*shared.headGlb, "model/gltf-binary"};
+      auto& glb = armature ? shared.avatarGlb : shared.headGlb;
+      if (!glb) glb = shared.hooks.head(armature);
+      return std::pair<std::string, std::string>{*glb, "model/gltf-binary"};
     });
   }
 

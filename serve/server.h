@@ -33,8 +33,9 @@ struct Hooks {
   std::shared_ptr<const exporting::ShapeSolver> arkit;
   // POST /say: the bytes of a whole file (mp4, glb or wav) for a request; runs on a worker.
   std::function<std::string(const FileRequest&)> file;
-  // GET /head.glb: the head with ARKit's shapes as morph targets, for the page; runs on a worker.
-  std::function<std::string()> head;
+  // GET /head.glb: the head with ARKit's shapes as morph targets, for the page; GET /avatar.glb
+  // the same in a Ready Player Me armature, for TalkingHead (`armature` true). Runs on a worker.
+  std::function<std::string(bool armature)> head;
   std::string webDir;      // the page's files (index.html, …); empty: no page
   int sampleRate = 22050;  // the voice's own
   int fps = 30;

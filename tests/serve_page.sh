@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# kouxing serve's page (serve/web/) in headless Chromium with the service running: a sentence
-# typed and spoken, the face set to the middle of an /a/ and of a /p/ through the page's test
-# hook: open, then closed (tests/js/serve_page.mjs). The pictures stay in OUT_DIR.
+# kouxing serve's pages (serve/web/) in headless Chromium with the service running, kouxing's own
+# (three.js) and TalkingHead's (its streaming API on the avatar's Ready Player Me armature): a
+# sentence typed and spoken, the face set to the middle of an /a/ and of a /p/ through the page's
+# test hook: open, then closed (tests/js/serve_page.mjs). The pictures stay in OUT_DIR.
 #   serve_page.sh KOUXING SOURCE/tests OUT_DIR
 set -u
 kx=$1 here=$2 out=$3
@@ -17,7 +18,9 @@ server=$!
 trap 'kill "$server" 2>/dev/null' EXIT
 for _ in $(seq 100); do [ -s "$out/port" ] && break; sleep 0.1; done
 [ -s "$out/port" ] || { echo "FAIL: serve did not start"; cat "$out/serve.log"; exit 1; }
-timeout 300 node "$js/serve_page.mjs" "$(cat "$out/port")" "$out"
-status=$?
+status=0
+for page in / /talkinghead.html; do
+  timeout 300 node "$js/serve_page.mjs" "$(cat "$out/port")" "$out" "$page" || status=1
+done
 kill -TERM "$server" && wait "$server" || { echo "FAIL: serve did not stop cleanly"; status=1; }
 exit $status

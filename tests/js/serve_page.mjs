@@ -1,21 +1,23 @@
-// kouxing serve's own page in headless Chromium, with the service running: a sentence typed into
+// A page of kouxing serve in headless Chromium, with the service running: a sentence typed into
 // its box and Speak pressed, the stream received, then the face set (the page's test hook, instead
 // of playing in real time) to the middle of an /a/ and of a /p/; the lip gap of each picture
-// (lip_gap.js) must be open at the /a/ and closed at the /p/. The pictures go to OUT_DIR.
-//   node serve_page.mjs PORT OUT_DIR [TEXT]
+// (lip_gap.js) must be open at the /a/ and closed at the /p/. PAGE is / (three.js, kouxing's own
+// player) or /talkinghead.html (TalkingHead's streaming on the avatar). The pictures go to OUT_DIR.
+//   node serve_page.mjs PORT OUT_DIR [PAGE [TEXT]]
 import fs from 'node:fs';
 import path from 'node:path';
 import { launch } from './browser.mjs';
 import { lipGap } from './lip_gap.js';
 
-const [port, outDir, text = 'ba1 ba4 ma1'] = process.argv.slice(2);
+const [port, outDir, pagePath = '/', text = 'ba1 ba4 ma1'] = process.argv.slice(2);
+const label = pagePath === '/' ? 'page' : path.basename(pagePath, '.html');
 const browser = await launch();
 let failed = false;
 try {
   const page = await browser.newPage();
   page.on('console', (m) => console.log(`  [page] ${m.text()}`));
   page.on('pageerror', (e) => console.log(`  [page error] ${e.message}`));
-  await page.goto(`http://127.0.0.1:${port}/?test&width=320&height=240`, { waitUntil: 'load' });
+  await page.goto(`http://127.0.0.1:${port}${pagePath}?test&width=320&height=240`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.kouxing?.ready, { timeout: 120000 });
   // typed, as a person would
   await page.click('#text', { clickCount: 3 });
@@ -24,7 +26,7 @@ try {
   const result = await page.evaluate(async () => window.kouxing.lastSentence);
   if (!result.end) throw new Error(`the sentence did not end: ${JSON.stringify(result)}`);
   const phones = result.start.phones;
-  console.log(`serve_page: "${text}": ${phones.map((p) => p.ipa || 'sil').join(' ')}, ${result.end.chunks} chunks`);
+  console.log(`serve_page ${pagePath}: "${text}": ${phones.map((p) => p.ipa || 'sil').join(' ')}, ${result.end.chunks} chunks`);
   const middleOf = (ipa, nth = 0) => {
     const found = phones.filter((p) => p.ipa === ipa)[nth];
     if (!found) throw new Error(`no /${ipa}/ in ${text}`);
@@ -37,7 +39,7 @@ try {
     const { width, height, rgba } = await page.evaluate(() => window.kouxing.pixels());
     gaps[name] = lipGap(rgba, width, height);
     const png = await page.evaluate(() => window.kouxing.png());
-    fs.writeFileSync(path.join(outDir, `page_${name}.png`), Buffer.from(png.split(',')[1], 'base64'));
+    fs.writeFileSync(path.join(outDir, `${label}_${name}.png`), Buffer.from(png.split(',')[1], 'base64'));
     console.log(`serve_page: /${name}/ at ${ms} ms (frame ${frame}): lip gap ${gaps[name]} px`);
   }
   if (!(gaps.a >= 2 * Math.max(gaps.p, 1) && gaps.a >= 6)) {
