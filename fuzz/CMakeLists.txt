@@ -29,3 +29,7 @@ add_executable(fuzz_shapes fuzz_shapes.cpp)
 target_link_libraries(fuzz_shapes PRIVATE kouxing_export kouxing_warnings)
 target_link_options(fuzz_shapes PRIVATE -fsanitize=fuzzer)
 add_dependencies(fuzz_shapes kouxing_data)
+
+add_executable(fuzz_serve_message fuzz_serve_message.cpp)
+target_link_libraries(fuzz_serve_message PRIVATE kouxing_serve_core kouxing_warnings)
+target_link_options(fuzz_serve_message PRIVATE -fsanitize=fuzzer)
