@@ -114,12 +114,11 @@ class WsSession;
 
 // What every session shares: the options, the hooks, the threads, the page's files.
 struct Shared {
-  Shared(const ServeOptions& o, const Hooks& h, asio::io_context& i, asio::thread_pool& w)
-      : options(o), hooks(h), io(i), workers(w) {}
+  Shared(const ServeOptions& o, const Hooks& h) : options(o), hooks(h) {}
   const ServeOptions& options;
   const Hooks& hooks;
-  asio::io_context& io;
-  asio::thread_pool& workers;
+  asio::io_context* io = nullptr;
+  asio::thread_pool* workers = nullptr;
   int port = 0;
   std::map<std::string, std::string> files;  // URL path → file on disk, fixed at start
   int connections = 0;                       // on the io thread
@@ -157,7 +156,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       : ws_(std::move(socket)),
         shared_(shared),
         count_(shared),
-        timer_(shared.io),
+        timer_(*shared.io),
         number_(number),
         peer_(std::move(peer)) {}
 
@@ -327,16 +326,16 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     job->request = std::move(queued_.front());
     queued_.pop_front();
     current_ = job;
-    asio::post(shared_.workers, [self = shared_from_this(), job] { self->produce(job); });
+    asio::post(*shared_.workers, [self = shared_from_this(), job] { self->produce(job); });
   }
 
   // On a worker: the sentence made and cut into messages, each posted to the io thread.
   void produce(const std::shared_ptr<Job>& job) {
     std::optional<ProtocolError> error;
-    if (job->cancelled) return asio::post(shared_.io, [self = shared_from_this(), job] { self->finished(job, {}); });
+    if (job->cancelled) return asio::post(*shared_.io, [self = shared_from_this(), job] { self->finished(job, {}); });
     const auto post = [this, self = shared_from_this(), job](std::string text, int atMs, std::size_t samples,
                                                              bool isStart) {
-      asio::post(shared_.io, [self, job, text = std::move(text), atMs, samples, isStart]() mutable {
+      asio::post(*shared_.io, [self, job, text = std::move(text), atMs, samples, isStart]() mutable {
         self->deliver(job, std::move(text), atMs, samples, isStart);
       });
     };
@@ -361,7 +360,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     } catch (const std::exception& e) {
       error = ProtocolError{"internal", std::string("the service failed: ") + e.what(), job->request.id};
     }
-    asio::post(shared_.io, [self = shared_from_this(), job, error] { self->finished(job, error); });
+    asio::post(*shared_.io, [self = shared_from_this(), job, error] { self->finished(job, error); });
   }
 
   // The job's messages not yet being written are dropped and its end said at once.
@@ -557,7 +556,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   // On a worker, then answered from the io thread.
   void work(std::function<std::pair<std::string, std::string>()> make) {
-    asio::post(shared_.workers, [self = shared_from_this(), make = std::move(make)] {
+    asio::post(*shared_.workers, [self = shared_from_this(), make = std::move(make)] {
       http::status status = http::status::ok;
       std::pair<std::string, std::string> result;
       try {
@@ -574,7 +573,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
         result = {errorMessage({"internal", e.what(), {}}) + "\n", "application/json"};
       }
       if (status != http::status::ok) log(self->who() + ": " + result.first.substr(0, result.first.size() - 1));
-      asio::post(self->shared_.io,
+      asio::post(*self->shared_.io,
                  [self, status, result = std::move(result)] { self->respond(status, result.first, result.second); });
     });
   }
@@ -627,7 +626,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 };
 
 void accept(tcp::acceptor& acceptor, Shared& shared) {
-  acceptor.async_accept(shared.io, [&acceptor, &shared](beast::error_code ec, tcp::socket socket) {
+  acceptor.async_accept(*shared.io, [&acceptor, &shared](beast::error_code ec, tcp::socket socket) {
     if (ec) {
       if (ec != asio::error::operation_aborted) log("accepting: " + ec.message());
       if (!acceptor.is_open() || shared.stopping) return;
@@ -676,11 +675,15 @@ bool originAllowed(std::string_view origin, const std::string& address, int port
 }
 
 int run(const ServeOptions& options, const Hooks& hooks) {
+  // First, so that it goes last: sessions still in the io context's queue when it is destroyed
+  // count themselves out of it.
+  Shared shared(options, hooks);
   asio::io_context io(1);
   const int workerCount =
       options.workers > 0 ? options.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   asio::thread_pool workers(static_cast<std::size_t>(workerCount));
-  Shared shared(options, hooks, io, workers);
+  shared.io = &io;
+  shared.workers = &workers;
   shared.files = webFiles(hooks.webDir);
 
   tcp::acceptor acceptor(io);
