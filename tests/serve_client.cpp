@@ -12,7 +12,8 @@
 // first_chunk_ms first_viseme_ms end_ms duration_ms chunks samples interrupted" for each, then
 // "ok", or what was wrong (exit 1). --idle-client opens one more connection that asks for the
 // sentences and never reads; --garbage-client one that sends malformed messages and must get an
-// error for each and still be answered. --expect-refused: the handshake must be refused (HTTP 403).
+// error for each and still be answered. --expect-refused: the handshake must be refused (403, 401
+// or 503; with --idle-client, while that connection is open).
 #include <atomic>
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
@@ -325,6 +326,13 @@ int main(int argc, char** argv) {
       o.texts.push_back(arg);
   }
   if (!o.httpMethod.empty()) return httpRequest(o);
+  asio::io_context idleIo;  // before the socket that uses it, so that it goes after
+  std::unique_ptr<Socket> idle;
+  if (o.idle) {
+    idle = connect(idleIo, o, true);
+    for (int k = 0; k < 3; ++k)
+      for (const auto& text : o.texts) send(*idle, {{"type", "say"}, {"text", text}});
+  }
   if (o.expectRefused) {
     try {
       asio::io_context io;
@@ -344,13 +352,6 @@ int main(int argc, char** argv) {
     std::_Exit(1);
   }).detach();
 
-  asio::io_context idleIo;  // before the socket that uses it, so that it goes after
-  std::unique_ptr<Socket> idle;
-  if (o.idle) {
-    idle = connect(idleIo, o, true);
-    for (int k = 0; k < 3; ++k)
-      for (const auto& text : o.texts) send(*idle, {{"type", "say"}, {"text", text}});
-  }
   std::map<std::size_t, std::vector<std::uint8_t>> audioByText;
   std::vector<std::thread> threads;
   for (int c = 0; c < o.clients; ++c) threads.emplace_back(runClient, c, std::cref(o), std::ref(audioByText));

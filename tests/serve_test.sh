@@ -115,6 +115,17 @@ check "without its token a WebSocket is refused" \
 check "with it, it is answered" "$("$client" "$port" ni3 --token s3cret | grep -qx ok; echo $?)"
 kill -TERM "$server" && wait "$server"
 server=
+# 8. Connections beyond the limit are refused while the others stay open.
+start_server "$out/limit.log" --max-connections 1
+check "beyond --max-connections a WebSocket is refused (503)" \
+  "$("$client" "$port" ni3 --idle-client --expect-refused >/dev/null; echo $?)"
+# (the slot is free once the service's work for the closed connection has stopped: a moment)
+answered=1
+for _ in $(seq 30); do "$client" "$port" ni3 2>/dev/null | grep -qx ok && answered=0 && break; sleep 0.1; done
+check "and answered once that connection has closed" "$answered"
+kill -TERM "$server" && wait "$server"
+server=
+check "the refusal was logged" "$(grep -q 'refused: 1 connections open' "$out/limit.log"; echo $?)"
 expect_exit "serve --listen on a network needs a token" 2 "needs\|--token" -- "$kx" serve --listen 0.0.0.0 --port 0
 
 echo "serve_test: $pass passed, $fail failed"
