@@ -81,4 +81,14 @@ except kouxing.Error as e:
 print("python: %d frames × %d controls equal to kouxing curves; measure %s; render %s" % (cli.shape + (m.shape, img.shape)))
 PY
 fi
-echo "installed: the example, pkg-config and Python work from $prefix alone"
+# 4. the installed service finds its page (three.js with it) and serves it
+"$prefix/bin/kouxing" serve --port 0 --port-file "$tmp/port" 2>"$tmp/serve.log" &
+server=$!
+for _ in $(seq 100); do [ -s "$tmp/port" ] && break; sleep 0.1; done
+client=$build/tests/serve-client
+page=$("$client" "$(cat "$tmp/port")" --http GET / --out "$tmp/index.html")
+three=$("$client" "$(cat "$tmp/port")" --http GET /three/build/three.module.js --out "$tmp/three.js")
+kill -TERM "$server" && wait "$server"
+[ "$page" = 200 ] && grep -q importmap "$tmp/index.html" && [ "$three" = 200 ] ||
+  { cat "$tmp/serve.log"; fail "the installed serve does not serve its page ($page) and three.js ($three)"; }
+echo "installed: the example, pkg-config, Python and serve's page work from $prefix alone"
