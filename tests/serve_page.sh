@@ -18,9 +18,12 @@ server=$!
 trap 'kill "$server" 2>/dev/null' EXIT
 for _ in $(seq 100); do [ -s "$out/port" ] && break; sleep 0.1; done
 [ -s "$out/port" ] || { echo "FAIL: serve did not start"; cat "$out/serve.log"; exit 1; }
+# kouxing's own frames of the sentence, at the page's size and framing
+text="ba1 ba4 ma1"
+"$kx" say "$text" -o "$out/frames/" --frame mouth --size 320x240 2>/dev/null || { echo "FAIL: say"; exit 1; }
 status=0
-for page in / /talkinghead.html; do
-  timeout 300 node "$js/serve_page.mjs" "$(cat "$out/port")" "$out" "$page" || status=1
-done
+timeout 300 node "$js/serve_page.mjs" "$(cat "$out/port")" "$out" / "$text" "$out/frames" || status=1
+# TalkingHead adds its own motion (its idle head and body, eye blinks): only open and closed
+timeout 300 node "$js/serve_page.mjs" "$(cat "$out/port")" "$out" /talkinghead.html "$text" || status=1
 kill -TERM "$server" && wait "$server" || { echo "FAIL: serve did not stop cleanly"; status=1; }
 exit $status

@@ -1,15 +1,17 @@
 // A page of kouxing serve in headless Chromium, with the service running: a sentence typed into
 // its box and Speak pressed, the stream received, then the face set (the page's test hook, instead
 // of playing in real time) to the middle of an /a/ and of a /p/; the lip gap of each picture
-// (lip_gap.js) must be open at the /a/ and closed at the /p/. PAGE is / (three.js, kouxing's own
-// player) or /talkinghead.html (TalkingHead's streaming on the avatar). The pictures go to OUT_DIR.
-//   node serve_page.mjs PORT OUT_DIR [PAGE [TEXT]]
+// (lip_gap.js) must be open at the /a/ and closed at the /p/, and, given `say -o FRAMES/` of the
+// same text at the same size and framing, within 20 % or 2 px of kouxing's own frame's. PAGE is /
+// (three.js, kouxing's own player) or /talkinghead.html (TalkingHead's streaming on the avatar).
+// The pictures go to OUT_DIR.
+//   node serve_page.mjs PORT OUT_DIR [PAGE [TEXT [FRAMES]]]
 import fs from 'node:fs';
 import path from 'node:path';
 import { launch } from './browser.mjs';
 import { lipGap } from './lip_gap.js';
 
-const [port, outDir, pagePath = '/', text = 'ba1 ba4 ma1'] = process.argv.slice(2);
+const [port, outDir, pagePath = '/', text = 'ba1 ba4 ma1', framesDir] = process.argv.slice(2);
 const label = pagePath === '/' ? 'page' : path.basename(pagePath, '.html');
 const browser = await launch();
 let failed = false;
@@ -40,7 +42,30 @@ try {
     gaps[name] = lipGap(rgba, width, height);
     const png = await page.evaluate(() => window.kouxing.png());
     fs.writeFileSync(path.join(outDir, `${label}_${name}.png`), Buffer.from(png.split(',')[1], 'base64'));
-    console.log(`serve_page: /${name}/ at ${ms} ms (frame ${frame}): lip gap ${gaps[name]} px`);
+    let own = '';
+    if (framesDir) {
+      // kouxing's own frame, read through the page's canvas (a data URL is not cross-origin)
+      const file = path.join(framesDir, `frame_${String(frame).padStart(5, '0')}.png`);
+      const url = `data:image/png;base64,${fs.readFileSync(file).toString('base64')}`;
+      const picture = await page.evaluate(async (src) => {
+        const image = new Image();
+        image.src = src;
+        await image.decode();
+        const canvas = document.createElement('canvas');
+        canvas.width = image.width;
+        canvas.height = image.height;
+        const context = canvas.getContext('2d');
+        context.drawImage(image, 0, 0);
+        return { width: image.width, height: image.height, rgba: Array.from(context.getImageData(0, 0, image.width, image.height).data) };
+      }, url);
+      const kouxingGap = lipGap(picture.rgba, picture.width, picture.height);
+      own = `, kouxing's own frame ${kouxingGap} px`;
+      if (Math.abs(gaps[name] - kouxingGap) > Math.max(2, 0.2 * kouxingGap)) {
+        console.log(`FAIL: /${name}/: the page's lip gap ${gaps[name]} px is not within 20 % or 2 px of kouxing's ${kouxingGap} px`);
+        failed = true;
+      }
+    }
+    console.log(`serve_page: /${name}/ at ${ms} ms (frame ${frame}): lip gap ${gaps[name]} px${own}`);
   }
   if (!(gaps.a >= 2 * Math.max(gaps.p, 1) && gaps.a >= 6)) {
     console.log(`FAIL: the mouth is not open at /a/ (${gaps.a} px) and closed at /p/ (${gaps.p} px)`);
