@@ -100,15 +100,20 @@ export function bindForm(speak, stop) {
   document.getElementById('stop').addEventListener('click', stop);
 }
 
-// The picture last drawn on `renderer`'s canvas, RGBA, top row first (the test hook's).
-export function readPixels(renderer) {
+// The picture last drawn on `renderer`'s canvas, RGBA, top row first.
+export function readRows(renderer) {
   const gl = renderer.getContext();
   const { width, height } = renderer.domElement;
   const raw = new Uint8Array(width * height * 4);
   gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
   const rows = new Uint8Array(width * height * 4);
   for (let y = 0; y < height; ++y) rows.set(raw.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
-  return { width, height, rgba: Array.from(rows) };
+  return rows;
+}
+// The same for the test hook (a plain array crosses into the test's process).
+export function readPixels(renderer) {
+  const { width, height } = renderer.domElement;
+  return { width, height, rgba: Array.from(readRows(renderer)) };
 }
 
 // The scene both pages draw in: kouxing's background, lit as kouxing's own renderer lights the

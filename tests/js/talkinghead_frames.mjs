@@ -11,6 +11,7 @@ import { launch, openPage, serve, waitReady } from './browser.mjs';
 const [glb, speech, rate, shotsDir, openMs, closedMs] = process.argv.slice(2);
 const here = path.dirname(fileURLToPath(import.meta.url));
 const server = await serve({ '/three/': path.join(here, 'node_modules/three') + '/',
+  '/serve/': path.join(here, '../../serve/web') + '/',
   '/talkinghead/': path.join(here, 'node_modules/@met4citizen/talkinghead') + '/', '/tests/': here + '/',
   '/out/': path.resolve(path.dirname(glb)) + '/', '/speech/': path.resolve(path.dirname(speech)) + '/' });
 const browser = await launch();

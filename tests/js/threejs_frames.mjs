@@ -9,7 +9,8 @@ import { launch, openPage, serve, waitReady } from './browser.mjs';
 
 const [glb, framesDir, shotsDir, width, height, fps, ...wanted] = process.argv.slice(2);
 const here = path.dirname(fileURLToPath(import.meta.url));
-const server = await serve({ '/three/': path.join(here, 'node_modules/three') + '/', '/tests/': here + '/',
+const server = await serve({ '/three/': path.join(here, 'node_modules/three') + '/',
+  '/serve/': path.join(here, '../../serve/web') + '/', '/tests/': here + '/',
   '/out/': path.resolve(path.dirname(glb)) + '/', '/frames/': path.resolve(framesDir) + '/' });
 const browser = await launch();
 let failed = false;
