@@ -81,7 +81,8 @@ except kouxing.Error as e:
 print("python: %d frames × %d controls equal to kouxing curves; measure %s; render %s" % (cli.shape + (m.shape, img.shape)))
 PY
 fi
-# 4. the installed service finds its page (three.js with it) and serves it
+# 4. the installed service finds its page (and three.js with it, when the build had it: npm's
+# packages are not there where the npm registry could not be reached) and serves it
 "$prefix/bin/kouxing" serve --port 0 --port-file "$tmp/port" 2>"$tmp/serve.log" &
 server=$!
 for _ in $(seq 100); do [ -s "$tmp/port" ] && break; sleep 0.1; done
@@ -89,6 +90,8 @@ client=$build/tests/serve-client
 page=$("$client" "$(cat "$tmp/port")" --http GET / --out "$tmp/index.html")
 three=$("$client" "$(cat "$tmp/port")" --http GET /three/build/three.module.js --out "$tmp/three.js")
 kill -TERM "$server" && wait "$server"
-[ "$page" = 200 ] && grep -q importmap "$tmp/index.html" && [ "$three" = 200 ] ||
-  { cat "$tmp/serve.log"; fail "the installed serve does not serve its page ($page) and three.js ($three)"; }
+wanted_three=404
+[ -f "$build/assets/web/three/build/three.module.js" ] && wanted_three=200
+[ "$page" = 200 ] && grep -q importmap "$tmp/index.html" && [ "$three" = "$wanted_three" ] ||
+  { cat "$tmp/serve.log"; fail "the installed serve does not serve its page ($page) and three.js ($three, not $wanted_three)"; }
 echo "installed: the example, pkg-config, Python and serve's page work from $prefix alone"
