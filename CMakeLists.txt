@@ -138,39 +138,35 @@ endforeach()
 # tests/js/package-lock.json pins (scripts/setup installs it), copied into the build and installed
 # with the data, so that nothing is fetched when the page runs. Without it the page cannot load.
 set(THREE_DIR ${CMAKE_SOURCE_DIR}/tests/js/node_modules/three CACHE PATH "three.js (npm) for kouxing serve's page")
-file(GLOB KOUXING_WEB_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/serve/web/*)
-set(web_files)
-foreach(file ${KOUXING_WEB_FILES})
-  get_filename_component(name ${file} NAME)
-  add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/${name}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${KOUXING_DATA_DIR}/web/${name} DEPENDS ${file})
-  list(APPEND web_files ${KOUXING_DATA_DIR}/web/${name})
-endforeach()
-if(EXISTS ${THREE_DIR}/build/three.module.js)
-  # what GLTFLoader needs, and what TalkingHead imports besides
-  foreach(part LICENSE build/three.module.js build/three.core.js examples/jsm/loaders/GLTFLoader.js
-          examples/jsm/utils/BufferGeometryUtils.js examples/jsm/controls/OrbitControls.js
-          examples/jsm/loaders/DRACOLoader.js examples/jsm/loaders/FBXLoader.js examples/jsm/libs/fflate.module.js
-          examples/jsm/curves/NURBSCurve.js examples/jsm/curves/NURBSUtils.js
-          examples/jsm/environments/RoomEnvironment.js examples/jsm/libs/stats.module.js)
-    add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/three/${part}
-      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${THREE_DIR}/${part} ${KOUXING_DATA_DIR}/web/three/${part}
-      DEPENDS ${THREE_DIR}/${part})
-    list(APPEND web_files ${KOUXING_DATA_DIR}/web/three/${part})
-  endforeach()
-else()
-  message(STATUS "three.js not found in ${THREE_DIR} (npm ci in tests/js): kouxing serve's page will not load")
-endif()
 # TalkingHead (npm @met4citizen/talkinghead, MIT), for the page that plays the stream on kouxing's
 # avatar in a Ready Player Me armature (serve/web/talkinghead.html).
 set(TALKINGHEAD_DIR ${CMAKE_SOURCE_DIR}/tests/js/node_modules/@met4citizen/talkinghead CACHE PATH "TalkingHead (npm)")
-if(EXISTS ${TALKINGHEAD_DIR}/modules/talkinghead.mjs)
-  foreach(part LICENSE modules/talkinghead.mjs modules/dynamicbones.mjs modules/playback-worklet.js)
-    add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/talkinghead/${part}
-      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${TALKINGHEAD_DIR}/${part} ${KOUXING_DATA_DIR}/web/talkinghead/${part}
-      DEPENDS ${TALKINGHEAD_DIR}/${part})
-    list(APPEND web_files ${KOUXING_DATA_DIR}/web/talkinghead/${part})
+set(web_files)
+# Each file FROM/PART copied to the web folder's TO/PART, as a dependency of kouxing_web.
+function(kouxing_web_copy from to)
+  foreach(part ${ARGN})
+    add_custom_command(OUTPUT ${KOUXING_DATA_DIR}/web/${to}${part}
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${from}/${part} ${KOUXING_DATA_DIR}/web/${to}${part}
+      DEPENDS ${from}/${part})
+    list(APPEND web_files ${KOUXING_DATA_DIR}/web/${to}${part})
   endforeach()
+  set(web_files ${web_files} PARENT_SCOPE)
+endfunction()
+file(GLOB KOUXING_WEB_FILES RELATIVE ${CMAKE_SOURCE_DIR}/serve/web CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/serve/web/*)
+kouxing_web_copy(${CMAKE_SOURCE_DIR}/serve/web "" ${KOUXING_WEB_FILES})
+if(EXISTS ${THREE_DIR}/build/three.module.js)
+  # what GLTFLoader needs, and what TalkingHead imports besides
+  kouxing_web_copy(${THREE_DIR} three/ LICENSE build/three.module.js build/three.core.js
+    examples/jsm/loaders/GLTFLoader.js examples/jsm/utils/BufferGeometryUtils.js examples/jsm/controls/OrbitControls.js
+    examples/jsm/loaders/DRACOLoader.js examples/jsm/loaders/FBXLoader.js examples/jsm/libs/fflate.module.js
+    examples/jsm/curves/NURBSCurve.js examples/jsm/curves/NURBSUtils.js examples/jsm/environments/RoomEnvironment.js
+    examples/jsm/libs/stats.module.js)
+else()
+  message(STATUS "three.js not found in ${THREE_DIR} (npm ci in tests/js): kouxing serve's page will not load")
+endif()
+if(EXISTS ${TALKINGHEAD_DIR}/modules/talkinghead.mjs)
+  kouxing_web_copy(${TALKINGHEAD_DIR} talkinghead/ LICENSE modules/talkinghead.mjs modules/dynamicbones.mjs
+    modules/playback-worklet.js)
 endif()
 add_custom_target(kouxing_web ALL DEPENDS ${web_files})
 add_custom_target(kouxing_data ALL DEPENDS ${KOUXING_DATA_DIR}/lexicon.bin ${KOUXING_DATA_DIR}/head.glb

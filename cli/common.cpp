@@ -147,6 +147,16 @@ std::optional<double> decimalNumber(std::string_view text) {
   return value;
 }
 
+std::optional<int> wholeOption(const Args& a, const char* key, int least, int most) {
+  const auto value = option(a, key);
+  if (!value) return std::nullopt;
+  const auto number = decimalNumber(*value);
+  if (!number || *number != std::floor(*number) || *number < least || *number > most)
+    throw UsageError(std::string(key) + " must be a whole number from " + std::to_string(least) + " to " +
+                     std::to_string(most));
+  return static_cast<int>(*number);
+}
+
 double rateOption(const Args& a) {
   double rate = 4.5;
   if (auto r = option(a, "--rate")) {

@@ -79,6 +79,9 @@ using pipeline::withinLimits;
 // A number as the user writes one: decimal, with a fraction and an exponent if need be, finite;
 // "0x10", "0x1p-1", "inf", " 3" and "" are not.
 std::optional<double> decimalNumber(std::string_view text);
+// A whole number from `least` to `most` for `key`, or nothing when it is not given (UsageError
+// when it is not one).
+std::optional<int> wholeOption(const Args& a, const char* key, int least, int most);
 // --rate: syllables a second (default 4.5), checked (UsageError).
 double rateOption(const Args& a);
 // The timed phones of the input: TEXT or -, or --syllables / --textgrid; --rate, --durations.

@@ -6,15 +6,12 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <sstream>
 #include <string>
-#include <thread>
 
 #include "cli/common.h"
-#include "export/formats.h"
 #include "export/shapes.h"
 #include "gltf/animated.h"
 #include "media/audio_file.h"
@@ -55,16 +52,6 @@ const char* kServeHelp =
     "  the voice and coarticulation options, --head and --rig as for say (the client chooses rate,\n"
     "  voice and pitch per sentence)\n";
 
-int wholeOption(const Args& a, const char* key, int least, int most, int fallback) {
-  const auto value = option(a, key);
-  if (!value) return fallback;
-  const auto number = decimalNumber(*value);
-  if (!number || *number != std::floor(*number) || *number < least || *number > most)
-    throw UsageError(std::string(key) + " must be a whole number from " + std::to_string(least) + " to " +
-                     std::to_string(most));
-  return static_cast<int>(*number);
-}
-
 // The request's options as say's, for performanceOf.
 Args argsOf(const Args& served, const serve::SayRequest& r) {
   Args a = served;
@@ -96,7 +83,7 @@ int cmdServe(const Args& a) {
   if (a.help) return std::cout << kServeHelp, 0;
   if (!a.positional.empty()) throw UsageError("serve takes no TEXT: clients send it");
   serve::ServeOptions o;
-  o.port = wholeOption(a, "--port", 0, 65535, o.port);
+  o.port = wholeOption(a, "--port", 0, 65535).value_or(o.port);
   o.address = option(a, "--listen").value_or("127.0.0.1");
   o.token = option(a, "--token");
   if (!o.token)
@@ -109,11 +96,12 @@ int cmdServe(const Args& a) {
     for (std::string origin; std::getline(list, origin, ',');)
       if (!origin.empty()) o.allowedOrigins.push_back(origin);
   }
-  o.workers = wholeOption(a, "--workers", 0, 64, 0);
-  o.limits.textBytes = static_cast<std::size_t>(wholeOption(a, "--max-text", 1, 1 << 20, 4000));
-  o.limits.connections = wholeOption(a, "--max-connections", 1, 10000, o.limits.connections);
-  o.limits.bufferedBytes = static_cast<std::size_t>(wholeOption(a, "--max-buffered", 16, 1 << 20, 8192)) * 1024;
-  o.limits.idleSeconds = wholeOption(a, "--idle-timeout", 1, 86400, o.limits.idleSeconds);
+  o.workers = wholeOption(a, "--workers", 0, 64).value_or(0);
+  o.limits.textBytes = static_cast<std::size_t>(wholeOption(a, "--max-text", 1, 1 << 20).value_or(4000));
+  o.limits.connections = wholeOption(a, "--max-connections", 1, 10000).value_or(o.limits.connections);
+  o.limits.bufferedBytes =
+      static_cast<std::size_t>(wholeOption(a, "--max-buffered", 16, 1 << 20).value_or(8192)) * 1024;
+  o.limits.idleSeconds = wholeOption(a, "--idle-timeout", 1, 86400).value_or(o.limits.idleSeconds);
   if (const auto portFile = option(a, "--port-file"))
     o.listening = [path = *portFile](int port) {
       media::Output out(path);

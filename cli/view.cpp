@@ -50,15 +50,6 @@ const char* kViewHelp =
     "  --log F        what happened, as JSON lines: each sentence (its timeline and curves'\n"
     "                 digest), reload, error and frame (the sentence's time and the audio clock)\n";
 
-std::optional<int> positiveOption(const Args& a, const char* key, int most) {
-  const auto value = option(a, key);
-  if (!value) return std::nullopt;
-  const auto number = decimalNumber(*value);
-  if (!number || *number != std::floor(*number) || *number < 1 || *number > most)
-    throw UsageError(std::string(key) + " must be a whole number from 1 to " + std::to_string(most));
-  return static_cast<int>(*number);
-}
-
 }  // namespace
 
 int cmdView(const Args& a) {
@@ -84,7 +75,7 @@ int cmdView(const Args& a) {
     if (!value || *value < 0.25 || *value > 2) throw UsageError("--speed must be from 0.25 to 2");
     o.speed = *value;
   }
-  o.frames = positiveOption(a, "--frames", 1'000'000);
+  o.frames = wholeOption(a, "--frames", 1, 1'000'000);
   o.screenshot = option(a, "--screenshot");
   o.windowShot = option(a, "--window-shot");
   if ((o.screenshot || o.windowShot) && !o.frames) throw UsageError("--screenshot and --window-shot need --frames N");

@@ -14,7 +14,7 @@ install(FILES include/kouxing/kouxing.h include/kouxing/error.h ${PROJECT_BINARY
 # The data the library and the program read: the tables, the lexicon, the default head and its
 # calibrated rig (not the uncalibrated one the build starts from), and serve's page with three.js.
 install(DIRECTORY ${KOUXING_DATA_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/kouxing
-  FILES_MATCHING PATTERN "*.yaml" PATTERN "*.bin" PATTERN "*.glb" PATTERN "*.html" PATTERN "*.mjs" PATTERN "*.js"
+  FILES_MATCHING PATTERN "*.yaml" PATTERN "*.bin" PATTERN "*.glb" PATTERN "*.html" PATTERN "*.css" PATTERN "*.mjs" PATTERN "*.js"
   PATTERN "LICENSE" PATTERN "head.uncalibrated.rig.yaml" EXCLUDE)
 
 set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/kouxing)

@@ -124,7 +124,15 @@ std::string SentenceStream::start() const {
   return message("start", fields);
 }
 
-std::string SentenceStream::chunk(std::size_t k) const {
+std::vector<float> SentenceStream::weightsAt(std::size_t frame) {
+  if (frame != lastSolvedFrame_) {
+    lastSolved_ = solver_.solve(performance_.curves.frames[frame]).weights;
+    lastSolvedFrame_ = frame;
+  }
+  return lastSolved_;
+}
+
+std::string SentenceStream::chunk(std::size_t k) {
   if (k >= chunks_) throw std::out_of_range("chunk " + std::to_string(k) + " of " + std::to_string(chunks_));
   const std::size_t firstFrame = k * framesPerChunk_;
   const std::size_t endFrame = std::min(firstFrame + framesPerChunk_, performance_.curves.frames.size());
@@ -143,10 +151,9 @@ std::string SentenceStream::chunk(std::size_t k) const {
   // here is still in TalkingHead's anim, so that it is set back to 0 rather than left where it was.
   const auto& names = exporting::shapeNames(exporting::ShapeSet::Arkit);
   std::vector<std::vector<float>> weights;
-  for (std::size_t f = firstFrame; f < endFrame; ++f)
-    weights.push_back(solver_.solve(performance_.curves.frames[f]).weights);
   std::vector<float> before(names.size(), 0.0f);
-  if (firstFrame > 0) before = solver_.solve(performance_.curves.frames[firstFrame - 1]).weights;
+  if (firstFrame > 0) before = weightsAt(firstFrame - 1);
+  for (std::size_t f = firstFrame; f < endFrame; ++f) weights.push_back(weightsAt(f));
   Json rows = Json::array();
   for (const auto& w : weights) {
     Json row = Json::array();

@@ -38,7 +38,8 @@ class SentenceStream {
   std::string start() const;
   // "chunk" k: its audio (base64 of 16-bit little-endian PCM), its frames' ARKit weights, and
   // TalkingHead's streamAudio fields for it (visemes, words and an ARKit anim starting in it).
-  std::string chunk(std::size_t k) const;
+  // Chunks asked for in order reuse the weights of the frame before (one solve a frame).
+  std::string chunk(std::size_t k);
   // How many samples chunk `k` carries.
   std::size_t chunkSamples(std::size_t k) const;
 
@@ -51,6 +52,9 @@ class SentenceStream {
   int sampleRate_ = 0, fps_ = 30, chunkMs_ = 200;
   std::size_t framesPerChunk_ = 1, chunks_ = 0;
   std::size_t sampleAt(std::size_t frame) const;
+  std::vector<float> weightsAt(std::size_t frame);
+  std::size_t lastSolvedFrame_ = static_cast<std::size_t>(-1);
+  std::vector<float> lastSolved_;
 };
 
 }  // namespace kouxing::serve

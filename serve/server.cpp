@@ -348,8 +348,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
                                 " s: send it in parts",
                             job->request.id};
       auto visemes = shared_.hooks.visemes(performance.spoken.track);
-      const SentenceStream stream(job->request.id, std::move(performance), std::move(visemes), job->request,
-                                  *shared_.hooks.arkit);
+      SentenceStream stream(job->request.id, std::move(performance), std::move(visemes), job->request,
+                            *shared_.hooks.arkit);
       post(stream.start(), 0, 0, true);
       for (std::size_t k = 0; k < stream.chunks() && !job->cancelled; ++k)
         post(stream.chunk(k), stream.chunkStartMs(k), stream.chunkSamples(k), false);

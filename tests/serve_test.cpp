@@ -129,8 +129,8 @@ TEST(ServeSentence, ChunksAddUpToTheWholeSentence) {
   SayRequest request;
   request.id = "t";
   request.chunkMs = 100;
-  const SentenceStream stream("t", performance, visemes::assignVisemes(performance.spoken.track, test::visemeTable()),
-                              request, solver);
+  SentenceStream stream("t", performance, visemes::assignVisemes(performance.spoken.track, test::visemeTable()),
+                        request, solver);
   const std::size_t frames = performance.curves.frames.size();
   EXPECT_EQ(stream.chunks(), (frames + 2) / 3);  // 3 frames a chunk at 30 fps
   // the audio is the lead silence and the speech, unpadded
