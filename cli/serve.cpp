@@ -129,7 +129,9 @@ int cmdServe(const Args& a) {
     if (!frontend) frontend.emplace(makeFrontend(a));
     return performanceOf(argsOf(a, r), nullptr, &*frontend);
   };
-  hooks.visemes = [table](const frontend::PhoneTrack& track) { return visemes::assignVisemes(track, table); };
+  // The viseme table as on disk now, as perform reads it (an edited table takes effect at the
+  // next sentence, in the curves and in TalkingHead's visemes alike).
+  hooks.visemes = [a](const frontend::PhoneTrack& track) { return visemes::assignVisemes(track, loadVisemeTable(a)); };
 
   // The morph basis the glb files carry, fitted once (about 3 s) when first asked for.
   auto basisMutex = std::make_shared<std::mutex>();
