@@ -1,7 +1,9 @@
 # kouxing shape table (docs/formats.md): the named shapes other rigs expect, each a pose of
 # kouxing's controls (`pose`, by the canonical names `kouxing controls` lists), a viseme class's
 # target from the viseme table (`class`: the shape follows the table when it is edited), or
-# `zero: true` where kouxing cannot make the shape yet (it is exported, always 0, and says why).
+# `follows: CONTROL` (or `-CONTROL`) for the face beyond speech, whose weight is that control's
+# value (blinks, gaze, brows: assets/alive.yaml), or `zero: true` where kouxing cannot make the
+# shape yet (it is exported, always 0, and says why).
 # A pose's offsets are from rest, or from `relative_to` (another pose) for a corrective shape.
 # `kouxing export --shapes arkit,oculus` writes these as morph targets; the per-frame ARKit and
 # VRM weights are solved against them (least squares on the lip and jaw landmarks, 0…1); and
@@ -15,20 +17,20 @@ source: >
   viseme class that shares its phones (docs/models.md 5.2). VRM: the VRM 1.0 preset expressions
   aa ih ou ee oh (the five Japanese vowels) as the classes of the vowels nearest them.
 arkit:
-  eyeBlinkLeft: {zero: true, reason: "the eyelids do not move yet (the issue of a head that is alive)"}
-  eyeLookDownLeft: {zero: true, reason: "the eyes do not turn yet"}
-  eyeLookInLeft: {zero: true, reason: "the eyes do not turn yet"}
-  eyeLookOutLeft: {zero: true, reason: "the eyes do not turn yet"}
-  eyeLookUpLeft: {zero: true, reason: "the eyes do not turn yet"}
-  eyeSquintLeft: {zero: true, reason: "the eyelids do not move yet"}
-  eyeWideLeft: {zero: true, reason: "the eyelids do not move yet"}
-  eyeBlinkRight: {zero: true, reason: "the eyelids do not move yet (the issue of a head that is alive)"}
-  eyeLookDownRight: {zero: true, reason: "the eyes do not turn yet"}
-  eyeLookInRight: {zero: true, reason: "the eyes do not turn yet"}
-  eyeLookOutRight: {zero: true, reason: "the eyes do not turn yet"}
-  eyeLookUpRight: {zero: true, reason: "the eyes do not turn yet"}
-  eyeSquintRight: {zero: true, reason: "the eyelids do not move yet"}
-  eyeWideRight: {zero: true, reason: "the eyelids do not move yet"}
+  eyeBlinkLeft: {follows: blink_l, reason: "the left upper lid down over the eye (the lower lid a little up): the alive layer's blink"}
+  eyeLookDownLeft: {follows: -eye_pitch, reason: "both eyes turn together in kouxing: eye_pitch below 0, 30° at 1"}
+  eyeLookInLeft: {follows: -eye_yaw, reason: "the left eye toward the nose: the eyes turned to the face's right (eye_yaw below 0)"}
+  eyeLookOutLeft: {follows: eye_yaw, reason: "the left eye away from the nose: the eyes turned to the face's left"}
+  eyeLookUpLeft: {follows: eye_pitch, reason: "both eyes turned up (the lids follow)"}
+  eyeSquintLeft: {zero: true, reason: "the lids blink but do not squint (no orbicularis oculi of its own)"}
+  eyeWideLeft: {zero: true, reason: "the upper lid does not lift past rest (only with the gaze)"}
+  eyeBlinkRight: {follows: blink_r, reason: "the right upper lid down over the eye: the alive layer's blink"}
+  eyeLookDownRight: {follows: -eye_pitch, reason: "both eyes turned down"}
+  eyeLookInRight: {follows: eye_yaw, reason: "the right eye toward the nose: the eyes turned to the face's left"}
+  eyeLookOutRight: {follows: -eye_yaw, reason: "the right eye away from the nose: the eyes turned to the face's right"}
+  eyeLookUpRight: {follows: eye_pitch, reason: "both eyes turned up"}
+  eyeSquintRight: {zero: true, reason: "the lids blink but do not squint"}
+  eyeWideRight: {zero: true, reason: "the upper lid does not lift past rest"}
   jawForward: {zero: true, reason: "kouxing's jaw only turns about its joints (no protrusion)"}
   jawLeft: {zero: true, reason: "kouxing's jaw only turns about its joints (no sideways movement)"}
   jawRight: {zero: true, reason: "kouxing's jaw only turns about its joints (no sideways movement)"}
@@ -56,11 +58,11 @@ arkit:
   mouthLowerDownRight: {pose: {depressor_labii_r: 1}, reason: "depressor labii inferioris pulls the lower lip down on the right"}
   mouthUpperUpLeft: {pose: {levator_labii_l: 1}, reason: "levator labii superioris raises the upper lip on the left"}
   mouthUpperUpRight: {pose: {levator_labii_r: 1}, reason: "levator labii superioris raises the upper lip on the right"}
-  browDownLeft: {zero: true, reason: "the brows do not move yet"}
-  browDownRight: {zero: true, reason: "the brows do not move yet"}
-  browInnerUp: {zero: true, reason: "the brows do not move yet"}
-  browOuterUpLeft: {zero: true, reason: "the brows do not move yet"}
-  browOuterUpRight: {zero: true, reason: "the brows do not move yet"}
+  browDownLeft: {zero: true, reason: "the brows only rise (no corrugator or depressor yet)"}
+  browDownRight: {zero: true, reason: "the brows only rise"}
+  browInnerUp: {follows: brow_raise_l, reason: "frontalis lifts the whole brow, inner part too: the left's (the alive layer raises both together)"}
+  browOuterUpLeft: {follows: brow_raise_l, reason: "frontalis lifts the left brow"}
+  browOuterUpRight: {follows: brow_raise_r, reason: "frontalis lifts the right brow"}
   cheekPuff: {zero: true, reason: "the cheeks do not fill with air (no pressure in the muscle model)"}
   cheekSquintLeft: {zero: true, reason: "the cheeks do not rise under the eyes yet"}
   cheekSquintRight: {zero: true, reason: "the cheeks do not rise under the eyes yet"}
@@ -89,4 +91,4 @@ vrm:
   ou: {class: U, reason: "VRM ou (Japanese u, which rounds less): Mandarin u"}
   ee: {class: EH, reason: "VRM ee (Japanese e): Mandarin ê"}
   oh: {class: O, reason: "VRM oh (Japanese o): Mandarin o"}
-  blink: {zero: true, reason: "the eyelids do not move yet (the issue of a head that is alive)"}
+  blink: {follows: blink_l, reason: "VRM blink: both lids (the alive layer blinks both together)"}

@@ -197,16 +197,21 @@ PhoneTrack phoneTrack(const Args& a, const Frontend* frontend) {
   return track;
 }
 
-PhoneTrack voicedTrack(const Args& a) {
-  PhoneTrack track = phoneTrack(a);
+pipeline::Spoken voicedSpeech(const Args& a) {
+  pipeline::Spoken spoken;
+  spoken.track = phoneTrack(a);
   if (const auto voice = voiceOptions(a, "none")) {
     if (option(a, "--syllables") || option(a, "--textgrid"))
       throw UsageError("--voice espeak times text; a syllable table or TextGrid has its own timing");
     std::string notInstalled;
-    if (!speakInput(a, track, *voice, notInstalled)) throw BadInput("--voice espeak: " + notInstalled);
+    spoken.speech = speakInput(a, spoken.track, *voice, notInstalled);
+    if (!spoken.speech) throw BadInput("--voice espeak: " + notInstalled);
+    spoken.audioStartMs = loadDurations(a).leadMs;  // as pipeline::speakTrack places it
   }
-  return track;
+  return spoken;
 }
+
+PhoneTrack voicedTrack(const Args& a) { return voicedSpeech(a).track; }
 
 std::string inputName(const Args& a) { return !a.positional.empty() && a.positional[0] == "-" ? "<stdin>" : "<text>"; }
 
@@ -309,6 +314,32 @@ visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path) {
 }
 
 visemes::VisemeTable loadVisemeTable(const Args& a) { return loadVisemeTableAt(option(a, "--table")); }
+
+alive::Options aliveOptions(const Args& a) {
+  alive::Options o;
+  const bool still = option(a, "--still").has_value();
+  o.blink = !still && !option(a, "--no-blink");
+  o.gaze = !still && !option(a, "--no-gaze");
+  o.head = !still && !option(a, "--no-head");
+  o.brows = !still && !option(a, "--no-brows");
+  if (auto seed = option(a, "--seed")) {
+    const auto v = decimalNumber(*seed);
+    if (!v || *v < 0 || *v > 9007199254740992.0 || *v != std::floor(*v))
+      throw UsageError("--seed must be a whole number from 0 to 2^53");
+    o.seed = static_cast<std::uint64_t>(*v);
+  }
+  return o;
+}
+
+alive::AliveTable loadAliveTable(const Args& a) {
+  pipeline::AssetPaths paths;
+  paths.alive = option(a, "--alive");
+  try {
+    return pipeline::loadAliveTable(paths);
+  } catch (const Error& e) {
+    throw BadInput(e);
+  }
+}
 
 // The coarticulation options; `method` names the method instead of --coart.
 coart::Options coartOptions(const Args& a, const std::optional<std::string>& method) {

@@ -92,6 +92,8 @@ frontend::PhoneTrack phoneTrack(const Args& a, const frontend::Frontend* fronten
 // say shows, for curves, visemes, measure and keyframes. The voice is asked for, so a missing
 // helper is an error (exit 2).
 frontend::PhoneTrack voicedTrack(const Args& a);
+// The same with the voice's speech kept (none without --voice), placed as say places it.
+pipeline::Spoken voicedSpeech(const Args& a);
 // The name messages give the text: "<text>", or "<stdin>" for -.
 std::string inputName(const Args& a);
 
@@ -125,6 +127,14 @@ visemes::VisemeTable loadVisemeTableAt(const std::optional<std::string>& path);
 visemes::VisemeTable loadVisemeTable(const Args& a);
 // The coarticulation options; `method` names the method instead of --coart.
 coart::Options coartOptions(const Args& a, const std::optional<std::string>& method = std::nullopt);
+
+// The alive layer's parts and seed: --still (none of them), --no-blink, --no-gaze, --no-head,
+// --no-brows, --seed N (0 … 2^53); and its table (--alive F, or assets/alive.yaml).
+alive::Options aliveOptions(const Args& a);
+alive::AliveTable loadAliveTable(const Args& a);
+// The options every command that plays a sentence takes for the alive layer.
+inline const std::vector<std::string> kAliveValued = {"--seed", "--alive"};
+inline const std::vector<std::string> kAliveFlags = {"--still", "--no-blink", "--no-gaze", "--no-head", "--no-brows"};
 
 // "assets/visemes.yaml, Cohen-Massaro": which table and method a run used.
 std::string describeRun(const std::optional<std::string>& tablePath, coart::Method method);

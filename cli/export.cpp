@@ -160,7 +160,9 @@ int cmdExport(const Args& a) {
   } else {
     const auto arkit = solved(model, shapes, exporting::ShapeSet::Arkit, curves);
     if (format == "livelink") {
-      emit(out, exporting::liveLinkFaceCsv(arkit));
+      std::vector<exporting::Rotations> rotations;
+      for (const auto& frame : curves.frames) rotations.push_back(exporting::liveLinkRotations(frame));
+      emit(out, exporting::liveLinkFaceCsv(arkit, rotations));
     } else if (format == "a2f") {
       emit(out, exporting::audio2FaceJson(arkit, std::string(inputName(a))));
     } else {

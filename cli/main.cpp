@@ -346,7 +346,8 @@ int cmdCurves(const Args& a) {
   if (format != "csv" && format != "json") throw UsageError("--format must be csv or json");
   const auto options = coartOptions(a);
   const auto table = loadVisemeTable(a);
-  const auto phones = voicedTrack(a);
+  const pipeline::Spoken spoken = voicedSpeech(a);
+  const auto& phones = spoken.track;
   const coart::Sampler sampler(visemes::assignVisemes(phones, table), table, options);
   coart::ControlCurves curves;
   if (auto times = option(a, "--times")) {
@@ -357,32 +358,37 @@ int cmdCurves(const Args& a) {
   } else {
     curves = sampler.sample();
   }
+  // The alive layer's controls, unless --still (or --times: speech alone): those columns are left
+  // out then, and the output is speech's alone.
+  const alive::Options life = aliveOptions(a);
+  const bool alive = life.any() && !option(a, "--times");
+  if (alive) curves = pipeline::withLife(curves, spoken, loadAliveTable(a), life);  // from the voice's audio too
+  const int columns = alive ? muscle::kControlCount : muscle::kSpeechControlCount;
   std::ostringstream o;
   if (format == "csv") {
     o << "time_ms";
-    for (int k = 0; k < muscle::kControlCount; ++k) o << ',' << muscle::controlName(static_cast<muscle::Control>(k));
+    for (int k = 0; k < columns; ++k) o << ',' << muscle::controlName(static_cast<muscle::Control>(k));
     o << '\n';
     for (std::size_t i = 0; i < curves.frames.size(); ++i) {
       o << curves.timesMs[i];
-      for (float v : curves.frames[i]) o << ',' << shortest(v);
+      for (int k = 0; k < columns; ++k) o << ',' << shortest(curves.frames[i][k]);
       o << '\n';
     }
   } else {
     support::Json doc{{"fps", curves.fps ? support::Json(curves.fps) : support::Json()},
                       {"controls", support::Json::array()},
                       {"frames", support::Json::array()}};
-    for (int k = 0; k < muscle::kControlCount; ++k)
-      doc["controls"].push_back(muscle::controlName(static_cast<muscle::Control>(k)));
+    for (int k = 0; k < columns; ++k) doc["controls"].push_back(muscle::controlName(static_cast<muscle::Control>(k)));
     for (std::size_t i = 0; i < curves.frames.size(); ++i)
-      doc["frames"].push_back(
-          {{"time_ms", curves.timesMs[i]},
-           {"values", support::Json(std::vector<double>(curves.frames[i].begin(), curves.frames[i].end()))}});
+      doc["frames"].push_back({{"time_ms", curves.timesMs[i]},
+                               {"values", support::Json(std::vector<double>(curves.frames[i].begin(),
+                                                                            curves.frames[i].begin() + columns))}});
     o << support::writeJson(doc);
   }
   const auto compared = compareCurves(a, phones, curves.timesMs);
   if (compared) {
-    std::vector<std::string> names;
-    for (int k = 0; k < muscle::kControlCount; ++k)
+    std::vector<std::string> names;  // the other run is speech alone
+    for (int k = 0; k < muscle::kSpeechControlCount; ++k)
       names.emplace_back(muscle::controlName(static_cast<muscle::Control>(k)));
     reportDifferences(compared->label, names, curves.timesMs, curves.frames, compared->curves.frames, "");
   }
@@ -604,6 +610,15 @@ int runCommand(int argc, char** argv) {
       extra.insert(extra.end(), trackOptions.begin(), trackOptions.end());
       return extra;
     };
+    // the alive layer's options (cli/common.h), for the commands that play a sentence
+    auto alive = [](std::vector<std::string> valued) {
+      valued.insert(valued.end(), kAliveValued.begin(), kAliveValued.end());
+      return valued;
+    };
+    auto flagsWithAlive = [](std::vector<std::string> flags) {
+      flags.insert(flags.end(), kAliveFlags.begin(), kAliveFlags.end());
+      return flags;
+    };
     if (cmd == "measure")
       return run(cmdMeasure,
                  parseArgs(argc, argv, 2,
@@ -621,8 +636,9 @@ int runCommand(int argc, char** argv) {
     if (cmd == "curves")
       return run(cmdCurves,
                  parseArgs(argc, argv, 2,
-                           with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot",
-                                 "--compare-table", "--compare-coart"})),
+                           alive(with({"--format", "--coart", "--fps", "--times", "--jaw", "--lips", "--plot",
+                                       "--compare-table", "--compare-coart"})),
+                           kAliveFlags),
                  {"-o", "--plot"});
     if (cmd == "controls") {
       if (argc > 2 && std::string_view(argv[2]) != "--help" && std::string_view(argv[2]) != "-h")
@@ -634,19 +650,20 @@ int runCommand(int argc, char** argv) {
       return 0;
     }
     if (cmd == "say")
-      return run(cmdSay,
-                 parseArgs(argc, argv, 2,
-                           with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                 "--frame", "--background", "--subdivision", "--audio", "--wav", "--textgrid-out"}),
-                           {"--timings"}),
-                 {"-o", "--wav", "--textgrid-out"});
+      return run(
+          cmdSay,
+          parseArgs(argc, argv, 2,
+                    alive(with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
+                                "--background", "--subdivision", "--audio", "--wav", "--textgrid-out"})),
+                    flagsWithAlive({"--timings"})),
+          {"-o", "--wav", "--textgrid-out"});
     if (cmd == "export")
       return run(cmdExport,
                  parseArgs(argc, argv, 2,
-                           with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
-                                 "--frame", "--subdivision", "--audio", "--format", "--shapes", "--shape-table",
-                                 "--armature", "--lipsync"}),
-                           {"--fit-table"}),
+                           alive(with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view",
+                                       "--frame", "--subdivision", "--audio", "--format", "--shapes", "--shape-table",
+                                       "--armature", "--lipsync"})),
+                           flagsWithAlive({"--fit-table"})),
                  {"-o"});
     if (cmd == "keyframes")
       return run(cmdKeyframes,
@@ -655,38 +672,40 @@ int runCommand(int argc, char** argv) {
                                  "--background", "--subdivision", "--compare", "--shape-table"})),
                  {"-o"});
     if (cmd == "view")
-      return run(cmdView,
-                 parseArgs(argc, argv, 2,
-                           with({"--coart",       "--fps",           "--jaw",           "--lips",   "--head",
-                                 "--rig",         "--size",          "--view",          "--frame",  "--background",
-                                 "--subdivision", "--compare-table", "--compare-coart", "--window", "--speed",
-                                 "--frames",      "--screenshot",    "--window-shot",   "--script", "--log"}),
-                           {"--loop", "--mute", "--no-vsync", "--once", "--timings"}),
-                 {});
+      return run(
+          cmdView,
+          parseArgs(argc, argv, 2,
+                    alive(with({"--coart",       "--fps",           "--jaw",           "--lips",   "--head",
+                                "--rig",         "--size",          "--view",          "--frame",  "--background",
+                                "--subdivision", "--compare-table", "--compare-coart", "--window", "--speed",
+                                "--frames",      "--screenshot",    "--window-shot",   "--script", "--log"})),
+                    flagsWithAlive({"--loop", "--mute", "--no-vsync", "--once", "--timings"})),
+          {});
     if (cmd == "serve")
       return run(cmdServe,
                  parseArgs(argc, argv, 2,
-                           with({"--coart",
-                                 "--fps",
-                                 "--jaw",
-                                 "--lips",
-                                 "--head",
-                                 "--rig",
-                                 "--size",
-                                 "--view",
-                                 "--frame",
-                                 "--background",
-                                 "--subdivision",
-                                 "--port",
-                                 "--listen",
-                                 "--token",
-                                 "--allow-origin",
-                                 "--port-file",
-                                 "--workers",
-                                 "--max-text",
-                                 "--max-connections",
-                                 "--max-buffered",
-                                 "--idle-timeout"})),
+                           alive(with({"--coart",
+                                       "--fps",
+                                       "--jaw",
+                                       "--lips",
+                                       "--head",
+                                       "--rig",
+                                       "--size",
+                                       "--view",
+                                       "--frame",
+                                       "--background",
+                                       "--subdivision",
+                                       "--port",
+                                       "--listen",
+                                       "--token",
+                                       "--allow-origin",
+                                       "--port-file",
+                                       "--workers",
+                                       "--max-text",
+                                       "--max-connections",
+                                       "--max-buffered",
+                                       "--idle-timeout"})),
+                           kAliveFlags),
                  {});
     if (cmd == "rig")
       return run(cmdRig,

@@ -129,6 +129,9 @@ pipeline::Performance performanceOf(const Args& a, double* speechMs, const front
   }
   if (speechMs) *speechMs = msSince(speechStart);
   performance.curves = pipeline::controlCurves(performance.spoken.track, table, options);
+  if (const alive::Options life = aliveOptions(a); life.any())
+    performance.curves =
+        pipeline::withLife(performance.curves, performance.spoken, loadAliveTable(a), life, &performance.motion);
   return performance;
 }
 

@@ -104,8 +104,10 @@ int cmdView(const Args& a) {
     return performanceOf(typed, nullptr, &**frontend);
   };
   hooks.table = [a] { return loadVisemeTable(a); };
-  hooks.curves = [a](const frontend::PhoneTrack& track) {
-    return pipeline::controlCurves(track, loadVisemeTable(a), coartOptions(a));
+  hooks.curves = [a](const pipeline::Spoken& spoken) {
+    const coart::ControlCurves speech = pipeline::controlCurves(spoken.track, loadVisemeTable(a), coartOptions(a));
+    const alive::Options life = aliveOptions(a);
+    return life.any() ? pipeline::withLife(speech, spoken, loadAliveTable(a), life) : speech;
   };
   if (option(a, "--compare-table") || option(a, "--compare-coart"))
     hooks.compare = [a](const frontend::PhoneTrack& track, const std::vector<int>& timesMs) {

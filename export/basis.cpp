@@ -192,8 +192,12 @@ std::vector<float> morphWeights(const MorphBasis& basis, const HeadOffsets& offs
   return out;
 }
 
+// The basis is fitted to speech: the alive controls (lids, eyes, brows) are left out of the pose
+// it is asked to match; named shapes that follow them carry those (export/shapes.h).
 std::vector<float> morphWeights(const MorphBasis& basis, const muscle::FaceModel& model, const Controls& pose) {
-  return morphWeights(basis, headOffsets(model.deform(pose), model.rest()), jawOf(pose));
+  Controls speech = pose;
+  std::fill(speech.begin() + muscle::kSpeechControlCount, speech.end(), 0.0f);
+  return morphWeights(basis, headOffsets(model.deform(speech), model.rest()), jawOf(speech));
 }
 
 }  // namespace kouxing::exporting

@@ -70,7 +70,18 @@ std::string liveLinkFaceHeader() {
   return header;
 }
 
-std::string liveLinkFaceCsv(const WeightFrames& arkit) {
+Rotations liveLinkRotations(const muscle::Controls& c) {
+  using muscle::Control;
+  auto at = [&](Control k) { return c[static_cast<int>(k)]; };
+  const float headYaw = at(Control::HeadYaw) * muscle::kHeadRadiansAtOne;
+  const float headPitch = -at(Control::HeadPitch) * muscle::kHeadRadiansAtOne;  // kouxing's + nods down
+  const float headRoll = at(Control::HeadRoll) * muscle::kHeadRadiansAtOne;
+  const float eyeYaw = at(Control::EyeYaw) * muscle::kGazeRadiansAtOne;
+  const float eyePitch = at(Control::EyePitch) * muscle::kGazeRadiansAtOne;
+  return {headYaw, headPitch, headRoll, eyeYaw, eyePitch, 0, eyeYaw, eyePitch, 0};
+}
+
+std::string liveLinkFaceCsv(const WeightFrames& arkit, const std::vector<Rotations>& rotations) {
   std::string out = liveLinkFaceHeader() + "\n";
   const auto order = epicOrder();
   const int columns = static_cast<int>(order.size() + std::size(kRotations));
@@ -83,7 +94,8 @@ std::string liveLinkFaceCsv(const WeightFrames& arkit) {
     out += timecode;
     out += "," + std::to_string(columns);
     for (std::size_t k : order) out += "," + support::shortest(rounded(arkit.frames[f][k]));
-    for (std::size_t r = 0; r < std::size(kRotations); ++r) out += ",0";
+    for (std::size_t r = 0; r < std::size(kRotations); ++r)
+      out += f < rotations.size() ? "," + support::shortest(rounded(rotations[f][r])) : std::string(",0");
     out += "\n";
   }
   return out;

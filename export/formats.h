@@ -3,12 +3,14 @@
 // curves, and the object TalkingHead's speakAudio takes. Pure: values in, the file's text out.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "frontend/track.h"
+#include "muscle/controls.h"
 #include "support/json.h"
 #include "visemes/assign.h"
 
@@ -23,10 +25,16 @@ struct WeightFrames {
 
 // Live Link Face's CSV: `Timecode,BlendShapeCount,` then the 52 ARKit shapes in PascalCase in
 // Epic's order (Apple's, but JawForward,JawRight,JawLeft and MouthPucker,MouthRight,MouthLeft),
-// then the nine head and eye rotations (0: kouxing's head and eyes hold still); one row per frame,
-// timecode HH:MM:SS:FF.mmm from 0 (FF the frame within its second, .mmm the sub-frame), count 61.
-// `arkit` holds the 52 in Apple's order.
-std::string liveLinkFaceCsv(const WeightFrames& arkit);
+// then the nine head and eye rotations; one row per frame, timecode HH:MM:SS:FF.mmm from 0 (FF
+// the frame within its second, .mmm the sub-frame), count 61. `arkit` holds the 52 in Apple's
+// order; `rotations`, when given, each frame's HeadYaw, HeadPitch, HeadRoll, LeftEyeYaw,
+// LeftEyePitch, LeftEyeRoll, RightEyeYaw, RightEyePitch, RightEyeRoll in radians (0 without).
+using Rotations = std::array<float, 9>;
+std::string liveLinkFaceCsv(const WeightFrames& arkit, const std::vector<Rotations>& rotations = {});
+// Those rotations from kouxing's controls (head_yaw … eye_pitch: muscle/controls.h), signed as
+// ARKit's head and eye transforms are read: yaw + toward the face's left, pitch + up, roll + toward
+// the left shoulder.
+Rotations liveLinkRotations(const muscle::Controls& controls);
 // The header line alone (without its newline), for tests and readers.
 std::string liveLinkFaceHeader();
 

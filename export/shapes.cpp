@@ -48,7 +48,7 @@ muscle::Controls poseOf(const YAML::Node& map, const std::string& where) {
 
 NamedShape shapeOf(const std::string& name, const YAML::Node& entry, const visemes::VisemeTable& table,
                    const std::string& where) {
-  if (!entry.IsMap()) fail(entry, where + " is a map: pose, class or zero, and reason");
+  if (!entry.IsMap()) fail(entry, where + " is a map: pose, class, follows or zero, and reason");
   NamedShape shape;
   shape.name = name;
   int ways = 0;
@@ -67,14 +67,27 @@ NamedShape shapeOf(const std::string& name, const YAML::Node& entry, const visem
         if (visemes::visemeClassName(static_cast<visemes::VisemeClass>(k)) == cls) found = k;
       if (found < 0) fail(kv.second, where + ": unknown viseme class '" + cls + "'");
       shape.pose = table.classes[static_cast<std::size_t>(found)].target, ++ways;
+    } else if (key == "follows") {
+      std::string control = scalar(kv.second, where + ": follows");
+      shape.followsNegative = control.starts_with('-');
+      if (shape.followsNegative) control.erase(0, 1);
+      shape.follows = muscle::controlFromName(control);
+      if (!shape.follows || muscle::isSpeechControl(*shape.follows))
+        fail(kv.second, where + ": follows names a control of the face beyond speech (blink_l … head_roll), not '" +
+                            control + "'");
+      if (shape.followsNegative && muscle::controlMinimum(*shape.follows) >= 0)
+        fail(kv.second, where + ": " + control + " has no negative side");
+      muscle::Controls pose{};
+      pose[static_cast<int>(*shape.follows)] = shape.followsNegative ? -1.0f : 1.0f;
+      shape.pose = pose, ++ways;
     } else if (key == "zero") {
       if (!kv.second.IsScalar() || kv.second.Scalar() != "true") fail(kv.second, where + ": zero is true or absent");
       ++ways;
     } else {
-      fail(kv.first, where + ": unknown field '" + key + "' (pose, relative_to, class, zero, reason)");
+      fail(kv.first, where + ": unknown field '" + key + "' (pose, relative_to, class, follows, zero, reason)");
     }
   }
-  if (ways != 1) fail(entry, where + " needs exactly one of pose, class and zero");
+  if (ways != 1) fail(entry, where + " needs exactly one of pose, class, follows and zero");
   if (shape.relativeTo && !entry["pose"]) fail(entry, where + ": relative_to goes with pose");
   if (shape.reason.empty()) fail(entry, where + " needs a reason: what the shape is made of, and why");
   return shape;

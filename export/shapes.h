@@ -24,6 +24,11 @@ struct NamedShape {
   // The shape's offsets are from this pose rather than from rest (`relative_to`): a corrective
   // shape such as ARKit's mouthClose, the lips closed over an open jaw, meant to be added to jawOpen.
   std::optional<muscle::Controls> relativeTo;
+  // A shape of the face beyond speech (`follows: blink_l`, or `-eye_pitch` for its negative
+  // side): its weight is that control's value, not solved; its offsets are the control at 1
+  // (or −1), which `pose` then holds.
+  std::optional<muscle::Control> follows;
+  bool followsNegative = false;
   std::string reason;
   friend bool operator==(const NamedShape&, const NamedShape&) = default;
 };
@@ -45,8 +50,9 @@ struct ShapeTable {
 };
 
 // Reads a shape table; a shape given as `class: A` takes that class's target from `table`.
-// Every set must name each of its shapes once, no other; a shape has `pose` or `class` or
-// `zero`, and a `reason`; `relative_to` (a pose) goes with `pose`. Throws InputError with the line and column.
+// Every set must name each of its shapes once, no other; a shape has `pose`, `class`, `follows`
+// (an alive control, muscle/controls.h) or `zero`, and a `reason`; `relative_to` (a pose) goes with `pose`. Throws
+// InputError with the line and column.
 ShapeTable parseShapeTable(std::string_view yamlText, const visemes::VisemeTable& table);
 
 }  // namespace kouxing::exporting

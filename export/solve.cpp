@@ -44,9 +44,10 @@ ShapeSolver::ShapeSolver(const muscle::FaceModel& model, const std::vector<Named
   auto m = std::make_shared<Matrices>();
   m->shapes =
       Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(3 * landmarks_.size()), static_cast<Eigen::Index>(shapes.size()));
+  shapes_ = shapes;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     offsets_.push_back(namedShapeOffsets(model, shapes[i]));
-    if (!offsets_.back().empty())
+    if (!offsets_.back().empty() && !shapes[i].follows)  // a follower is not solved
       m->shapes.col(static_cast<Eigen::Index>(i)) = landmarkVector(offsets_.back(), landmarks_);
   }
   m->normal = m->shapes.transpose() * m->shapes;
@@ -96,7 +97,15 @@ HeadOffsets ShapeSolver::offsetsOf(const std::vector<float>& weights) const {
 }
 
 ShapeSolver::Solution ShapeSolver::solve(const muscle::Controls& pose) const {
-  return solve(headOffsets(model_.deform(pose), model_.rest()));
+  muscle::Controls speech = pose;
+  std::fill(speech.begin() + muscle::kSpeechControlCount, speech.end(), 0.0f);
+  Solution out = solve(headOffsets(model_.deform(speech), model_.rest()));
+  for (std::size_t i = 0; i < shapes_.size() && i < out.weights.size(); ++i)
+    if (const auto& c = shapes_[i].follows) {
+      const float v = pose[static_cast<int>(*c)] * (shapes_[i].followsNegative ? -1.0f : 1.0f);
+      out.weights[i] = std::clamp(v, 0.0f, 1.0f);
+    }
+  return out;
 }
 
 }  // namespace kouxing::exporting

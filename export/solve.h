@@ -27,6 +27,8 @@ class ShapeSolver {
     float rmsMm = 0, maxMm = 0;  // what the weighted shapes miss at the lip and jaw landmarks
   };
   Solution solve(const HeadOffsets& posed) const;
+  // The speech's part of the pose solved (the alive controls left out: no shape of the lips has
+  // them), and each `follows` shape given its control's value.
   Solution solve(const muscle::Controls& pose) const;
 
   // The weighted shapes' offsets of the whole head: what a rig made of these shapes shows.
@@ -41,6 +43,7 @@ class ShapeSolver {
   std::vector<std::uint32_t> landmarks_;  // the lips' and the jaw's, then the tongue's tip
   std::size_t lipAndJaw_ = 0;
   std::vector<HeadOffsets> offsets_;
+  std::vector<NamedShape> shapes_;
   std::shared_ptr<const Matrices> matrices_;
 };
 

@@ -33,3 +33,7 @@ add_dependencies(fuzz_shapes kouxing_data)
 add_executable(fuzz_serve_message fuzz_serve_message.cpp)
 target_link_libraries(fuzz_serve_message PRIVATE kouxing_serve_core kouxing_warnings)
 target_link_options(fuzz_serve_message PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_alive_table fuzz_alive_table.cpp)
+target_link_libraries(fuzz_alive_table PRIVATE kouxing_alive kouxing_warnings)
+target_link_options(fuzz_alive_table PRIVATE -fsanitize=fuzzer)

@@ -32,10 +32,28 @@ enum class Control : unsigned char {
   TongueTipUp,
   TongueBackUp,
   TongueOut,
+  // The face beyond speech (alive/, issue "a head that is alive"): lids, gaze, brows and the
+  // head's rotation. Speech never sets them; the alive layer does, and `--still` leaves them 0.
+  BlinkL,  // the left upper lid down over the eye (1: closed), the lower lid a little up
+  BlinkR,
+  EyeYaw,      // both eyes turned toward the face's own left (+) or right (−)
+  EyePitch,    // both eyes turned up (+) or down (−); the lids follow
+  BrowRaiseL,  // frontalis: the left brow lifted
+  BrowRaiseR,
+  HeadPitch,  // the head nodded down (+, chin toward the chest) or up (−), about the neck
+  HeadYaw,    // turned toward the face's own left (+) or right (−)
+  HeadRoll,   // tilted toward the face's own left shoulder (+) or right (−)
   Count
 };
 
 inline constexpr int kControlCount = static_cast<int>(Control::Count);
+// The controls speech drives come first; the rest are the alive layer's.
+inline constexpr int kSpeechControlCount = static_cast<int>(Control::BlinkL);
+inline constexpr bool isSpeechControl(Control c) { return static_cast<int>(c) < kSpeechControlCount; }
+// The turns at value 1: eye_yaw and eye_pitch 30°, head_pitch, head_yaw and head_roll 20°.
+inline constexpr float kGazeDegreesAtOne = 30, kHeadDegreesAtOne = 20;
+inline constexpr float kGazeRadiansAtOne = kGazeDegreesAtOne * 3.14159265f / 180;
+inline constexpr float kHeadRadiansAtOne = kHeadDegreesAtOne * 3.14159265f / 180;
 
 std::string_view controlName(Control c);
 std::optional<Control> controlFromName(std::string_view name);

@@ -222,6 +222,22 @@ FaceModel::FaceModel(Head rest, FaceRig rig) : rest_(std::move(rest)), rig_(std:
     }
   }
 
+  // --- eyes, lids, brows and neck (muscle/eyes.h) ---------------------------------------------------
+  eyes_ = findEyeRegion(skin, rest_.eyes);
+  if (eyes_.found()) {
+    Mesh withNormals;
+    const Mesh* normalled = &skin;
+    if (skin.normals.size() != n) {
+      withNormals = skin;
+      computeNormals(withNormals);
+      normalled = &withNormals;
+    }
+    for (int side = 0; side < 2; ++side)
+      for (const auto& [v, d] : browField(eyes_, *normalled, side, W))
+        add(side == 0 ? Control::BrowRaiseL : Control::BrowRaiseR, v, d);
+  }
+  neck_ = findNeck(skin);
+
   // --- merge each field's entries per vertex (several sub-movements add to one control) --------
   for (auto* fields : {&fields_, &tongueFields_})
     for (Field& f : *fields) {
@@ -344,6 +360,7 @@ void FaceModel::deformSkin(const Controls& input, std::vector<glm::vec3>& out) c
     const Field& f = fields_[k];
     for (std::size_t i = 0; i < f.vertex.size(); ++i) out[f.vertex[i]] += value * f.displacement[i];
   }
+  turnLids(eyes_, c, out);
   jawTransform(c[static_cast<int>(Control::JawOpen)] * rig_.amplitudes.jawRadians, out, jawWeight_);
   solveLipContact(c[static_cast<int>(Control::LipClose)], c[static_cast<int>(Control::LipRadial)], out,
                   rig_.amplitudes.pressDepth);
@@ -369,6 +386,15 @@ Head FaceModel::deform(const Controls& input) const {
   const bool anything = std::any_of(c.begin(), c.end(), [](float v) { return v != 0; });
   if (anything)
     for (Mesh* m : {&posed.skin, &posed.lowerTeeth, &posed.lowerGums, &posed.tongue}) computeNormals(*m);
+  turnEyes(eyes_, c, posed.eyes);
+  return posed;
+}
+
+Head FaceModel::pose(const Controls& input) const {
+  Controls c = input;
+  clampControls(c);
+  Head posed = deform(c);
+  turnHead(neck_, c, posed);
   return posed;
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "muscle/controls.h"
+#include "muscle/eyes.h"
 #include "muscle/mesh.h"
 #include "muscle/rig.h"
 
@@ -26,9 +27,13 @@ class FaceModel {
   // fit the head's skin (validateRig).
   FaceModel(Head rest, FaceRig rig);
 
-  // The posed head (skin, teeth, tongue, eyes), normals recomputed. Values outside their
-  // ranges are clamped (see clampControls).
+  // The posed head (skin, teeth, tongue, eyes, lids, brows) in the head's own frame, normals
+  // recomputed: what measures and exports read. Values outside their ranges are clamped (see
+  // clampControls). The head's rotation on the neck (head_pitch, head_yaw, head_roll) is not
+  // in it: pose() adds it, for pictures.
   Head deform(const Controls& controls) const;
+  // deform(), then the head turned on its neck (muscle/eyes.h turnHead).
+  Head pose(const Controls& controls) const;
   // Positions of the skin only, into `out` (resized); no normals. The hot path.
   void deformSkin(const Controls& controls, std::vector<glm::vec3>& out) const;
 
@@ -41,6 +46,9 @@ class FaceModel {
   const Amplitudes& amplitudes() const { return rig_.amplitudes; }
   // Vertices a control moves (its field's support), for tests and tools.
   const std::vector<std::uint32_t>& fieldVertices(Control c) const { return fields_[static_cast<int>(c)].vertex; }
+  // The eyeballs and lids, and the neck, as found on this head (empty where it has none).
+  const EyeRegion& eyeRegion() const { return eyes_; }
+  const NeckRig& neck() const { return neck_; }
 
  private:
   struct Field {
@@ -55,6 +63,8 @@ class FaceModel {
   std::array<Field, kControlCount> fields_;  // skin fields (jaw_open has none: it rotates)
   std::array<Field, kControlCount> tongueFields_;
   std::vector<float> jawWeight_;  // per skin vertex, 0 … 1
+  EyeRegion eyes_;
+  NeckRig neck_;
   glm::vec3 mouthX_{1, 0, 0}, mouthY_{0, 1, 0}, mouthZ_{0, 0, 1};
   glm::vec3 frontUp_{0, 1, 0};  // the mouth's vertical in the front view
   // Lip contact: an inner contour (corner to corner), each vertex's position across the mouth

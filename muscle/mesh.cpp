@@ -78,6 +78,16 @@ float nearestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direc
   return nearest;
 }
 
+float farthestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction) {
+  float farthest = 0;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const float d = rayTriangle(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                                mesh.positions[mesh.indices[t + 2]], p, direction);
+    farthest = std::max(farthest, d);
+  }
+  return farthest;
+}
+
 bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d) { return rayCrossings(mesh, p, d, 1) > 0; }
 
 Mesh weldByPosition(const Mesh& mesh) {

@@ -41,6 +41,8 @@ bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& directio
 // The distance along `direction` (a unit vector) from `p` to the nearest triangle it meets, or
 // infinity.
 float nearestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
+// The distance to the farthest triangle it meets, or 0: from inside a closed layer, its outside.
+float farthestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
 
 // Area-weighted vertex normals.
 void computeNormals(Mesh& mesh);

@@ -79,6 +79,11 @@ pipeline::Performance perform(const Assets::Data& d, const frontend::Frontend& f
   else
     p.spoken.track = std::move(track);
   p.curves = pipeline::controlCurves(p.spoken.track, d.assets.table, c.coart);
+  alive::Options life;
+  life.blink = !options.still && options.blink, life.gaze = !options.still && options.gaze;
+  life.head = !options.still && options.head, life.brows = !options.still && options.brows;
+  life.seed = options.seed;
+  if (life.any()) p.curves = pipeline::withLife(p.curves, p.spoken, d.assets.alive, life, &p.motion);
   return p;
 }
 

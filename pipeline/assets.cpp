@@ -140,6 +140,11 @@ visemes::VisemeTable loadVisemeTable(const AssetPaths& paths) {
                   [](const std::string& text) { return visemes::parseVisemeTable(text); });
 }
 
+alive::AliveTable loadAliveTable(const AssetPaths& paths) {
+  return parsedIn(paths.orDefault(paths.alive, "alive.yaml"), readGiven(paths, paths.alive, "alive.yaml"),
+                  alive::parseAliveTable);
+}
+
 exporting::ShapeTable loadShapeTable(const AssetPaths& paths, const visemes::VisemeTable& table) {
   return parsedIn(paths.orDefault(paths.shapes, "shapes.yaml"), readGiven(paths, paths.shapes, "shapes.yaml"),
                   [&](const std::string& text) { return exporting::parseShapeTable(text, table); });
@@ -180,7 +185,7 @@ muscle::FaceModel loadFaceModel(const AssetPaths& paths) {
 }
 
 Assets loadAssets(const AssetPaths& paths, bool withFace) {
-  Assets a{paths, loadLexicon(paths), loadDurations(paths), loadVisemeTable(paths), nullptr};
+  Assets a{paths, loadLexicon(paths), loadDurations(paths), loadVisemeTable(paths), loadAliveTable(paths), nullptr};
   if (withFace) a.face = std::make_shared<const muscle::FaceModel>(loadFaceModel(paths));
   return a;
 }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "alive/table.h"
 #include "export/shapes.h"
 #include "frontend/lexicon.h"
 #include "frontend/track.h"
@@ -30,7 +31,7 @@ std::filesystem::path defaultDataDir();
 // Which files to read: each one given, or the default one in `dataDir`.
 struct AssetPaths {
   std::filesystem::path dataDir = defaultDataDir();
-  std::optional<std::string> durations, table, head, rig, targets, shapes;  // paths; none: the default
+  std::optional<std::string> durations, table, head, rig, targets, shapes, alive;  // paths; none: the default
   // The file that would be read for `name` (e.g. "visemes.yaml") when `given` is not set.
   std::string orDefault(const std::optional<std::string>& given, const char* name) const;
 };
@@ -38,6 +39,7 @@ struct AssetPaths {
 frontend::Lexicon loadLexicon(const AssetPaths& paths);  // mapped, not copied
 frontend::DurationModel loadDurations(const AssetPaths& paths);
 visemes::VisemeTable loadVisemeTable(const AssetPaths& paths);
+alive::AliveTable loadAliveTable(const AssetPaths& paths);
 muscle::LipTargets loadLipTargets(const AssetPaths& paths);
 // The named shapes for other rigs (shapes.yaml); a shape given as a viseme class takes its target
 // from `table`.
@@ -55,6 +57,7 @@ struct Assets {
   frontend::Lexicon lexicon;
   frontend::DurationModel durations;
   visemes::VisemeTable table;
+  alive::AliveTable alive;
   std::shared_ptr<const muscle::FaceModel> face;  // null when loaded without it
 };
 Assets loadAssets(const AssetPaths& paths = {}, bool withFace = true);

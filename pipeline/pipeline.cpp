@@ -222,10 +222,24 @@ Painter::Painter(std::shared_ptr<const muscle::FaceModel> model, Picture picture
       picture_(framedOn(std::move(picture), *model_)),
       renderer_(model_->rest(), &model_->rig(), picture_.subdivisionLevels) {}
 
+coart::ControlCurves withLife(const coart::ControlCurves& speech, const Spoken& spoken, const alive::AliveTable& table,
+                              const alive::Options& options, alive::Motion* motion) {
+  if (!options.any()) return speech;
+  const std::size_t frames = speech.frames.size();
+  const alive::Prosody prosody = spoken.speech && !spoken.speech->samples.empty()
+                                     ? alive::prosodyFromAudio(spoken.speech->samples, spoken.speech->sampleRate,
+                                                               spoken.audioStartMs, speech.fps, frames)
+                                     : alive::prosodyFromTrack(spoken.track, speech.fps, frames);
+  alive::Motion planned = alive::plan(spoken.track, speech, prosody, table, options);
+  coart::ControlCurves out = alive::animate(speech, planned, spoken.track, prosody, table, options);
+  if (motion) *motion = std::move(planned);
+  return out;
+}
+
 render::Image Painter::paint(const muscle::Controls& controls) {
   context_.makeCurrent();
   auto t = Clock::now();
-  const muscle::Head posed = model_->deform(controls);
+  const muscle::Head posed = model_->pose(controls);
   timings_.deformMs += msSince(t);
   renderer_.update(posed);
   const render::RenderTimings before = renderer_.timings();

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "alive/animate.h"
 #include "coart/blend.h"
 #include "frontend/track.h"
 #include "frontend/utterance.h"
@@ -85,6 +86,12 @@ Spoken followRecording(const frontend::Frontend& frontend, const frontend::Durat
 coart::ControlCurves controlCurves(const frontend::PhoneTrack& track, const visemes::VisemeTable& table,
                                    const coart::Options& options);
 
+// The speech curves with the alive layer's controls made for the sentence (alive/animate.h): the
+// voice's prosody measured on its audio when there is speech, made from its tones otherwise.
+// `motion`, when given, gets the events (blinks, saccades, nods, brow raises).
+coart::ControlCurves withLife(const coart::ControlCurves& speech, const Spoken& spoken, const alive::AliveTable& table,
+                              const alive::Options& options, alive::Motion* motion = nullptr);
+
 // What a picture shows: its size, background and views side by side (one; front and side, the
 // paper's figure 7; or front, three-quarter and side), framed on the whole head, the face or
 // the mouth, with the skin subdivided `subdivisionLevels` times around the mouth.
@@ -132,7 +139,8 @@ class Painter {
 // A sentence ready to play: its timing, audio and curves.
 struct Performance {
   Spoken spoken;
-  coart::ControlCurves curves;
+  coart::ControlCurves curves;  // speech, and the alive layer's unless it was still
+  alive::Motion motion;         // the alive layer's events
   int fps = 30;
   // The audio as long as the video (16-bit little-endian mono), or empty when silent.
   std::string videoAudio() const;

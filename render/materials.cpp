@@ -1,5 +1,6 @@
 #include "render/materials.h"
 
+#include <cmath>
 #include <glm/common.hpp>
 #include <sstream>
 
@@ -17,6 +18,7 @@ std::string glslMaterialConstants() {
   vec3("kLashAlbedo", kLashAlbedo);
   vec3("kTeethAlbedo", kTeethAlbedo);
   vec3("kGumsAlbedo", kGumsAlbedo);
+  vec3("kEnamelEdgeAlbedo", kEnamelEdgeAlbedo);
   vec3("kTongueAlbedo", kTongueAlbedo);
   vec3("kEyeWhiteAlbedo", kEyeWhiteAlbedo);
   vec3("kIrisAlbedo", kIrisAlbedo);
@@ -33,6 +35,16 @@ glm::vec3 eyeAlbedo(float forward) {
 }
 
 glm::vec3 darkenedInMouth(glm::vec3 albedo, float depth) { return albedo * glm::mix(1.0f, kDeepestMouth, depth); }
+
+std::vector<float> enamelEdge(const std::vector<glm::vec3>& teeth, bool upper) {
+  std::vector<float> out(teeth.size(), 0.0f);
+  if (teeth.empty()) return out;
+  float edge = upper ? 1e30f : -1e30f;
+  for (const auto& p : teeth) edge = upper ? std::min(edge, p.y) : std::max(edge, p.y);
+  for (std::size_t v = 0; v < teeth.size(); ++v)
+    out[v] = glm::clamp(1 - std::abs(teeth[v].y - edge) / kEnamelEdgeM, 0.0f, 1.0f);
+  return out;
+}
 
 std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint, float mouthLight) {
   std::vector<glm::vec3> out(paint.marks.size());

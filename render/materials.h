@@ -17,6 +17,10 @@ inline constexpr float kLipLineDarkening = 0.55f;  // where the lips meet
 inline constexpr glm::vec3 kBrowAlbedo{0.075f, 0.055f, 0.045f};
 inline constexpr glm::vec3 kLashAlbedo{0.05f, 0.04f, 0.035f};
 inline constexpr glm::vec3 kTeethAlbedo{0.88f, 0.84f, 0.74f};
+// Enamel is nearly white over the dentine and thin, translucent and greyer-blue at the incisal
+// edge, where the dark of the mouth shows through it.
+inline constexpr glm::vec3 kEnamelEdgeAlbedo{0.50f, 0.53f, 0.57f};
+inline constexpr float kEnamelEdgeM = 0.0025f;  // how far up (down) from a tooth's edge the translucency reaches
 inline constexpr glm::vec3 kGumsAlbedo{0.66f, 0.28f, 0.30f};
 inline constexpr glm::vec3 kTongueAlbedo{0.70f, 0.33f, 0.34f};
 inline constexpr glm::vec3 kEyeWhiteAlbedo{0.80f, 0.77f, 0.74f};
@@ -37,5 +41,8 @@ std::vector<glm::vec3> paintedAlbedo(const SkinPaint& paint, float mouthLight = 
 glm::vec3 eyeAlbedo(float forward);
 // An albedo darkened by how deep in the mouth it is (0 … 1).
 glm::vec3 darkenedInMouth(glm::vec3 albedo, float depth);
+// Each tooth vertex's translucency (0 … 1): 1 at the biting edge (the lowest of the upper teeth,
+// the highest of the lower), 0 from kEnamelEdgeM away.
+std::vector<float> enamelEdge(const std::vector<glm::vec3>& teeth, bool upper);
 
 }  // namespace kouxing::render

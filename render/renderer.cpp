@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/trigonometric.hpp>
+#include <map>
 #include <stdexcept>
 
 #include "kouxing/error.h"
@@ -68,12 +69,20 @@ void main() {
   }
   eyeForward = -2.0;
   if (material == 1) {
-    // white here; the iris and pupil are drawn per pixel where the eyeball faces forward
-    eyeForward = normalize(normal).z;
+    // white here; the iris and pupil are drawn per pixel where the eyeball faced forward at
+    // rest (its rest normal comes as the tint), so that they turn with the eye
+    eyeForward = normalize(tint).z;
     albedo = vec3(1.0);
     wrap = 0.1; shininess = 90.0; specularStrength = 0.6; scatter = vec3(0);
   }
-  if (material == 2) { albedo = kTeethAlbedo; wrap = 0.3; shininess = 50.0; specularStrength = 0.3; scatter = vec3(0.04, 0.03, 0.02); }
+  if (material == 2) {
+    // enamel: white and glossy over the dentine, translucent toward the biting edge (paint.x),
+    // where less light comes back and what does is cooler; a wet highlight, stronger at grazing angles
+    float edge = paint.x;
+    albedo = mix(kTeethAlbedo, kEnamelEdgeAlbedo, edge);
+    wrap = 0.35; shininess = 80.0; specularStrength = 0.45 + 0.6 * pow(1.0 - max(0.0, dot(n, v)), 4.0);
+    scatter = mix(vec3(0.06, 0.045, 0.03), vec3(0.01, 0.015, 0.03), edge);
+  }
   if (material == 3) { albedo = kGumsAlbedo; wrap = 0.4; shininess = 40.0; specularStrength = 0.18; scatter = vec3(0.15, 0.02, 0.02); }
   if (material == 4) { albedo = kTongueAlbedo; wrap = 0.5; shininess = 40.0; specularStrength = 0.2; scatter = vec3(0.18, 0.03, 0.03); }
   if (material >= 2) inside = 1.0 - (1.0 - inside) * mouthLight;  // teeth, gums, tongue: all inside
@@ -220,6 +229,11 @@ struct Renderer::State {
   SubdivisionSurface skinSurface;
   muscle::Mesh refinedSkin;  // the posed skin's refined surface, reused frame to frame
   RenderTimings timings;
+  // The neck's extension (the last mesh): its rest positions and, for each, the refined skin's rim
+  // vertex above it, which it follows near the top (the jaw's weights reach the throat).
+  std::vector<glm::vec3> neckRest, rimRest, neckPosed;
+  std::vector<std::uint32_t> neckRim;
+  std::vector<float> neckFollow;
   // The middle of the slit's rims (cage vertices), to tell how open the mouth is.
   std::vector<std::uint32_t> upperRim, lowerRim;
   float mouthWidth = 0, mouthLight = 1;
@@ -243,6 +257,65 @@ std::vector<float> mouthPartOcclusion(const muscle::Mesh& part, const muscle::Me
   for (std::size_t i = 0; i < occlusion.size(); ++i)
     occlusion[i] = 0.85f * std::clamp((front - part.positions[i].z - 0.004f) / 0.03f, 0.0f, 1.0f);
   return occlusion;
+}
+
+muscle::Mesh neckExtension(const muscle::Mesh& skin, float length, std::vector<std::uint32_t>* rimVertex) {
+  muscle::Mesh out;
+  out.name = "neck";
+  if (skin.positions.empty()) return out;
+  float cut = 1e30f;
+  for (const auto& p : skin.positions) cut = std::min(cut, p.y);
+  // the rim: boundary edges at the cut's height, walked into one loop
+  std::map<std::uint32_t, std::vector<std::uint32_t>> next;
+  for (auto [a, b] : muscle::boundaryEdges(skin))
+    if (skin.positions[a].y < cut + 1e-4f && skin.positions[b].y < cut + 1e-4f)
+      next[a].push_back(b), next[b].push_back(a);
+  if (next.size() < 3) return out;
+  std::vector<std::uint32_t> loop{next.begin()->first};
+  std::uint32_t previous = loop.front();
+  for (std::uint32_t at = next.begin()->second.front(); at != loop.front() && loop.size() <= next.size();) {
+    loop.push_back(at);
+    const auto& n = next[at];
+    const std::uint32_t onward = n.front() != previous ? n.front() : n.back();
+    previous = at;
+    at = onward;
+  }
+  if (loop.size() != next.size()) return out;  // more than one loop: not a clean cut
+  glm::vec3 centre(0);
+  for (auto v : loop) centre += skin.positions[v];
+  centre /= float(loop.size());
+  constexpr int kRings = 10;
+  const std::size_t n = loop.size();
+  // the rim smoothed round its loop: the tube loses the rim's small kinks as it goes down
+  std::vector<glm::vec3> rim(n), smooth(n);
+  for (std::size_t k = 0; k < n; ++k) rim[k] = smooth[k] = skin.positions[loop[k]];
+  for (int pass = 0; pass < 12; ++pass) {
+    std::vector<glm::vec3> was = smooth;
+    for (std::size_t k = 0; k < n; ++k) smooth[k] = (was[(k + n - 1) % n] + 2.0f * was[k] + was[(k + 1) % n]) * 0.25f;
+  }
+  for (int ring = 0; ring <= kRings; ++ring) {
+    const float t = float(ring) / kRings;
+    const float widen = 1 + 0.25f * t * t;  // toward the shoulders
+    for (std::size_t k = 0; k < n; ++k) {
+      const glm::vec3 p = glm::mix(rim[k], smooth[k], std::min(1.0f, 4 * t));
+      out.positions.push_back(
+          glm::vec3(centre.x + (p.x - centre.x) * widen, cut - length * t * t, centre.z + (p.z - centre.z) * widen));
+      if (rimVertex) rimVertex->push_back(loop[k]);
+    }
+  }
+  for (int ring = 0; ring < kRings; ++ring)
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto a = static_cast<std::uint32_t>(ring * n + k), b = static_cast<std::uint32_t>(ring * n + (k + 1) % n);
+      const auto c = static_cast<std::uint32_t>(a + n), d = static_cast<std::uint32_t>(b + n);
+      out.indices.insert(out.indices.end(), {a, c, b, b, c, d});
+    }
+  // facing out: flip the winding when the first quad's normal points toward the axis
+  const glm::vec3 first = glm::cross(out.positions[n] - out.positions[0], out.positions[1] - out.positions[0]);
+  const glm::vec3 outward = out.positions[0] - glm::vec3(centre.x, out.positions[0].y, centre.z);
+  if (glm::dot(first, outward) < 0)
+    for (std::size_t t = 0; t < out.indices.size(); t += 3) std::swap(out.indices[t + 1], out.indices[t + 2]);
+  muscle::computeNormals(out);
+  return out;
 }
 
 Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int subdivisionLevels)
@@ -287,9 +360,20 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     if (k == 0) {
       g.marks = arrayBuffer(3, 4, paint.marks.data(), n * sizeof(glm::vec4), GL_STATIC_DRAW);
       g.tint = arrayBuffer(4, 3, paint.tint.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
+    } else if (k == 2 || k == 3) {  // the teeth: their translucent edges (paint.x)
+      const std::vector<float> edge = enamelEdge(mesh.positions, k == 2);
+      std::vector<glm::vec4> marks(n, glm::vec4(0));
+      for (std::size_t i = 0; i < n; ++i) marks[i].x = edge[i];
+      g.marks = arrayBuffer(3, 4, marks.data(), n * sizeof(glm::vec4), GL_STATIC_DRAW);
+      glVertexAttrib3f(4, 1, 1, 1);
     } else {
       glVertexAttrib4f(3, 0, 0, 0, 0);  // unpainted: constant attributes
       glVertexAttrib3f(4, 1, 1, 1);
+    }
+    if (k == 1) {  // the eyes: their rest normals, where the iris is (the vertex shader)
+      muscle::Mesh copy = mesh;
+      if (copy.normals.size() != n) muscle::computeNormals(copy);
+      g.tint = arrayBuffer(4, 3, copy.normals.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
     }
     const std::vector<std::uint32_t>& indices = k == 0 ? s.skinSurface.indices() : mesh.indices;
     std::vector<glm::vec3> normals = mesh.normals;
@@ -313,6 +397,46 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     glGenBuffers(1, &g.indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(perView.size() * 4), perView.data(), GL_STATIC_DRAW);
+    s.meshes.push_back(g);
+  }
+  // The neck below the cut (never posed: the head turns above it).
+  std::vector<std::uint32_t> rimVertex;
+  const muscle::Mesh neck = neckExtension(restSkin, 0.3f, &rimVertex);
+  if (!neck.positions.empty()) {
+    GpuMesh g;
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    const std::size_t n = neck.positions.size();
+    g.positions = arrayBuffer(0, 3, neck.positions.data(), n * sizeof(glm::vec3), GL_DYNAMIC_DRAW);
+    // in the shadow under the head, deeper further down (a darker tint: occlusion would be the
+    // mouth's, which follows its opening)
+    std::vector<float> occlusion(n, 0.0f), shadow(n);
+    std::vector<glm::vec3> normals = neck.normals;
+    const float cut = neck.positions.front().y;
+    for (std::size_t i = 0; i < n; ++i) {
+      const float below = cut - neck.positions[i].y;
+      shadow[i] = 1 - 0.3f * std::clamp(below / 0.05f, 0.0f, 1.0f);
+      if (below < 1e-6f && rimVertex[i] < restSkin.normals.size())
+        normals[i] = restSkin.normals[rimVertex[i]];  // a smooth join
+    }
+    g.normals = arrayBuffer(1, 3, normals.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
+    g.occlusion = arrayBuffer(2, 1, occlusion.data(), n * sizeof(float), GL_STATIC_DRAW);
+    glVertexAttrib4f(3, 0, 0, 0, 0);
+    std::vector<glm::vec3> tint(n);
+    for (std::size_t i = 0; i < n; ++i) tint[i] = paint.tint[rimVertex[i]] * shadow[i];
+    g.tint = arrayBuffer(4, 3, tint.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
+    for (std::size_t k = 0; k < 4; ++k) g.first[k] = 0, g.count[k] = static_cast<GLsizei>(neck.indices.size());
+    s.neckRest = neck.positions;
+    s.neckRim = rimVertex;
+    s.neckFollow.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      s.rimRest.push_back(restSkin.positions[rimVertex[i]]);
+      s.neckFollow[i] = std::max(0.0f, 1 - (cut - neck.positions[i].y) / 0.02f);  // the top 2 cm follow the rim
+    }
+    glGenBuffers(1, &g.indices);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(neck.indices.size() * 4), neck.indices.data(),
+                 GL_STATIC_DRAW);
     s.meshes.push_back(g);
   }
   glBindVertexArray(0);
@@ -356,7 +480,7 @@ void Renderer::update(const muscle::Head& head) {
     s.mouthLight = 0.15f + 0.85f * t * t * (3 - 2 * t);
   }
   const auto upload = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < s.meshes.size(); ++k) {
+  for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {  // the neck's extension stays
     const muscle::Mesh& m = k == 0 ? s.refinedSkin : head.*muscle::kHeadParts[k].member;
     const GpuMesh& g = s.meshes[k];
     std::vector<glm::vec3> computed;
@@ -372,6 +496,14 @@ void Renderer::update(const muscle::Head& head) {
                     m.positions.data());
     glBindBuffer(GL_ARRAY_BUFFER, g.normals);
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(normals->size() * sizeof(glm::vec3)), normals->data());
+  }
+  if (!s.neckRest.empty()) {  // the extension's top follows the rim
+    s.neckPosed.resize(s.neckRest.size());
+    for (std::size_t i = 0; i < s.neckRest.size(); ++i)
+      s.neckPosed[i] = s.neckRest[i] + s.neckFollow[i] * (s.refinedSkin.positions[s.neckRim[i]] - s.rimRest[i]);
+    glBindBuffer(GL_ARRAY_BUFFER, s.meshes.back().positions);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(s.neckPosed.size() * sizeof(glm::vec3)),
+                    s.neckPosed.data());
   }
   s.timings.drawMs += millisecondsSince(upload);
 }

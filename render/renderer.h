@@ -121,6 +121,12 @@ SubdivisionSurface drawnSkinSurface(const muscle::Mesh& skin, const muscle::Face
 // incisors' front is darker.
 std::vector<float> mouthPartOcclusion(const muscle::Mesh& part, const muscle::Mesh& upperTeeth);
 
+// The neck continued below the skin's cut: a tube from the rim at the lowest height of `skin`
+// (a boundary loop there), `length` metres down, widening a little, so that no camera that frames
+// the head sees where the mesh ends. `rimVertex` gets, for each of its vertices, the rim vertex
+// of `skin` above it. Empty when the skin has no such rim.
+muscle::Mesh neckExtension(const muscle::Mesh& skin, float length, std::vector<std::uint32_t>* rimVertex = nullptr);
+
 // Turns an image upside down (GL reads rows bottom-up; images run top-down).
 void flipRows(Image& image);
 // Places images side by side (same height).

@@ -161,6 +161,14 @@ std::string SentenceStream::chunk(std::size_t k) {
     rows.push_back(row);
   }
   fields["arkit"] = {{"frame", firstFrame}, {"weights", rows}};
+  // the head's and eyes' turns, as Live Link Face's nine rotations (radians: export/formats.h)
+  Json turns = Json::array();
+  for (std::size_t f = firstFrame; f < endFrame; ++f) {
+    Json row = Json::array();
+    for (float r : exporting::liveLinkRotations(performance_.curves.frames[f])) row.push_back(weightJson(r));
+    turns.push_back(row);
+  }
+  fields["head"] = {{"frame", firstFrame}, {"rotations", turns}};
 
   Json th;
   exporting::addTalkingHeadVisemes(th, visemes_, startMs, endMs);

@@ -52,8 +52,23 @@ check "syllable table round trip" $?
 check "--rate 2 gives about 2 s for four syllables, after the 200 ms lead" $?
 "$kx" phones 中国科大 | sed -n '2p;$p' | awk -F'\t' '$3 != "sil" {exit 1} NR == 1 && $2 != 200 {exit 1} NR == 2 && $2 - $1 != 300 {exit 1}'
 check "phones start and end with silence: 200 ms before the first sound, 300 ms after the last" $?
-"$kx" curves 八 | sed -n '2p;$p' | awk -F, '{for (i = 2; i <= NF; ++i) if ($i != 0) exit 1}'
+"$kx" curves 八 --still | sed -n '2p;$p' | awk -F, '{for (i = 2; i <= NF; ++i) if ($i != 0) exit 1}'
 check "curves start and end at rest" $?
+# the face beyond speech: its columns after speech's, the speech's the same with and without them
+"$kx" curves 八 >"$tmp/alive8.csv" && "$kx" curves 八 --still >"$tmp/still8.csv" &&
+  head -1 "$tmp/alive8.csv" | grep -q ',tongue_out,blink_l,blink_r,eye_yaw,eye_pitch,brow_raise_l,brow_raise_r,head_pitch,head_yaw,head_roll$' &&
+  [ "$(cut -d, -f1-23 "$tmp/alive8.csv")" = "$(cat "$tmp/still8.csv")" ]
+check "curves: the alive layer's columns follow speech's, which --still leaves alone" $?
+"$kx" curves 你好，我们是中国科大的学生。 --still | cmp -s - "$here/golden/still_curves.csv" &&
+  "$kx" measure 你好，我们是中国科大的学生。 | cmp -s - "$here/golden/still_measure.csv"
+check "curves --still and measure are what they were before the alive layer (tests/golden/still_*.csv)" $?
+"$kx" curves 你好，我们是中国科大的学生。 --seed 5 >"$tmp/seed5a.csv" && "$kx" curves 你好，我们是中国科大的学生。 --seed 5 >"$tmp/seed5b.csv" &&
+  "$kx" curves 你好，我们是中国科大的学生。 --seed 6 >"$tmp/seed6.csv" && cmp -s "$tmp/seed5a.csv" "$tmp/seed5b.csv" &&
+  ! cmp -s "$tmp/seed5a.csv" "$tmp/seed6.csv"
+check "the same seed gives the same curves, another seed others" $?
+expect_exit "curves --seed not a whole number" 2 "--seed must be" -- "$kx" curves 中国 --seed 1.5
+printf 'source: x\nblink: 3\n' >"$tmp/bad-alive.yaml"
+expect_exit "curves: a broken alive table" 2 "bad-alive.yaml:2:8: 'blink' must be a map" -- "$kx" curves 中国 --alive "$tmp/bad-alive.yaml"
 
 # Help and version for every subcommand.
 for sub in phones pinyin; do "$kx" "$sub" --help | grep -q "usage: kouxing $sub"; check "$sub --help" $?; done
@@ -123,9 +138,9 @@ check "measure --compare-table: lip geometry in mm" $?
 "$kx" curves 不怕 --compare-coart linear 2>&1 >/dev/null | grep -q "against default table, linear: lip_close differs"
 check "curves --compare-coart" $?
 # the figures in docs/ are what the plot draws now
-"$kx" curves 中国科大 --plot "$tmp/fig1.svg" >/dev/null && cmp -s "$tmp/fig1.svg" "$here/../docs/figures/zhongguokeda.svg" &&
-  "$kx" curves 不怕麻烦，慢慢来 --plot "$tmp/fig2.svg" >/dev/null && cmp -s "$tmp/fig2.svg" "$here/../docs/figures/bupamafan.svg" &&
-  "$kx" curves 中国科大 --compare-coart linear --plot "$tmp/fig3.svg" >/dev/null 2>&1 &&
+"$kx" curves 中国科大 --still --plot "$tmp/fig1.svg" >/dev/null && cmp -s "$tmp/fig1.svg" "$here/../docs/figures/zhongguokeda.svg" &&
+  "$kx" curves 不怕麻烦，慢慢来 --still --plot "$tmp/fig2.svg" >/dev/null && cmp -s "$tmp/fig2.svg" "$here/../docs/figures/bupamafan.svg" &&
+  "$kx" curves 中国科大 --still --compare-coart linear --plot "$tmp/fig3.svg" >/dev/null 2>&1 &&
   cmp -s "$tmp/fig3.svg" "$here/../docs/figures/zhongguokeda-linear.svg"
 check "docs/figures match the plots" $?
 ok=0
@@ -138,7 +153,7 @@ done
 check "docs/figures: the aperture tracks of three sentences match the plots" $?
 # --times: rows at the given times, sorted; the same values as the frames at those times
 [ "$("$kx" curves 中国科大 --times 100,0,33 | cut -d, -f1 | tr '\n' ' ')" = "time_ms 0 33 100 " ] &&
-  [ "$("$kx" curves 中国科大 --times 33 | sed -n 2p)" = "$(sed -n 3p "$tmp/curves.csv")" ]
+  [ "$("$kx" curves 中国科大 --times 33 | sed -n 2p)" = "$("$kx" curves 中国科大 --still | sed -n 3p)" ]
 check "curves --times" $?
 expect_exit "curves --times not a number" 2 "--times" -- "$kx" curves 中国 --times 5,x
 expect_exit "curves --times with --fps" 2 "--fps or --times" -- "$kx" curves 中国 --times 5 --fps 30

@@ -45,9 +45,17 @@ TEST(ShapeTable, HoldsEverySetInItsUsersOrder) {
   ASSERT_EQ(t[ShapeSet::Oculus].size(), 15u);
   EXPECT_EQ(t[ShapeSet::Oculus][1].name, "viseme_PP");
   ASSERT_EQ(t[ShapeSet::Vrm].size(), 6u);
-  // what kouxing cannot make is present, zero, and says why
-  EXPECT_FALSE(t[ShapeSet::Arkit][0].pose);
-  EXPECT_FALSE(t[ShapeSet::Arkit][0].reason.empty());
+  // what kouxing cannot make is present, zero, and says why (eyeSquintLeft, index 5)
+  EXPECT_EQ(t[ShapeSet::Arkit][5].name, "eyeSquintLeft");
+  EXPECT_FALSE(t[ShapeSet::Arkit][5].pose);
+  EXPECT_FALSE(t[ShapeSet::Arkit][5].reason.empty());
+  // the alive layer's shapes follow their controls: eyeBlinkLeft is blink_l at 1, eyeLookDownLeft
+  // eye_pitch's negative side
+  EXPECT_EQ(t[ShapeSet::Arkit][0].follows, Control::BlinkL);
+  ASSERT_TRUE(t[ShapeSet::Arkit][0].pose);
+  EXPECT_EQ((*t[ShapeSet::Arkit][0].pose)[static_cast<int>(Control::BlinkL)], 1.0f);
+  EXPECT_EQ(t[ShapeSet::Arkit][1].name, "eyeLookDownLeft");
+  EXPECT_TRUE(t[ShapeSet::Arkit][1].followsNegative);
   // a class's shape is that class's target in the viseme table
   EXPECT_EQ(*t[ShapeSet::Oculus][10].pose,
             test::visemeTable().classes[static_cast<int>(visemes::VisemeClass::A)].target);
@@ -146,20 +154,25 @@ TEST(MorphBasis, KeepsHeldOutLipsWithinTheTolerance) {
     for (float w : exporting::morphWeights(b, model, c)) EXPECT_LE(std::abs(w), 1.0f + 1e-4f);
 }
 
+namespace {
+// Where the ARKit shape of that name stands in the set.
+std::size_t arkitIndex(const char* name) {
+  const auto& arkit = shapeTable()[ShapeSet::Arkit];
+  return static_cast<std::size_t>(std::find_if(arkit.begin(), arkit.end(), [&](auto& s) { return s.name == name; }) -
+                                  arkit.begin());
+}
+}  // namespace
+
 TEST(ShapeSolver, FindsAShapeFromItsOwnPoseAndKeepsLeftFromRight) {
   const auto& model = test::faceModel();
   const auto& arkit = shapeTable()[ShapeSet::Arkit];
   const exporting::ShapeSolver solver(model, arkit);
-  const auto index = [&](const char* name) {
-    return static_cast<std::size_t>(std::find_if(arkit.begin(), arkit.end(), [&](auto& s) { return s.name == name; }) -
-                                    arkit.begin());
-  };
   const auto jaw = solver.solve(pose({{Control::JawOpen, 0.5f}}));
-  EXPECT_NEAR(jaw.weights[index("jawOpen")], 0.5f, 0.02f);
+  EXPECT_NEAR(jaw.weights[arkitIndex("jawOpen")], 0.5f, 0.02f);
   EXPECT_LT(jaw.rmsMm, 0.5f);  // a turn is not quite a straight offset: 0.33 mm at half open
   const auto smile = solver.solve(pose({{Control::ZygomaticMajorL, 0.8f}}));
-  EXPECT_NEAR(smile.weights[index("mouthSmileLeft")], 0.8f, 0.1f);
-  EXPECT_LT(smile.weights[index("mouthSmileRight")], 0.05f);
+  EXPECT_NEAR(smile.weights[arkitIndex("mouthSmileLeft")], 0.8f, 0.1f);
+  EXPECT_LT(smile.weights[arkitIndex("mouthSmileRight")], 0.05f);
   for (const auto& frame : {jaw, smile})
     for (std::size_t k = 0; k < frame.weights.size(); ++k) {
       EXPECT_GE(frame.weights[k], 0.0f);
@@ -169,6 +182,55 @@ TEST(ShapeSolver, FindsAShapeFromItsOwnPoseAndKeepsLeftFromRight) {
       }
     }
   for (float w : solver.solve(Controls{}).weights) EXPECT_EQ(w, 0.0f);
+}
+
+// The alive layer's shapes are not solved: they take their controls' values, and the speech's
+// shapes do not see them.
+TEST(ShapeSolver, BlinksGazeAndBrowsFollowTheirControls) {
+  const auto& model = test::faceModel();
+  const auto& arkit = shapeTable()[ShapeSet::Arkit];
+  const exporting::ShapeSolver solver(model, arkit);
+  const auto jawAlone = solver.solve(pose({{Control::JawOpen, 0.5f}}));
+  const auto lively = solver.solve(pose({{Control::JawOpen, 0.5f},
+                                         {Control::BlinkL, 0.7f},
+                                         {Control::BlinkR, 0.2f},
+                                         {Control::EyePitch, -0.4f},
+                                         {Control::EyeYaw, 0.3f},
+                                         {Control::BrowRaiseR, 0.6f},
+                                         {Control::HeadYaw, 0.5f}}));
+  EXPECT_FLOAT_EQ(lively.weights[arkitIndex("eyeBlinkLeft")], 0.7f);
+  EXPECT_FLOAT_EQ(lively.weights[arkitIndex("eyeBlinkRight")], 0.2f);
+  EXPECT_FLOAT_EQ(lively.weights[arkitIndex("eyeLookDownLeft")], 0.4f);
+  EXPECT_EQ(lively.weights[arkitIndex("eyeLookUpLeft")], 0.0f);
+  EXPECT_FLOAT_EQ(lively.weights[arkitIndex("eyeLookOutLeft")], 0.3f);
+  EXPECT_FLOAT_EQ(lively.weights[arkitIndex("eyeLookInRight")], 0.3f);
+  EXPECT_EQ(lively.weights[arkitIndex("eyeLookInLeft")], 0.0f);
+  EXPECT_FLOAT_EQ(lively.weights[arkitIndex("browOuterUpRight")], 0.6f);
+  EXPECT_EQ(lively.weights[arkitIndex("browOuterUpLeft")], 0.0f);
+  EXPECT_EQ(lively.weights[arkitIndex("jawOpen")], jawAlone.weights[arkitIndex("jawOpen")]);
+  EXPECT_EQ(lively.rmsMm, jawAlone.rmsMm);
+  // their morph targets move what the control moves: eyeBlinkLeft the left lid, not the lips
+  const auto& blink = solver.shapeOffsets()[arkitIndex("eyeBlinkLeft")];
+  ASSERT_FALSE(blink.empty());
+  float most = 0;
+  for (const auto& d : blink) most = std::max(most, glm::length(d));
+  EXPECT_GT(most, 0.005f);
+}
+
+TEST(Formats, LiveLinkRotationsAreTheHeadsAndEyesTurns) {
+  Controls c{};
+  c[static_cast<int>(Control::HeadYaw)] = 0.5f;     // 10° to the face's left
+  c[static_cast<int>(Control::HeadPitch)] = 0.25f;  // 5° down
+  c[static_cast<int>(Control::EyePitch)] = 0.2f;    // 6° up
+  const auto r = exporting::liveLinkRotations(c);
+  EXPECT_NEAR(r[0], 10 * 3.14159265f / 180, 1e-5f);
+  EXPECT_NEAR(r[1], -5 * 3.14159265f / 180, 1e-5f);
+  EXPECT_NEAR(r[4], 6 * 3.14159265f / 180, 1e-5f);
+  EXPECT_EQ(r[4], r[7]);
+  exporting::WeightFrames w{exporting::shapeNames(ShapeSet::Arkit),
+                            std::vector<std::vector<float>>(2, std::vector<float>(52)), 30};
+  const std::string csv = exporting::liveLinkFaceCsv(w, {r, r});
+  EXPECT_NE(csv.find(",0.1745,-0.0873,0,0,0.1047,0,0,0.1047,0\n"), std::string::npos) << csv;
 }
 
 TEST(Formats, LiveLinkFaceHasEpicsHeaderAndARowPerFrame) {

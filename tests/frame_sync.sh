@@ -26,7 +26,7 @@ for fps in 30 60; do
   stops=0
   for i in "${!sentences[@]}"; do
     video=$tmp/s$i-$fps.mp4 grid=$tmp/s$i-$fps.TextGrid
-    if ! "$kx" say "${sentences[$i]}" -o "$video" --fps "$fps" --frame mouth --view front \
+    if ! "$kx" say "${sentences[$i]}" -o "$video" --fps "$fps" --frame mouth --view front --still \
       --textgrid-out "$grid" 2>"$tmp/err"; then
       echo "FAIL: say ${sentences[$i]} at $fps fps: $(cat "$tmp/err")"
       status=1

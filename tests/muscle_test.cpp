@@ -63,6 +63,8 @@ TEST(Muscle, EachControlMovesOnlyItsRegion) {
   for (int k = 0; k < muscle::kControlCount; ++k) {
     const auto c = static_cast<Control>(k);
     if (c == Control::JawOpen || c == Control::LipClose) continue;  // tested below: rotation, contact
+    // lids, eyes and the head turn rather than add a field (tests/alive_test.cpp); brows are a field
+    if (!muscle::isSpeechControl(c) && c != Control::BrowRaiseL && c != Control::BrowRaiseR) continue;
     const auto posed = skin(one(c));
     std::vector<char> inField(rest.size(), 0);
     for (auto v : model().fieldVertices(c)) inField[v] = 1;

@@ -115,6 +115,64 @@ TEST(RenderLlvmpipe, ThreeQuarterRestPoseMatchesGolden) {
   compareWithGolden(render::View::ThreeQuarter, "rest_three_quarter.png");
 }
 
+int backgroundHoles(const render::Image& image);  // below, with the test that checks every pose
+
+// The face beyond speech, against committed pictures: a blink open, half and closed from the
+// front and the side, a gaze shift, the /a/ mouth with its teeth and tongue, and a nod seen from
+// three-quarters (the neck going on out of the frame: no cut in view, no background through it).
+TEST(RenderLlvmpipe, AliveGoldens) {
+  context();
+  const auto& model = test::faceModel();
+  render::Renderer renderer(model.rest(), &model.rig());
+  using muscle::Control;
+  auto posed = [&](std::initializer_list<std::pair<Control, float>> values) {
+    muscle::Controls c{};
+    for (auto [k, v] : values) c[static_cast<int>(k)] = v;
+    renderer.update(model.pose(c));
+  };
+  render::RenderOptions eyes;
+  eyes.size = {240, 120};
+  eyes.framed = true;
+  eyes.frameCentre = (model.eyeRegion().eyes[0].centre + model.eyeRegion().eyes[1].centre) * 0.5f;
+  eyes.frameRadius = 0.045f;
+  for (auto [blink, name] : {std::pair{0.0f, "open"}, std::pair{0.5f, "half"}, std::pair{1.0f, "closed"}}) {
+    posed({{Control::BlinkL, blink}, {Control::BlinkR, blink}});
+    for (auto view : {render::View::Front, render::View::Side}) {
+      eyes.view = view;
+      compareImageWithGolden(
+          renderer.draw(eyes),
+          (std::string("alive_blink_") + name + (view == render::View::Front ? "_front" : "_side") + ".png").c_str());
+    }
+  }
+  eyes.view = render::View::Front;
+  posed({{Control::EyeYaw, 0.4f}, {Control::EyePitch, -0.15f}});
+  compareImageWithGolden(renderer.draw(eyes), "alive_gaze_left_down.png");
+  const auto& a = test::visemeTable().classes[static_cast<int>(visemes::VisemeClass::A)].target;
+  renderer.update(model.pose(a));
+  render::RenderOptions mouth;
+  mouth.size = {240, 160};
+  mouth.framed = true;
+  mouth.frameCentre = model.rig().mouth.p3Centre;
+  mouth.frameRadius = model.rig().mouthWidth * 0.8f;
+  compareImageWithGolden(renderer.draw(mouth), "alive_a_mouth.png");
+  posed({{Control::HeadPitch, 0.2f}, {Control::HeadYaw, 0.15f}, {Control::HeadRoll, 0.05f}});
+  render::RenderOptions nod;
+  nod.size = {200, 200};
+  nod.view = render::View::ThreeQuarter;
+  nod.background = {0, 1, 0};
+  const render::Image nodding = renderer.draw(nod);
+  EXPECT_EQ(backgroundHoles(nodding), 0);
+  // the bottom row shows the neck going on (skin, not background) under the head
+  std::size_t neck = 0;
+  for (int x = 0; x < nodding.width; ++x) {
+    const auto* px = &nodding.rgba[(static_cast<std::size_t>(nodding.height - 1) * nodding.width + x) * 4];
+    neck += px[0] > 120 && px[1] < 200;
+  }
+  EXPECT_GT(neck, 20u);
+  nod.background = {0.16f, 0.17f, 0.19f};
+  compareImageWithGolden(renderer.draw(nod), "alive_nod_three_quarter.png");
+}
+
 TEST(RenderLlvmpipe, FaceFillsTheFrameAndDiffersFromBackground) {
   context();
   render::Renderer renderer(head());
@@ -128,8 +186,9 @@ TEST(RenderLlvmpipe, FaceFillsTheFrameAndDiffersFromBackground) {
   EXPECT_LT(face, 200u * 150u * 3 / 4);
 }
 
-// `fill` frames the head top to bottom: more of the picture is skin, and the head still ends
-// inside the frame (its top and bottom rows are background).
+// `fill` frames the head top to bottom: more of the picture is skin, the crown comes near the top
+// but inside the frame (the top row is background), and the neck goes on out of the bottom (the
+// extension below the cut: no view shows where the mesh ends).
 TEST(RenderLlvmpipe, FillFramesTheHeadTopToBottom) {
   context();
   render::Renderer renderer(head());
@@ -142,12 +201,15 @@ TEST(RenderLlvmpipe, FillFramesTheHeadTopToBottom) {
     return rows;
   };
   std::size_t loose = 0, filled = 0;
-  skinRows(renderer.draw(options), loose);
+  const auto looseRows = skinRows(renderer.draw(options), loose);
   options.fill = true;
   const auto rows = skinRows(renderer.draw(options), filled);
-  EXPECT_GT(filled, loose * 3 / 2);
+  EXPECT_GT(filled, loose * 5 / 4);
   EXPECT_FALSE(rows.front());
   EXPECT_TRUE(rows[rows.size() / 10]);  // the crown is near the top
+  EXPECT_FALSE(looseRows[rows.size() / 10]);
+  EXPECT_TRUE(rows.back()) << "the neck leaves the frame";
+  EXPECT_TRUE(looseRows.back()) << "the neck leaves the frame";
 }
 
 // ---- mouth landmarks found from the geometry ---------------------------------------------
@@ -392,12 +454,23 @@ TEST(RenderLlvmpipe, NoBackgroundShowsThroughTheHead) {
     all[i] = 1;
   }
   poses.emplace_back("every control at 1", all);
+  // the alive layer's together: a blink under raised brows, the eyes turned
+  for (float pitch : {-1.0f, 1.0f}) {
+    muscle::Controls lively{};
+    for (auto c : {muscle::Control::BlinkL, muscle::Control::BlinkR, muscle::Control::BrowRaiseL,
+                   muscle::Control::BrowRaiseR, muscle::Control::EyeYaw})
+      lively[static_cast<int>(c)] = 1;
+    lively[static_cast<int>(muscle::Control::EyePitch)] = pitch;
+    poses.emplace_back("blink, brows and gaze, pitch " + std::to_string(int(pitch)), lively);
+    lively[static_cast<int>(muscle::Control::BlinkL)] = lively[static_cast<int>(muscle::Control::BlinkR)] = 0;
+    poses.emplace_back("brows and gaze, pitch " + std::to_string(int(pitch)), lively);
+  }
   render::RenderOptions options;
   options.size = {200, 160};
   options.background = {0, 1, 0};
   int renders = 0;
   for (const auto& [name, controls] : poses) {
-    renderer.update(model.deform(controls));
+    renderer.update(model.pose(controls));  // the head's turns too: the neck below the cut stays joined
     for (bool mouth : {true, false})
       for (auto view : {render::View::Front, render::View::Side, render::View::ThreeQuarter}) {
         options.view = view;

@@ -92,7 +92,7 @@ void describe(const Hooks& hooks, Sentence& s) {
 
 // The same sentence, spoken as it was, with the curves of the viseme table as it is now.
 Sentence recurve(const Hooks& hooks, Sentence s) {
-  s.performance.curves = hooks.curves(s.performance.spoken.track);
+  s.performance.curves = hooks.curves(s.performance.spoken);
   describe(hooks, s);
   return s;
 }
@@ -713,7 +713,7 @@ class Viewer {
     const bool redraw = shootNow || key != drawnPicture_;
     stage_.begin();
     if (redraw) {
-      const muscle::Head posed = model_->deform(controls_);
+      const muscle::Head posed = model_->pose(controls_);
       stage_.end(FrameStage::Deform);
       renderer_->update(posed);
       stage_.end(FrameStage::Update);

@@ -38,7 +38,7 @@ struct Hooks {
       compare;
   // The control curves of phones already timed, through the viseme table as it is on disk now:
   // what a table's edit changes (the voice need not speak again).
-  std::function<coart::ControlCurves(const frontend::PhoneTrack&)> curves;
+  std::function<coart::ControlCurves(const pipeline::Spoken&)> curves;  // with the alive layer, as perform's
   std::function<std::shared_ptr<const muscle::FaceModel>()> model;
   // Files whose change makes the curves again (the viseme tables), the whole sentence again (the
   // duration model), or reloads the head (the head, its rig).

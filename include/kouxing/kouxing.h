@@ -73,6 +73,11 @@ struct Options {
   int pitch = -1;                                // the voice's pitch, 0–100; -1: its own
   std::string coarticulation = "cohen-massaro";  // or "linear"
   float jaw = 1, lips = 1;                       // articulation strengths, 0–1.5
+  // The face beyond speech (assets/alive.yaml): blinks, gaze, head motion and brows, each on
+  // unless turned off, none when `still`; `seed` picks another performance of them (the same seed
+  // gives the same one). The speech's controls are the same either way.
+  bool still = false, blink = true, gaze = true, head = true, brows = true;
+  std::uint64_t seed = 1;
 };
 
 // One phone of the timed sequence.

@@ -1,0 +1,2 @@
+source: x
+blink: {source: y, per_minute: 200}

@@ -1,0 +1,335 @@
+// The eyelids, eyes, brows and neck (eyes.h). Choices:
+//  - Each eyeball's centre and radius: a least-squares sphere through its vertices behind the
+//    cornea (the cornea bulges past the sphere of the white). The eyes turn about it.
+//  - The aperture: rays along −Z over a grid in front of each eye; where one meets the eyeball
+//    before the skin, the eye shows. Per column across the eye, its top and bottom.
+//  - Blink: the lids turn about the horizontal axis through the eyeball's centre, as they slide
+//    over the globe. The upper lid's margin comes down to a fifth of the aperture above the
+//    lower margin, the lower lid's rises to meet it (a little past: the lids press together);
+//    the upper lid does most of the travel, as in people (the lower lid's part is small).
+//    The lid skin turns fully up to 2 mm above its margin and fades out 10 mm above it (the
+//    fold), and sideways past the corners. Turned vertices outside the eyeball at rest stay at
+//    least kLidClearance outside its surface (its farthest hit along the vertex's direction, so
+//    the cornea counts): no eyeball through the lid.
+//  - Brows: a field along the surface, the brow and forehead above the eye lifted by frontalis
+//    (Waters 1987 lists it among his linear muscles; here as a smooth region, since the rig has
+//    no brow landmarks).
+//  - Neck: the head turns about a point on the neck's axis 25 mm above the cut, with the skin's
+//    weight rising from 0 at the cut to 1 at 14 mm above it: the cut never moves, so no pose
+//    opens it to the camera.
+#include "muscle/eyes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <limits>
+#include <numbers>
+
+namespace kouxing::muscle {
+namespace {
+
+float smoothstep(float edge0, float edge1, float x) {
+  const float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
+  return t * t * (3 - 2 * t);
+}
+
+// Linear in the columns, the ends held beyond them.
+float columnValue(const std::vector<float>& xs, const std::vector<float>& vs, float x) {
+  if (xs.empty()) return 0;
+  if (x <= xs.front()) return vs.front();
+  if (x >= xs.back()) return vs.back();
+  const auto it = std::upper_bound(xs.begin(), xs.end(), x);
+  const std::size_t k = static_cast<std::size_t>(it - xs.begin());
+  const float t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
+  return vs[k - 1] + t * (vs[k] - vs[k - 1]);
+}
+
+// Least-squares sphere |p − c|² = r²: linear in (c, r² − |c|²).
+bool fitSphere(const std::vector<glm::vec3>& points, glm::vec3& centre, float& radius) {
+  double m[4][5] = {};
+  for (const auto& p : points) {
+    const double row[4] = {2.0 * p.x, 2.0 * p.y, 2.0 * p.z, 1.0};
+    const double rhs = double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) m[i][j] += row[i] * row[j];
+      m[i][4] += row[i] * rhs;
+    }
+  }
+  for (int i = 0; i < 4; ++i) {  // Gauss–Jordan with partial pivoting
+    int pivot = i;
+    for (int r = i + 1; r < 4; ++r)
+      if (std::fabs(m[r][i]) > std::fabs(m[pivot][i])) pivot = r;
+    if (std::fabs(m[pivot][i]) < 1e-18) return false;
+    std::swap(m[i], m[pivot]);
+    for (int r = 0; r < 4; ++r) {
+      if (r == i) continue;
+      const double f = m[r][i] / m[i][i];
+      for (int j = i; j < 5; ++j) m[r][j] -= f * m[i][j];
+    }
+  }
+  const double x[4] = {m[0][4] / m[0][0], m[1][4] / m[1][1], m[2][4] / m[2][2], m[3][4] / m[3][3]};
+  centre = glm::vec3(float(x[0]), float(x[1]), float(x[2]));
+  const double r2 = x[3] + x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+  if (!(r2 > 0)) return false;
+  radius = float(std::sqrt(r2));
+  return true;
+}
+
+// p turned about the horizontal axis through `centre` by `radians` (+ down: the front goes down).
+glm::vec3 turnedDown(const glm::vec3& p, const glm::vec3& centre, float radians) {
+  const float c = std::cos(radians), s = std::sin(radians);
+  const glm::vec3 d = p - centre;
+  return centre + glm::vec3(d.x, d.y * c - d.z * s, d.z * c + d.y * s);
+}
+
+Mesh trianglesNear(const Mesh& mesh, const glm::vec3& centre, float reach) {
+  Mesh out;
+  out.positions = mesh.positions;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    bool near = false;
+    for (int k = 0; k < 3 && !near; ++k) near = glm::distance(mesh.positions[mesh.indices[t + k]], centre) < reach;
+    if (near)
+      out.indices.insert(out.indices.end(), mesh.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                         mesh.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+  }
+  return out;
+}
+
+// The map's angles: −90° … 90° in kSurfaceMapSteps steps.
+float kMapAngle(int i) { return (float(i) / (kSurfaceMapSteps - 1) - 0.5f) * std::numbers::pi_v<float>; }
+
+}  // namespace
+
+float Eyeball::surfaceAlong(const glm::vec3& d) const {
+  if (surfaceMap.empty()) return radius;
+  const float azimuth = std::atan2(d.x, d.z), elevation = std::asin(std::clamp(d.y, -1.0f, 1.0f));
+  auto index = [](float angle) {
+    return std::clamp((angle / std::numbers::pi_v<float> + 0.5f) * (kSurfaceMapSteps - 1), 0.0f,
+                      float(kSurfaceMapSteps - 1));
+  };
+  const float x = index(azimuth), y = index(elevation);
+  const int i = std::min(static_cast<int>(x), kSurfaceMapSteps - 2),
+            j = std::min(static_cast<int>(y), kSurfaceMapSteps - 2);
+  const float fx = x - i, fy = y - j;
+  auto at = [&](int a, int b) { return surfaceMap[static_cast<std::size_t>(b) * kSurfaceMapSteps + a]; };
+  return (1 - fy) * ((1 - fx) * at(i, j) + fx * at(i + 1, j)) + fy * ((1 - fx) * at(i, j + 1) + fx * at(i + 1, j + 1));
+}
+
+EyeRegion findEyeRegion(const Mesh& skin, const Mesh& eyes) {
+  EyeRegion region;
+  if (eyes.positions.empty() || skin.positions.empty()) return region;
+  for (int side = 0; side < 2; ++side) {
+    Eyeball& eye = region.eyes[side];
+    auto onSide = [&](const glm::vec3& p) { return side == 0 ? p.x > 0 : p.x < 0; };
+    eye.surface.positions = eyes.positions;
+    float front = -std::numeric_limits<float>::infinity();
+    for (std::uint32_t v = 0; v < eyes.positions.size(); ++v)
+      if (onSide(eyes.positions[v])) eye.vertices.push_back(v), front = std::max(front, eyes.positions[v].z);
+    for (std::size_t t = 0; t + 2 < eyes.indices.size(); t += 3)
+      if (onSide(eyes.positions[eyes.indices[t]]))
+        eye.surface.indices.insert(eye.surface.indices.end(), eyes.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                                   eyes.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+    if (eye.vertices.size() < 8) return {};
+    // the white: what lies a little behind the front of the eye (the cornea excluded)
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (auto v : eye.vertices) lo = glm::min(lo, eyes.positions[v]), hi = glm::max(hi, eyes.positions[v]);
+    const float cornea = 0.25f * (hi.x - lo.x) / 2;
+    std::vector<glm::vec3> white;
+    for (auto v : eye.vertices)
+      if (eyes.positions[v].z < front - cornea) white.push_back(eyes.positions[v]);
+    if (white.size() < 8 || !fitSphere(white, eye.centre, eye.radius) || eye.radius > (hi.x - lo.x)) {
+      eye.centre = (lo + hi) * 0.5f;
+      eye.radius = (hi.x - lo.x) / 2;
+    }
+    // the aperture, seen from the front
+    const float r = eye.radius, step = r / 40;
+    const Mesh nearSkin = trianglesNear(skin, eye.centre, 2.5f * r);
+    const float fromZ = front + 0.1f;
+    for (float x = eye.centre.x - 1.2f * r; x <= eye.centre.x + 1.2f * r; x += step) {
+      float top = -std::numeric_limits<float>::infinity(), bottom = std::numeric_limits<float>::infinity();
+      for (float y = eye.centre.y - r; y <= eye.centre.y + r; y += step) {
+        const glm::vec3 from(x, y, fromZ), down(0, 0, -1);
+        const float toEye = nearestRayHit(eye.surface, from, down);
+        if (!std::isfinite(toEye) || nearestRayHit(nearSkin, from, down) < toEye) continue;
+        top = std::max(top, y), bottom = std::min(bottom, y);
+      }
+      if (top >= bottom) eye.columnX.push_back(x), eye.top.push_back(top), eye.bottom.push_back(bottom);
+    }
+    if (eye.columnX.size() < 3) return {};
+    // the surface in every direction of the front hemisphere
+    eye.surfaceMap.resize(static_cast<std::size_t>(kSurfaceMapSteps) * kSurfaceMapSteps);
+    for (int i = 0; i < kSurfaceMapSteps; ++i)
+      for (int j = 0; j < kSurfaceMapSteps; ++j) {
+        const float azimuth = kMapAngle(i), elevation = kMapAngle(j);
+        const glm::vec3 direction(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
+                                  std::cos(azimuth) * std::cos(elevation));
+        eye.surfaceMap[static_cast<std::size_t>(j) * kSurfaceMapSteps + i] =
+            farthestRayHit(eye.surface, eye.centre, direction);
+      }
+  }
+
+  // the lids
+  for (int side = 0; side < 2; ++side) {
+    const Eyeball& eye = region.eyes[side];
+    const float r = eye.radius;
+    const float left = eye.columnX.front(), right = eye.columnX.back();
+    const float middle = (left + right) / 2, halfWidth = (right - left) / 2;
+    const Mesh nearSkin = trianglesNear(skin, eye.centre, 2.5f * r);
+    // Each column's turn at blink 1, from its margins (the skin just outside the eye seen there).
+    std::vector<float> upperTurn, lowerTurn;
+    for (std::size_t k = 0; k < eye.columnX.size(); ++k) {
+      const float x = eye.columnX[k], top = eye.top[k], bottom = eye.bottom[k];
+      const float meet = bottom + 0.2f * (top - bottom);
+      auto turnTo = [&](float y, float targetY) {
+        const glm::vec3 from(x, y, eye.centre.z + 2 * r);
+        const float hit = nearestRayHit(nearSkin, from, glm::vec3(0, 0, -1));
+        const glm::vec3 margin = std::isfinite(hit) ? from - glm::vec3(0, 0, hit) : glm::vec3(x, y, eye.centre.z + r);
+        const glm::vec3 d = margin - eye.centre;
+        const float rho = std::sqrt(d.y * d.y + d.z * d.z);
+        const float now = std::atan2(d.y, d.z);
+        const float then = std::asin(std::clamp((targetY - eye.centre.y) / rho, -1.0f, 1.0f));
+        return now - then;  // + down
+      };
+      const float step = r / 40;
+      upperTurn.push_back(std::max(0.0f, turnTo(top + step, meet - 0.0003f)));
+      lowerTurn.push_back(std::min(0.0f, turnTo(bottom - step, meet + 0.0003f)));
+    }
+    for (std::uint32_t v = 0; v < skin.positions.size(); ++v) {
+      const glm::vec3 p = skin.positions[v];
+      const glm::vec3 d = p - eye.centre;
+      if (glm::length(d) > r + 0.009f || d.z < 0) continue;
+      const float lateral = 1 - smoothstep(halfWidth, halfWidth + 0.004f, std::fabs(p.x - middle));
+      if (lateral <= 0) continue;
+      const float top = columnValue(eye.columnX, eye.top, p.x), bottom = columnValue(eye.columnX, eye.bottom, p.x);
+      LidVertex lid;
+      lid.vertex = v;
+      lid.eye = static_cast<unsigned char>(side);
+      lid.upper = p.y > (top + bottom) / 2;
+      lid.weight = lateral * (lid.upper ? 1 - smoothstep(0.002f, 0.010f, p.y - top)
+                                        : 1 - smoothstep(0.0015f, 0.007f, bottom - p.y));
+      if (lid.weight <= 0) continue;
+      lid.closeRadians = columnValue(eye.columnX, lid.upper ? upperTurn : lowerTurn, p.x);
+      const float atRest = eye.surfaceAlong(glm::normalize(d));
+      lid.clears = glm::length(d) > atRest;
+      if (lid.clears) lid.gap = std::min(glm::length(d) - atRest, kLidClearance);  // nothing moves at rest
+      region.lids.push_back(lid);
+    }
+  }
+  return region;
+}
+
+namespace {
+// The eyes' turn for eye_yaw and eye_pitch: up (+pitch) turns the front toward +Y, about +X by
+// −pitch; left (+yaw) toward +X, about +Y.
+glm::mat4 gazeTurn(const Controls& c) {
+  const float yaw = c[static_cast<int>(Control::EyeYaw)] * kGazeRadiansAtOne;
+  const float pitch = c[static_cast<int>(Control::EyePitch)] * kGazeRadiansAtOne;
+  return glm::rotate(glm::mat4(1), yaw, glm::vec3(0, 1, 0)) * glm::rotate(glm::mat4(1), -pitch, glm::vec3(1, 0, 0));
+}
+}  // namespace
+
+void turnLids(const EyeRegion& region, const Controls& c, std::vector<glm::vec3>& positions) {
+  const float blink[2] = {c[static_cast<int>(Control::BlinkL)], c[static_cast<int>(Control::BlinkR)]};
+  const float pitch = c[static_cast<int>(Control::EyePitch)] * kGazeRadiansAtOne;
+  const bool gaze = pitch != 0 || c[static_cast<int>(Control::EyeYaw)] != 0;
+  if (blink[0] == 0 && blink[1] == 0 && !gaze) return;
+  // directions of the posed eye, back into the eye at rest: where its surface map holds them
+  const glm::mat3 intoRest = glm::transpose(glm::mat3(gazeTurn(c)));
+  for (const LidVertex& lid : region.lids) {
+    const float b = blink[lid.eye];
+    const float follow = -(lid.upper ? kUpperLidFollowsGaze : kLowerLidFollowsGaze) * pitch;  // up: the lids rise
+    const float turn = lid.weight * (b * lid.closeRadians + (1 - b) * follow);
+    if (turn == 0 && !gaze) continue;
+    const Eyeball& eye = region.eyes[lid.eye];
+    glm::vec3 p = turnedDown(positions[lid.vertex], eye.centre, turn);
+    if (lid.clears) {
+      const glm::vec3 d = p - eye.centre;
+      const float distance = glm::length(d);
+      const float surface = eye.surfaceAlong(intoRest * (d / distance));
+      if (surface > 0 && distance < surface + lid.gap) p = eye.centre + d * ((surface + lid.gap) / distance);
+    }
+    positions[lid.vertex] = p;
+  }
+}
+
+void turnEyes(const EyeRegion& region, const Controls& c, Mesh& eyes) {
+  if ((c[static_cast<int>(Control::EyeYaw)] == 0 && c[static_cast<int>(Control::EyePitch)] == 0) || !region.found())
+    return;
+  const glm::mat4 turn = gazeTurn(c);
+  const bool normals = eyes.normals.size() == eyes.positions.size();
+  for (const Eyeball& eye : region.eyes)
+    for (auto v : eye.vertices) {
+      eyes.positions[v] = eye.centre + glm::vec3(turn * glm::vec4(eyes.positions[v] - eye.centre, 0));
+      if (normals) eyes.normals[v] = glm::vec3(turn * glm::vec4(eyes.normals[v], 0));
+    }
+}
+
+std::vector<std::pair<std::uint32_t, glm::vec3>> browField(const EyeRegion& region, const Mesh& skin, int side,
+                                                           float mouthWidth) {
+  std::vector<std::pair<std::uint32_t, glm::vec3>> out;
+  if (!region.found()) return out;
+  const Eyeball& eye = region.eyes[side];
+  const float left = eye.columnX.front(), right = eye.columnX.back();
+  const float middle = (left + right) / 2, halfWidth = (right - left) / 2;
+  const float lift = kBrowLiftAtOne * mouthWidth;
+  for (std::uint32_t v = 0; v < skin.positions.size(); ++v) {
+    const glm::vec3 p = skin.positions[v];
+    if (p.z < eye.centre.z || (side == 0 ? p.x < 0 : p.x > 0)) continue;
+    const float above = p.y - columnValue(eye.columnX, eye.top, p.x);
+    const float weight = smoothstep(0.003f, 0.014f, above) * (1 - smoothstep(0.024f, 0.050f, above)) *
+                         (1 - smoothstep(1.1f * halfWidth, 1.7f * halfWidth, std::fabs(p.x - middle)));
+    if (weight <= 0) continue;
+    // up along the surface: +Y less its part along the normal
+    glm::vec3 up(0, 1, 0);
+    if (v < skin.normals.size()) up -= glm::dot(up, skin.normals[v]) * skin.normals[v];
+    if (glm::length(up) < 1e-4f) continue;
+    out.emplace_back(v, glm::normalize(up) * (lift * weight));
+  }
+  return out;
+}
+
+NeckRig findNeck(const Mesh& skin) {
+  NeckRig neck;
+  if (skin.positions.empty()) return neck;
+  float cut = std::numeric_limits<float>::infinity();
+  for (const auto& p : skin.positions) cut = std::min(cut, p.y);
+  // the neck's axis at the cut: the middle of the rim
+  glm::vec3 rim(0);
+  int count = 0;
+  for (const auto& p : skin.positions)
+    if (p.y < cut + 0.001f) rim += p, ++count;
+  rim /= float(std::max(count, 1));
+  neck.pivot = glm::vec3(rim.x, cut + 0.025f, rim.z);
+  neck.skinWeight.resize(skin.positions.size());
+  for (std::size_t v = 0; v < skin.positions.size(); ++v)
+    neck.skinWeight[v] = smoothstep(cut + 0.001f, cut + 0.014f, skin.positions[v].y);
+  return neck;
+}
+
+void turnHead(const NeckRig& neck, const Controls& c, Head& posed) {
+  const float pitch = c[static_cast<int>(Control::HeadPitch)] * kHeadRadiansAtOne;
+  const float yaw = c[static_cast<int>(Control::HeadYaw)] * kHeadRadiansAtOne;
+  const float roll = c[static_cast<int>(Control::HeadRoll)] * kHeadRadiansAtOne;
+  if ((pitch == 0 && yaw == 0 && roll == 0) || !neck.found()) return;
+  // nod down (+pitch): about +X; turn left (+yaw): about +Y; tilt to the left shoulder (+roll):
+  // the top toward +X, about −Z
+  const glm::mat4 turn = glm::rotate(glm::mat4(1), yaw, glm::vec3(0, 1, 0)) *
+                         glm::rotate(glm::mat4(1), pitch, glm::vec3(1, 0, 0)) *
+                         glm::rotate(glm::mat4(1), -roll, glm::vec3(0, 0, 1));
+  for (const auto& part : kHeadParts) {
+    Mesh& m = posed.*part.member;
+    const bool skin = part.member == &Head::skin;
+    const bool normals = m.normals.size() == m.positions.size();
+    for (std::size_t v = 0; v < m.positions.size(); ++v) {
+      const float w = skin && v < neck.skinWeight.size() ? neck.skinWeight[v] : 1.0f;
+      if (w == 0) continue;
+      const glm::vec3 turned = neck.pivot + glm::vec3(turn * glm::vec4(m.positions[v] - neck.pivot, 0));
+      m.positions[v] += w * (turned - m.positions[v]);
+      if (normals)
+        m.normals[v] = glm::normalize(glm::mix(m.normals[v], glm::vec3(turn * glm::vec4(m.normals[v], 0)), w));
+    }
+  }
+}
+
+}  // namespace kouxing::muscle
