@@ -17,6 +17,7 @@
 #include "alive/animate.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -49,14 +50,24 @@ struct Span {
   int startMs = 0, endMs = 0;
 };
 
-constexpr int kPauseMs = 150;  // a silence this long is a pause between phrases
+// A phrase ends at punctuation (the frontend's pause after a syllable), whether or not the voice
+// leaves a silence there: espeak-ng runs sentences together (0 ms at a full stop) and pauses
+// 150–200 ms at a comma.
+bool endsPhrase(const frontend::PhoneTrack& track, std::size_t syllable) {
+  return syllable + 1 == track.syllables.size() || track.syllables[syllable].spoken.pauseAfter != frontend::Pause::None;
+}
 
-std::vector<Span> pausesOf(const frontend::PhoneTrack& track) {
+// The breaks between phrases: from the end of each phrase's last syllable to the start of the
+// next one (the silence there, however short).
+std::vector<Span> breaksOf(const frontend::PhoneTrack& track) {
   std::vector<Span> out;
-  for (const auto& p : track.phones)
-    if (p.syllable < 0 && p.endMs - p.startMs >= kPauseMs) out.push_back({p.startMs, p.endMs});
+  for (std::size_t s = 0; s + 1 < track.syllables.size(); ++s)
+    if (endsPhrase(track, s)) out.push_back({track.syllables[s].endMs, track.syllables[s + 1].startMs});
   return out;
 }
+
+// How near a break a blink's closed middle counts as at it.
+constexpr int kAtBreakMs = 150;
 
 int frameTime(std::size_t k, int fps) { return static_cast<int>(static_cast<long long>(k) * 1000 / fps); }
 
@@ -102,7 +113,7 @@ std::vector<Blink> planBlinks(const frontend::PhoneTrack& track, const coart::Co
     }
     return false;
   };
-  const std::vector<Span> pauses = pausesOf(track);
+  const std::vector<Span> pauses = breaksOf(track);
   const double mean = 60000.0 / t.perMinute;
   const double frameMs = 1000.0 / fps;
   double due = t.firstAfterMs + random.uniform() * mean;
@@ -113,12 +124,14 @@ std::vector<Blink> planBlinks(const frontend::PhoneTrack& track, const coart::Co
     const double closed = std::max(phase(t.closedMs), frameMs + 1);
     const bool toPause = random.uniform() < t.pausePreference;
     double start = due;
-    if (toPause) {
+    if (toPause) {  // the closed hold centred on the nearest break
       double nearest = 1e18;
-      for (const auto& p : pauses)
-        if (std::fabs(p.startMs - due) <= t.pauseWindowMs && std::fabs(p.startMs - due) < std::fabs(nearest - due))
-          nearest = p.startMs;
-      if (nearest < 1e17) start = nearest + 20;
+      for (const auto& p : pauses) {
+        const double middle = 0.5 * (p.startMs + p.endMs);
+        if (std::fabs(middle - due) <= t.pauseWindowMs && std::fabs(middle - due) < std::fabs(nearest - due))
+          nearest = middle;
+      }
+      if (nearest < 1e17) start = nearest - close - closed / 2;
     }
     // Its closed hold takes in a frame time; then clear of every closure, nearest first.
     auto aligned = [&](double s) {
@@ -138,7 +151,8 @@ std::vector<Blink> planBlinks(const frontend::PhoneTrack& track, const coart::Co
       b.openingMs = static_cast<int>(std::lround(s + close + closed));
       b.endMs = static_cast<int>(std::ceil(s + length));
       const int middle = (b.closedMs + b.openingMs) / 2;
-      for (const auto& p : pauses) b.inPause = b.inPause || (middle >= p.startMs && middle < p.endMs);
+      for (const auto& p : pauses)
+        b.inPause = b.inPause || (middle >= p.startMs - kAtBreakMs && middle < p.endMs + kAtBreakMs);
       out.push_back(b);
       lastStart = b.startMs;
       placed = true;
@@ -154,14 +168,10 @@ std::vector<Saccade> planGaze(const frontend::PhoneTrack& track, int endMs, cons
     int startMs, endMs;
   };
   std::vector<Away> away;
-  // phrase starts: speech after a pause (the first phrase too)
-  const auto& phones = track.phones;
-  for (std::size_t i = 0; i < phones.size(); ++i) {
-    if (phones[i].syllable < 0) continue;
-    const bool afterPause =
-        i == 0 || (phones[i - 1].syllable < 0 && phones[i - 1].endMs - phones[i - 1].startMs >= kPauseMs);
-    if (!afterPause || random.uniform() >= t.awayChance) continue;
-    const int start = std::max(0, phones[i].startMs - 100);
+  // phrase starts (the first phrase too)
+  for (std::size_t s = 0; s < track.syllables.size(); ++s) {
+    if (!(s == 0 || endsPhrase(track, s - 1)) || random.uniform() >= t.awayChance) continue;
+    const int start = std::max(0, track.syllables[s].startMs - 100);
     const int hold = static_cast<int>(t.awayHoldMs * random.between(0.7, 1.3));
     if (!away.empty() && start < away.back().endMs + 400) continue;
     away.push_back({start, std::min(endMs, start + hold)});
@@ -219,23 +229,18 @@ void planHead(const frontend::PhoneTrack& track, const Prosody& prosody, const A
   if (n == 0) return;
   const std::vector<float> prominence = syllableProminence(track, prosody);
   const std::vector<float> peak = syllablePeakSemitones(track, prosody);
-  // phrase ends: the last syllable before a pause, and the last of all
   std::vector<char> phraseEnd(n, 0);
-  for (std::size_t i = 0; i + 1 < track.phones.size(); ++i)
-    if (track.phones[i].syllable >= 0 && track.phones[i + 1].syllable < 0 &&
-        track.phones[i + 1].endMs - track.phones[i + 1].startMs >= kPauseMs)
-      phraseEnd[static_cast<std::size_t>(track.phones[i].syllable)] = 1;
-  phraseEnd[n - 1] = 1;
+  for (std::size_t s = 0; s < n; ++s) phraseEnd[s] = endsPhrase(track, s);
   std::vector<Nod> chosen;
+  // Accent nods keep min_nod_gap_ms from each other, and a nod's length from a phrase end's.
   auto clear = [&](int at) {
     for (const auto& c : chosen)
-      if (std::abs(c.peakMs - at) < t.minNodGapMs) return false;
+      if (std::abs(c.peakMs - at) < (c.phraseEnd ? t.nodMs : t.minNodGapMs)) return false;
     return true;
   };
   for (std::size_t s = 0; s < n; ++s)
-    if (phraseEnd[s]) {
-      const auto& syllable = track.syllables[s];
-      const int at = std::max(syllable.startMs, syllable.endMs - 60);
+    if (phraseEnd[s]) {  // deepest on the last syllable's vowel, back up by the break
+      const int at = nucleusMiddle(track, static_cast<int>(s));
       if (clear(at))
         chosen.push_back({at, static_cast<float>(t.phraseEndNodDegrees * random.between(0.8, 1.0)), int(s), true});
     }
@@ -368,20 +373,18 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
     }
     // each phrase a new turn and tilt, approached over drift_ms; after the last word, rest
     Random random(options.seed * 4 + 3);
+    // (each within two spreads: a normal draw's rare tail would turn the head away)
     std::vector<std::pair<int, std::pair<float, float>>> targets;  // from when, (yaw, roll)
-    const auto& phones = track.phones;
-    for (std::size_t i = 0; i < phones.size(); ++i) {
-      if (phones[i].syllable < 0) continue;
-      const bool afterPause =
-          i == 0 || (phones[i - 1].syllable < 0 && phones[i - 1].endMs - phones[i - 1].startMs >= kPauseMs);
-      if (afterPause)
-        targets.push_back({phones[i].startMs,
-                           {static_cast<float>(t.yawDegrees * random.normal()),
-                            static_cast<float>(t.rollDegrees * random.normal())}});
-    }
+    auto draw = [&](double spread) { return static_cast<float>(spread * std::clamp(random.normal(), -2.0, 2.0)); };
+    for (std::size_t s = 0; s < track.syllables.size(); ++s)
+      if (s == 0 || endsPhrase(track, s - 1)) {
+        const float yaw = draw(t.yawDegrees), roll = draw(t.rollDegrees);
+        targets.push_back({track.syllables[s].startMs, {yaw, roll}});
+      }
     float yaw = 0, roll = 0;
     std::size_t target = 0;
     std::size_t nod = 0;
+    std::vector<std::array<float, 3>> wanted(frames);  // pitch, yaw, roll in degrees
     for (std::size_t k = 0; k < frames; ++k) {
       const int tk = curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps);
       while (target < targets.size() && targets[target].first <= tk) ++target;
@@ -400,9 +403,30 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
       while (nod < m.nods.size() && m.nods[nod].peakMs + t.nodMs / 2 < tk) ++nod;
       for (std::size_t j = nod; j < m.nods.size() && m.nods[j].peakMs - t.nodMs / 2 < tk; ++j)
         pitch += m.nods[j].degrees * bump(float(tk - m.nods[j].peakMs), static_cast<float>(t.nodMs));
-      set(k, Control::HeadPitch, pitch / muscle::kHeadDegreesAtOne);
-      set(k, Control::HeadYaw, yaw / muscle::kHeadDegreesAtOne);
-      set(k, Control::HeadRoll, roll / muscle::kHeadDegreesAtOne);
+      wanted[k] = {pitch, yaw, roll};
+    }
+    // Still in silence: the head moves as wanted while a syllable sounds, and within 100 ms of a
+    // silence's start it holds where it is (a nod's return, a settle) until speech comes back,
+    // when it catches up with what was wanted over about 300 ms.
+    std::vector<char> sounding(frames, 0);
+    for (const auto& syllable : track.syllables)
+      for (std::size_t k = 0; k < frames; ++k) {
+        const int tk = curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps);
+        if (tk >= syllable.startMs && tk < syllable.endMs) sounding[k] = 1;
+      }
+    const float catchUp = 1 - std::exp(-1000.0f / (300.0f * float(fps)));
+    std::array<float, 3> head = wanted.empty() ? std::array<float, 3>{} : wanted[0];
+    float quietMs = 0;
+    for (std::size_t k = 0; k < frames; ++k) {
+      quietMs = sounding[k] ? 0.0f : quietMs + 1000.0f / float(fps);
+      const float moving = std::clamp(1 - quietMs / 100.0f, 0.0f, 1.0f);
+      for (int axis = 0; axis < 3; ++axis) {
+        const float change = k == 0 ? 0.0f : wanted[k][axis] - wanted[k - 1][axis];
+        head[axis] += moving * (change + catchUp * (wanted[k][axis] - head[axis] - change));
+      }
+      set(k, Control::HeadPitch, head[0] / muscle::kHeadDegreesAtOne);
+      set(k, Control::HeadYaw, head[1] / muscle::kHeadDegreesAtOne);
+      set(k, Control::HeadRoll, head[2] / muscle::kHeadDegreesAtOne);
     }
   }
   // brows

@@ -25,7 +25,7 @@ struct Options {
 // A blink: the lids start down at startMs, are closed from closedMs to openingMs, open at endMs.
 struct Blink {
   int startMs = 0, closedMs = 0, openingMs = 0, endMs = 0;
-  bool inPause = false;  // its closed part lies in a pause
+  bool inPause = false;  // its closed hold is at a break between phrases (within 150 ms of it)
 };
 // A gaze shift: from startMs the eyes move, taking durationMs, to (yaw, pitch) in degrees.
 struct Saccade {

@@ -51,8 +51,8 @@ head:
   nod_degrees: 2.5
   phrase_end_nod_degrees: 3
   nod_ms: 420
-  nod_share: 0.3
-  min_nod_gap_ms: 700
+  nod_share: 0.15
+  min_nod_gap_ms: 900
   pitch_per_octave: 2
   yaw_degrees: 3
   roll_degrees: 1.5

@@ -26,6 +26,11 @@ with open(phones_path) as f:
     for r in csv.DictReader(f, delimiter="\t"):
         phones.append((int(r["start_ms"]), int(r["end_ms"]), r["phone"], r["syllable"]))
 pauses = [(s, e) for s, e, p, _ in phones if p == "sil" and e - s >= 150]
+# breaks between phrases: every silence row between the first and last sound, however short
+# (espeak-ng runs sentences together: a 0 ms silence at a full stop, 150-200 ms at a comma)
+first_sound = min(s for s, e, p, _ in phones if p != "sil")
+last_sound = max(e for s, e, p, _ in phones if p != "sil")
+breaks = [(s, e) for s, e, p, _ in phones if p == "sil" and first_sound < s and e < last_sound]
 # syllables: runs of phones of one syllable, in order
 syllables = []
 current = None
@@ -40,7 +45,7 @@ for s, e, p, syl in phones:
         current["end"] = e
 final = set()
 for i, syl in enumerate(syllables):
-    after = [p for p in pauses if p[0] == syl["end"]]
+    after = [p for p in breaks if p[0] == syl["end"]]
     if after or i == len(syllables) - 1:
         final.add(i)
 
@@ -77,8 +82,12 @@ for b in blinks:
         first, last = b["closed"][0], b["closed"][-1]
         closing.append(t[first] - b["from"] + frame_ms)
         opening.append(b["to"] - t[last] + frame_ms)
-paused = sum(1 for b in blinks if b["closed"] and in_pause(t[b["closed"][len(b["closed"]) // 2]]))
-pause_share_of_time = sum(min(e, t[-1]) - s for s, e in pauses) / t[-1]
+def at_break(ms):
+    return any(s - 150 <= ms < e + 150 for s, e in breaks)
+paused = sum(1 for b in blinks if b["closed"] and at_break(t[b["closed"][len(b["closed"]) // 2]]))
+# the share of the speech's time within 150 ms of a break: where blinks would fall by chance
+speech_frames = [x for x in t if first_sound <= x < last_sound]
+pause_share_of_time = sum(1 for x in speech_frames if at_break(x)) / max(1, len(speech_frames))
 print(f"\nBlinks over {duration_s:.1f} s ({len(syllables)} syllables)")
 print(f"  count {len(blinks)}, {len(blinks) / duration_s * 60:.1f} a minute"
       "   [rest 17, conversation 26, reading 4.5 a minute: Bentivoglio et al. 1997; 15-30 in conversation]")
@@ -88,8 +97,9 @@ if blinks:
     print(f"  closing {np.median(closing):.0f} ms, opening {np.median(opening):.0f} ms (medians, to and from the"
           " first and last closed frame)   [down faster than up, up 2-3x longer: VanderWerf et al. 2003]")
     print(f"  every blink shows closed on a frame: {all(b['closed'] for b in blinks)}")
-print(f"  closed in a pause: {paused} of {len(blinks)} ({100 * paused / max(1, len(blinks)):.0f} %), where pauses"
-      f" are {100 * pause_share_of_time:.0f} % of the time   [speakers blink at breaks: Nakano & Kitazawa 2010]")
+print(f"  closed at a break between phrases (within 150 ms of it): {paused} of {len(blinks)}"
+      f" ({100 * paused / max(1, len(blinks)):.0f} %), where {100 * pause_share_of_time:.0f} % of the speech's time is"
+      f" that near one ({len(breaks)} breaks)   [speakers blink at breaks: Nakano & Kitazawa 2010]")
 print(f"  frames with a blink over a bilabial closure: {over_closure}")
 
 # --- head --------------------------------------------------------------------------------------
@@ -103,9 +113,13 @@ speed = np.zeros(len(t))
 speed[1:] = np.sqrt(np.diff(pitch) ** 2 + np.diff(yaw) ** 2 + np.diff(roll) ** 2) * fps
 speaking = np.array([speech_start <= x < speech_end and not in_pause(x) for x in t])
 silent_inside = np.array([in_pause(x) and speech_start < x < speech_end for x in t])
-tail = t > speech_end + 500
-print(f"  speed: {np.mean(speed[speaking]):.1f} deg/s in speech, {np.mean(speed[silent_inside]):.1f} in the pauses"
-      f" between phrases, {np.mean(speed[tail]) if tail.any() else float('nan'):.2f} from 0.5 s after the last word")
+lead = t < speech_start - 50
+tail = t > speech_end + 150
+def mean_of(mask):
+    return np.mean(speed[mask]) if mask.any() else float("nan")
+print(f"  speed: {mean_of(speaking):.1f} deg/s in speech, {mean_of(silent_inside):.1f} in the silences of 150 ms or"
+      f" more between phrases, {mean_of(lead):.2f} in the silence before the first word,"
+      f" {mean_of(tail):.2f} from 150 ms after the last")
 
 # nods: local peaks of pitch at least 1° above the lower of the neighbouring troughs
 nods = []
