@@ -143,6 +143,7 @@ std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary) {
     for (const auto& t : p.targets) check(t.empty() || t.size() == p.mesh.positions.size(), p.name + "'s targets");
   }
   for (const auto& w : scene.weights) check(w.size() == targetCount, "a frame's weights");
+  check(scene.neckRotations.empty() || scene.neckRotations.size() == scene.weights.size(), "the neck's rotations");
   if (scene.armature) {
     const auto& bones = scene.armature->bones;
     check(!bones.empty() && bones.size() <= 255 && scene.armature->skinnedTo >= 0 &&
@@ -196,8 +197,18 @@ std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary) {
   model.nodes.push_back(node);
   tinygltf::Scene root;
   root.name = "kouxing";
+  int neck = -1;
   if (scene.armature) {
     root.nodes.push_back(addArmature(b, *scene.armature, 0));
+  } else if (!scene.neckRotations.empty()) {
+    model.nodes[0].translation = {-scene.neckPivot.x, -scene.neckPivot.y, -scene.neckPivot.z};
+    tinygltf::Node turn;
+    turn.name = "neck";
+    turn.translation = {scene.neckPivot.x, scene.neckPivot.y, scene.neckPivot.z};
+    turn.children = {0};
+    model.nodes.push_back(turn);
+    neck = static_cast<int>(model.nodes.size() - 1);
+    root.nodes.push_back(neck);
   } else {
     root.nodes.push_back(0);
   }
@@ -244,6 +255,23 @@ std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary) {
     channel.target_node = 0;
     channel.target_path = "weights";
     animation.channels.push_back(channel);
+    if (neck >= 0) {  // the head's turn: one quaternion a frame, on the same times
+      tinygltf::Accessor rotations;
+      rotations.bufferView = b.view(scene.neckRotations.data(), scene.neckRotations.size() * sizeof(glm::vec4), 0);
+      rotations.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+      rotations.type = TINYGLTF_TYPE_VEC4;
+      rotations.count = scene.neckRotations.size();
+      tinygltf::AnimationSampler turn;
+      turn.input = sampler.input;
+      turn.output = b.accessor(std::move(rotations));
+      turn.interpolation = "LINEAR";
+      animation.samplers.push_back(turn);
+      tinygltf::AnimationChannel turning;
+      turning.sampler = 1;
+      turning.target_node = neck;
+      turning.target_path = "rotation";
+      animation.channels.push_back(turning);
+    }
     model.animations.push_back(animation);
   }
 

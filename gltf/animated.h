@@ -55,6 +55,11 @@ struct AnimatedScene {
   std::string animationName = "speech";
   std::optional<GltfCamera> camera;
   std::optional<GltfArmature> armature;  // none: the mesh's node is a root of the scene
+  // The head's turn on its neck, a rotation (x, y, z, w) per frame about `neckPivot`: a node
+  // `neck` at the pivot, its rotation animated, holds the mesh's node (moved back by the pivot).
+  // Empty, or with an armature: no such node.
+  std::vector<glm::vec4> neckRotations;
+  glm::vec3 neckPivot{0};
   // Notes in asset.extras.kouxing: each value a string, or a number when `numeric`.
   struct Note {
     std::string key, value;

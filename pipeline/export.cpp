@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <glm/gtc/quaternion.hpp>
 #include <numeric>
 #include <sstream>
 #include <tuple>
@@ -99,8 +100,9 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
   std::deque<exporting::HeadOffsets> owned;  // scaled components and named shapes (stay put as it grows)
   std::vector<const exporting::HeadOffsets*> targets{&basis.jaw};
   struct WeightSource {
-    int weight;    // index into a frame's basis weights, or −1: always 0
-    float factor;  // the exported weight = max(0, weight × factor)
+    int weight;                                      // index into a frame's basis weights, or −1: always 0
+    float factor;                                    // the exported weight = max(0, weight × factor)
+    const exporting::NamedShape* follows = nullptr;  // a shape that follows an alive control: its value
   };
   std::vector<WeightSource> sources{{0, 1.0f}};
   scene.targetNames.push_back("jawOpen");
@@ -122,7 +124,7 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
     for (const auto& shape : shapes[set]) {
       owned.push_back(exporting::namedShapeOffsets(model, shape));
       targets.push_back(&owned.back());
-      sources.push_back({-1, 0.0f});
+      sources.push_back({-1, 0.0f, shape.follows ? &shape : nullptr});
       scene.targetNames.push_back(shape.name);
     }
 
@@ -168,15 +170,37 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
     scene.primitives.push_back(std::move(prim));
   }
 
-  // The weights of every frame: the fitted targets' from the posed head, the named shapes' 0.
-  for (const auto& w : basisWeights) {
+  // The weights of every frame: the fitted targets' from the posed head, the named shapes' 0 but
+  // for those that follow an alive control (blinks, gaze, brows), which take its value.
+  for (std::size_t f = 0; f < basisWeights.size(); ++f) {
+    const auto& w = basisWeights[f];
     std::vector<float> frame;
-    for (const WeightSource& source : sources)
-      // (+ 0.0f: no negative zeros in the file)
-      frame.push_back(source.weight < 0
-                          ? 0.0f
-                          : std::clamp(w[static_cast<std::size_t>(source.weight)] * source.factor, 0.0f, 1.0f) + 0.0f);
+    for (const WeightSource& source : sources) {
+      float v = 0;
+      if (source.follows)
+        v = curves.frames[f][static_cast<int>(*source.follows->follows)] *
+            (source.follows->followsNegative ? -1.0f : 1.0f);
+      else if (source.weight >= 0)
+        v = w[static_cast<std::size_t>(source.weight)] * source.factor;
+      frame.push_back(std::clamp(v, 0.0f, 1.0f) + 0.0f);  // (+ 0.0f: no negative zeros in the file)
+    }
     scene.weights.push_back(std::move(frame));
+  }
+  // The head's turn on its neck (the alive layer's head_pitch, head_yaw, head_roll, as
+  // muscle::turnHead turns it, but rigid: the glTF has no neck to blend), when it turns at all.
+  const auto turns = [](const muscle::Controls& c) {
+    return c[static_cast<int>(muscle::Control::HeadPitch)] != 0 || c[static_cast<int>(muscle::Control::HeadYaw)] != 0 ||
+           c[static_cast<int>(muscle::Control::HeadRoll)] != 0;
+  };
+  if (!options.readyPlayerMeArmature && std::any_of(curves.frames.begin(), curves.frames.end(), turns)) {
+    scene.neckPivot = model.neck().pivot;
+    for (const auto& c : curves.frames) {
+      const float at1 = muscle::kHeadRadiansAtOne;
+      const glm::quat q = glm::angleAxis(c[static_cast<int>(muscle::Control::HeadYaw)] * at1, glm::vec3(0, 1, 0)) *
+                          glm::angleAxis(c[static_cast<int>(muscle::Control::HeadPitch)] * at1, glm::vec3(1, 0, 0)) *
+                          glm::angleAxis(-c[static_cast<int>(muscle::Control::HeadRoll)] * at1, glm::vec3(0, 0, 1));
+      scene.neckRotations.emplace_back(q.x + 0.0f, q.y + 0.0f, q.z + 0.0f, q.w);
+    }
   }
 
   if (options.readyPlayerMeArmature) {

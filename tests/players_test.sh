@@ -28,9 +28,7 @@ for text in 八 爸爸; do
   dir=$out/$text
   mkdir -p "$dir"
   "$kx" export "$text" -o "$dir/head.glb" "${picture[@]}" 2>"$dir/export.txt" || { cat "$dir/export.txt"; exit 1; }
-  # the glb's head holds still (its turns are the Live Link CSV's and the stream's: docs/alive.md),
-  # so kouxing's own frames are made with the head still too
-  "$kx" say "$text" -o "$dir/frames/" "${picture[@]}" --no-head 2>/dev/null || exit 1
+  "$kx" say "$text" -o "$dir/frames/" "${picture[@]}" 2>/dev/null || exit 1
   "$kx" measure "$text" --voice espeak >"$dir/measure.csv" 2>/dev/null || exit 1
   "$kx" phones "$text" --voice espeak >"$dir/phones.tsv" 2>/dev/null || exit 1
 done
