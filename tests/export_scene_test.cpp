@@ -106,5 +106,48 @@ TEST(ExportedScene, TinygltfReadsTheSentenceBack) {
   ASSERT_EQ(m.cameras.size(), 1u);
 }
 
+// The head's turn: a node `neck` at the pivot holds the mesh's node (moved back by the pivot), and
+// the animation turns it, a quaternion a frame on the weights' times.
+TEST(ExportedScene, TheNeckNodeTurnsTheHead) {
+  gltf::AnimatedScene scene;
+  gltf::AnimatedPrimitive prim;
+  prim.name = "skin";
+  prim.mesh.positions = {{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}};
+  prim.mesh.indices = {0, 1, 2};
+  muscle::computeNormals(prim.mesh);
+  prim.targets = {{{0, 0.01f, 0}, {0, 0.01f, 0}, {0, 0.01f, 0}}};
+  scene.primitives.push_back(prim);
+  scene.targetNames = {"eyeBlinkLeft"};
+  scene.weights = {{0}, {1}, {0.5f}};
+  scene.neckPivot = {0, -0.08f, 0.01f};
+  scene.neckRotations = {{0, 0, 0, 1}, {0, 0.0872f, 0, 0.9962f}, {0.0436f, 0, 0, 0.9990f}};
+  const std::string glb = gltf::writeAnimatedGltf(scene, true);
+  tinygltf::Model m;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(glb.data()),
+                                          static_cast<unsigned>(glb.size())))
+      << err;
+  ASSERT_EQ(m.nodes.size(), 2u);
+  const auto& neck = m.nodes[1];
+  EXPECT_EQ(neck.name, "neck");
+  EXPECT_EQ(neck.children, std::vector<int>{0});
+  EXPECT_FLOAT_EQ(static_cast<float>(neck.translation[1]), -0.08f);
+  EXPECT_FLOAT_EQ(static_cast<float>(m.nodes[0].translation[1]), 0.08f);
+  EXPECT_EQ(m.scenes[0].nodes, std::vector<int>{1});
+  ASSERT_EQ(m.animations.size(), 1u);
+  ASSERT_EQ(m.animations[0].channels.size(), 2u);
+  const auto& turn = m.animations[0].channels[1];
+  EXPECT_EQ(turn.target_node, 1);
+  EXPECT_EQ(turn.target_path, "rotation");
+  const auto& out = m.accessors[static_cast<std::size_t>(m.animations[0].samplers[1].output)];
+  EXPECT_EQ(out.type, TINYGLTF_TYPE_VEC4);
+  EXPECT_EQ(out.count, 3u);
+  EXPECT_EQ(m.animations[0].samplers[1].input, m.animations[0].samplers[0].input);
+  // as many rotations as frames, or none
+  scene.neckRotations.pop_back();
+  EXPECT_THROW(gltf::writeAnimatedGltf(scene, true), Error);
+}
+
 }  // namespace
 }  // namespace kouxing
