@@ -317,13 +317,17 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
                              const Prosody& prosody, const AliveTable& table, const Options& options) {
   const std::size_t frames = curves.frames.size();
   const int fps = curves.fps > 0 ? curves.fps : 30;
+  // each frame's time: the curves' own, or the frame's at the rate
+  std::vector<int> timeMs(frames);
+  for (std::size_t k = 0; k < frames; ++k)
+    timeMs[k] = curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps);
   auto set = [&](std::size_t k, Control c, float v) {
     curves.frames[k][static_cast<int>(c)] = std::clamp(v, muscle::controlMinimum(c), 1.0f) + 0.0f;  // no −0
   };
   // blinks
   std::size_t first = 0;
   for (std::size_t k = 0; k < frames; ++k) {
-    const float t = static_cast<float>(curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps));
+    const float t = static_cast<float>(timeMs[k]);
     while (first < m.blinks.size() && m.blinks[first].endMs <= t) ++first;
     float lid = 0;
     for (std::size_t b = first; b < m.blinks.size() && m.blinks[b].startMs < t; ++b)
@@ -335,7 +339,7 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
     std::size_t at = 0;
     float fromYaw = 0, fromPitch = 0;
     for (std::size_t k = 0; k < frames; ++k) {
-      const int t = curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps);
+      const int t = timeMs[k];
       while (at < m.saccades.size() && m.saccades[at].startMs + m.saccades[at].durationMs <= t)
         fromYaw = m.saccades[at].yawDegrees, fromPitch = m.saccades[at].pitchDegrees, ++at;
       float yaw = fromYaw, pitch = fromPitch;
@@ -371,7 +375,8 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
         follow[k] = y;
       }
     }
-    // each phrase a new turn and tilt, approached over drift_ms; after the last word, rest
+    // each phrase a new turn and tilt, approached over drift_ms (after the last word the wanted turn
+    // is rest, but the head holds still in silence, below)
     Random random(options.seed * 4 + 3);
     // (each within two spreads: a normal draw's rare tail would turn the head away)
     std::vector<std::pair<int, std::pair<float, float>>> targets;  // from when, (yaw, roll)
@@ -386,7 +391,7 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
     std::size_t nod = 0;
     std::vector<std::array<float, 3>> wanted(frames);  // pitch, yaw, roll in degrees
     for (std::size_t k = 0; k < frames; ++k) {
-      const int tk = curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps);
+      const int tk = timeMs[k];
       while (target < targets.size() && targets[target].first <= tk) ++target;
       const bool after = tk > speech.endMs;
       const float wantYaw = after || target == 0 ? 0 : targets[target - 1].second.first;
@@ -409,11 +414,11 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
     // silence's start it holds where it is (a nod's return, a settle) until speech comes back,
     // when it catches up with what was wanted over about 300 ms.
     std::vector<char> sounding(frames, 0);
-    for (const auto& syllable : track.syllables)
-      for (std::size_t k = 0; k < frames; ++k) {
-        const int tk = curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps);
-        if (tk >= syllable.startMs && tk < syllable.endMs) sounding[k] = 1;
-      }
+    std::size_t syllable = 0;  // times ascend, syllables too: one pass
+    for (std::size_t k = 0; k < frames; ++k) {
+      while (syllable < track.syllables.size() && track.syllables[syllable].endMs <= timeMs[k]) ++syllable;
+      sounding[k] = syllable < track.syllables.size() && timeMs[k] >= track.syllables[syllable].startMs;
+    }
     const float catchUp = 1 - std::exp(-1000.0f / (300.0f * float(fps)));
     std::array<float, 3> head = wanted.empty() ? std::array<float, 3>{} : wanted[0];
     float quietMs = 0;
@@ -432,7 +437,7 @@ coart::ControlCurves animate(coart::ControlCurves curves, const Motion& m, const
   // brows
   if (!m.brows.empty())
     for (std::size_t k = 0; k < frames; ++k) {
-      const int tk = curves.timesMs.size() == frames ? curves.timesMs[k] : frameTime(k, fps);
+      const int tk = timeMs[k];
       float v = 0;
       for (const auto& b : m.brows) v = std::max(v, b.value * bump(float(tk - b.peakMs), float(table.brows.raiseMs)));
       set(k, Control::BrowRaiseL, v), set(k, Control::BrowRaiseR, v);

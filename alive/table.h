@@ -40,7 +40,7 @@ struct HeadTable {
   double pitchPerOctave = 2;  // the head rises this many degrees per octave of F0 above the speaker's median
   double yawDegrees = 3, rollDegrees = 1.5;  // spread of the slow turn and tilt, new each phrase
   double driftMs = 900;                      // how long the head takes to move to a phrase's turn
-  double settleMs = 800;                     // back to rest after the last word
+  double settleMs = 800;  // toward rest after the last word (the head stops within 100 ms of silence)
 };
 
 struct BrowTable {

@@ -47,7 +47,8 @@ head:
     Steiner, Grant & Rose 1983, Language and Speech 26:117-129), a few degrees in size; the
     head's motion correlates with the voice's F0 (Yehia, Kuratate & Vatikiotis-Bateson 2002,
     J Phonetics 30:555-568). Nod sizes, their share, the F0 gain and the slow turn's spread are
-    our choice within a few degrees; the head settles after the last word.
+    our choice within a few degrees. The head moves only while syllables sound: within 100 ms of a
+    silence it holds (settle_ms draws it toward rest after the last word for those 100 ms).
   nod_degrees: 2.5
   phrase_end_nod_degrees: 3
   nod_ms: 420

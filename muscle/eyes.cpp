@@ -99,6 +99,106 @@ Mesh trianglesNear(const Mesh& mesh, const glm::vec3& centre, float reach) {
 // The map's angles: −90° … 90° in kSurfaceMapSteps steps.
 float kMapAngle(int i) { return (float(i) / (kSurfaceMapSteps - 1) - 0.5f) * std::numbers::pi_v<float>; }
 
+// Rays straight down −Z, indexed: a grid over x and y holds each triangle in the cells its
+// bounding box covers, and a ray from (x, y) tests only its own cell's. A triangle whose box does
+// not hold (x, y) cannot be met, so the hits are those of testing every triangle (found by
+// nearestRayHit), at a fraction of the cost: the aperture's grid of rays was most of a head's
+// set-up.
+class DownRays {
+ public:
+  DownRays(const Mesh& mesh, float cell) : mesh_(mesh), cell_(cell) {
+    glm::vec2 hi(-std::numeric_limits<float>::infinity());
+    lo_ = glm::vec2(std::numeric_limits<float>::infinity());
+    for (auto v : mesh.indices)
+      lo_ = glm::min(lo_, glm::vec2(mesh.positions[v])), hi = glm::max(hi, glm::vec2(mesh.positions[v]));
+    if (mesh.indices.empty()) return;
+    columns_ = cellOf(hi.x, lo_.x) + 1, rows_ = cellOf(hi.y, lo_.y) + 1;
+    cells_.resize(static_cast<std::size_t>(columns_) * rows_);
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      glm::vec2 a(std::numeric_limits<float>::infinity()), b(-std::numeric_limits<float>::infinity());
+      for (int k = 0; k < 3; ++k)
+        a = glm::min(a, glm::vec2(mesh.positions[mesh.indices[t + k]])),
+        b = glm::max(b, glm::vec2(mesh.positions[mesh.indices[t + k]]));
+      for (int y = cellOf(a.y, lo_.y); y <= cellOf(b.y, lo_.y); ++y)
+        for (int x = cellOf(a.x, lo_.x); x <= cellOf(b.x, lo_.x); ++x)
+          cells_[static_cast<std::size_t>(y) * columns_ + x].push_back(static_cast<std::uint32_t>(t));
+    }
+  }
+  // The nearest triangle below `from` (along −Z), or infinity.
+  float nearest(const glm::vec3& from) const {
+    float best = std::numeric_limits<float>::infinity();
+    if (cells_.empty() || from.x < lo_.x || from.y < lo_.y) return best;
+    const int x = cellOf(from.x, lo_.x), y = cellOf(from.y, lo_.y);
+    if (x >= columns_ || y >= rows_) return best;
+    const auto& P = mesh_.positions;
+    const auto& I = mesh_.indices;
+    for (auto t : cells_[static_cast<std::size_t>(y) * columns_ + x]) {
+      const float d = rayTriangleDistance(P[I[t]], P[I[t + 1]], P[I[t + 2]], from, glm::vec3(0, 0, -1));
+      if (d > 0) best = std::min(best, d);
+    }
+    return best;
+  }
+
+ private:
+  // rounding is monotonic: a point inside a box falls in a cell between the box's corners' cells
+  int cellOf(float v, float lo) const { return static_cast<int>((v - lo) / cell_); }
+  const Mesh& mesh_;
+  float cell_;
+  glm::vec2 lo_{0};
+  int columns_ = 0, rows_ = 0;
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+// Rays from an eye's centre, indexed by the surface map's cells: each triangle in the cells of
+// its vertices' azimuths and elevations, two cells more on every side (a great circle between two
+// vertices bulges in elevation by far less for the eye's small triangles). Triangles that reach
+// behind the centre's front, or span more than 20°, are tested by every ray. The farthest hit is
+// farthestRayHit's over the whole mesh.
+class CentreRays {
+ public:
+  CentreRays(const Mesh& mesh, const glm::vec3& centre) : mesh_(mesh), centre_(centre) {
+    cells_.resize(static_cast<std::size_t>(kSurfaceMapSteps) * kSurfaceMapSteps);
+    const float wide = 20 * std::numbers::pi_v<float> / 180;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      float azLo = 10, azHi = -10, elLo = 10, elHi = -10;
+      bool front = true;
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec3 d = glm::normalize(mesh.positions[mesh.indices[t + k]] - centre);
+        front = front && d.z > 0.1f;
+        azLo = std::min(azLo, std::atan2(d.x, d.z)), azHi = std::max(azHi, std::atan2(d.x, d.z));
+        elLo = std::min(elLo, std::asin(std::clamp(d.y, -1.0f, 1.0f))),
+        elHi = std::max(elHi, std::asin(std::clamp(d.y, -1.0f, 1.0f)));
+      }
+      if (!front || azHi - azLo > wide || elHi - elLo > wide) {
+        everywhere_.push_back(static_cast<std::uint32_t>(t));
+        continue;
+      }
+      auto index = [](float angle) {  // the map's cell at or below the angle
+        return static_cast<int>(std::floor((angle / std::numbers::pi_v<float> + 0.5f) * (kSurfaceMapSteps - 1)));
+      };
+      for (int j = std::max(0, index(elLo) - 2); j <= std::min(kSurfaceMapSteps - 1, index(elHi) + 3); ++j)
+        for (int i = std::max(0, index(azLo) - 2); i <= std::min(kSurfaceMapSteps - 1, index(azHi) + 3); ++i)
+          cells_[static_cast<std::size_t>(j) * kSurfaceMapSteps + i].push_back(static_cast<std::uint32_t>(t));
+    }
+  }
+  // The farthest triangle along the map's direction (i, j), or 0.
+  float farthest(int i, int j, const glm::vec3& direction) const {
+    float best = 0;
+    const auto& P = mesh_.positions;
+    const auto& I = mesh_.indices;
+    for (const auto* list : {&cells_[static_cast<std::size_t>(j) * kSurfaceMapSteps + i], &everywhere_})
+      for (auto t : *list)
+        best = std::max(best, rayTriangleDistance(P[I[t]], P[I[t + 1]], P[I[t + 2]], centre_, direction));
+    return best;
+  }
+
+ private:
+  const Mesh& mesh_;
+  glm::vec3 centre_;
+  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> everywhere_;
+};
+
 }  // namespace
 
 float Eyeball::surfaceAlong(const glm::vec3& d) const {
@@ -119,6 +219,7 @@ float Eyeball::surfaceAlong(const glm::vec3& d) const {
 EyeRegion findEyeRegion(const Mesh& skin, const Mesh& eyes) {
   EyeRegion region;
   if (eyes.positions.empty() || skin.positions.empty()) return region;
+  std::array<Mesh, 2> nearSkin;  // each eye's neighbourhood of the skin
   for (int side = 0; side < 2; ++side) {
     Eyeball& eye = region.eyes[side];
     auto onSide = [&](const glm::vec3& p) { return side == 0 ? p.x > 0 : p.x < 0; };
@@ -144,14 +245,15 @@ EyeRegion findEyeRegion(const Mesh& skin, const Mesh& eyes) {
     }
     // the aperture, seen from the front
     const float r = eye.radius, step = r / 40;
-    const Mesh nearSkin = trianglesNear(skin, eye.centre, 2.5f * r);
+    nearSkin[side] = trianglesNear(skin, eye.centre, 2.5f * r);
+    const DownRays downToSkin(nearSkin[side], 0.001f), downToEye(eye.surface, 0.001f);
     const float fromZ = front + 0.1f;
     for (float x = eye.centre.x - 1.2f * r; x <= eye.centre.x + 1.2f * r; x += step) {
       float top = -std::numeric_limits<float>::infinity(), bottom = std::numeric_limits<float>::infinity();
       for (float y = eye.centre.y - r; y <= eye.centre.y + r; y += step) {
-        const glm::vec3 from(x, y, fromZ), down(0, 0, -1);
-        const float toEye = nearestRayHit(eye.surface, from, down);
-        if (!std::isfinite(toEye) || nearestRayHit(nearSkin, from, down) < toEye) continue;
+        const glm::vec3 from(x, y, fromZ);
+        const float toEye = downToEye.nearest(from);
+        if (!std::isfinite(toEye) || downToSkin.nearest(from) < toEye) continue;
         top = std::max(top, y), bottom = std::min(bottom, y);
       }
       if (top >= bottom) eye.columnX.push_back(x), eye.top.push_back(top), eye.bottom.push_back(bottom);
@@ -159,13 +261,13 @@ EyeRegion findEyeRegion(const Mesh& skin, const Mesh& eyes) {
     if (eye.columnX.size() < 3) return {};
     // the surface in every direction of the front hemisphere
     eye.surfaceMap.resize(static_cast<std::size_t>(kSurfaceMapSteps) * kSurfaceMapSteps);
+    const CentreRays outward(eye.surface, eye.centre);
     for (int i = 0; i < kSurfaceMapSteps; ++i)
       for (int j = 0; j < kSurfaceMapSteps; ++j) {
         const float azimuth = kMapAngle(i), elevation = kMapAngle(j);
         const glm::vec3 direction(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
                                   std::cos(azimuth) * std::cos(elevation));
-        eye.surfaceMap[static_cast<std::size_t>(j) * kSurfaceMapSteps + i] =
-            farthestRayHit(eye.surface, eye.centre, direction);
+        eye.surfaceMap[static_cast<std::size_t>(j) * kSurfaceMapSteps + i] = outward.farthest(i, j, direction);
       }
   }
 
@@ -175,7 +277,7 @@ EyeRegion findEyeRegion(const Mesh& skin, const Mesh& eyes) {
     const float r = eye.radius;
     const float left = eye.columnX.front(), right = eye.columnX.back();
     const float middle = (left + right) / 2, halfWidth = (right - left) / 2;
-    const Mesh nearSkin = trianglesNear(skin, eye.centre, 2.5f * r);
+    const DownRays downToSkin(nearSkin[side], 0.001f);
     // Each column's turn at blink 1, from its margins (the skin just outside the eye seen there).
     std::vector<float> upperTurn, lowerTurn;
     for (std::size_t k = 0; k < eye.columnX.size(); ++k) {
@@ -183,7 +285,7 @@ EyeRegion findEyeRegion(const Mesh& skin, const Mesh& eyes) {
       const float meet = bottom + 0.2f * (top - bottom);
       auto turnTo = [&](float y, float targetY) {
         const glm::vec3 from(x, y, eye.centre.z + 2 * r);
-        const float hit = nearestRayHit(nearSkin, from, glm::vec3(0, 0, -1));
+        const float hit = downToSkin.nearest(from);
         const glm::vec3 margin = std::isfinite(hit) ? from - glm::vec3(0, 0, hit) : glm::vec3(x, y, eye.centre.z + r);
         const glm::vec3 d = margin - eye.centre;
         const float rho = std::sqrt(d.y * d.y + d.z * d.z);

@@ -38,10 +38,9 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> boundaryEdges(const Mesh& m
   return out;
 }
 
-namespace {
-// Möller–Trumbore: the distance along d (a unit vector) from p to triangle abc, or −1 for none
-// in front of p.
-float rayTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& p, const glm::vec3& d) {
+// Möller–Trumbore.
+float rayTriangleDistance(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& p,
+                          const glm::vec3& d) {
   const glm::vec3 e1 = b - a, e2 = c - a, h = glm::cross(d, e2);
   const float det = glm::dot(e1, h);
   if (std::fabs(det) < 1e-12f) return -1;
@@ -56,12 +55,14 @@ float rayTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, co
   return t > 0 ? t : -1;
 }
 
+namespace {
+
 // Ray/triangle intersections in front of p; stops after `limit` hits.
 int rayCrossings(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d, int limit) {
   int crossings = 0;
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-    if (rayTriangle(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
-                    mesh.positions[mesh.indices[t + 2]], p, d) > 0 &&
+    if (rayTriangleDistance(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                            mesh.positions[mesh.indices[t + 2]], p, d) > 0 &&
         ++crossings >= limit)
       break;
   return crossings;
@@ -71,8 +72,8 @@ int rayCrossings(const Mesh& mesh, const glm::vec3& p, const glm::vec3& d, int l
 float nearestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction) {
   float nearest = std::numeric_limits<float>::infinity();
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const float d = rayTriangle(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
-                                mesh.positions[mesh.indices[t + 2]], p, direction);
+    const float d = rayTriangleDistance(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                                        mesh.positions[mesh.indices[t + 2]], p, direction);
     if (d > 0) nearest = std::min(nearest, d);
   }
   return nearest;
@@ -81,8 +82,8 @@ float nearestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direc
 float farthestRayHit(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction) {
   float farthest = 0;
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const float d = rayTriangle(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
-                                mesh.positions[mesh.indices[t + 2]], p, direction);
+    const float d = rayTriangleDistance(mesh.positions[mesh.indices[t]], mesh.positions[mesh.indices[t + 1]],
+                                        mesh.positions[mesh.indices[t + 2]], p, direction);
     farthest = std::max(farthest, d);
   }
   return farthest;

@@ -36,6 +36,9 @@ inline constexpr HeadPart kHeadParts[] = {{"skin", &Head::skin},
                                           {"lower_gums", &Head::lowerGums},
                                           {"tongue", &Head::tongue}};
 
+// The distance along `d` (a unit vector) from `p` to triangle abc, or −1 when the ray misses it.
+float rayTriangleDistance(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& p,
+                          const glm::vec3& d);
 // Whether a ray from `p` along `direction` meets the mesh.
 bool rayHitsMesh(const Mesh& mesh, const glm::vec3& p, const glm::vec3& direction);
 // The distance along `direction` (a unit vector) from `p` to the nearest triangle it meets, or

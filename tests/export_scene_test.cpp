@@ -34,6 +34,15 @@ std::vector<glm::vec3> vec3s(const tinygltf::Model& m, int index) {
   return out;
 }
 
+// The scene as tinygltf reads it back.
+void readGlb(const std::string& glb, tinygltf::Model& m) {
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(glb.data()),
+                                          static_cast<unsigned>(glb.size())))
+      << err;
+}
+
 TEST(ExportedScene, TinygltfReadsTheSentenceBack) {
   const auto& model = test::faceModel();
   const auto& table = test::visemeTable();
@@ -55,11 +64,7 @@ TEST(ExportedScene, TinygltfReadsTheSentenceBack) {
   const std::string glb = gltf::writeAnimatedGltf(scene, true);
 
   tinygltf::Model m;
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(glb.data()),
-                                          static_cast<unsigned>(glb.size())))
-      << err;
+  ASSERT_NO_FATAL_FAILURE(readGlb(glb, m));
   ASSERT_EQ(m.meshes.size(), 1u);
   const auto& mesh = m.meshes[0];
   const auto& names = mesh.extras.Get("targetNames");
@@ -123,11 +128,7 @@ TEST(ExportedScene, TheNeckNodeTurnsTheHead) {
   scene.neckRotations = {{0, 0, 0, 1}, {0, 0.0872f, 0, 0.9962f}, {0.0436f, 0, 0, 0.9990f}};
   const std::string glb = gltf::writeAnimatedGltf(scene, true);
   tinygltf::Model m;
-  tinygltf::TinyGLTF loader;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromMemory(&m, &err, &warn, reinterpret_cast<const unsigned char*>(glb.data()),
-                                          static_cast<unsigned>(glb.size())))
-      << err;
+  ASSERT_NO_FATAL_FAILURE(readGlb(glb, m));
   ASSERT_EQ(m.nodes.size(), 2u);
   const auto& neck = m.nodes[1];
   EXPECT_EQ(neck.name, "neck");
