@@ -151,9 +151,10 @@ class DownRays {
 
 // Rays from an eye's centre, indexed by the surface map's cells: each triangle in the cells of
 // its vertices' azimuths and elevations, two cells more on every side (a great circle between two
-// vertices bulges in elevation by far less for the eye's small triangles). Triangles that reach
-// behind the centre's front, or span more than 20°, are tested by every ray. The farthest hit is
-// farthestRayHit's over the whole mesh.
+// vertices bulges in elevation by far less for the eye's small triangles). Triangles wholly behind
+// the centre are never met (the map's directions all look forward); those that reach behind it,
+// or span more than 20°, are tried by the rays inside the round cone around their vertices'
+// directions. The farthest hit is farthestRayHit's over the whole mesh.
 class CentreRays {
  public:
   CentreRays(const Mesh& mesh, const glm::vec3& centre) : mesh_(mesh), centre_(centre) {
@@ -161,16 +162,26 @@ class CentreRays {
     const float wide = 20 * std::numbers::pi_v<float> / 180;
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
       float azLo = 10, azHi = -10, elLo = 10, elHi = -10;
-      bool front = true;
+      bool front = true, behind = true;
       for (int k = 0; k < 3; ++k) {
         const glm::vec3 d = glm::normalize(mesh.positions[mesh.indices[t + k]] - centre);
         front = front && d.z > 0.1f;
+        behind = behind && d.z < 0;
         azLo = std::min(azLo, std::atan2(d.x, d.z)), azHi = std::max(azHi, std::atan2(d.x, d.z));
         elLo = std::min(elLo, std::asin(std::clamp(d.y, -1.0f, 1.0f))),
         elHi = std::max(elHi, std::asin(std::clamp(d.y, -1.0f, 1.0f)));
       }
+      if (behind) continue;  // the map's directions all have z ≥ 0: no ray of it reaches these
       if (!front || azHi - azLo > wide || elHi - elLo > wide) {
-        everywhere_.push_back(static_cast<std::uint32_t>(t));
+        // a ray meets it only inside the round cone around its vertices' directions (convex, so
+        // it holds the triangle's own cone, while narrower than a half space)
+        glm::vec3 axis(0);
+        for (int k = 0; k < 3; ++k) axis += glm::normalize(mesh.positions[mesh.indices[t + k]] - centre);
+        axis = glm::normalize(axis);
+        float cosine = 1;
+        for (int k = 0; k < 3; ++k)
+          cosine = std::min(cosine, glm::dot(axis, glm::normalize(mesh.positions[mesh.indices[t + k]] - centre)));
+        everywhere_.push_back({static_cast<std::uint32_t>(t), axis, cosine > 0.01f ? cosine - 1e-4f : -2.0f});
         continue;
       }
       auto index = [](float angle) {  // the map's cell at or below the angle
@@ -186,9 +197,11 @@ class CentreRays {
     float best = 0;
     const auto& P = mesh_.positions;
     const auto& I = mesh_.indices;
-    for (const auto* list : {&cells_[static_cast<std::size_t>(j) * kSurfaceMapSteps + i], &everywhere_})
-      for (auto t : *list)
-        best = std::max(best, rayTriangleDistance(P[I[t]], P[I[t + 1]], P[I[t + 2]], centre_, direction));
+    for (auto t : cells_[static_cast<std::size_t>(j) * kSurfaceMapSteps + i])
+      best = std::max(best, rayTriangleDistance(P[I[t]], P[I[t + 1]], P[I[t + 2]], centre_, direction));
+    for (const auto& c : everywhere_)
+      if (glm::dot(direction, c.axis) >= c.cosine)
+        best = std::max(best, rayTriangleDistance(P[I[c.t]], P[I[c.t + 1]], P[I[c.t + 2]], centre_, direction));
     return best;
   }
 
@@ -196,7 +209,12 @@ class CentreRays {
   const Mesh& mesh_;
   glm::vec3 centre_;
   std::vector<std::vector<std::uint32_t>> cells_;
-  std::vector<std::uint32_t> everywhere_;
+  struct Cone {
+    std::uint32_t t;
+    glm::vec3 axis;
+    float cosine;  // −2 (every ray) where the cone would be a half space or more
+  };
+  std::vector<Cone> everywhere_;
 };
 
 }  // namespace
