@@ -145,10 +145,12 @@ int cmdServe(const Args& a) {
     return **basis;
   };
   const pipeline::Picture picture = pictureOptions(a, "face");
-  auto glb = [model, shapes, picture, fittedBasis](const coart::ControlCurves& curves, bool armature) {
+  auto glb = [model, shapes, picture, fittedBasis](const coart::ControlCurves& curves, bool armature,
+                                                   bool neckNode = false) {
     pipeline::SceneOptions options;
     options.shapeSets = {exporting::ShapeSet::Arkit};
     options.readyPlayerMeArmature = armature;
+    options.neckNode = neckNode;
     options.picture = picture;
     return gltf::writeAnimatedGltf(pipeline::animatedScene(*model, fittedBasis(), curves, shapes, options), true);
   };
@@ -157,7 +159,7 @@ int cmdServe(const Args& a) {
     rest.fps = coart.fps;
     rest.timesMs = {0};
     rest.frames = {muscle::Controls{}};
-    return glb(rest, armature);
+    return glb(rest, armature, /*neckNode=*/true);  // the page turns the head on it
   };
   // Files are made one at a time: the media code's temporary files and ffmpeg are per process.
   auto fileMutex = std::make_shared<std::mutex>();

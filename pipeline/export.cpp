@@ -192,7 +192,8 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
     return c[static_cast<int>(muscle::Control::HeadPitch)] != 0 || c[static_cast<int>(muscle::Control::HeadYaw)] != 0 ||
            c[static_cast<int>(muscle::Control::HeadRoll)] != 0;
   };
-  if (!options.readyPlayerMeArmature && std::any_of(curves.frames.begin(), curves.frames.end(), turns)) {
+  if (!options.readyPlayerMeArmature &&
+      (options.neckNode || std::any_of(curves.frames.begin(), curves.frames.end(), turns))) {
     scene.neckPivot = model.neck().pivot;
     for (const auto& c : curves.frames) {
       const float at1 = muscle::kHeadRadiansAtOne;

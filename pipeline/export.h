@@ -36,6 +36,9 @@ struct SceneOptions {
   std::vector<exporting::ShapeSet> shapeSets;
   // A Ready Player Me armature around the head (export/armature.h), the head skinned to Head.
   bool readyPlayerMeArmature = false;
+  // A `neck` node at the head's pivot even when the curves never turn the head (the live page
+  // turns it from the stream); without the armature only.
+  bool neckNode = false;
   // The camera: the picture `say` would draw (framed on the model at rest).
   Picture picture;
   // What asset.extras.kouxing says about the audio: the WAV's file name beside the scene, and

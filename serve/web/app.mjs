@@ -1,7 +1,7 @@
 // The page `kouxing serve` serves at /: kouxing's head (GET /head.glb, ARKit's 52 shapes as its
 // morph targets) in three.js, driven by what the service streams over /ws (docs/serve.md): each
 // chunk's audio is scheduled on Web Audio back to back, and the face shows the ARKit weights of
-// the frame the audio clock is at. ?test: silent, the face set by window.kouxing.seek(ms) instead
+// the frame the audio clock is at, the head turned on its `neck` node by the frame's head rotations. ?test: silent, the face set by window.kouxing.seek(ms) instead
 // of the clock (for the browser test); ?token=T for a service that needs its token.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
@@ -17,6 +17,7 @@ scene.add(gltf.scene);
 const camera = gltf.cameras[0] || new THREE.PerspectiveCamera(20, 4 / 3, 0.01, 10);
 const faces = [];  // every primitive of the head: each has the morph targets
 scene.traverse((o) => { if (o.isMesh && o.morphTargetDictionary) faces.push(o); });
+const neck = gltf.scene.getObjectByName('neck');  // the head turns about it
 
 function fit() {
   const { width, height } = pictureSize(canvas);
@@ -28,14 +29,17 @@ fit();
 window.addEventListener('resize', fit);
 
 const stream = new Stream();
-// One ARKit weight row on every primitive (null: all at rest).
-function showWeights(row) {
+// One frame: its ARKit weight row on every primitive, and the head's turn (the stream's head
+// rotations: Live Link's yaw, pitch and roll in radians; the exported glTF's neck turns by yaw
+// about +Y, then −pitch about +X, then −roll about +Z, pipeline/export.cpp). Null: at rest.
+function showFrame(row, turn) {
   for (const face of faces) {
     stream.arkitNames.forEach((name, k) => {
       const index = face.morphTargetDictionary[name];
       if (index !== undefined) face.morphTargetInfluences[index] = row ? row[k] : 0;
     });
   }
+  if (neck) neck.rotation.set(turn ? -turn[1] : 0, turn ? turn[0] : 0, turn ? -turn[2] : 0, 'YXZ');
 }
 
 let sentence = null;  // {start, weights by frame, t0 (audio clock at its start), sources}
@@ -44,7 +48,7 @@ let audio = null;     // Web Audio, made on the first Speak (browsers start soun
 function speak(text) {
   stop();
   if (!testMode && !audio) audio = new AudioContext();
-  const s = { weights: [], sources: [], samplesQueued: 0 };
+  const s = { weights: [], turns: [], sources: [], samplesQueued: 0 };
   sentence = s;
   return stream.say(text, {
     start(m) {
@@ -54,6 +58,7 @@ function speak(text) {
     },
     chunk(m) {
       m.arkit.weights.forEach((row, i) => { s.weights[m.arkit.frame + i] = row; });
+      m.head.rotations.forEach((turn, i) => { s.turns[m.head.frame + i] = turn; });
       if (testMode || m.samples === 0) return;
       const samples = pcm16(m.audio);
       const buffer = audio.createBuffer(1, samples.length, s.start.sampleRate);
@@ -74,7 +79,7 @@ function stop() {
   stream.stop();
   for (const source of sentence?.sources || []) source.stop();
   sentence = null;
-  showWeights(null);
+  showFrame(null, null);
 }
 bindForm(speak, stop);
 
@@ -84,7 +89,9 @@ function draw() {
   if (!testMode && s?.t0 !== undefined && s.weights.length) {
     const t = audio.currentTime - s.t0;
     const frame = Math.max(0, Math.floor(t * s.start.fps));
-    showWeights(frame < s.weights.length || !s.ended ? s.weights[Math.min(frame, s.weights.length - 1)] : null);
+    const shown = Math.min(frame, s.weights.length - 1);
+    if (frame < s.weights.length || !s.ended) showFrame(s.weights[shown], s.turns[shown]);
+    else showFrame(null, null);
     lightSyllable(s.start.syllables, t * 1000);
   }
   renderer.render(scene, camera);
@@ -99,7 +106,8 @@ window.kouxing = {
   lastSentence: null,
   seek(ms) {
     const frame = Math.floor((ms * sentence.start.fps) / 1000);
-    showWeights(sentence.weights[Math.min(frame, sentence.weights.length - 1)]);
+    const shown = Math.min(frame, sentence.weights.length - 1);
+    showFrame(sentence.weights[shown], sentence.turns[shown]);
     renderer.render(scene, camera);
     return frame;
   },
