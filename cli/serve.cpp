@@ -59,6 +59,9 @@ Args argsOf(const Args& served, const serve::SayRequest& r) {
   if (r.rate) a.options["--rate"] = support::shortest(static_cast<float>(*r.rate));
   if (r.voice) a.options["--voice"] = *r.voice;
   if (r.pitch) a.options["--pitch"] = std::to_string(*r.pitch);
+  if (r.still && *r.still) a.options["--still"] = "";
+  if (r.still && !*r.still) a.options.erase("--still");
+  if (r.seed) a.options["--seed"] = std::to_string(*r.seed);
   return a;
 }
 

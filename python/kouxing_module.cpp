@@ -32,10 +32,18 @@ std::shared_ptr<const kouxing::Assets> assetsFor(const std::string& table, const
   return std::make_shared<const kouxing::Assets>(o);
 }
 
+// The face beyond speech (blinks, gaze, head, brows): on unless `still`; `seed` picks its
+// performance (the library's default 1).
+struct Life {
+  bool still = false;
+  std::uint64_t seed = 1;
+};
+
 kouxing::Options optionsOf(std::optional<double> rate, int fps, std::optional<std::string> voice,
-                           const std::string& coarticulation) {
+                           const std::string& coarticulation, Life life = {}) {
   kouxing::Options o;
   o.rate = rate, o.fps = fps, o.voice = std::move(voice), o.coarticulation = coarticulation;
+  o.still = life.still, o.seed = life.seed;
   return o;
 }
 
@@ -126,13 +134,15 @@ PYBIND11_MODULE(kouxing, m) {
   m.def(
       "curves",
       [](const std::string& text, int fps, std::optional<double> rate, std::optional<std::string> voice,
-         const std::string& table, const std::string& coarticulation) {
-        const auto c = kouxing::curves(*assetsFor(table, "", ""), text, optionsOf(rate, fps, voice, coarticulation));
+         const std::string& table, const std::string& coarticulation, bool still, std::uint64_t seed) {
+        const auto c = kouxing::curves(*assetsFor(table, "", ""), text,
+                                       optionsOf(rate, fps, voice, coarticulation, {still, seed}));
         return tableOf(c.controls, c.timesMs, c.values, c.fps);
       },
       py::arg("text"), py::arg("fps") = 30, py::arg("rate") = py::none(), py::arg("voice") = py::none(),
-      py::arg("table") = "", py::arg("coarticulation") = "cohen-massaro",
-      "The control curves (frames × controls), as `kouxing curves` prints them.");
+      py::arg("table") = "", py::arg("coarticulation") = "cohen-massaro", py::arg("still") = false, py::arg("seed") = 1,
+      "The control curves (frames × controls), as `kouxing curves` prints them: speech's, then the "
+      "blinks', gaze's, brows' and head's (all 0 when still; seed picks another performance of them).");
   m.def(
       "measure",
       [](const std::string& text, int fps, std::optional<double> rate, std::optional<std::string> voice,
@@ -147,9 +157,10 @@ PYBIND11_MODULE(kouxing, m) {
   m.def(
       "render",
       [](const std::string& text, std::optional<int> frame, std::optional<double> atMs, int width, int height,
-         const std::string& view, const std::string& framing) {
+         const std::string& view, const std::string& framing, bool still, std::uint64_t seed) {
         const auto& assets = *assetsFor("", "", "");
-        const auto c = kouxing::curves(assets, text, optionsOf(std::nullopt, 30, std::nullopt, "cohen-massaro"));
+        const auto c =
+            kouxing::curves(assets, text, optionsOf(std::nullopt, 30, std::nullopt, "cohen-massaro", {still, seed}));
         std::size_t index = c.frames() / 2;
         if (frame) index = static_cast<std::size_t>(std::max(0, *frame));
         if (atMs) index = static_cast<std::size_t>(std::max(0.0, *atMs) * c.fps / 1000);
@@ -157,18 +168,21 @@ PYBIND11_MODULE(kouxing, m) {
         return imageArray(engine.render(c, index));
       },
       py::arg("text"), py::arg("frame") = py::none(), py::arg("at_ms") = py::none(), py::arg("width") = 640,
-      py::arg("height") = 480, py::arg("view") = "front", py::arg("frame_on") = "face",
+      py::arg("height") = 480, py::arg("view") = "front", py::arg("frame_on") = "face", py::arg("still") = false,
+      py::arg("seed") = 1,
       "One frame of the sentence (the middle one unless frame or at_ms says) as a height × width × 4 "
       "RGBA array.");
   m.def(
       "say",
       [](const std::string& text, const std::string& path, std::optional<double> rate, std::optional<std::string> voice,
-         int fps, int width, int height, const std::string& view, const std::string& framing) {
+         int fps, int width, int height, const std::string& view, const std::string& framing, bool still,
+         std::uint64_t seed) {
         kouxing::Engine engine(*assetsFor("", "", ""), pictureOf(width, height, view, framing));
         py::gil_scoped_release release;
-        engine.say(text, path, optionsOf(rate, fps, voice, "cohen-massaro"));
+        engine.say(text, path, optionsOf(rate, fps, voice, "cohen-massaro", {still, seed}));
       },
       py::arg("text"), py::arg("path"), py::arg("rate") = py::none(), py::arg("voice") = py::none(),
       py::arg("fps") = 30, py::arg("width") = 640, py::arg("height") = 480, py::arg("view") = "front",
-      py::arg("frame_on") = "face", "The sentence as a video with speech (.mp4) or a folder/ of PNG frames.");
+      py::arg("frame_on") = "face", py::arg("still") = false, py::arg("seed") = 1,
+      "The sentence as a video with speech (.mp4) or a folder/ of PNG frames.");
 }

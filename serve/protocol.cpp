@@ -21,6 +21,14 @@ std::optional<std::string> stringMember(const Json& object, const char* key, con
   return it->get<std::string>();
 }
 
+// A member that must be true or false when present.
+std::optional<bool> booleanMember(const Json& object, const char* key, const std::string& id) {
+  const auto it = object.find(key);
+  if (it == object.end() || it->is_null()) return std::nullopt;
+  if (!it->is_boolean()) fail("bad-message", std::string("\"") + key + "\" must be true or false", id);
+  return it->get<bool>();
+}
+
 // A member that must be a number from `least` to `most` when present.
 std::optional<double> numberMember(const Json& object, const char* key, double least, double most,
                                    const std::string& id) {
@@ -69,6 +77,11 @@ SayRequest sayRequest(const Json& object, const Limits& limits) {
       fail("bad-message", "\"pace\" must be fast or realtime", r.id);
   }
   r.aheadMs = wholeMember(object, "aheadMs", 0, 10000, r.id).value_or(r.aheadMs);
+  r.still = booleanMember(object, "still", r.id);
+  if (const auto seed = numberMember(object, "seed", 0, 9007199254740992.0, r.id)) {
+    if (*seed != std::floor(*seed)) fail("bad-message", "\"seed\" must be a whole number", r.id);
+    r.seed = static_cast<std::uint64_t>(*seed);
+  }
   return r;
 }
 

@@ -53,6 +53,10 @@ struct SayRequest {
   int chunkMs = 200;                 // audio and weights a chunk, 40–2000 ms
   Pace pace = Pace::Fast;            // fast: as they are made; realtime: no more than aheadMs ahead
   int aheadMs = 400;                 // with realtime: how far the stream runs ahead of real time
+  // The face beyond speech (docs/alive.md): unset, as the service was started (`serve --still`,
+  // `--seed`); still true: speech only, false: alive; seed, 0–2^53: another performance of it.
+  std::optional<bool> still;
+  std::optional<std::uint64_t> seed;
 };
 
 struct StopRequest {

@@ -56,8 +56,13 @@ if [ -n "$python" ]; then
   shape=$(cd "$tmp" && PYTHONPATH=$site "$python" -c "import kouxing; print(kouxing.curves('中国科大').shape)")
   echo "python: kouxing.curves('中国科大').shape = $shape"
   "$prefix/bin/kouxing" curves 中国科大 -o "$tmp/curves.csv"
-  (cd "$tmp" && PYTHONPATH=$site "$python" - "$tmp/curves.csv") <<'PY' || fail "Python's curves differ from kouxing curves"
+  "$prefix/bin/kouxing" curves 中国科大 --still -o "$tmp/still.csv"
+  "$prefix/bin/kouxing" curves 中国科大 --seed 7 -o "$tmp/seed7.csv"
+  (cd "$tmp" && PYTHONPATH=$site "$python" - "$tmp/curves.csv" "$tmp/still.csv" "$tmp/seed7.csv") <<'PY' || fail "Python's curves differ from kouxing curves"
 import sys, numpy as np, kouxing
+def printed(path):
+    rows = [line.strip().split(",") for line in open(path, encoding="utf-8")]
+    return np.array([[np.float32(v) for v in r[1:]] for r in rows[1:]], dtype=np.float32)
 rows = [line.strip().split(",") for line in open(sys.argv[1], encoding="utf-8")]
 names, body = rows[0], rows[1:]
 cli = np.array([[np.float32(v) for v in r[1:]] for r in body], dtype=np.float32)
@@ -69,6 +74,12 @@ assert (np.asarray(c.times_ms) == times).all()
 # every printed value reads back as the module's float32: equal to its last printed digit
 assert np.array_equal(np.asarray(c), cli), np.abs(np.asarray(c) - cli).max()
 assert np.array_equal(c["jaw_open"], cli[:, 0])
+# the face beyond speech: still as --still (speech's columns only), another seed as --seed
+still = kouxing.curves("中国科大", still=True)
+assert np.array_equal(np.asarray(still)[:, : printed(sys.argv[2]).shape[1]], printed(sys.argv[2]))
+assert not np.asarray(still)[:, printed(sys.argv[2]).shape[1]:].any()
+assert np.array_equal(np.asarray(kouxing.curves("中国科大", seed=7)), printed(sys.argv[3]))
+assert not np.array_equal(printed(sys.argv[3]), cli)
 m = kouxing.measure("中国科大")
 assert m.shape == (cli.shape[0], 5) and m.names[0] == "aperture_mm"
 img = kouxing.render("中国科大", width=64, height=48)

@@ -25,7 +25,7 @@ std::string codeOf(std::string_view text, const Limits& limits = {}) {
 
 TEST(ServeProtocol, ParsesASayWithItsOptions) {
   const auto m = parseClientMessage(
-      R"({"type":"say","v":1,"id":"a","text":"你好","rate":4,"voice":"espeak+f2","pitch":60,"sampleRate":16000,"chunkMs":100,"pace":"realtime","aheadMs":250})",
+      R"({"type":"say","v":1,"id":"a","text":"你好","rate":4,"voice":"espeak+f2","pitch":60,"sampleRate":16000,"chunkMs":100,"pace":"realtime","aheadMs":250,"still":true,"seed":7})",
       {});
   const auto& say = std::get<SayRequest>(m);
   EXPECT_EQ(say.id, "a");
@@ -37,6 +37,11 @@ TEST(ServeProtocol, ParsesASayWithItsOptions) {
   EXPECT_EQ(say.chunkMs, 100);
   EXPECT_EQ(say.pace, Pace::RealTime);
   EXPECT_EQ(say.aheadMs, 250);
+  EXPECT_EQ(say.still, true);
+  EXPECT_EQ(say.seed, 7u);
+  const auto plain = std::get<SayRequest>(parseClientMessage(R"({"type":"say","text":"ni3"})", {}));
+  EXPECT_FALSE(plain.still);  // as the service was started
+  EXPECT_FALSE(plain.seed);
   EXPECT_FALSE(std::get<StopRequest>(parseClientMessage(R"({"type":"stop"})", {})).id);
   EXPECT_EQ(*std::get<StopRequest>(parseClientMessage(R"({"type":"stop","id":"a"})", {})).id, "a");
   EXPECT_TRUE(std::holds_alternative<PingRequest>(parseClientMessage(R"({"type":"ping"})", {})));
@@ -58,6 +63,10 @@ TEST(ServeProtocol, SaysWhatIsWrongWithABadMessage) {
   EXPECT_EQ(codeOf(R"({"type":"say","text":"ni3","chunkMs":33.5})"), "bad-message");
   EXPECT_EQ(codeOf(R"({"type":"say","text":"ni3","voice":"/bin/sh"})"), "bad-message");
   EXPECT_EQ(codeOf(R"({"type":"say","text":"ni3","pace":"slow"})"), "bad-message");
+  EXPECT_EQ(codeOf(R"({"type":"say","text":"ni3","still":1})"), "bad-message");
+  EXPECT_EQ(codeOf(R"({"type":"say","text":"ni3","seed":-1})"), "bad-message");
+  EXPECT_EQ(codeOf(R"({"type":"say","text":"ni3","seed":1.5})"), "bad-message");
+  EXPECT_EQ(codeOf(R"({"type":"say","text":"ni3","seed":1e300})"), "bad-message");
   Limits small;
   small.textBytes = 6;
   EXPECT_EQ(codeOf(R"({"type":"say","text":"你好吗"})", small), "text-too-long");

@@ -52,6 +52,21 @@ check "its first message is start, then chunks, then end" \
   "$(head -1 "$out/one.jsonl" | grep -q '"type":"start"' && tail -1 "$out/one.jsonl" | grep -q '"type":"end"'; echo $?)"
 timeout 60 "$client" "$port" "$text" --pcm "$tmp/again.pcm" --options '{"chunkMs": 40}' >/dev/null
 check "smaller chunks carry the same audio" "$(cmp -s "$tmp/again.pcm" "$tmp/stream.pcm"; echo $?)"
+# the face beyond speech per sentence: still, every head rotation is 0; seed 7, others than seed 1's
+turns() {  # every chunk's head rotations, a frame a line
+  python3 -c 'import json, sys
+for line in open(sys.argv[1]):
+    m = json.loads(line)
+    if m["type"] == "chunk": print("\n".join(" ".join("%g" % v for v in r) for r in m["head"]["rotations"]))' "$1"
+}
+timeout 60 "$client" "$port" "$text" --messages "$tmp/still.jsonl" --options '{"still": true}' >/dev/null
+timeout 60 "$client" "$port" "$text" --messages "$tmp/seed7.jsonl" --options '{"seed": 7}' >/dev/null
+check "still: the head's rotations are all 0" \
+  "$(turns "$tmp/still.jsonl" | tr -d ' 0\n-' | grep -q . && echo 1 || echo 0)"
+check "still: the alive layer moved the head without it" \
+  "$(turns "$out/one.jsonl" | tr -d ' 0\n-' | grep -q . && echo 0 || echo 1)"
+check "seed 7 turns the head otherwise than the default seed" \
+  "$([ "$(turns "$tmp/seed7.jsonl")" != "$(turns "$out/one.jsonl")" ]; echo $?)"
 timeout 60 "$client" "$port" "$text" --pcm "$tmp/16k.pcm" --options '{"sampleRate": 16000}' >/dev/null
 n16=$(stat -c %s "$tmp/16k.pcm")
 check "sampleRate 16000: $n16 bytes for $n at 22050" \
