@@ -83,7 +83,11 @@ void main() {
     wrap = 0.35; shininess = 80.0; specularStrength = 0.45 + 0.6 * pow(1.0 - max(0.0, dot(n, v)), 4.0);
     scatter = mix(vec3(0.06, 0.045, 0.03), vec3(0.01, 0.015, 0.03), edge);
   }
-  if (material == 3) { albedo = kGumsAlbedo; wrap = 0.4; shininess = 40.0; specularStrength = 0.18; scatter = vec3(0.15, 0.02, 0.02); }
+  if (material == 3) {
+    // gums: pink mucosa under a film of saliva, so a sharper, brighter highlight than the skin's
+    albedo = kGumsAlbedo; wrap = 0.4; shininess = 70.0; specularStrength = 0.35 + 0.4 * pow(1.0 - max(0.0, dot(n, v)), 3.0);
+    scatter = vec3(0.15, 0.02, 0.02);
+  }
   if (material == 4) { albedo = kTongueAlbedo; wrap = 0.5; shininess = 40.0; specularStrength = 0.2; scatter = vec3(0.18, 0.03, 0.03); }
   if (material >= 2) inside = 1.0 - (1.0 - inside) * mouthLight;  // teeth, gums, tongue: all inside
   else if (material == 0) inside = 1.0 - (1.0 - inside) * mix(1.0, mouthLight, step(0.01, inside));
