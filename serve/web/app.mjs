@@ -111,6 +111,7 @@ window.kouxing = {
     renderer.render(scene, camera);
     return frame;
   },
+  turns: () => sentence.turns,  // the head's rotations, a frame each (Live Link's nine)
   pixels: () => readPixels(renderer),
   png: () => renderer.domElement.toDataURL('image/png'),
   ready: true,

@@ -77,7 +77,11 @@ export class Stream {
     const s = { id: `page-${this.nextId++}`, handlers };
     const done = new Promise((resolve) => { s.resolve = resolve; });
     this.current = s;
-    this.socket.send(JSON.stringify({ type: 'say', v: 1, id: s.id, text }));
+    const message = { type: 'say', v: 1, id: s.id, text };
+    // ?still: speech alone; ?seed=N: another performance of the face beyond it (docs/alive.md)
+    if (params.has('still')) message.still = true;
+    if (params.has('seed')) message.seed = Number(params.get('seed'));
+    this.socket.send(JSON.stringify(message));
     status('speaking…');
     return done;
   }
