@@ -199,7 +199,9 @@ std::string writeAnimatedGltf(const AnimatedScene& scene, bool binary) {
   root.name = "kouxing";
   int neck = -1;
   if (scene.armature) {
-    root.nodes.push_back(addArmature(b, *scene.armature, 0));
+    const int armatureRoot = addArmature(b, *scene.armature, 0);
+    root.nodes.push_back(armatureRoot);
+    if (!scene.neckRotations.empty()) neck = armatureRoot + 1 + scene.armature->skinnedTo;  // the bones follow the root
   } else if (!scene.neckRotations.empty()) {
     model.nodes[0].translation = {-scene.neckPivot.x, -scene.neckPivot.y, -scene.neckPivot.z};
     tinygltf::Node turn;

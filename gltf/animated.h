@@ -57,7 +57,8 @@ struct AnimatedScene {
   std::optional<GltfArmature> armature;  // none: the mesh's node is a root of the scene
   // The head's turn on its neck, a rotation (x, y, z, w) per frame about `neckPivot`: a node
   // `neck` at the pivot, its rotation animated, holds the mesh's node (moved back by the pivot).
-  // Empty, or with an armature: no such node.
+  // With an armature, the bone the mesh is skinned to turns instead, about its joint. Empty: no
+  // turn (and no neck node).
   std::vector<glm::vec4> neckRotations;
   glm::vec3 neckPivot{0};
   // Notes in asset.extras.kouxing: each value a string, or a number when `numeric`.

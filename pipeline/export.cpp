@@ -187,13 +187,14 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
     scene.weights.push_back(std::move(frame));
   }
   // The head's turn on its neck (the alive layer's head_pitch, head_yaw, head_roll, as
-  // muscle::turnHead turns it, but rigid: the glTF has no neck to blend), when it turns at all.
+  // muscle::turnHead turns it, but rigid: the glTF has no neck to blend), when it turns at all;
+  // with the Ready Player Me armature, on its Head bone.
   const auto turns = [](const muscle::Controls& c) {
     return c[static_cast<int>(muscle::Control::HeadPitch)] != 0 || c[static_cast<int>(muscle::Control::HeadYaw)] != 0 ||
            c[static_cast<int>(muscle::Control::HeadRoll)] != 0;
   };
-  if (!options.readyPlayerMeArmature &&
-      (options.neckNode || std::any_of(curves.frames.begin(), curves.frames.end(), turns))) {
+  if ((options.neckNode && !options.readyPlayerMeArmature) ||
+      std::any_of(curves.frames.begin(), curves.frames.end(), turns)) {
     scene.neckPivot = model.neck().pivot;
     for (const auto& c : curves.frames) {
       const float at1 = muscle::kHeadRadiansAtOne;

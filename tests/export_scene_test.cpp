@@ -150,5 +150,32 @@ TEST(ExportedScene, TheNeckNodeTurnsTheHead) {
   EXPECT_THROW(gltf::writeAnimatedGltf(scene, true), Error);
 }
 
+// With an armature the bone the head is skinned to turns (TalkingHead's Head), about its joint.
+TEST(ExportedScene, WithAnArmatureTheHeadBoneTurns) {
+  gltf::AnimatedScene scene;
+  gltf::AnimatedPrimitive prim;
+  prim.name = "skin";
+  prim.mesh.positions = {{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}};
+  prim.mesh.indices = {0, 1, 2};
+  muscle::computeNormals(prim.mesh);
+  prim.targets = {{{0, 0.01f, 0}, {0, 0.01f, 0}, {0, 0.01f, 0}}};
+  scene.primitives.push_back(prim);
+  scene.targetNames = {"jawOpen"};
+  scene.weights = {{0}, {1}};
+  gltf::GltfArmature armature;
+  armature.bones = {{"Neck", -1, {0, -0.1f, 0}}, {"Head", 0, {0, -0.05f, 0}}};
+  armature.skinnedTo = 1;
+  scene.armature = armature;
+  scene.neckRotations = {{0, 0, 0, 1}, {0, 0.0872f, 0, 0.9962f}};
+  tinygltf::Model m;
+  ASSERT_NO_FATAL_FAILURE(readGlb(gltf::writeAnimatedGltf(scene, true), m));
+  ASSERT_EQ(m.animations.size(), 1u);
+  ASSERT_EQ(m.animations[0].channels.size(), 2u);
+  const auto& turn = m.animations[0].channels[1];
+  EXPECT_EQ(m.nodes[static_cast<std::size_t>(turn.target_node)].name, "Head");
+  EXPECT_EQ(turn.target_path, "rotation");
+  for (const auto& n : m.nodes) EXPECT_NE(n.name, "neck");
+}
+
 }  // namespace
 }  // namespace kouxing
