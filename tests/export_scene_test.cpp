@@ -111,9 +111,8 @@ TEST(ExportedScene, TinygltfReadsTheSentenceBack) {
   ASSERT_EQ(m.cameras.size(), 1u);
 }
 
-// The head's turn: a node `neck` at the pivot holds the mesh's node (moved back by the pivot), and
-// the animation turns it, a quaternion a frame on the weights' times.
-TEST(ExportedScene, TheNeckNodeTurnsTheHead) {
+// A scene of one triangle with one morph target (named `target`) lifting it 1 cm.
+gltf::AnimatedScene oneTriangleScene(const std::string& target) {
   gltf::AnimatedScene scene;
   gltf::AnimatedPrimitive prim;
   prim.name = "skin";
@@ -122,7 +121,14 @@ TEST(ExportedScene, TheNeckNodeTurnsTheHead) {
   muscle::computeNormals(prim.mesh);
   prim.targets = {{{0, 0.01f, 0}, {0, 0.01f, 0}, {0, 0.01f, 0}}};
   scene.primitives.push_back(prim);
-  scene.targetNames = {"eyeBlinkLeft"};
+  scene.targetNames = {target};
+  return scene;
+}
+
+// The head's turn: a node `neck` at the pivot holds the mesh's node (moved back by the pivot), and
+// the animation turns it, a quaternion a frame on the weights' times.
+TEST(ExportedScene, TheNeckNodeTurnsTheHead) {
+  gltf::AnimatedScene scene = oneTriangleScene("eyeBlinkLeft");
   scene.weights = {{0}, {1}, {0.5f}};
   scene.neckPivot = {0, -0.08f, 0.01f};
   scene.neckRotations = {{0, 0, 0, 1}, {0, 0.0872f, 0, 0.9962f}, {0.0436f, 0, 0, 0.9990f}};
@@ -152,15 +158,7 @@ TEST(ExportedScene, TheNeckNodeTurnsTheHead) {
 
 // With an armature the bone the head is skinned to turns (TalkingHead's Head), about its joint.
 TEST(ExportedScene, WithAnArmatureTheHeadBoneTurns) {
-  gltf::AnimatedScene scene;
-  gltf::AnimatedPrimitive prim;
-  prim.name = "skin";
-  prim.mesh.positions = {{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}};
-  prim.mesh.indices = {0, 1, 2};
-  muscle::computeNormals(prim.mesh);
-  prim.targets = {{{0, 0.01f, 0}, {0, 0.01f, 0}, {0, 0.01f, 0}}};
-  scene.primitives.push_back(prim);
-  scene.targetNames = {"jawOpen"};
+  gltf::AnimatedScene scene = oneTriangleScene("jawOpen");
   scene.weights = {{0}, {1}};
   gltf::GltfArmature armature;
   armature.bones = {{"Neck", -1, {0, -0.1f, 0}}, {"Head", 0, {0, -0.05f, 0}}};
