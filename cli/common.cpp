@@ -283,6 +283,19 @@ muscle::Controls parseControls(const std::vector<std::string>& assignments) {
 
 // What a message may show of the input: controls (NUL, ESC, BEL, bidi overrides, …) and
 // ill-formed bytes escaped as \xNN or \u{…}; runs of more than 200 characters without a space cut.
+std::string curvesCsv(const coart::ControlCurves& curves, int columns) {
+  std::ostringstream o;
+  o << "time_ms";
+  for (int k = 0; k < columns; ++k) o << ',' << muscle::controlName(static_cast<muscle::Control>(k));
+  o << '\n';
+  for (std::size_t i = 0; i < curves.frames.size(); ++i) {
+    o << curves.timesMs[i];
+    for (int k = 0; k < columns; ++k) o << ',' << shortest(curves.frames[i][k]);
+    o << '\n';
+  }
+  return o.str();
+}
+
 std::string shown(std::string_view message) {
   constexpr int kLongestRun = 200;
   std::string out;

@@ -147,6 +147,9 @@ struct Comparison {
 std::optional<Comparison> compareCurves(const Args& a, const frontend::PhoneTrack& phones,
                                         const std::vector<int>& timesMs);
 
+// Control curves as `kouxing curves` prints them (CSV): time_ms and the first `columns` controls.
+std::string curvesCsv(const coart::ControlCurves& curves, int columns);
+
 // A message made safe for a terminal: controls and ill-formed bytes escaped, long runs cut.
 std::string shown(std::string_view message);
 
@@ -157,6 +160,7 @@ using support::shortest;  // the shortest form that reads back
 int cmdCheck(const Args& a);
 int cmdSay(const Args& a);
 int cmdExport(const Args& a);  // export.cpp
+int cmdBatch(const Args& a);   // batch.cpp: a manifest of sentences into a folder
 // The performance `say` plays for these options (the track, the voice or the recording, the
 // curves): every command that exports a sentence uses it, so that all of them agree with the
 // video. `speechMs`, when given, gets the time the voice took; `frontend` as for phoneTrack.

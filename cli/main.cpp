@@ -55,6 +55,8 @@ const char* kMainHelp =
     "  say TEXT|- -o OUT.mp4  the talking head: video (or PNG frames) of the sentence\n"
     "  export TEXT -o OUT.glb  the same for other players: animated glTF, Live Link Face CSV,\n"
     "                  Audio2Face or VRM weights, TalkingHead's speakAudio object\n"
+    "  batch MANIFEST -o DIR/  a corpus: every line's video, audio, TextGrid, curves or glb;\n"
+    "                  resumable, split by Slurm or Kubernetes (--shard) and over cores (--jobs)\n"
     "  serve           a local service: sentences in over WebSocket, audio and weights streamed\n"
     "                  back as they are made (TalkingHead, ARKit), files over HTTP, a web page\n"
     "  keyframes TEXT -o F.png  one key frame per syllable, front above side (the paper's figure 7)\n"
@@ -366,14 +368,7 @@ int cmdCurves(const Args& a) {
   const int columns = alive ? muscle::kControlCount : muscle::kSpeechControlCount;
   std::ostringstream o;
   if (format == "csv") {
-    o << "time_ms";
-    for (int k = 0; k < columns; ++k) o << ',' << muscle::controlName(static_cast<muscle::Control>(k));
-    o << '\n';
-    for (std::size_t i = 0; i < curves.frames.size(); ++i) {
-      o << curves.timesMs[i];
-      for (int k = 0; k < columns; ++k) o << ',' << shortest(curves.frames[i][k]);
-      o << '\n';
-    }
+    o << curvesCsv(curves, columns);
   } else {
     support::Json doc{{"fps", curves.fps ? support::Json(curves.fps) : support::Json()},
                       {"controls", support::Json::array()},
@@ -665,6 +660,16 @@ int runCommand(int argc, char** argv) {
                                        "--armature", "--lipsync"})),
                            flagsWithAlive({"--fit-table"})),
                  {"-o"});
+    if (cmd == "batch")  // -o is a folder: each line's outputs are the batch's own to commit
+      return run(
+          cmdBatch,
+          parseArgs(argc, argv, 2, alive({"-o",       "--outputs",      "--jobs",       "--shard",      "--shard-count",
+                                          "--worker", "--summary-part", "--rate",       "--durations",  "--table",
+                                          "--latin",  "--voice",        "--pitch",      "--coart",      "--fps",
+                                          "--jaw",    "--lips",         "--head",       "--rig",        "--size",
+                                          "--view",   "--frame",        "--background", "--subdivision"}),
+                    kAliveFlags),
+          {});
     if (cmd == "keyframes")
       return run(cmdKeyframes,
                  parseArgs(argc, argv, 2,

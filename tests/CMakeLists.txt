@@ -102,6 +102,17 @@ if(NOT KOUXING_SANITIZE)
   set_tests_properties(frame_sync PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
+# kouxing batch end to end (tests/batch_test.sh): a manifest with bad lines, killed and resumed,
+# shards (GNU parallel, Slurm's and Kubernetes' variables) and --jobs against one run. 50 lines in
+# the release pass, 12 under the sanitizers.
+if(KOUXING_SANITIZE)
+  set(KOUXING_BATCH_LINES 12)
+else()
+  set(KOUXING_BATCH_LINES 50)
+endif()
+add_test(NAME batch_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:kouxing>
+         ${KOUXING_BATCH_LINES})
+
 # kouxing export end to end (tests/export_test.sh): every format, one timing, the glTF validator.
 add_test(NAME export_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_test.sh $<TARGET_FILE:kouxing>
          ${CMAKE_CURRENT_SOURCE_DIR} $<$<BOOL:${KOUXING_SANITIZE}>:sanitized>)

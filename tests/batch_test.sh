@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# kouxing batch end to end: a manifest of LINES sentences with 3 bad lines (an unknown syllable, an
+# id with a path separator, an id given twice) into small silent videos and curves; the run killed
+# part way and resumed without redoing what was done; the outputs against say's and curves' own;
+# four shards through GNU parallel, Slurm's and Kubernetes' variables, and --jobs 2 against one run,
+# byte for byte; the errors of the manifest and the options.
+#   batch_test.sh KOUXING LINES   (50 in the release pass, fewer under the sanitizers)
+set -u
+kx=$1
+lines=${2:-50}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+options=(--voice none --size 64x48 --fps 15 --outputs mp4,curves)
+
+# the manifest: short texts, every 7th line with a rate of its own, in TSV for a few
+words=(你好 中国 科大 八宝粥 不怕 麻烦 学生 今天 下午 老师 声调 清楚 意思 普通话 图书馆 大家)
+manifest=$tmp/corpus.jsonl
+for i in $(seq 0 $((lines - 1))); do
+  text=${words[$((i % ${#words[@]}))]}${words[$(((i * 7 + 3) % ${#words[@]}))]}
+  case $i in
+    3) printf '{"id": "s%03d", "text": "xq9 qqq"}\n' "$i" ;;           # unknown syllables
+    7) printf '{"id": "bad/s%03d", "text": "%s"}\n' "$i" "$text" ;;   # a path separator
+    10) printf '{"id": "s%03d", "text": "%s"}\n' 5 "$text" ;;          # s005 again
+    *) if [ $((i % 7)) = 0 ]; then
+         printf '{"id": "s%03d", "text": "%s", "rate": 5}\n' "$i" "$text"
+       else
+         printf '{"id": "s%03d", "text": "%s"}\n' "$i" "$text"
+       fi ;;
+  esac
+done >"$manifest"
+good=$((lines - 3))
+
+# 1. Killed part way, then resumed: what was done stays (the same files, not rewritten).
+"$kx" batch "$manifest" -o "$tmp/one/" "${options[@]}" 2>"$tmp/first.err" &
+pid=$!
+for _ in $(seq 600); do
+  [ "$(ls "$tmp/one" 2>/dev/null | grep -c '\.mp4$')" -ge 4 ] && break
+  sleep 0.1
+done
+kill -TERM "$pid" 2>/dev/null
+wait "$pid"
+killed=$?
+before=$(ls "$tmp/one" | grep -c '\.mp4$')
+check "the first run, killed after $before videos, stops (exit $killed) leaving no summary" \
+  "$([ "$killed" != 0 ] && [ "$before" -ge 4 ] && [ "$before" -lt "$good" ] && [ ! -e "$tmp/one/summary.json" ]; echo $?)"
+check "and no temporary files" "$(ls -A "$tmp/one" | grep -q '^\.kouxing' && echo 1 || echo 0)"
+(cd "$tmp/one" && stat -c '%n %i %Y' *.mp4 >"$tmp/stamps")  # a file made again is a new inode
+"$kx" batch "$manifest" -o "$tmp/one/" "${options[@]}" >"$tmp/second.out" 2>"$tmp/second.err"
+rc=$?
+check "the resumed run reports the 3 bad lines (exit $rc, 1 expected)" "$([ "$rc" = 1 ]; echo $?)"
+videos=$(ls "$tmp/one" | grep -c '\.mp4$')
+check "$good of $lines lines made a video and curves" \
+  "$([ "$videos" = "$good" ] && [ "$(ls "$tmp/one" | grep -c '\.csv$')" = "$good" ]; echo $?)"
+grep -q "failed: $manifest:4 (s003): <text>:1:1: unknown syllable 'xq" "$tmp/second.err" &&
+  grep -q "failed: $manifest:8: the id has a path separator" "$tmp/second.err" &&
+  grep -q "failed: $manifest:11: the id s005 is also an earlier line's" "$tmp/second.err"
+check "each failure named by its line and reason" $? || cat "$tmp/second.err"
+python3 - "$tmp/one/summary.json" "$before" "$good" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+before, good = int(sys.argv[2]), int(sys.argv[3])
+status = [l["status"] for l in s["lines"]]
+assert s["skipped"] == before and s["done"] == good - before and s["failed"] == 3, (s["skipped"], s["done"], s["failed"])
+assert status.count("skipped") == before and all(l["frames"] > 0 for l in s["lines"] if l["status"] == "done")
+assert [l["line"] for l in s["lines"]] == sorted(l["line"] for l in s["lines"])
+PY
+check "the summary: $before skipped (done before the kill), the rest done, 3 failed, frames for each" $?
+(cd "$tmp/one" && stat -c '%n %i %Y' $(cut -d' ' -f1 "$tmp/stamps") >"$tmp/kept")
+check "the videos made before the kill were not made again" "$(cmp -s "$tmp/stamps" "$tmp/kept"; echo $?)"
+"$kx" batch "$manifest" -o "$tmp/one/" "${options[@]}" 2>/dev/null
+check "a third run skips every good line" \
+  "$(python3 -c "import json,sys; s=json.load(open(sys.argv[1])); sys.exit(s['skipped'] != $good or s['done'] != 0)" "$tmp/one/summary.json"; echo $?)"
+
+# 2. The outputs are say's and curves' own.
+for id in s000 s001; do  # s000 at a rate of its own
+  line=$(grep "\"$id\"" "$manifest")
+  text=$(python3 -c "import json,sys; print(json.loads(sys.argv[1])['text'])" "$line")
+  rate=$(python3 -c "import json,sys; print(json.loads(sys.argv[1]).get('rate', ''))" "$line")
+  "$kx" say "$text" ${rate:+--rate "$rate"} -o "$tmp/say.mp4" --voice none --size 64x48 --fps 15 2>/dev/null
+  "$kx" curves "$text" ${rate:+--rate "$rate"} --voice none --fps 15 -o "$tmp/curves.csv"
+  check "$id.mp4 is say's video, $id.csv curves' output" \
+    "$(cmp -s "$tmp/say.mp4" "$tmp/one/$id.mp4" && cmp -s "$tmp/curves.csv" "$tmp/one/$id.csv"; echo $?)"
+done
+
+# 3. Shards: GNU parallel runs four, Slurm's and Kubernetes' variables pick them; --jobs 2.
+same_as_one() {  # DIR: every output equal to the single run's, and no more or fewer
+  diff <(cd "$tmp/one" && ls | grep -v '^summary' | xargs md5sum) <(cd "$1" && ls | grep -v '^summary' | xargs md5sum) >/dev/null
+}
+if command -v parallel >/dev/null; then
+  parallel --will-cite -j 2 "$kx" batch "$manifest" -o "$tmp/parallel/" "${options[@]}" --shard {}/4 ::: 0 1 2 3 2>/dev/null
+  check "4 shards through GNU parallel: the same files as one run, byte for byte" "$(same_as_one "$tmp/parallel"; echo $?)"
+  check "each shard wrote its summary" "$(ls "$tmp/parallel"/summary-{0,1,2,3}-of-4.json >/dev/null; echo $?)"
+else
+  [ "${CI:-}" = true ] && check "GNU parallel is installed (scripts/setup)" 1
+  echo "skipped: GNU parallel is not installed"
+fi
+for k in 1 2 3 4; do  # an array of --array=1-4
+  SLURM_ARRAY_TASK_ID=$k SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=4 \
+    "$kx" batch "$manifest" -o "$tmp/slurm/" "${options[@]}" 2>/dev/null
+done
+check "Slurm's array variables: the same files as one run" "$(same_as_one "$tmp/slurm"; echo $?)"
+JOB_COMPLETION_INDEX=2 "$kx" batch "$manifest" -o "$tmp/k8s/" "${options[@]}" --shard-count 4 2>/dev/null
+python3 - "$tmp/k8s/summary-2-of-4.json" "$manifest" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+sentences = [l for l in open(sys.argv[2]) if l.strip()]
+assert [l["line"] for l in s["lines"]] == list(range(3, len(sentences) + 1, 4)), [l["line"] for l in s["lines"]]
+PY
+check "Kubernetes' JOB_COMPLETION_INDEX=2 of --shard-count 4: the lines 3, 7, 11, …" $?
+"$kx" batch "$manifest" -o "$tmp/jobs/" "${options[@]}" --jobs 2 2>/dev/null
+rc=$?
+check "--jobs 2: the same files as one run (exit $rc)" "$(same_as_one "$tmp/jobs" && [ "$rc" = 1 ]; echo $?)"
+python3 - "$tmp/jobs/summary.json" "$good" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert [l["line"] for l in s["lines"]] == sorted(l["line"] for l in s["lines"])
+assert s["done"] == int(sys.argv[2]) and s["failed"] == 3, (s["done"], s["failed"])
+PY
+check "--jobs 2's summary in the manifest's order, $good done and 3 failed" $?
+
+# 4. TSV, and what is wrong with the manifest or the options.
+printf 'id\ttext\trate\noneline\t你好\t3\n' >"$tmp/m.tsv"
+"$kx" batch "$tmp/m.tsv" -o "$tmp/tsv/" --voice none --size 64x48 --outputs curves,textgrid 2>/dev/null
+check "a TSV manifest: curves and a TextGrid" "$([ -s "$tmp/tsv/oneline.csv" ] && [ -s "$tmp/tsv/oneline.TextGrid" ]; echo $?)"
+printf 'name\ttext\n' >"$tmp/noid.tsv"
+expect_exit "a TSV header without an id column" 2 "the TSV header must name an id column" -- \
+  "$kx" batch "$tmp/noid.tsv" -o "$tmp/x/"
+expect_exit "a manifest that is not there" 2 "cannot open" -- "$kx" batch "$tmp/none.jsonl" -o "$tmp/x/"
+expect_exit "--shard 4/4" 2 "--shard takes K/N with 0 <= K < N" -- "$kx" batch "$manifest" -o "$tmp/x/" --shard 4/4
+expect_exit "JOB_COMPLETION_INDEX without --shard-count" 2 "give --shard-count N" -- \
+  env JOB_COMPLETION_INDEX=1 "$kx" batch "$manifest" -o "$tmp/x/"
+expect_exit "an unknown output" 2 "unknown output 'avi'" -- "$kx" batch "$manifest" -o "$tmp/x/" --outputs mp4,avi
+
+echo "batch_test: $pass passed, $fail failed"
+[ "$fail" = 0 ]
