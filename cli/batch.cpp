@@ -23,6 +23,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <unordered_set>
 #include <vector>
 
@@ -63,8 +64,8 @@ const char* kBatchHelp =
     "  --shard K/N  this run's share: the lines K, K+N, K+2N, … (0 <= K < N); unset, from Slurm's\n"
     "               SLURM_ARRAY_TASK_ID (less SLURM_ARRAY_TASK_MIN, over SLURM_ARRAY_TASK_STEP) of\n"
     "               SLURM_ARRAY_TASK_COUNT, or Kubernetes' JOB_COMPLETION_INDEX of --shard-count N\n"
-    "  --jobs N     worker processes on this machine (1-64, default 1: llvmpipe already draws on\n"
-    "               every core; docs/corpus.md has the measurement)\n"
+    "  --jobs N     worker processes on this machine (1-64; default one a core: on two cores, two\n"
+    "               workers made a corpus 1.34x as fast as one, docs/corpus.md)\n"
     "A line whose outputs are all in DIR is skipped (a killed run resumes). At the end the summary\n"
     "goes to DIR/summary.json (DIR/summary-K-of-N.json for a shard): each line's id, status (done,\n"
     "skipped or failed), seconds, frames and message. Progress goes to a terminal. Exit 1 when a\n"
@@ -647,7 +648,8 @@ int cmdBatch(const Args& a) {
   for (const auto& o : defaultOutputs)
     if (std::find(kOutputNames.begin(), kOutputNames.end(), o) == kOutputNames.end())
       throw UsageError("--outputs: unknown output '" + shown(o) + "' (mp4, wav, textgrid, curves or glb)");
-  const int jobs = wholeOption(a, "--jobs", 1, 64).value_or(1);
+  const int cores = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
+  const int jobs = wholeOption(a, "--jobs", 1, 64).value_or(cores);
   const Shard shard = shardOf(a);
   std::error_code ec;
   fs::create_directories(outDir, ec);

@@ -11,7 +11,8 @@ lines=${2:-50}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-options=(--voice none --size 64x48 --fps 15 --outputs mp4,curves)
+common=(--voice none --size 64x48 --fps 15 --outputs mp4,curves)
+options=("${common[@]}" --jobs 1)
 
 # the manifest: short texts, every 7th line with a rate of its own, in TSV for a few
 words=(你好 中国 科大 八宝粥 不怕 麻烦 学生 今天 下午 老师 声调 清楚 意思 普通话 图书馆 大家)
@@ -108,7 +109,7 @@ sentences = [l for l in open(sys.argv[2]) if l.strip()]
 assert [l["line"] for l in s["lines"]] == list(range(3, len(sentences) + 1, 4)), [l["line"] for l in s["lines"]]
 PY
 check "Kubernetes' JOB_COMPLETION_INDEX=2 of --shard-count 4: the lines 3, 7, 11, …" $?
-"$kx" batch "$manifest" -o "$tmp/jobs/" "${options[@]}" --jobs 2 2>/dev/null
+"$kx" batch "$manifest" -o "$tmp/jobs/" "${common[@]}" --jobs 2 2>/dev/null
 rc=$?
 check "--jobs 2: the same files as one run (exit $rc)" "$(same_as_one "$tmp/jobs" && [ "$rc" = 1 ]; echo $?)"
 python3 - "$tmp/jobs/summary.json" "$good" <<'PY'
