@@ -29,7 +29,6 @@
 
 #include "cli/common.h"
 #include "export/basis.h"
-#include "frontend/text.h"
 #include "frontend/track_io.h"
 #include "gltf/animated.h"
 #include "media/audio_file.h"
@@ -37,6 +36,7 @@
 #include "media/sink.h"
 #include "muscle/controls.h"
 #include "pipeline/export.h"
+#include "pipeline/manifest.h"
 #include "pipeline/pipeline.h"
 #include "support/json.h"
 
@@ -72,10 +72,8 @@ const char* kBatchHelp =
     "line failed (each is listed), 2 when the manifest or an option is wrong.\n";
 
 constexpr std::size_t kMaxLineBytes = 1 << 20;
-constexpr std::size_t kMaxIdBytes = 100;
 constexpr std::size_t kFailuresListed = 100;
 
-const std::vector<std::string> kOutputNames = {"mp4", "wav", "textgrid", "curves", "glb"};
 std::string extensionOf(const std::string& output) {
   if (output == "textgrid") return ".TextGrid";
   if (output == "curves") return ".csv";
@@ -90,57 +88,18 @@ const std::map<std::string, std::string> kValueFields = {
 const std::map<std::string, std::string> kFileFields = {
     {"syllables", "--syllables"}, {"textgrid", "--textgrid"}, {"audio", "--audio"}};
 
-bool knownField(const std::string& key) {
-  return key == "id" || key == "text" || key == "still" || key == "outputs" || kValueFields.count(key) ||
-         kFileFields.count(key);
-}
+using Line = pipeline::ManifestLine;
 
-// One sentence of the manifest.
-struct Line {
-  std::size_t number = 0;  // in the manifest's file, from 1
-  std::size_t index = 0;   // among its sentences, from 0 (what shards count)
-  std::string id;
-  std::map<std::string, std::string> fields;
-  std::vector<std::string> outputs;
-  std::string error;  // what is wrong with the line itself; empty when nothing
-};
-
-std::vector<std::string> splitOn(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::string part;
-  std::istringstream in(text);
-  while (std::getline(in, part, separator)) parts.push_back(part);
-  if (!text.empty() && text.back() == separator) parts.emplace_back();
-  return parts;
-}
-
-std::string idProblem(const std::string& id) {
-  if (id.empty()) return "the id is empty";
-  if (id.size() > kMaxIdBytes) return "the id is longer than " + std::to_string(kMaxIdBytes) + " bytes";
-  if (id.front() == '.') return "the id starts with '.'";
-  std::string problem;
-  frontend::forEachCodePoint(id, [&](char32_t cp, std::string_view) {
-    if (!problem.empty()) return;
-    if (cp == frontend::kIllFormed)
-      problem = "the id is not UTF-8";
-    else if (cp == '/' || cp == '\\')
-      problem = "the id has a path separator";
-    else if (cp < 0x20 || frontend::isControl(cp) || cp == ':' || cp == '*' || cp == '?' || cp == '"' || cp == '<' ||
-             cp == '>' || cp == '|' || cp == ' ')
-      problem = "the id has a character that file names should not (space, control, or one of :*?\"<>|)";
-  });
-  return problem;
-}
-
-// Reads the manifest line by line, whatever its length (a line over the limit is an error of its
-// own), and checks each sentence's fields.
+// Reads the manifest a line at a time, whatever its length (a line over the limit is an error of
+// its own), through the parser (pipeline/manifest.h).
 class Manifest {
  public:
   Manifest(const std::string& path, std::vector<std::string> defaultOutputs)
-      : path_(path), in_(path, std::ios::binary), defaultOutputs_(std::move(defaultOutputs)) {
+      : path_(path),
+        in_(path, std::ios::binary),
+        parser_(fs::path(path).extension() == ".tsv" || fs::path(path).extension() == ".TSV",
+                std::move(defaultOutputs)) {
     if (!in_) throw BadInput(path + ": cannot open (" + std::strerror(errno) + ")");
-    const std::string name = fs::path(path).filename().string();
-    json_ = !(name.ends_with(".tsv") || name.ends_with(".TSV"));
   }
 
   // The next sentence, or nothing at the end.
@@ -149,20 +108,12 @@ class Manifest {
     bool tooLong = false;
     while (readLine(text, tooLong)) {
       ++number_;
-      if (tooLong) return problem("the line is longer than 1 MiB");
-      if (text.ends_with('\r')) text.pop_back();
-      if (text.find_first_not_of(" \t") == std::string::npos || text.front() == '#') continue;
-      if (!json_ && header_.empty()) {
-        header_ = splitOn(text, '\t');
-        if (std::find(header_.begin(), header_.end(), "id") == header_.end())
-          throw BadInput(path_ + ":" + std::to_string(number_) + ": the TSV header must name an id column");
-        for (const auto& column : header_)
-          if (!knownField(column))
-            throw BadInput(path_ + ":" + std::to_string(number_) + ": unknown column '" + shown(column) + "'");
-        continue;
+      if (tooLong) return parser_.unreadable(number_, "the line is longer than 1 MiB");
+      try {
+        if (auto line = parser_.line(text, number_)) return line;
+      } catch (const Error& e) {
+        throw BadInput(e.in(path_));
       }
-      Line line = json_ ? fromJson(text) : fromTsv(text);
-      return checked(std::move(line));
     }
     if (in_.bad()) throw BadInput(path_ + ": cannot read (" + std::strerror(errno) + ")");
     return std::nullopt;
@@ -172,9 +123,8 @@ class Manifest {
   bool readLine(std::string& text, bool& tooLong) {
     text.clear();
     tooLong = false;
-    char c;
     bool any = false;
-    while (in_.get(c)) {
+    for (char c; in_.get(c);) {
       any = true;
       if (c == '\n') return true;
       if (text.size() < kMaxLineBytes)
@@ -185,92 +135,10 @@ class Manifest {
     return any;
   }
 
-  Line problem(const std::string& message) {
-    Line line;
-    line.number = number_;
-    line.index = index_++;
-    line.error = message;
-    return line;
-  }
-
-  Line fromJson(const std::string& text) {
-    Line line;
-    line.number = number_;
-    const support::Json object = support::Json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (object.is_discarded() || !object.is_object()) {
-      line.error = "not a JSON object";
-      return line;
-    }
-    for (const auto& [key, value] : object.items()) {
-      if (!knownField(key)) {
-        line.error = "unknown field '" + shown(key) + "'";
-        return line;
-      }
-      if (key == "outputs" && value.is_array()) {
-        std::string joined;
-        for (const auto& v : value) {
-          if (!v.is_string()) {
-            line.error = "\"outputs\" must be a list of names";
-            return line;
-          }
-          joined += (joined.empty() ? "" : ",") + v.get<std::string>();
-        }
-        line.fields[key] = joined;
-      } else if (value.is_string()) {
-        line.fields[key] = value.get<std::string>();
-      } else if (value.is_boolean()) {
-        line.fields[key] = value.get<bool>() ? "true" : "false";
-      } else if (value.is_number()) {
-        line.fields[key] = value.is_number_integer() ? std::to_string(value.get<long long>())
-                                                     : shortest(static_cast<float>(value.get<double>()));
-      } else if (!value.is_null()) {
-        line.error = "\"" + shown(key) + "\" must be a string, a number or true/false";
-        return line;
-      }
-    }
-    return line;
-  }
-
-  Line fromTsv(const std::string& text) {
-    Line line;
-    line.number = number_;
-    const auto cells = splitOn(text, '\t');
-    if (cells.size() > header_.size()) {
-      line.error = "more cells (" + std::to_string(cells.size()) + ") than the header's columns";
-      return line;
-    }
-    for (std::size_t k = 0; k < cells.size(); ++k)
-      if (!cells[k].empty()) line.fields[header_[k]] = cells[k];
-    return line;
-  }
-
-  Line checked(Line line) {
-    line.index = index_++;
-    if (!line.error.empty()) return line;
-    auto& f = line.fields;
-    line.id = f.count("id") ? f["id"] : "";
-    if (auto problem = idProblem(line.id); !problem.empty()) return line.error = problem, line;
-    // the id once (ids are what the outputs are named by): the second is the error
-    if (!ids_.insert(line.id).second) return line.error = "the id " + line.id + " is also an earlier line's", line;
-    const int sources = static_cast<int>(f.count("text") + f.count("syllables") + f.count("textgrid"));
-    if (sources != 1) return line.error = "give one of text, syllables or textgrid", line;
-    if (f.count("still") && f["still"] != "true" && f["still"] != "false")
-      return line.error = "still must be true or false", line;
-    line.outputs = f.count("outputs") ? splitOn(f["outputs"], ',') : defaultOutputs_;
-    for (const auto& o : line.outputs)
-      if (std::find(kOutputNames.begin(), kOutputNames.end(), o) == kOutputNames.end())
-        return line.error = "unknown output '" + shown(o) + "' (mp4, wav, textgrid, curves or glb)", line;
-    if (line.outputs.empty()) return line.error = "no outputs", line;
-    return line;
-  }
-
   std::string path_;
   std::ifstream in_;
-  std::vector<std::string> defaultOutputs_;
-  bool json_ = true;
-  std::vector<std::string> header_;
-  std::size_t number_ = 0, index_ = 0;
-  std::unordered_set<std::string> ids_;
+  pipeline::ManifestParser parser_;
+  std::size_t number_ = 0;
 };
 
 // What became of a line.
@@ -644,9 +512,10 @@ int cmdBatch(const Args& a) {
   const auto out = option(a, "-o");
   if (!out) throw UsageError("batch needs -o DIR/");
   const fs::path outDir(*out);
-  std::vector<std::string> defaultOutputs = splitOn(option(a, "--outputs").value_or("mp4"), ',');
+  std::vector<std::string> defaultOutputs = pipeline::manifestList(option(a, "--outputs").value_or("mp4"));
   for (const auto& o : defaultOutputs)
-    if (std::find(kOutputNames.begin(), kOutputNames.end(), o) == kOutputNames.end())
+    if (std::find(pipeline::kManifestOutputs.begin(), pipeline::kManifestOutputs.end(), o) ==
+        pipeline::kManifestOutputs.end())
       throw UsageError("--outputs: unknown output '" + shown(o) + "' (mp4, wav, textgrid, curves or glb)");
   const int cores = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
   const int jobs = wholeOption(a, "--jobs", 1, 64).value_or(cores);

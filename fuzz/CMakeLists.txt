@@ -37,3 +37,7 @@ target_link_options(fuzz_serve_message PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_alive_table fuzz_alive_table.cpp)
 target_link_libraries(fuzz_alive_table PRIVATE kouxing_alive kouxing_warnings)
 target_link_options(fuzz_alive_table PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_manifest fuzz_manifest.cpp)
+target_link_libraries(fuzz_manifest PRIVATE kouxing_assets kouxing_warnings)
+target_link_options(fuzz_manifest PRIVATE -fsanitize=fuzzer)

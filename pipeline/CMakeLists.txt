@@ -1,6 +1,7 @@
 # kouxing_assets: kouxing's data read by path (the lexicon, tables, head and rig) and the rig's
-# calibration to the lip targets; no GL, so that tools that read or fit a head link none.
-add_library(kouxing_assets STATIC assets.cpp calibration.cpp)
+# calibration to the lip targets, and the batch manifest's lines; no GL, so that tools that read or
+# fit a head link none.
+add_library(kouxing_assets STATIC assets.cpp calibration.cpp manifest.cpp)
 target_link_libraries(kouxing_assets PUBLIC kouxing_frontend kouxing_visemes kouxing_coart kouxing_alive kouxing_muscle kouxing_gltf kouxing_export
   kouxing_support PRIVATE kouxing_warnings)
 

@@ -32,8 +32,8 @@ target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_alive kouxing_sp
   kouxing_export TinyGLTF::TinyGLTF yaml-cpp)
 kouxing_test_executable(render_tests render_test.cpp subdivision_test.cpp modules_test.cpp export_scene_test.cpp)
 target_link_libraries(render_tests PRIVATE kouxing_coart kouxing_gltf kouxing_render kouxing_pipeline TinyGLTF::TinyGLTF)
-kouxing_test_executable(viewer_tests viewer_test.cpp)
-target_link_libraries(viewer_tests PRIVATE kouxing_viewer_core)
+kouxing_test_executable(viewer_tests viewer_test.cpp manifest_test.cpp)
+target_link_libraries(viewer_tests PRIVATE kouxing_viewer_core kouxing_assets)
 # image-compare A.png B.png: the render tolerance for the shell tests (image_difference.h).
 add_executable(image-compare image_compare.cpp)
 target_include_directories(image-compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,65 @@
+// The batch manifest's lines (pipeline/manifest.h): fields as text, ids checked, one source,
+// known outputs, TSV by its header, and every wrong line an error of its own.
+#include "pipeline/manifest.h"
+
+#include <gtest/gtest.h>
+
+#include "kouxing/error.h"
+
+namespace kouxing::pipeline {
+namespace {
+
+TEST(Manifest, JsonLinesGiveTheirFieldsAsText) {
+  ManifestParser p(false, {"mp4"});
+  EXPECT_FALSE(p.line("", 1));
+  EXPECT_FALSE(p.line("# a comment", 2));
+  const auto line =
+      p.line(R"({"id": "s1", "text": "你好", "rate": 4.5, "fps": 25, "still": true, "outputs": ["mp4", "wav"]})", 3);
+  ASSERT_TRUE(line);
+  EXPECT_EQ(line->error, "");
+  EXPECT_EQ(line->number, 3u);
+  EXPECT_EQ(line->index, 0u);
+  EXPECT_EQ(line->fields.at("rate"), "4.5");
+  EXPECT_EQ(line->fields.at("fps"), "25");
+  EXPECT_EQ(line->fields.at("still"), "true");
+  EXPECT_EQ(line->outputs, (std::vector<std::string>{"mp4", "wav"}));
+  const auto plain = p.line(R"({"id": "s2", "syllables": "s2.tsv"})", 4);
+  EXPECT_EQ(plain->outputs, std::vector<std::string>{"mp4"});  // the batch's default
+  EXPECT_EQ(plain->index, 1u);
+}
+
+TEST(Manifest, EachWrongLineSaysWhy) {
+  ManifestParser p(false, {"mp4"});
+  auto error = [&](const char* text) { return p.line(text, 1)->error; };
+  EXPECT_EQ(error(R"({"id": "a", "text": "x"})"), "");
+  EXPECT_EQ(error(R"({"id": "a", "text": "y"})"), "the id a is also an earlier line's");
+  EXPECT_EQ(error(R"({"id": "../a", "text": "y"})"), "the id starts with '.'");
+  EXPECT_EQ(error(R"({"id": "b/c", "text": "y"})"), "the id has a path separator");
+  EXPECT_EQ(error(R"({"id": "b c", "text": "y"})").substr(0, 40), "the id has a character that file names s");
+  EXPECT_EQ(error(R"({"text": "y"})"), "the id is empty");
+  EXPECT_EQ(error(R"({"id": "d", "text": "y", "textgrid": "d.TextGrid"})"), "give one of text, syllables or textgrid");
+  EXPECT_EQ(error(R"({"id": "e", "text": "y", "colour": 1})"), "unknown field 'colour'");
+  EXPECT_EQ(error(R"({"id": "f", "text": "y", "outputs": ["avi"]})"),
+            "unknown output 'avi' (mp4, wav, textgrid, curves or glb)");
+  EXPECT_EQ(error(R"({"id": "g", "text": "y", "still": "yes"})"), "still must be true or false");
+  EXPECT_EQ(error("[1, 2]"), "not a JSON object");
+  EXPECT_EQ(error("{\"id\": \"\xff\", \"text\": \"y\"}"), "not a JSON object");  // not UTF-8
+  EXPECT_EQ(p.line(R"({"id": "h", "text": "y"})", 20)->index, 12u);              // wrong lines count too
+}
+
+TEST(Manifest, TsvByItsHeader) {
+  ManifestParser p(true, {"mp4"});
+  EXPECT_FALSE(p.line("id\ttext\trate\toutputs", 1));
+  const auto line = p.line("t1\t你好\t\tcurves,textgrid", 2);
+  EXPECT_EQ(line->error, "");
+  EXPECT_FALSE(line->fields.count("rate"));  // an empty cell is unset
+  EXPECT_EQ(line->outputs, (std::vector<std::string>{"curves", "textgrid"}));
+  EXPECT_EQ(p.line("t2\t中国\t3\tmp4\textra", 3)->error, "more cells (5) than the header's columns");
+  ManifestParser noId(true, {"mp4"});
+  EXPECT_THROW(noId.line("name\ttext", 1), Error);
+  ManifestParser unknown(true, {"mp4"});
+  EXPECT_THROW(unknown.line("id\tcolour", 1), Error);
+}
+
+}  // namespace
+}  // namespace kouxing::pipeline
