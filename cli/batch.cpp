@@ -6,6 +6,7 @@
 // is read as a stream (memory stays flat in its length but for the ids seen, kept to refuse a
 // duplicate), and the summary is written as it goes.
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -410,27 +412,71 @@ void progress(const Tally& t, bool final) {
                t.done + t.skipped + t.failed, t.done, t.skipped, t.failed, final ? "\n" : "");
 }
 
+// A worker's entries as it writes them: an anonymous file (memfd) the worker inherits, so that
+// nothing is left behind however the batch ends; read here a line at a time from `at`.
+class PartFile {
+ public:
+  explicit PartFile(int j) : fd_(memfd_create(("kouxing-batch-" + std::to_string(j)).c_str(), 0)) {
+    if (fd_ < 0)
+      throw Error(ErrorKind::Limit, std::string("cannot make a worker's file (") + std::strerror(errno) + ")");
+  }
+  ~PartFile() { ::close(fd_); }
+  PartFile(const PartFile&) = delete;
+  PartFile& operator=(const PartFile&) = delete;
+  int fd() const { return fd_; }
+  // The next whole line after what was read (false: none yet).
+  bool nextLine(std::string& line) {
+    for (;;) {
+      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
+        line = buffer_.substr(0, end);
+        buffer_.erase(0, end + 1);
+        return true;
+      }
+      char chunk[65536];
+      const ssize_t n = ::pread(fd_, chunk, sizeof chunk, at_);
+      if (n <= 0) return false;
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+      at_ += n;
+    }
+  }
+
+ private:
+  int fd_;
+  off_t at_ = 0;
+  std::string buffer_;
+};
+
+Entry entryFromJson(const std::string& text) {
+  const support::Json o = support::Json::parse(text, nullptr, false);
+  Entry e;
+  if (o.is_discarded() || !o.is_object()) return e;
+  e.number = o.value("line", std::size_t{0});
+  e.id = o.value("id", "");
+  e.status = o.value("status", "");
+  e.seconds = o.value("seconds", 0.0);
+  e.frames = o.value("frames", std::size_t{0});
+  e.message = o.value("message", "");
+  return e;
+}
+
 // --jobs N: N workers of this program over the shard's lines, each writing its entries (a JSON
-// object a line) to a part file; merged here in the manifest's order.
+// object a line) to its part file; merged here in the manifest's order.
 void runWorkers(const Args& a, const std::string& manifestPath, Shard shard, int jobs, Summary& summary,
                 bool showProgress) {
-  std::vector<std::string> parts;
-  std::vector<pid_t> pids;
+  std::vector<std::unique_ptr<PartFile>> parts;
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   const pid_t parent = getpid();
   for (int j = 0; j < jobs; ++j) {
-    parts.push_back(
-        (fs::temp_directory_path() / ("kouxing-batch-" + std::to_string(parent) + "-" + std::to_string(j) + ".jsonl"))
-            .string());
+    parts.push_back(std::make_unique<PartFile>(j));
     std::vector<std::string> args = {self, "batch", manifestPath};
     for (const auto& [key, value] : a.options) {
       if (key == "--jobs" || key == "--shard" || key == "--shard-count") continue;
       args.push_back(key);
       if (!value.empty() || (key != "--still" && !key.starts_with("--no-"))) args.push_back(value);
     }
-    for (const std::string& extra :
-         {std::string("--shard"), std::to_string(shard.k) + "/" + std::to_string(shard.n), std::string("--worker"),
-          std::to_string(j) + "/" + std::to_string(jobs), std::string("--summary-part"), parts.back()})
+    for (const std::string& extra : {std::string("--shard"), std::to_string(shard.k) + "/" + std::to_string(shard.n),
+                                     std::string("--worker"), std::to_string(j) + "/" + std::to_string(jobs),
+                                     std::string("--summary-part"), std::to_string(parts.back()->fd())})
       args.push_back(extra);
     const pid_t pid = fork();
     if (pid < 0) throw Error(ErrorKind::Limit, std::string("cannot start a worker (") + std::strerror(errno) + ")");
@@ -438,32 +484,34 @@ void runWorkers(const Args& a, const std::string& manifestPath, Shard shard, int
       prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch takes its workers with it
       if (getppid() != parent) _exit(3);
       std::vector<char*> argv;
-      for (auto& s : args) argv.push_back(s.data());
+      for (auto& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);
       execv(self.c_str(), argv.data());
       _exit(3);
     }
-    pids.push_back(pid);
   }
-  // progress: the parts' lines counted as they grow (from where the last count stopped)
-  std::vector<std::streamoff> counted(parts.size(), 0);
-  std::size_t finished = 0;
+  // wait, counting the lines the workers have finished (for a terminal), from where the last count
+  // stopped
+  std::vector<off_t> counted(parts.size(), 0);
+  std::size_t finished = 0, shownCount = 0;
+  bool shownOnce = false;
   int running = jobs, failedWorkers = 0;
   while (running > 0) {
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid > 0) {
+    if (waitpid(-1, &status, WNOHANG) > 0) {
       --running;
       if (!WIFEXITED(status) || WEXITSTATUS(status) > 1) ++failedWorkers;
       continue;
     }
     if (showProgress) {
       for (std::size_t j = 0; j < parts.size(); ++j) {
-        std::ifstream in(parts[j], std::ios::binary);
-        in.seekg(counted[j]);
-        for (char c; in.get(c);) finished += c == '\n', ++counted[j];
+        char chunk[65536];
+        for (ssize_t n; (n = ::pread(parts[j]->fd(), chunk, sizeof chunk, counted[j])) > 0; counted[j] += n)
+          finished += static_cast<std::size_t>(std::count(chunk, chunk + n, '\n'));
       }
-      std::fprintf(stderr, "\rkouxing: batch: %zu lines finished by %d workers", finished, jobs);
+      if (finished != shownCount || !shownOnce)
+        std::fprintf(stderr, "\rkouxing: batch: %zu lines finished by %d workers", finished, jobs);
+      shownCount = finished, shownOnce = true;
     }
     usleep(200000);
   }
@@ -472,23 +520,11 @@ void runWorkers(const Args& a, const std::string& manifestPath, Shard shard, int
     throw Error(ErrorKind::Limit, std::to_string(failedWorkers) + " of " + std::to_string(jobs) +
                                       " workers did not finish (their messages are above)");
   // merge: each part is in the manifest's order; take the lowest line number next
-  std::vector<std::ifstream> readers;
   std::vector<std::optional<Entry>> heads(parts.size());
-  for (const auto& p : parts) readers.emplace_back(p, std::ios::binary);
   auto advance = [&](std::size_t j) {
     std::string text;
     heads[j].reset();
-    if (!std::getline(readers[j], text)) return;
-    const support::Json o = support::Json::parse(text, nullptr, false);
-    if (o.is_discarded()) return;
-    Entry e;
-    e.number = o.value("line", std::size_t{0});
-    e.id = o.value("id", "");
-    e.status = o.value("status", "");
-    e.seconds = o.value("seconds", 0.0);
-    e.frames = o.value("frames", std::size_t{0});
-    e.message = o.value("message", "");
-    heads[j] = e;
+    if (parts[j]->nextLine(text)) heads[j] = entryFromJson(text);
   };
   for (std::size_t j = 0; j < parts.size(); ++j) advance(j);
   for (;;) {
@@ -499,7 +535,6 @@ void runWorkers(const Args& a, const std::string& manifestPath, Shard shard, int
     summary.add(*heads[*next]);
     advance(*next);
   }
-  for (const auto& p : parts) fs::remove(p);
 }
 
 }  // namespace
@@ -529,12 +564,22 @@ int cmdBatch(const Args& a) {
   }
 
   // A worker of --jobs: its share of the shard, entries to its part file as they come.
-  if (auto part = option(a, "--summary-part")) {
+  if (option(a, "--summary-part")) {
+    const auto fd = wholeOption(a, "--summary-part", 0, 1 << 20);
     const auto w = option(a, "--worker").value_or("0/1");
-    const Shard worker{std::stoul(w.substr(0, w.find('/'))), std::stoul(w.substr(w.find('/') + 1))};
-    std::ofstream entries(*part, std::ios::binary);
+    const auto k = decimalNumber(w.substr(0, w.find('/'))), n = decimalNumber(w.substr(w.find('/') + 1));
+    if (!k || !n || *n < 1 || *k < 0 || *k >= *n) throw UsageError("--worker takes K/N (batch's own, for --jobs)");
+    const Shard worker{static_cast<std::size_t>(*k), static_cast<std::size_t>(*n)};
     runLines(a, manifestPath, outDir, shard, worker, defaultOutputs, [&](const Entry& e) {
-      entries << entryJson(e) << '\n' << std::flush;
+      const std::string line = entryJson(e) + "\n";
+      for (std::size_t done = 0; done < line.size();) {
+        const ssize_t wrote = ::write(*fd, line.data() + done, line.size() - done);
+        if (wrote < 0 && errno == EINTR) continue;
+        if (n <= 0)
+          throw Error(ErrorKind::Limit,
+                      std::string("a worker cannot write its summary (") + std::strerror(errno) + ")");
+        done += static_cast<std::size_t>(wrote);
+      }
     });
     return 0;
   }
