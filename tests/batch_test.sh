@@ -112,6 +112,20 @@ check "Kubernetes' JOB_COMPLETION_INDEX=2 of --shard-count 4: the lines 3, 7, 11
 "$kx" batch "$manifest" -o "$tmp/jobs/" "${common[@]}" --jobs 2 2>/dev/null
 rc=$?
 check "--jobs 2: the same files as one run (exit $rc)" "$(same_as_one "$tmp/jobs" && [ "$rc" = 1 ]; echo $?)"
+# --jobs 2 killed part way: its workers stop with it, nothing half-made is left, and a rerun finishes
+"$kx" batch "$manifest" -o "$tmp/jobskill/" "${common[@]}" --jobs 2 2>/dev/null &
+pid=$!
+for _ in $(seq 600); do
+  [ "$(ls "$tmp/jobskill" 2>/dev/null | grep -c '\.mp4$')" -ge 2 ] && break
+  sleep 0.1
+done
+kill -TERM "$pid" 2>/dev/null
+wait "$pid"
+for _ in $(seq 50); do pgrep -f "$tmp/jobskill/" >/dev/null || break; sleep 0.1; done
+check "a killed --jobs 2 run takes its workers with it and leaves no temporary files" \
+  "$(! pgrep -f "$tmp/jobskill/" >/dev/null && ! ls -A "$tmp/jobskill" | grep -q '^\.kouxing'; echo $?)"
+"$kx" batch "$manifest" -o "$tmp/jobskill/" "${common[@]}" --jobs 2 2>/dev/null
+check "and the rerun makes the rest: the same files as one run" "$(same_as_one "$tmp/jobskill"; echo $?)"
 python3 - "$tmp/jobs/summary.json" "$good" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
