@@ -111,7 +111,7 @@ else()
   set(KOUXING_BATCH_LINES 50)
 endif()
 add_test(NAME batch_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:kouxing>
-         ${KOUXING_BATCH_LINES})
+         ${KOUXING_BATCH_LINES} $<$<BOOL:${KOUXING_SANITIZE}>:sanitized>)
 
 # kouxing export end to end (tests/export_test.sh): every format, one timing, the glTF validator.
 add_test(NAME export_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_test.sh $<TARGET_FILE:kouxing>

@@ -4,7 +4,7 @@
 # part way and resumed without redoing what was done; the outputs against say's and curves' own;
 # four shards through GNU parallel, Slurm's and Kubernetes' variables, and --jobs 2 against one run,
 # byte for byte; the errors of the manifest and the options.
-#   batch_test.sh KOUXING LINES   (50 in the release pass, fewer under the sanitizers)
+#   batch_test.sh KOUXING LINES [sanitized]   (50 in the release pass, fewer under the sanitizers)
 set -u
 kx=$1
 lines=${2:-50}
@@ -83,6 +83,17 @@ for id in s000 s001; do  # s000 at a rate of its own
   check "$id.mp4 is say's video, $id.csv curves' output" \
     "$(cmp -s "$tmp/say.mp4" "$tmp/one/$id.mp4" && cmp -s "$tmp/curves.csv" "$tmp/one/$id.csv"; echo $?)"
 done
+
+# a TextGrid as say --textgrid-out writes it and a glb as export makes it (the release pass: fitting
+# the glb's morph basis takes a while under the sanitizers)
+printf '{"id": "g1", "text": "你好", "outputs": ["textgrid", "glb"]}\n' >"$tmp/glb.jsonl"
+"$kx" say 你好 -o "$tmp/g1.mp4" --textgrid-out "$tmp/g1.TextGrid" --voice none --size 64x48 --fps 15 2>/dev/null
+if [ "${3:-}" != sanitized ]; then
+  "$kx" batch "$tmp/glb.jsonl" -o "$tmp/glb/" --voice none --size 64x48 --fps 15 --jobs 1 2>/dev/null
+  "$kx" export 你好 -o "$tmp/g1.glb" --voice none --size 64x48 --fps 15 2>/dev/null
+  check "g1.glb is export's glb, g1.TextGrid say's" \
+    "$(cmp -s "$tmp/g1.glb" "$tmp/glb/g1.glb" && cmp -s "$tmp/g1.TextGrid" "$tmp/glb/g1.TextGrid"; echo $?)"
+fi
 
 # 3. Shards: GNU parallel runs four, Slurm's and Kubernetes' variables pick them; --jobs 2.
 same_as_one() {  # DIR: every output equal to the single run's, and no more or fewer
