@@ -1,8 +1,9 @@
 // The page `kouxing serve` serves at /: kouxing's head (GET /head.glb, ARKit's 52 shapes as its
 // morph targets) in three.js, driven by what the service streams over /ws (docs/serve.md): each
 // chunk's audio is scheduled on Web Audio back to back, and the face shows the ARKit weights of
-// the frame the audio clock is at, the head turned on its `neck` node by the frame's head rotations. ?test: silent, the face set by window.kouxing.seek(ms) instead
-// of the clock (for the browser test); ?token=T for a service that needs its token.
+// the frame the audio clock is at, the head turned on its `neck` node by the frame's head
+// rotations. ?test: silent, the face set by window.kouxing.seek(ms) instead of the clock (for the
+// browser test); ?token=T for a service that needs its token; ?still, ?seed=N (stream.mjs).
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { Stream, bindForm, lightSyllable, litScene, pcm16, pictureSize, readPixels, showSyllables, status, testMode,
