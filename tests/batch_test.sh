@@ -32,16 +32,24 @@ for i in $(seq 0 $((lines - 1))); do
 done >"$manifest"
 good=$((lines - 3))
 
+# killed_after N DIR OPTION…: a batch into DIR killed (SIGTERM) once it has made N videos; its exit
+# status in $killed
+killed_after() {
+  local n=$1 dir=$2 pid
+  shift 2
+  "$kx" batch "$manifest" -o "$dir/" "$@" 2>/dev/null &
+  pid=$!
+  for _ in $(seq 600); do
+    [ "$(ls "$dir" 2>/dev/null | grep -c '\.mp4$')" -ge "$n" ] && break
+    sleep 0.1
+  done
+  kill -TERM "$pid" 2>/dev/null
+  wait "$pid"
+  killed=$?
+}
+
 # 1. Killed part way, then resumed: what was done stays (the same files, not rewritten).
-"$kx" batch "$manifest" -o "$tmp/one/" "${options[@]}" 2>"$tmp/first.err" &
-pid=$!
-for _ in $(seq 600); do
-  [ "$(ls "$tmp/one" 2>/dev/null | grep -c '\.mp4$')" -ge 4 ] && break
-  sleep 0.1
-done
-kill -TERM "$pid" 2>/dev/null
-wait "$pid"
-killed=$?
+killed_after 4 "$tmp/one" "${options[@]}"
 before=$(ls "$tmp/one" | grep -c '\.mp4$')
 check "the first run, killed after $before videos, stops (exit $killed) leaving no summary" \
   "$([ "$killed" != 0 ] && [ "$before" -ge 4 ] && [ "$before" -lt "$good" ] && [ ! -e "$tmp/one/summary.json" ]; echo $?)"
@@ -124,14 +132,7 @@ check "Kubernetes' JOB_COMPLETION_INDEX=2 of --shard-count 4: the lines 3, 7, 11
 rc=$?
 check "--jobs 2: the same files as one run (exit $rc)" "$(same_as_one "$tmp/jobs" && [ "$rc" = 1 ]; echo $?)"
 # --jobs 2 killed part way: its workers stop with it, nothing half-made is left, and a rerun finishes
-"$kx" batch "$manifest" -o "$tmp/jobskill/" "${common[@]}" --jobs 2 2>/dev/null &
-pid=$!
-for _ in $(seq 600); do
-  [ "$(ls "$tmp/jobskill" 2>/dev/null | grep -c '\.mp4$')" -ge 2 ] && break
-  sleep 0.1
-done
-kill -TERM "$pid" 2>/dev/null
-wait "$pid"
+killed_after 2 "$tmp/jobskill" "${common[@]}" --jobs 2
 for _ in $(seq 50); do pgrep -f "$tmp/jobskill/" >/dev/null || break; sleep 0.1; done
 check "a killed --jobs 2 run takes its workers with it and leaves no temporary files" \
   "$(! pgrep -f "$tmp/jobskill/" >/dev/null && ! ls -A "$tmp/jobskill" | grep -q '^\.kouxing'; echo $?)"
