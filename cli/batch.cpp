@@ -302,9 +302,10 @@ class Renderer {
 
   std::string glb(const Args& a, const pipeline::Performance& performance, const pipeline::Picture& picture,
                   const std::string& id) {
-    const pipeline::AssetPaths paths = assetPaths(a);
-    const visemes::VisemeTable table = pipeline::loadVisemeTable(paths);
-    if (!basis_) {
+    if (!basis_) {  // the tables and the basis once: the assets are the batch's, not a line's
+      const pipeline::AssetPaths paths = assetPaths(a);
+      const visemes::VisemeTable table = pipeline::loadVisemeTable(paths);
+      shapes_.emplace(pipeline::loadShapeTable(paths, table));
       const auto corpus = pipeline::fittingCorpus(*frontend_, loadDurations(a), table, coartOptions(a));
       basis_.emplace(exporting::fitMorphBasis(model(a), corpus.training, corpus.heldOut));
     }
@@ -315,8 +316,7 @@ class Renderer {
       options.audioFile = id + ".wav";
       options.audioStartMs = performance.spoken.audioStartMs;
     }
-    const exporting::ShapeTable shapes = pipeline::loadShapeTable(paths, table);
-    return gltf::writeAnimatedGltf(pipeline::animatedScene(model(a), *basis_, performance.curves, shapes, options),
+    return gltf::writeAnimatedGltf(pipeline::animatedScene(model(a), *basis_, performance.curves, *shapes_, options),
                                    true);
   }
 
@@ -327,6 +327,7 @@ class Renderer {
   std::optional<pipeline::Painter> painter_;
   std::string painterKey_;
   std::optional<exporting::MorphBasis> basis_;
+  std::optional<exporting::ShapeTable> shapes_;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -555,13 +556,13 @@ int cmdBatch(const Args& a) {
   const int cores = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
   const int jobs = wholeOption(a, "--jobs", 1, 64).value_or(cores);
   const Shard shard = shardOf(a);
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (!fs::is_directory(outDir)) throw BadInput(*out + ": cannot make the folder (" + ec.message() + ")");
-  {
+  {  // before the folder is made: a wrong manifest makes nothing
     std::ifstream probe(manifestPath);
     if (!probe) throw BadInput(manifestPath + ": cannot open (" + std::strerror(errno) + ")");
   }
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (!fs::is_directory(outDir)) throw BadInput(*out + ": cannot make the folder (" + ec.message() + ")");
 
   // A worker of --jobs: its share of the shard, entries to its part file as they come.
   if (option(a, "--summary-part")) {
