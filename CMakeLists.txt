@@ -34,7 +34,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(kouxing_warnings INTERFACE -Wno-restrict)
 endif()
 if(KOUXING_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # -O1, as the AddressSanitizer's authors advise: the checks are the same, and the tests (which
+  # render, calibrate and speak under the sanitizers) run about three times faster than at -O0.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(KOUXING_FUZZ)

@@ -12,6 +12,9 @@ target_compile_definitions(kouxing_test_data PUBLIC KOUXING_TEST_DATA_DIR="${KOU
                            KOUXING_SPEAK_PATH="${CMAKE_BINARY_DIR}/kouxing-speak"
                            KOUXING_CORPUS_SENTENCES="$<TARGET_FILE:corpus-sentences>")
 target_include_directories(kouxing_test_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(KOUXING_SANITIZE)
+  target_compile_definitions(kouxing_test_data PUBLIC KOUXING_SANITIZED)
+endif()
 add_dependencies(kouxing_test_data kouxing_data kouxing_rig corpus-sentences)
 if(TARGET kouxing-speak)
   add_dependencies(kouxing_test_data kouxing-speak)
@@ -63,6 +66,7 @@ add_test(NAME cli_hostile_speech COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostil
 
 add_test(NAME cli_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:kouxing>
          ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME rig_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_test.sh $<TARGET_FILE:kouxing>)
 
 # The scripted regression over the phoneme case corpus (every viseme class and rule).
 add_test(NAME check_regression COMMAND kouxing check ${CMAKE_CURRENT_SOURCE_DIR}/cases/regression.yaml
@@ -78,13 +82,14 @@ if(TARGET kouxing-speak)
 endif()
 
 # Sentences from Debian's fortunes-zh (read at test time, never committed) for the voice's
-# corpus test: the full 3,000 in the release build, 200 under the sanitizers.
+# corpus test: the full 3,000 in the release build, 40 under the sanitizers (the release pass runs
+# the corpora; the sanitizers' share checks the code the corpus goes through).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OPENCC REQUIRED IMPORTED_TARGET opencc)
 add_executable(corpus-sentences corpus_sentences.cpp)
 target_link_libraries(corpus-sentences PRIVATE kouxing_frontend PkgConfig::OPENCC kouxing_warnings)
 if(KOUXING_SANITIZE)
-  set(KOUXING_VOICE_CORPUS 200 2)
+  set(KOUXING_VOICE_CORPUS 40 2)
 else()
   set(KOUXING_VOICE_CORPUS 3000 12)
 endif()

@@ -44,7 +44,8 @@ frontend::PhoneTrack phones(const std::string& text, double rate = 4.5) {
 // from corner to corner, the midline pressed at least 0.01 W0), and there are as many as LIPS.md
 // §3 asks: two at 30 fps up to 3 syllables a second, two at 60 fps up to 4.5, one otherwise. In
 // the duration model's timing and, where the helper is there, in the voice's; the cases that set
-// no pace of their own at the default 4.5 and at 6 syllables a second.
+// no pace of their own at the default 4.5 and at 6 syllables a second (under the sanitizers, 4.5
+// alone).
 TEST(Lips, EveryBilabialOfTheCorpusSeals) {
   if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
   const bool helper = ::access(std::getenv("KOUXING_SPEAK"), X_OK) == 0;
@@ -52,7 +53,7 @@ TEST(Lips, EveryBilabialOfTheCorpusSeals) {
   const float pressed = -0.01f * meter().restWidthMm();
   for (const bool voiced : {false, true})
     for (const double pace : {4.5, 6.0}) {
-      if (voiced && !helper) continue;
+      if ((voiced && !helper) || (test::kSanitized && pace > 4.5)) continue;
       int bilabials = 0;
       for (const auto& c : corpus["cases"]) {
         if (!c["text"]) continue;
@@ -219,14 +220,15 @@ TEST(Lips, ApertureRisesAndFallsWithTheSyllables) {
   }
 }
 
-// Every bilabial of 200 sentences of running text (fortunes-zh, tests/corpus_sentences.cpp), as
-// espeak-ng speaks them at its own pace and at 6 syllables a second, seals on at least one frame
-// at 30 fps up to its phone's end (the burst): each such frame sealed corner to corner and
-// pressed at the midline (LIPS.md §3).
+// Every bilabial of 200 sentences of running text (30 under the sanitizers; fortunes-zh, tests/corpus_sentences.cpp),
+// as espeak-ng speaks them at its own pace and at 6 syllables a second, seals on at least one frame at 30 fps up to its
+// phone's end (the burst): each such frame sealed corner to corner and pressed at the midline (LIPS.md §3).
 TEST(Lips, EveryBilabialOfRunningTextSealsInTheVoicesTiming) {
   if (!std::getenv("KOUXING_SPEAK")) ::setenv("KOUXING_SPEAK", KOUXING_SPEAK_PATH, 1);
   if (::access(std::getenv("KOUXING_SPEAK"), X_OK) != 0) GTEST_SKIP() << "no speech helper (libespeak-ng-dev)";
-  const std::string command = std::string(KOUXING_CORPUS_SENTENCES) + " /usr/share/games/fortunes 200";
+  const std::size_t count = test::kSanitized ? 30 : 200;
+  const std::string command =
+      std::string(KOUXING_CORPUS_SENTENCES) + " /usr/share/games/fortunes " + std::to_string(count);
   std::FILE* pipe = ::popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::vector<std::string> sentences;
@@ -236,7 +238,7 @@ TEST(Lips, EveryBilabialOfRunningTextSealsInTheVoicesTiming) {
     sentences.push_back(s);
   }
   ASSERT_EQ(::pclose(pipe), 0) << command << " (scripts/setup installs fortunes-zh)";
-  ASSERT_EQ(sentences.size(), 200u);
+  ASSERT_EQ(sentences.size(), count);
   const float pressed = -0.01f * meter().restWidthMm();
   int bilabials = 0;
   for (const double rate : {0.0, 6.0})
@@ -265,5 +267,5 @@ TEST(Lips, EveryBilabialOfRunningTextSealsInTheVoicesTiming) {
                              << (rate > 0 ? " at 6 syllables a second" : "");
       }
     }
-  EXPECT_GT(bilabials, 400);
+  EXPECT_GT(bilabials, test::kSanitized ? 30 : 400);
 }

@@ -11,6 +11,13 @@
 
 namespace kouxing::test {
 
+// Built with the sanitizers: the corpus tests take a sample (the release pass runs them whole).
+#ifdef KOUXING_SANITIZED
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
 const frontend::Frontend& frontend();
 const frontend::DurationModel& durations();
 const visemes::VisemeTable& visemeTable();  // assets/visemes.yaml
