@@ -210,6 +210,28 @@ GLuint arrayBuffer(GLuint location, int components, const void* data, std::size_
   return buffer;
 }
 
+// The pixels that points seen through `viewProjection` can cover in a width × height picture
+// (x, y, width, height; GL's rows, bottom up): the box round their projections, a pixel wider
+// on each side (the samples of a pixel the box's edge crosses); the whole picture when a point
+// is behind the camera.
+std::array<int, 4> coveredPixels(const std::vector<glm::vec3>& points, const glm::mat4& viewProjection, int width,
+                                 int height) {
+  float x0 = 1, y0 = 1, x1 = -1, y1 = -1;
+  for (const glm::vec3& p : points) {
+    const glm::vec4 c = viewProjection * glm::vec4(p, 1.0f);
+    if (c.w <= 1e-6f) return {0, 0, width, height};
+    x0 = std::min(x0, c.x / c.w), x1 = std::max(x1, c.x / c.w);
+    y0 = std::min(y0, c.y / c.w), y1 = std::max(y1, c.y / c.w);
+  }
+  if (x1 < x0 || y1 < y0) return {0, 0, 0, 0};
+  auto pixel = [](float ndc, int size) { return (ndc * 0.5f + 0.5f) * static_cast<float>(size); };
+  const int left = std::clamp(static_cast<int>(std::floor(pixel(x0, width))) - 1, 0, width);
+  const int right = std::clamp(static_cast<int>(std::ceil(pixel(x1, width))) + 1, 0, width);
+  const int bottom = std::clamp(static_cast<int>(std::floor(pixel(y0, height))) - 1, 0, height);
+  const int top = std::clamp(static_cast<int>(std::ceil(pixel(y1, height))) + 1, 0, height);
+  return {left, bottom, std::max(0, right - left), std::max(0, top - bottom)};
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -238,6 +260,9 @@ struct Renderer::State {
   std::vector<glm::vec3> neckRest, rimRest, neckPosed;
   std::vector<std::uint32_t> neckRim;
   std::vector<float> neckFollow;
+  // Every vertex drawn, as posed by the last update: the part of the picture they can cover is
+  // all that is cleared, drawn and resolved (the rest is background).
+  std::vector<glm::vec3> drawnPositions;
   // The middle of the slit's rims (cage vertices), to tell how open the mouth is.
   std::vector<std::uint32_t> upperRim, lowerRim;
   float mouthWidth = 0, mouthLight = 1;
@@ -484,9 +509,11 @@ void Renderer::update(const muscle::Head& head) {
     s.mouthLight = 0.15f + 0.85f * t * t * (3 - 2 * t);
   }
   const auto upload = std::chrono::steady_clock::now();
+  s.drawnPositions.clear();
   for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {  // the neck's extension stays
     const muscle::Mesh& m = k == 0 ? s.refinedSkin : head.*muscle::kHeadParts[k].member;
     const GpuMesh& g = s.meshes[k];
+    s.drawnPositions.insert(s.drawnPositions.end(), m.positions.begin(), m.positions.end());
     std::vector<glm::vec3> computed;
     const std::vector<glm::vec3>* normals = &m.normals;
     if (m.normals.size() != m.positions.size()) {
@@ -508,6 +535,7 @@ void Renderer::update(const muscle::Head& head) {
     glBindBuffer(GL_ARRAY_BUFFER, s.meshes.back().positions);
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(s.neckPosed.size() * sizeof(glm::vec3)),
                     s.neckPosed.data());
+    s.drawnPositions.insert(s.drawnPositions.end(), s.neckPosed.begin(), s.neckPosed.end());
   }
   s.timings.drawMs += millisecondsSince(upload);
 }
@@ -586,12 +614,21 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
   const glm::mat4 viewProjection = glm::perspective(camera.fovY, camera.aspect, camera.zNear, camera.zFar) *
                                    glm::lookAt(camera.eye, camera.target, glm::vec3(0, 1, 0));
 
+  // Only the pixels the head can cover are cleared, drawn and resolved: under llvmpipe the
+  // multisampled clear and resolve of the whole picture cost a quarter of a 640×480 frame, and
+  // the background around the head is the resolved picture's plain clear.
+  const auto [left, bottom, coveredWidth, coveredHeight] = coveredPixels(s.drawnPositions, viewProjection, w, h);
+  glClearColor(o.background.r, o.background.g, o.background.b, 1);
+  glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+  glDisable(GL_SCISSOR_TEST);
+  glClear(GL_COLOR_BUFFER_BIT);
   glBindFramebuffer(GL_FRAMEBUFFER, s.msFbo);
   glViewport(0, 0, w, h);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(left, bottom, coveredWidth, coveredHeight);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_MULTISAMPLE);
   glEnable(GL_CULL_FACE);  // every part is closed or seen from outside: back faces are hidden
-  glClearColor(o.background.r, o.background.g, o.background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   for (GLuint program : {s.program, s.eyeProgram}) {
     glUseProgram(program);
@@ -610,9 +647,12 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
                    reinterpret_cast<const void*>(static_cast<std::uintptr_t>(g.first[view]) * 4));
   }
   glBindVertexArray(0);
+  glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.msFbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.fbo);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  const int right = left + coveredWidth, top = bottom + coveredHeight;
+  if (coveredWidth > 0 && coveredHeight > 0)
+    glBlitFramebuffer(left, bottom, right, top, left, bottom, right, top, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 void Renderer::blitTo(unsigned framebuffer, int x, int y, int width, int height) const {
