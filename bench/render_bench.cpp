@@ -66,6 +66,29 @@ BENCHMARK(BM_RenderFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Frames drawn by 1 or 2 threads of one process at once, each with its own GL context and
+// renderer (fps: all threads' frames a second). Against two processes (two render_bench runs at
+// once, `--benchmark_filter=Threads/threads:1`), this is what says whether say's and batch's
+// workers should be threads or processes (docs/corpus.md).
+void BM_RenderFrameThreads(benchmark::State& state) {
+  thread_local render::EglHeadlessContext context;
+  context.makeCurrent();
+  render::Renderer renderer(model().rest(), &model().rig(), render::Renderer::kDefaultSubdivisionLevels);
+  render::RenderOptions options;
+  options.size = {640, 480};
+  options.fill = true;
+  muscle::Controls open{};
+  open[static_cast<int>(muscle::Control::JawOpen)] = 0.6f;
+  const muscle::Head posed = model().deform(open);
+  renderer.draw(options);
+  for (auto _ : state) {
+    renderer.update(posed);
+    benchmark::DoNotOptimize(renderer.draw(options).rgba.data());
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderFrameThreads)->Threads(1)->Threads(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -484,6 +484,9 @@ void runWorkers(const Args& a, const std::string& manifestPath, Shard shard, int
     if (pid == 0) {
       prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch takes its workers with it
       if (getppid() != parent) _exit(3);
+      // llvmpipe drawing on the worker's own thread: the workers keep the cores busy between them
+      // (10 lines, two workers: 26.3 s with llvmpipe's threads, 25.0 s without)
+      setenv("LP_NUM_THREADS", "0", 0);
       std::vector<char*> argv;
       for (auto& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);

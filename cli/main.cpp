@@ -649,7 +649,7 @@ int runCommand(int argc, char** argv) {
           cmdSay,
           parseArgs(argc, argv, 2,
                     alive(with({"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
-                                "--background", "--subdivision", "--audio", "--wav", "--textgrid-out"})),
+                                "--background", "--subdivision", "--audio", "--wav", "--textgrid-out", "--jobs"})),
                     flagsWithAlive({"--timings"})),
           {"-o", "--wav", "--textgrid-out"});
     if (cmd == "export")

@@ -2,6 +2,7 @@
 // control curves → the head posed by the muscle core and rendered headless, frame by frame →
 // an MP4 through ffmpeg, or a folder of PNG frames. The work is the pipeline's (pipeline/pipeline.h,
 // media/sink.h); here are the options and what is printed.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "cli/common.h"
+#include "cli/frame_workers.h"
 #include "frontend/track_io.h"
 #include "media/audio_file.h"
 #include "media/output.h"
@@ -29,7 +31,7 @@ const char* kSayHelp =
     "                  [--subdivision N] [--background RRGGBB] [--coart METHOD] [--table F.yaml]\n"
     "                  [--jaw A] [--lips A] [--voice espeak[+VARIANT]|none] [--pitch P]\n"
     "                  [--audio REC.wav] [--wav OUT.wav] [--textgrid-out OUT.TextGrid]\n"
-    "                  [--head HEAD.glb] [--rig RIG.yaml] [--timings]\n"
+    "                  [--head HEAD.glb] [--rig RIG.yaml] [--jobs N] [--timings]\n"
     "       (or --syllables FILE / --textgrid FILE instead of TEXT; --rate S as for phones)\n"
     "\n"
     "The talking head: the sentence's control curves drive the muscle core, and each frame is\n"
@@ -56,6 +58,9 @@ const char* kSayHelp =
     "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
     "  --textgrid-out F  the phones and syllables as spoken (the timing the face follows), as a\n"
     "              Praat TextGrid\n"
+    "  --jobs N    draw the frames in N processes (1-64; default one a core, at most 8), each\n"
+    "              drawing every N-th frame; 1 draws them in this process. The same bytes either\n"
+    "              way; on two cores two made say 1.4 times as fast (docs/corpus.md)\n"
     "  --timings   where the time went (per stage, per frame)\n";
 
 using Clock = std::chrono::steady_clock;
@@ -64,23 +69,30 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 // Where the time of one `say` went, for --timings.
 struct SayTimings {
   double speechMs = 0, curvesMs = 0, setupMs = 0, sinkMs = 0, totalMs = 0;
+  int workers = 0;  // frame worker processes (0: the frames were drawn here)
   void print(const pipeline::PaintTimings& paint, std::size_t frames, double utteranceMs) const {
     const render::RenderTimings& r = paint.render;
-    const auto line = [&](const char* name, double ms) {
+    const auto line = [&](const char* name, double ms, double of) {
       std::fprintf(stderr, "  %-38s %9.1f ms %7.2f ms/frame %5.1f %%\n", name, ms, ms / static_cast<double>(frames),
-                   100 * ms / totalMs);
+                   100 * ms / of);
     };
     std::fprintf(stderr, "kouxing: timings: %zu frames in %.2f s for %.2f s of speech (%.2f x real time)\n", frames,
                  totalMs / 1000, utteranceMs / 1000, totalMs / utteranceMs);
-    line("speech (the helper, or the recording)", speechMs);
-    line("text to control curves", curvesMs - speechMs);
-    line("set-up (head, rig, GL)", setupMs);
-    line("deform (muscle core)", paint.deformMs);
-    line("subdivide (skin surface, normals)", r.subdivideMs);
-    line("draw (upload, render, resolve)", r.drawMs);
-    line("read back", r.readbackMs);
-    line("compose (views side by side)", paint.composeMs);
-    line("encode (ffmpeg: start, pipe, finish)", sinkMs);
+    line("speech (the helper, or the recording)", speechMs, totalMs);
+    line("text to control curves", curvesMs - speechMs, totalMs);
+    line("set-up (head, rig, GL)", setupMs, totalMs);
+    // the frames' stages: in the workers, their times summed (% of the workers' whole time)
+    const double drawing = workers > 0 ? totalMs * workers : totalMs;
+    if (workers > 0)
+      std::fprintf(stderr, "  in %d frame workers at once (their times summed; %% of %d x the whole time):\n", workers,
+                   workers);
+    const auto stage = [&](const char* name, double ms) { line(name, ms, drawing); };
+    stage("deform (muscle core)", paint.deformMs);
+    stage("subdivide (skin surface, normals)", r.subdivideMs);
+    stage("draw (upload, render, resolve)", r.drawMs);
+    stage("read back", r.readbackMs);
+    stage("compose (views side by side)", paint.composeMs);
+    line("encode (ffmpeg: start, pipe, finish)", sinkMs, totalMs);
   }
 };
 
@@ -168,13 +180,29 @@ int cmdSay(const Args& a) {
     frameFolder.emplace(*out);
     pngs.emplace(*frameFolder);
   }
-  pipeline::Painter painter(std::make_shared<const muscle::FaceModel>(loadFaceModel(a)), picture);
-  timings.setupMs = msSince(setup);
-  pipeline::play(performance, painter, mp4 ? static_cast<media::Sink&>(*mp4) : *pngs, &timings.sinkMs);
+  media::Sink& sink = mp4 ? static_cast<media::Sink&>(*mp4) : *pngs;
+  auto model = std::make_shared<const muscle::FaceModel>(loadFaceModel(a));
+  const int jobs = std::min<int>(wholeOption(a, "--jobs", 1, 64).value_or(defaultFrameWorkers()),
+                                 static_cast<int>(performance.curves.frames.size()));
+  pipeline::PaintTimings paintTimings;
+  if (jobs > 1) {
+    FrameWorkers workers(performance, std::move(model), picture, jobs);
+    timings.setupMs = msSince(setup);
+    timings.workers = workers.count();
+    pipeline::play(
+        performance, picture.width(), picture.height(), [&](std::size_t i) { return workers.frame(i); }, sink,
+        &timings.sinkMs);
+    paintTimings = workers.timings();
+  } else {
+    pipeline::Painter painter(std::move(model), picture);
+    timings.setupMs = msSince(setup);
+    pipeline::play(performance, painter, sink, &timings.sinkMs);
+    paintTimings = painter.timings();
+  }
   if (frameFolder) frameFolder->commit();
   timings.totalMs = msSince(started);
   const auto& curves = performance.curves;
-  if (option(a, "--timings")) timings.print(painter.timings(), curves.frames.size(), curves.timesMs.back());
+  if (option(a, "--timings")) timings.print(paintTimings, curves.frames.size(), curves.timesMs.back());
   std::cerr << "kouxing: " << shown(*out) << ": " << curves.frames.size() << " frames at " << curves.fps << " fps ("
             << curves.timesMs.back() << " ms)\n";
   return 0;

@@ -268,10 +268,17 @@ std::size_t frameSample(std::size_t index, int sampleRate, int fps) {
 }
 
 void play(const Performance& performance, Painter& painter, media::Sink& sink, double* sinkMs) {
+  play(
+      performance, painter.picture().width(), painter.picture().height(),
+      [&](std::size_t i) { return painter.paint(performance.curves.frames[i]); }, sink, sinkMs);
+}
+
+void play(const Performance& performance, int width, int height,
+          const std::function<render::Image(std::size_t)>& frameAt, media::Sink& sink, double* sinkMs) {
   const std::string audio = performance.videoAudio();
   media::StreamFormat format;
-  format.width = painter.picture().width();
-  format.height = painter.picture().height();
+  format.width = width;
+  format.height = height;
   format.fps = performance.fps;
   format.frames = performance.curves.frames.size();
   if (performance.spoken.speech) {
@@ -291,7 +298,7 @@ void play(const Performance& performance, Painter& painter, media::Sink& sink, d
           i + 1 == format.frames ? samples : std::min(frameSample(i + 1, format.sampleRate, format.fps), samples);
       chunk = std::string_view(audio).substr(2 * from, 2 * (to - from));
     }
-    const render::Image image = painter.paint(performance.curves.frames[i]);
+    const render::Image image = frameAt(i);
     t = Clock::now();
     const bool more = sink.frame(i, image, chunk);
     inSink += msSince(t);

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -150,6 +152,10 @@ struct Performance {
 // the audio (media/sink.h), end (unless the sink stopped it). `sinkMs`, when given, gets the time
 // spent in the sink.
 void play(const Performance& performance, Painter& painter, media::Sink& sink, double* sinkMs = nullptr);
+// The same with the frames drawn elsewhere (say's worker processes): `frameAt(i)`, asked for
+// i = 0, 1, … in order, gives a width × height picture.
+void play(const Performance& performance, int width, int height,
+          const std::function<render::Image(std::size_t)>& frameAt, media::Sink& sink, double* sinkMs = nullptr);
 
 // The first frame of each of the performance's frames' audio: sample index of frame `index`.
 std::size_t frameSample(std::size_t index, int sampleRate, int fps);

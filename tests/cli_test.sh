@@ -367,6 +367,34 @@ expect_exit "say: not a video name" 2 ".mp4" -- "$kx" say 八 -o "$tmp/x.avi"
 [ ! -e "$tmp/odd.mp4" ] && [ ! -e "$tmp/x.avi" ] && ! ls -A "$tmp" | grep -q '^\.kouxing-'
 check "say leaves no partial files" $?
 
+# The frames drawn by worker processes (cli/frame_workers.h; the default on more than one core)
+# and in say's own process: the same bytes.
+"$kx" say 中国科大 -o "$tmp/jobs1.mp4" --size 96x64 --jobs 1 2>/dev/null &&
+  "$kx" say 中国科大 -o "$tmp/jobs3.mp4" --size 96x64 --jobs 3 2>/dev/null && cmp -s "$tmp/jobs1.mp4" "$tmp/jobs3.mp4" &&
+  "$kx" say 中国科大 -o "$tmp/jobs-frames/" --size 96x64 --jobs 2 2>/dev/null &&
+  "$kx" say 中国科大 -o "$tmp/jobs1-frames/" --size 96x64 --jobs 1 2>/dev/null &&
+  diff -r "$tmp/jobs-frames" "$tmp/jobs1-frames" >/dev/null
+check "say --jobs 3, 2 and 1: the same video bytes, the same frames" $?
+expect_exit "say --jobs 0" 2 "--jobs must be a whole number from 1 to 64" -- "$kx" say 中国 -o "$tmp/x.mp4" --jobs 0
+# A frame worker killed half-way: say fails (exit 3) and names it; the other worker goes with it,
+# and no video is left.
+"$kx" say "$(printf '我们在银行门口等了一会儿，然后一起去长城。%.0s' 1 2 3 4 5 6)" -o "$tmp/workerdied.mp4" --jobs 2 \
+  2>"$tmp/workerdied.err" &
+sayPid=$!
+workers=()
+for _ in $(seq 600); do
+  read -ra workers <<<"$(pgrep -P $sayPid -x kouxing | tr '\n' ' ')"
+  [ ${#workers[@]} = 2 ] && break
+  sleep 0.1
+done
+kill -KILL "${workers[0]}" 2>/dev/null
+wait $sayPid
+rc=$?
+sleep 0.2
+[ ${#workers[@]} = 2 ] && [ $rc = 3 ] && grep -q "a frame worker stopped (signal 9)" "$tmp/workerdied.err" &&
+  [ ! -e "$tmp/workerdied.mp4" ] && ! ls -A "$tmp" | grep -q '^\.kouxing-' && ! kill -0 "${workers[1]}" 2>/dev/null
+check "say: a frame worker killed half-way: exit 3, named, no video, no worker left" $?
+
 # Stopped half-way (kill, Ctrl-C), say leaves nothing behind.
 "$kx" say "$(printf '我们在银行门口等了一会儿，然后一起去长城。%.0s' 1 2 3 4 5 6)" -o "$tmp/stopped.mp4" 2>/dev/null &
 sayPid=$!
