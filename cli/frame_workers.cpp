@@ -1,7 +1,6 @@
 #include "cli/frame_workers.h"
 
 #include <fcntl.h>
-#include <sched.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -83,13 +82,6 @@ void sendError(int fd, int kind, const std::string& message) {
 }
 
 }  // namespace
-
-int defaultFrameWorkers() {
-  cpu_set_t cpus;
-  CPU_ZERO(&cpus);
-  const int cores = sched_getaffinity(0, sizeof cpus, &cpus) == 0 ? CPU_COUNT(&cpus) : 1;
-  return std::clamp(cores, 1, 8);
-}
 
 FrameWorkers::FrameWorkers(const pipeline::Performance& performance, std::shared_ptr<const muscle::FaceModel> model,
                            const pipeline::Picture& picture, int count)

@@ -48,7 +48,4 @@ class FrameWorkers {
   std::size_t sharedBytes_ = 0;
 };
 
-// The number of frame workers `say` starts by default: one a core (1: it draws in its own process).
-int defaultFrameWorkers();
-
 }  // namespace kouxing::cli

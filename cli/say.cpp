@@ -58,9 +58,9 @@ const char* kSayHelp =
     "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
     "  --textgrid-out F  the phones and syllables as spoken (the timing the face follows), as a\n"
     "              Praat TextGrid\n"
-    "  --jobs N    draw the frames in N processes (1-64; default one a core, at most 8), each\n"
-    "              drawing every N-th frame; 1 draws them in this process. The same bytes either\n"
-    "              way; on two cores two made say 1.4 times as fast (docs/corpus.md)\n"
+    "  --jobs N    draw the frames in N worker processes (1-64; default 1: in this process),\n"
+    "              each drawing every N-th frame. The same bytes either way; on two cores\n"
+    "              --jobs 2 made say 1.4 times as fast (docs/corpus.md)\n"
     "  --timings   where the time went (per stage, per frame)\n";
 
 using Clock = std::chrono::steady_clock;
@@ -182,8 +182,8 @@ int cmdSay(const Args& a) {
   }
   media::Sink& sink = mp4 ? static_cast<media::Sink&>(*mp4) : *pngs;
   auto model = std::make_shared<const muscle::FaceModel>(loadFaceModel(a));
-  const int jobs = std::min<int>(wholeOption(a, "--jobs", 1, 64).value_or(defaultFrameWorkers()),
-                                 static_cast<int>(performance.curves.frames.size()));
+  const int jobs =
+      std::min<int>(wholeOption(a, "--jobs", 1, 64).value_or(1), static_cast<int>(performance.curves.frames.size()));
   pipeline::PaintTimings paintTimings;
   if (jobs > 1) {
     FrameWorkers workers(performance, std::move(model), picture, jobs);

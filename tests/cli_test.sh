@@ -367,7 +367,7 @@ expect_exit "say: not a video name" 2 ".mp4" -- "$kx" say 八 -o "$tmp/x.avi"
 [ ! -e "$tmp/odd.mp4" ] && [ ! -e "$tmp/x.avi" ] && ! ls -A "$tmp" | grep -q '^\.kouxing-'
 check "say leaves no partial files" $?
 
-# The frames drawn by worker processes (cli/frame_workers.h; the default on more than one core)
+# The frames drawn by worker processes (cli/frame_workers.h, say --jobs N)
 # and in say's own process: the same bytes.
 "$kx" say 中国科大 -o "$tmp/jobs1.mp4" --size 96x64 --jobs 1 2>/dev/null &&
   "$kx" say 中国科大 -o "$tmp/jobs3.mp4" --size 96x64 --jobs 3 2>/dev/null && cmp -s "$tmp/jobs1.mp4" "$tmp/jobs3.mp4" &&
