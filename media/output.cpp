@@ -145,6 +145,13 @@ void removeTemporariesOnSignals() {
 
 void listWriterProcess(pid_t process) { gWriterProcess = static_cast<std::sig_atomic_t>(process); }
 
+pid_t startWriterProcess(const std::function<pid_t(const sigset_t& programMask)>& start) {
+  HeldSignals held;
+  const pid_t process = start(held.old);
+  if (process > 0) listWriterProcess(process);
+  return process;
+}
+
 void writeStdout(std::string_view bytes) { writeAll(1, bytes, "standard output"); }
 
 Output::Output(std::string path) : path_(std::move(path)) {

@@ -17,8 +17,10 @@
 // prepared, before the work starts.
 #pragma once
 
+#include <signal.h>
 #include <sys/types.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -96,6 +98,11 @@ void removeTemporariesOnSignals();
 // The process writing into an output by its path (ffmpeg), or 0 when it has ended: a signal
 // stops it before the temporary files are removed.
 void listWriterProcess(pid_t process);
+// Starts that process and lists it with the signals above held, so that none comes between its
+// start and its listing (it would find no writer to stop, and the writer would make the removed
+// temporary file again): `start` gets the signal mask to give the program (the caller's own) and
+// returns its process id, or -1 when it could not start it.
+pid_t startWriterProcess(const std::function<pid_t(const sigset_t& programMask)>& start);
 
 // Writes to standard output, throwing an Error("standard output: …") on a write error.
 void writeStdout(std::string_view bytes);

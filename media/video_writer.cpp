@@ -129,10 +129,20 @@ VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const A
   std::vector<char*> argv;
   for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
   argv.push_back(nullptr);
-  const int failed = ::posix_spawnp(&child_, "ffmpeg", &actions, nullptr, argv.data(), environ);
+  // started and listed with the signals held (ffmpeg itself gets this thread's own mask)
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  const pid_t started = startWriterProcess([&](const sigset_t& programMask) {
+    posix_spawnattr_setsigmask(&attributes, &programMask);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+    pid_t pid = -1;
+    return ::posix_spawnp(&pid, "ffmpeg", &actions, &attributes, argv.data(), environ) == 0 ? pid : -1;
+  });
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   ::close(errFds[1]);
-  if (!failed) listWriterProcess(child_);
+  const bool failed = started < 0;
+  child_ = failed ? -1 : started;
   if (failed) {
     ::close(errFds[0]);
     ::close(fds[0]), ::close(fds[1]);
