@@ -17,6 +17,7 @@
 
 #include "kouxing/error.h"
 #include "render/materials.h"
+#include "render/mouth_interior.h"
 #include "render/skin_paint.h"
 #include "render/subdivision.h"
 
@@ -170,8 +171,10 @@ GLuint link(const char* vertexBody, const char* fragmentBody) {
 struct GpuMesh {
   GLuint vao = 0, positions = 0, normals = 0, occlusion = 0, marks = 0, tint = 0, indices = 0;
   // The index buffer holds one list of triangles per view (front, side, three-quarter), then
-  // every triangle, for a camera anywhere (RenderOptions::direction).
-  std::array<GLsizei, 4> first{}, count{};
+  // every triangle, for a camera anywhere (RenderOptions::direction); each list is the triangles
+  // drawn wherever the head is (`first`, `count`), then those inside the mouth, drawn only
+  // through the slit between the lips (`slitFirst`, `slitCount`; render/mouth_interior.h).
+  std::array<GLsizei, 4> first{}, count{}, slitFirst{}, slitCount{};
   int material = 0;
 };
 
@@ -266,6 +269,10 @@ struct Renderer::State {
   // The middle of the slit's rims (cage vertices), to tell how open the mouth is.
   std::vector<std::uint32_t> upperRim, lowerRim;
   float mouthWidth = 0, mouthLight = 1;
+  // The refined skin's vertices round the slit (between the skin inside the mouth and outside),
+  // and where the last update posed them: the scissor of what is inside the mouth.
+  std::vector<std::uint32_t> slitRim;
+  std::vector<glm::vec3> slitPosed;
   explicit State(SubdivisionSurface surface) : skinSurface(std::move(surface)) {}
 };
 
@@ -367,6 +374,20 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
   const muscle::Mesh restSkin = s.skinSurface.refineMesh(head.skin.positions);
   const SkinPaint paint = paintSkin(restSkin, head.skin, rig, head.eyes);
 
+  // The skin inside the mouth (its triangles), and the refined vertices round the slit. The
+  // teeth, gums and tongue are inside too, when the skin has a mouth to enclose them.
+  std::vector<bool> skinInside(s.skinSurface.indices().size() / 3, false);
+  if (rig) {
+    const std::vector<bool> faceInside = facesInsideTheMouth(s.skinSurface.faces(), head.skin.positions, rig->mouth);
+    for (std::size_t t = 0; t < skinInside.size(); ++t) skinInside[t] = faceInside[s.skinSurface.faceOfTriangle()[t]];
+    std::vector<std::uint8_t> side(s.skinSurface.vertexCount(), 0);  // bit 1: outside, bit 2: inside
+    for (std::size_t t = 0; t < skinInside.size(); ++t)
+      for (std::size_t k = 0; k < 3; ++k) side[s.skinSurface.indices()[3 * t + k]] |= skinInside[t] ? 2 : 1;
+    for (std::uint32_t v = 0; v < side.size(); ++v)
+      if (side[v] == 3) s.slitRim.push_back(v);
+  }
+  const bool mouthEncloses = !s.slitRim.empty();
+
   // Material of each part, in kHeadParts order: skin, eyes, teeth, teeth, gums, gums, tongue.
   constexpr int kMaterial[] = {0, 1, 2, 2, 3, 3, 4};
   for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {
@@ -413,16 +434,28 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     }
     std::vector<bool> always(k == 0 ? n : 0);
     for (std::size_t i = 0; i < always.size(); ++i) always[i] = paint.marks[i].x > 0 || paint.cavity[i] > 0;
-    std::vector<std::uint32_t> perView;
-    for (View view : {View::Front, View::Side, View::ThreeQuarter}) {
-      const auto subset = visibleTriangles(indices, normals, viewDirection(view), always);
-      g.first[static_cast<std::size_t>(view)] = static_cast<GLsizei>(perView.size());
-      g.count[static_cast<std::size_t>(view)] = static_cast<GLsizei>(subset.size());
-      perView.insert(perView.end(), subset.begin(), subset.end());
+    // the triangles drawn anywhere, and those seen only through the slit
+    std::vector<std::uint32_t> anywhere, throughTheSlit;
+    const bool insideTheMouth = mouthEncloses && g.material >= 2;
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+      auto& list = insideTheMouth || (k == 0 && skinInside[t / 3]) ? throughTheSlit : anywhere;
+      list.insert(list.end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
+                  indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
     }
-    g.first[kEveryTriangle] = static_cast<GLsizei>(perView.size());
-    g.count[kEveryTriangle] = static_cast<GLsizei>(indices.size());
-    perView.insert(perView.end(), indices.begin(), indices.end());
+    std::vector<std::uint32_t> perView;
+    for (std::size_t view = 0; view <= kEveryTriangle; ++view) {
+      auto trianglesOf = [&](const std::vector<std::uint32_t>& list) {
+        return view == kEveryTriangle ? list
+                                      : visibleTriangles(list, normals, viewDirection(static_cast<View>(view)), always);
+      };
+      const auto drawn = trianglesOf(anywhere), slit = trianglesOf(throughTheSlit);
+      g.first[view] = static_cast<GLsizei>(perView.size());
+      g.count[view] = static_cast<GLsizei>(drawn.size());
+      perView.insert(perView.end(), drawn.begin(), drawn.end());
+      g.slitFirst[view] = static_cast<GLsizei>(perView.size());
+      g.slitCount[view] = static_cast<GLsizei>(slit.size());
+      perView.insert(perView.end(), slit.begin(), slit.end());
+    }
     glGenBuffers(1, &g.indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(perView.size() * 4), perView.data(), GL_STATIC_DRAW);
@@ -509,6 +542,8 @@ void Renderer::update(const muscle::Head& head) {
     s.mouthLight = 0.15f + 0.85f * t * t * (3 - 2 * t);
   }
   const auto upload = std::chrono::steady_clock::now();
+  s.slitPosed.clear();
+  for (std::uint32_t v : s.slitRim) s.slitPosed.push_back(s.refinedSkin.positions[v]);
   s.drawnPositions.clear();
   for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {  // the neck's extension stays
     const muscle::Mesh& m = k == 0 ? s.refinedSkin : head.*muscle::kHeadParts[k].member;
@@ -636,15 +671,26 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glUniform3fv(glGetUniformLocation(program, "cameraPosition"), 1, glm::value_ptr(camera.eye));
     glUniform1f(glGetUniformLocation(program, "mouthLight"), s.mouthLight);
   }
+  // What is inside the mouth shows only within the slit's projected rim (render/mouth_interior.h).
+  const auto [slitLeft, slitBottom, slitWidth, slitHeight] =
+      o.onlyThroughTheSlit ? coveredPixels(s.slitPosed, viewProjection, w, h)
+                           : std::array{left, bottom, coveredWidth, coveredHeight};
   for (const auto& g : s.meshes) {
     const auto view = o.direction ? kEveryTriangle : static_cast<std::size_t>(o.view);
-    if (g.count[view] == 0) continue;
+    if (g.count[view] == 0 && g.slitCount[view] == 0) continue;
     const GLuint program = g.material == 1 ? s.eyeProgram : s.program;
     glUseProgram(program);
     glUniform1i(glGetUniformLocation(program, "material"), g.material);
     glBindVertexArray(g.vao);
-    glDrawElements(GL_TRIANGLES, g.count[view], GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(g.first[view]) * 4));
+    for (bool slit : {false, true}) {
+      const GLsizei count = slit ? g.slitCount[view] : g.count[view];
+      if (count == 0 || (slit && (slitWidth == 0 || slitHeight == 0))) continue;
+      if (slit) glScissor(slitLeft, slitBottom, slitWidth, slitHeight);
+      glDrawElements(
+          GL_TRIANGLES, count, GL_UNSIGNED_INT,
+          reinterpret_cast<const void*>(static_cast<std::uintptr_t>(slit ? g.slitFirst[view] : g.first[view]) * 4));
+      glScissor(left, bottom, coveredWidth, coveredHeight);
+    }
   }
   glBindVertexArray(0);
   glDisable(GL_SCISSOR_TEST);

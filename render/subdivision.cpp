@@ -195,8 +195,13 @@ SubdivisionSurface::SubdivisionSurface(const muscle::Mesh& cage, int levels, con
   if (levels == 0) {
     vertices_ = cageVertices_;
     indices_ = cage.indices;
+    faces_.sizes.assign(cage.indices.size() / 3, 3);
+    faces_.corners.assign(cage.indices.begin(),
+                          cage.indices.begin() + static_cast<std::ptrdiff_t>(faces_.sizes.size() * 3));
+    for (std::uint32_t t = 0; t < faces_.sizes.size(); ++t) faceOfTriangle_.push_back(t);
     return;
   }
+  faces_ = polygons;
   Far::TopologyDescriptor descriptor;
   descriptor.numVertices = static_cast<int>(cage.positions.size());
   descriptor.numFaces = static_cast<int>(polygons.sizes.size());
@@ -237,10 +242,12 @@ SubdivisionSurface::SubdivisionSurface(const muscle::Mesh& cage, int levels, con
   }
   LocalTriangulation triangulation(*refiner, levels);
   std::vector<std::uint32_t> finestIndices;
-  for (int f = 0; f < base.GetNumFaces(); ++f)
+  for (int f = 0; f < base.GetNumFaces(); ++f) {
     triangulation.face(
         0, f, faceLevel[static_cast<std::size_t>(f)], [&](int e) { return edgeLevel[static_cast<std::size_t>(e)]; },
         finestIndices);
+    faceOfTriangle_.resize(finestIndices.size() / 3, static_cast<std::uint32_t>(f));
+  }
   // Only the vertices some triangle uses are evaluated and drawn.
   std::vector<int> compact(static_cast<std::size_t>(refiner->GetLevel(levels).GetNumVertices()), -1);
   indices_.reserve(finestIndices.size());

@@ -22,6 +22,12 @@
 
 namespace kouxing::render {
 
+// Faces of 3 or 4 corners: `sizes` holds 3 or 4 per face, `corners` their vertices in order.
+struct PolygonMesh {
+  std::vector<int> sizes;
+  std::vector<int> corners;
+};
+
 class SubdivisionSurface {
  public:
   // `levels` refinement steps at most (0 leaves the cage as it is); `levelOfFace`, given a cage
@@ -40,6 +46,10 @@ class SubdivisionSurface {
   const std::vector<std::uint32_t>& indices() const { return indices_; }
   // How many cage faces became quads when the triangles were paired.
   std::size_t quadCount() const { return quads_; }
+  // The cage's faces as they were refined (triangles paired into quads; with no levels, the
+  // cage's own triangles), and for each drawn triangle the face it was refined from.
+  const PolygonMesh& faces() const { return faces_; }
+  const std::vector<std::uint32_t>& faceOfTriangle() const { return faceOfTriangle_; }
 
   // Refined positions of a posed cage (`cage.size()` must be cageVertexCount()).
   void refine(const std::vector<glm::vec3>& cage, std::vector<glm::vec3>& refined) const;
@@ -54,15 +64,12 @@ class SubdivisionSurface {
   int levels_ = 0;
   std::size_t cageVertices_ = 0, vertices_ = 0, quads_ = 0;
   std::vector<std::uint32_t> indices_;
+  PolygonMesh faces_;
+  std::vector<std::uint32_t> faceOfTriangle_;
 };
 
 // Faces of a triangle mesh with pairs of triangles that share an edge joined into quads (the
-// shorter diagonal is the shared edge of a quad split by an exporter): `sizes` holds 3 or 4 per
-// face, `corners` their vertices in order.
-struct PolygonMesh {
-  std::vector<int> sizes;
-  std::vector<int> corners;
-};
+// shorter diagonal is the shared edge of a quad split by an exporter).
 PolygonMesh pairTrianglesIntoQuads(const muscle::Mesh& mesh);
 
 // The renderer's choice of levels per cage face: `levels` for the lips and the skin around them,

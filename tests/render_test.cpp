@@ -433,10 +433,10 @@ int backgroundHoles(const render::Image& image) {
 // green background from the front, the side and three-quarters, mouth close-up and whole face.
 // Background pixels that the background outside cannot reach (a flood fill from the border
 // through background-coloured pixels) are holes inside the silhouette: there must be none.
-TEST(RenderLlvmpipe, NoBackgroundShowsThroughTheHead) {
-  context();
-  const auto& model = test::faceModel();
-  render::Renderer renderer(model.rest(), &model.rig());
+// Poses at the ends of every control's range: each viseme class's target, each control alone at
+// its extremes, all of them at once, and the alive layer's (a blink under raised brows, the
+// eyes turned).
+std::vector<std::pair<std::string, muscle::Controls>> extremePoses() {
   std::vector<std::pair<std::string, muscle::Controls>> poses;
   for (int k = 0; k < visemes::kVisemeClassCount; ++k)
     poses.emplace_back(std::string(visemes::visemeClassName(static_cast<visemes::VisemeClass>(k))),
@@ -465,6 +465,14 @@ TEST(RenderLlvmpipe, NoBackgroundShowsThroughTheHead) {
     lively[static_cast<int>(muscle::Control::BlinkL)] = lively[static_cast<int>(muscle::Control::BlinkR)] = 0;
     poses.emplace_back("brows and gaze, pitch " + std::to_string(int(pitch)), lively);
   }
+  return poses;
+}
+
+TEST(RenderLlvmpipe, NoBackgroundShowsThroughTheHead) {
+  context();
+  const auto& model = test::faceModel();
+  render::Renderer renderer(model.rest(), &model.rig());
+  const auto poses = extremePoses();
   render::RenderOptions options;
   options.size = {200, 160};
   options.background = {0, 1, 0};
@@ -506,4 +514,36 @@ TEST(RenderLlvmpipe, NoBackgroundShowsThroughTheHead) {
   options.framed = true;
   options.fill = false;
   EXPECT_GT(backgroundHoles(holed.draw(options)), 20);
+}
+
+// The mouth's inside is drawn only within the slit between the lips (render/mouth_interior.h):
+// the same picture as drawing it everywhere, byte for byte, at every extreme pose, from each
+// view, close up and whole, and from cameras anywhere (below the chin, behind the head).
+TEST(RenderLlvmpipe, MouthsInsideDrawnThroughTheSlitChangesNoPixel) {
+  context();
+  const auto& model = test::faceModel();
+  render::Renderer renderer(model.rest(), &model.rig());
+  render::RenderOptions options;
+  options.size = {160, 120};
+  int compared = 0;
+  for (const auto& [name, controls] : extremePoses()) {
+    renderer.update(model.pose(controls));
+    for (int camera = 0; camera < 8; ++camera) {
+      options.direction.reset();
+      if (camera < 6) options.view = static_cast<render::View>(camera % 3);
+      if (camera == 6) options.direction = glm::vec3(0.2f, -0.6f, 1.0f);
+      if (camera == 7) options.direction = glm::vec3(0.3f, 0.2f, -1.0f);
+      options.framed = camera >= 3 && camera < 6;
+      options.fill = !options.framed;
+      options.frameCentre = model.rig().mouth.p3Centre;
+      options.frameRadius = model.rig().mouthWidth * 0.95f;
+      options.onlyThroughTheSlit = true;
+      const render::Image culled = renderer.draw(options);
+      options.onlyThroughTheSlit = false;
+      const render::Image everywhere = renderer.draw(options);
+      ++compared;
+      EXPECT_TRUE(culled.rgba == everywhere.rgba) << name << ", camera " << camera;
+    }
+  }
+  EXPECT_GT(compared, 400);
 }

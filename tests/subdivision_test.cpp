@@ -1,6 +1,7 @@
 // The smooth skin (render/subdivision.h): quads paired back from an exporter's triangles, the
 // stencils' basic properties, the default head's locally refined surface closed and crack-free,
-// symmetric, and closing where the muscle core's mesh closes.
+// symmetric, and closing where the muscle core's mesh closes; the skin inside the mouth found on
+// its faces (render/mouth_interior.h).
 #include "render/subdivision.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 
 #include "muscle/controls.h"
 #include "muscle/mesh.h"
+#include "render/mouth_interior.h"
 #include "test_data.h"
 
 using namespace kouxing;
@@ -189,4 +191,59 @@ TEST(Subdivision, OddTopologyIsTakenQuietly) {
   EXPECT_GT(surface.indices().size(), odd.indices.size());
   EXPECT_THROW(render::SubdivisionSurface(muscle::Mesh{}, 1), kouxing::Error);
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
+}
+
+// Each drawn triangle knows the cage face it was refined from, at every level.
+TEST(Subdivision, TrianglesKnowTheirCageFace) {
+  const auto& model = test::faceModel();
+  const muscle::Mesh& cage = model.rest().skin;
+  for (int levels : {0, 1, 2}) {
+    const render::SubdivisionSurface surface(cage, levels, render::levelsAroundTheMouth(&model.rig(), levels));
+    ASSERT_EQ(surface.faceOfTriangle().size(), surface.indices().size() / 3) << levels;
+    const std::size_t faces = surface.faces().sizes.size();
+    EXPECT_EQ(faces, levels == 0 ? cage.triangleCount() : render::pairTrianglesIntoQuads(cage).sizes.size());
+    std::vector<int> triangles(faces, 0);
+    for (std::uint32_t f : surface.faceOfTriangle()) {
+      ASSERT_LT(f, faces);
+      ++triangles[f];
+    }
+    // every face is drawn
+    for (int n : triangles) EXPECT_GE(n, 1) << levels;
+  }
+}
+
+// The default head's mouth: the faces behind the slit are a pouch of a few hundred (measured: 448,
+// 7.6 cm wide, 8 cm tall, 10 cm deep), none in front of the slit, around the mouth, and mirrored left to right; a rim
+// that does not close (contours that are not the mouth's) finds nothing, so that nothing is culled.
+TEST(MouthInterior, TheCavityBehindTheLips) {
+  const auto& model = test::faceModel();
+  const muscle::Mesh& cage = model.rest().skin;
+  const auto& rig = model.rig();
+  const render::PolygonMesh faces = render::pairTrianglesIntoQuads(cage);
+  const std::vector<bool> inside = render::facesInsideTheMouth(faces, cage.positions, rig.mouth);
+  ASSERT_EQ(inside.size(), faces.sizes.size());
+  float lipsFront = -1e9f;
+  for (const auto* rim : {&rig.mouth.upperInner, &rig.mouth.lowerInner})
+    for (auto v : *rim) lipsFront = std::max(lipsFront, cage.positions[v].z);
+  int count = 0;
+  float left = 0, right = 0;
+  for (std::size_t f = 0, at = 0; f < faces.sizes.size(); at += static_cast<std::size_t>(faces.sizes[f]), ++f) {
+    if (!inside[f]) continue;
+    ++count;
+    for (int k = 0; k < faces.sizes[f]; ++k) {
+      const glm::vec3 p = cage.positions[static_cast<std::size_t>(faces.corners[at + static_cast<std::size_t>(k)])];
+      EXPECT_LE(p.z, lipsFront + 1e-4f);
+      EXPECT_LT(std::fabs(p.x - rig.mouth.p3Centre.x), rig.mouthWidth);
+      EXPECT_LT(std::fabs(p.y - rig.mouth.p3Centre.y), 1.5f * rig.mouthWidth);
+      (p.x < rig.mouth.p3Centre.x ? left : right) += 1;
+    }
+  }
+  EXPECT_GT(count, 100);
+  EXPECT_LT(count, static_cast<int>(faces.sizes.size()) / 5);
+  EXPECT_NEAR(left / (left + right), 0.5f, 0.05f);
+
+  muscle::MouthLandmarks broken = rig.mouth;
+  broken.lowerInner = {broken.lowerInner.front(), broken.lowerInner.back()};  // the lower rim skipped
+  const std::vector<bool> none = render::facesInsideTheMouth(faces, cage.positions, broken);
+  EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
 }
