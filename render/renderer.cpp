@@ -17,7 +17,7 @@
 
 #include "kouxing/error.h"
 #include "render/materials.h"
-#include "render/mouth_interior.h"
+#include "render/openings.h"
 #include "render/skin_paint.h"
 #include "render/subdivision.h"
 
@@ -168,13 +168,16 @@ GLuint link(const char* vertexBody, const char* fragmentBody) {
   return program;
 }
 
+// What a triangle shows through: anywhere the head is, or only an opening of the skin (the
+// mouth's slit, an eye's lids; render/openings.h), whose rectangle scissors it.
+enum Opening : std::size_t { kAnywhere, kMouth, kLeftEye, kRightEye, kOpenings };
+
 struct GpuMesh {
   GLuint vao = 0, positions = 0, normals = 0, occlusion = 0, marks = 0, tint = 0, indices = 0;
   // The index buffer holds one list of triangles per view (front, side, three-quarter), then
-  // every triangle, for a camera anywhere (RenderOptions::direction); each list is the triangles
-  // drawn wherever the head is (`first`, `count`), then those inside the mouth, drawn only
-  // through the slit between the lips (`slitFirst`, `slitCount`; render/mouth_interior.h).
-  std::array<GLsizei, 4> first{}, count{}, slitFirst{}, slitCount{};
+  // every triangle, for a camera anywhere (RenderOptions::direction); each list in turn holds
+  // the triangles shown through each opening (`first`, `count`: [view][opening]).
+  std::array<std::array<GLsizei, kOpenings>, 4> first{}, count{};
   int material = 0;
 };
 
@@ -269,10 +272,12 @@ struct Renderer::State {
   // The middle of the slit's rims (cage vertices), to tell how open the mouth is.
   std::vector<std::uint32_t> upperRim, lowerRim;
   float mouthWidth = 0, mouthLight = 1;
-  // The refined skin's vertices round the slit (between the skin inside the mouth and outside),
-  // and where the last update posed them: the scissor of what is inside the mouth.
-  std::vector<std::uint32_t> slitRim;
-  std::vector<glm::vec3> slitPosed;
+  // For each opening, the refined skin's vertices round it (between the skin that shows only
+  // through it and the rest; an eye's in order round it); for the eyes their eyeball's vertices
+  // and triangles in the eyes' mesh; and the points whose pictures bound what shows through it as
+  // the last update posed them (render/openings.h).
+  std::array<std::vector<std::uint32_t>, kOpenings> rim, eyeballVertices, eyeballTriangles;
+  std::array<std::vector<glm::vec3>, kOpenings> openingBounds;
   explicit State(SubdivisionSurface surface) : skinSurface(std::move(surface)) {}
 };
 
@@ -374,19 +379,47 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
   const muscle::Mesh restSkin = s.skinSurface.refineMesh(head.skin.positions);
   const SkinPaint paint = paintSkin(restSkin, head.skin, rig, head.eyes);
 
-  // The skin inside the mouth (its triangles), and the refined vertices round the slit. The
-  // teeth, gums and tongue are inside too, when the skin has a mouth to enclose them.
-  std::vector<bool> skinInside(s.skinSurface.indices().size() / 3, false);
+  // The openings: the skin inside the mouth and each eye's socket (their triangles), and the
+  // refined vertices round them. The teeth, gums and tongue show through the mouth's when the
+  // skin has a mouth to enclose them, each eyeball through its socket's when it has one.
+  std::vector<Opening> skinOpening(s.skinSurface.indices().size() / 3, kAnywhere);
+  auto skinTriangles = [&](const std::vector<bool>& faceInside) {
+    std::vector<bool> inside(skinOpening.size());
+    for (std::size_t t = 0; t < inside.size(); ++t) inside[t] = faceInside[s.skinSurface.faceOfTriangle()[t]];
+    return inside;
+  };
+  auto mark = [&](const std::vector<bool>& inside, Opening opening) {
+    for (std::size_t t = 0; t < inside.size(); ++t)
+      if (inside[t]) skinOpening[t] = opening;
+  };
   if (rig) {
-    const std::vector<bool> faceInside = facesInsideTheMouth(s.skinSurface.faces(), head.skin.positions, rig->mouth);
-    for (std::size_t t = 0; t < skinInside.size(); ++t) skinInside[t] = faceInside[s.skinSurface.faceOfTriangle()[t]];
-    std::vector<std::uint8_t> side(s.skinSurface.vertexCount(), 0);  // bit 1: outside, bit 2: inside
-    for (std::size_t t = 0; t < skinInside.size(); ++t)
-      for (std::size_t k = 0; k < 3; ++k) side[s.skinSurface.indices()[3 * t + k]] |= skinInside[t] ? 2 : 1;
-    for (std::uint32_t v = 0; v < side.size(); ++v)
-      if (side[v] == 3) s.slitRim.push_back(v);
+    const std::vector<bool> inside =
+        skinTriangles(facesInsideTheMouth(s.skinSurface.faces(), head.skin.positions, rig->mouth));
+    s.rim[kMouth] = rimOf(s.skinSurface.indices(), inside, s.skinSurface.vertexCount());
+    mark(inside, kMouth);
   }
-  const bool mouthEncloses = !s.slitRim.empty();
+  std::vector<Opening> eyeVertexOpening(head.eyes.positions.size(), kAnywhere);
+  for (Opening eye : {kLeftEye, kRightEye}) {  // the left eye on +x
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    std::vector<std::uint32_t> vertices, triangles;
+    for (std::uint32_t v = 0; v < head.eyes.positions.size(); ++v)
+      if ((head.eyes.positions[v].x > 0) == (eye == kLeftEye))
+        vertices.push_back(v), lo = glm::min(lo, head.eyes.positions[v]), hi = glm::max(hi, head.eyes.positions[v]);
+    if (vertices.empty()) continue;
+    const std::vector<bool> inside = skinTriangles(
+        facesOfTheEyeSocket(s.skinSurface.faces(), head.skin.positions, (lo + hi) / 2.0f, (hi.y - lo.y) / 2));
+    s.rim[eye] = rimLoop(s.skinSurface.indices(), inside);
+    if (s.rim[eye].empty()) continue;
+    mark(inside, eye);
+    for (std::uint32_t v : vertices) eyeVertexOpening[v] = eye;
+    const auto& e = head.eyes;
+    for (std::size_t t = 0; t + 2 < e.indices.size(); t += 3)
+      if (eyeVertexOpening[e.indices[t]] == eye)
+        triangles.insert(triangles.end(), e.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                         e.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+    s.eyeballVertices[eye] = std::move(vertices);
+    s.eyeballTriangles[eye] = std::move(triangles);
+  }
 
   // Material of each part, in kHeadParts order: skin, eyes, teeth, teeth, gums, gums, tongue.
   constexpr int kMaterial[] = {0, 1, 2, 2, 3, 3, 4};
@@ -434,28 +467,26 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     }
     std::vector<bool> always(k == 0 ? n : 0);
     for (std::size_t i = 0; i < always.size(); ++i) always[i] = paint.marks[i].x > 0 || paint.cavity[i] > 0;
-    // the triangles drawn anywhere, and those seen only through the slit
-    std::vector<std::uint32_t> anywhere, throughTheSlit;
-    const bool insideTheMouth = mouthEncloses && g.material >= 2;
+    // the triangles by the opening they show through (an eyeball's: its first vertex's eye)
+    std::array<std::vector<std::uint32_t>, kOpenings> through;
     for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
-      auto& list = insideTheMouth || (k == 0 && skinInside[t / 3]) ? throughTheSlit : anywhere;
-      list.insert(list.end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
-                  indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+      const Opening opening = k == 0                                      ? skinOpening[t / 3]
+                              : g.material == 1                           ? eyeVertexOpening[indices[t]]
+                              : g.material >= 2 && !s.rim[kMouth].empty() ? kMouth
+                                                                          : kAnywhere;
+      through[opening].insert(through[opening].end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
+                              indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
     }
     std::vector<std::uint32_t> perView;
-    for (std::size_t view = 0; view <= kEveryTriangle; ++view) {
-      auto trianglesOf = [&](const std::vector<std::uint32_t>& list) {
-        return view == kEveryTriangle ? list
-                                      : visibleTriangles(list, normals, viewDirection(static_cast<View>(view)), always);
-      };
-      const auto drawn = trianglesOf(anywhere), slit = trianglesOf(throughTheSlit);
-      g.first[view] = static_cast<GLsizei>(perView.size());
-      g.count[view] = static_cast<GLsizei>(drawn.size());
-      perView.insert(perView.end(), drawn.begin(), drawn.end());
-      g.slitFirst[view] = static_cast<GLsizei>(perView.size());
-      g.slitCount[view] = static_cast<GLsizei>(slit.size());
-      perView.insert(perView.end(), slit.begin(), slit.end());
-    }
+    for (std::size_t view = 0; view <= kEveryTriangle; ++view)
+      for (std::size_t opening = 0; opening < kOpenings; ++opening) {
+        const auto drawn = view == kEveryTriangle ? through[opening]
+                                                  : visibleTriangles(through[opening], normals,
+                                                                     viewDirection(static_cast<View>(view)), always);
+        g.first[view][opening] = static_cast<GLsizei>(perView.size());
+        g.count[view][opening] = static_cast<GLsizei>(drawn.size());
+        perView.insert(perView.end(), drawn.begin(), drawn.end());
+      }
     glGenBuffers(1, &g.indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(perView.size() * 4), perView.data(), GL_STATIC_DRAW);
@@ -487,7 +518,7 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     std::vector<glm::vec3> tint(n);
     for (std::size_t i = 0; i < n; ++i) tint[i] = paint.tint[rimVertex[i]] * shadow[i];
     g.tint = arrayBuffer(4, 3, tint.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
-    for (std::size_t k = 0; k < 4; ++k) g.first[k] = 0, g.count[k] = static_cast<GLsizei>(neck.indices.size());
+    for (std::size_t k = 0; k < 4; ++k) g.count[k][kAnywhere] = static_cast<GLsizei>(neck.indices.size());
     s.neckRest = neck.positions;
     s.neckRim = rimVertex;
     s.neckFollow.resize(n);
@@ -542,8 +573,16 @@ void Renderer::update(const muscle::Head& head) {
     s.mouthLight = 0.15f + 0.85f * t * t * (3 - 2 * t);
   }
   const auto upload = std::chrono::steady_clock::now();
-  s.slitPosed.clear();
-  for (std::uint32_t v : s.slitRim) s.slitPosed.push_back(s.refinedSkin.positions[v]);
+  for (std::size_t opening = kMouth; opening < kOpenings; ++opening) {
+    auto& bounds = s.openingBounds[opening];
+    bounds.clear();
+    for (std::uint32_t v : s.rim[opening]) bounds.push_back(s.refinedSkin.positions[v]);
+    if (opening != kMouth && !bounds.empty()) {
+      const std::vector<glm::vec3> rim = std::move(bounds);
+      bounds.clear();
+      addEyeOpening(rim, head.eyes.positions, s.eyeballVertices[opening], s.eyeballTriangles[opening], bounds);
+    }
+  }
   s.drawnPositions.clear();
   for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {  // the neck's extension stays
     const muscle::Mesh& m = k == 0 ? s.refinedSkin : head.*muscle::kHeadParts[k].member;
@@ -671,25 +710,26 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glUniform3fv(glGetUniformLocation(program, "cameraPosition"), 1, glm::value_ptr(camera.eye));
     glUniform1f(glGetUniformLocation(program, "mouthLight"), s.mouthLight);
   }
-  // What is inside the mouth shows only within the slit's projected rim (render/mouth_interior.h).
-  const auto [slitLeft, slitBottom, slitWidth, slitHeight] =
-      o.onlyThroughTheSlit ? coveredPixels(s.slitPosed, viewProjection, w, h)
-                           : std::array{left, bottom, coveredWidth, coveredHeight};
+  // What shows only through an opening is drawn within the rectangle round its picture
+  // (render/openings.h).
+  std::array<std::array<int, 4>, kOpenings> scissor;
+  scissor[kAnywhere] = {left, bottom, coveredWidth, coveredHeight};
+  for (std::size_t opening = 0; opening < kOpenings; ++opening)
+    scissor[opening] = opening == kAnywhere || !o.onlyThroughOpenings
+                           ? scissor[kAnywhere]
+                           : coveredPixels(s.openingBounds[opening], viewProjection, w, h);
+  const auto view = o.direction ? kEveryTriangle : static_cast<std::size_t>(o.view);
   for (const auto& g : s.meshes) {
-    const auto view = o.direction ? kEveryTriangle : static_cast<std::size_t>(o.view);
-    if (g.count[view] == 0 && g.slitCount[view] == 0) continue;
     const GLuint program = g.material == 1 ? s.eyeProgram : s.program;
     glUseProgram(program);
     glUniform1i(glGetUniformLocation(program, "material"), g.material);
     glBindVertexArray(g.vao);
-    for (bool slit : {false, true}) {
-      const GLsizei count = slit ? g.slitCount[view] : g.count[view];
-      if (count == 0 || (slit && (slitWidth == 0 || slitHeight == 0))) continue;
-      if (slit) glScissor(slitLeft, slitBottom, slitWidth, slitHeight);
-      glDrawElements(
-          GL_TRIANGLES, count, GL_UNSIGNED_INT,
-          reinterpret_cast<const void*>(static_cast<std::uintptr_t>(slit ? g.slitFirst[view] : g.first[view]) * 4));
-      glScissor(left, bottom, coveredWidth, coveredHeight);
+    for (std::size_t opening = 0; opening < kOpenings; ++opening) {
+      const auto [x, y, width, height] = scissor[opening];
+      if (g.count[view][opening] == 0 || width == 0 || height == 0) continue;
+      glScissor(x, y, width, height);
+      glDrawElements(GL_TRIANGLES, g.count[view][opening], GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(g.first[view][opening]) * 4));
     }
   }
   glBindVertexArray(0);

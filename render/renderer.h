@@ -56,10 +56,11 @@ struct RenderOptions {
   // replaces the view's, and every triangle drawn; `zoom` > 1 brings the camera nearer.
   std::optional<glm::vec3> direction;
   float zoom = 1;
-  // The mouth's inside (its skin, the teeth, gums and tongue) drawn only within the slit between
-  // the lips, where it can show (render/mouth_interior.h); false draws it everywhere, which
-  // gives the same picture more slowly (the tests compare the two).
-  bool onlyThroughTheSlit = true;
+  // What shows only through an opening of the skin drawn only within it (render/openings.h):
+  // the mouth's inside (its skin, the teeth, gums and tongue) within the slit between the lips,
+  // each eyeball within its lids; false draws them everywhere, which gives the same picture
+  // more slowly (the tests compare the two).
+  bool onlyThroughOpenings = true;
 };
 
 // Where a renderer's time went, summed over its frames (milliseconds): refining the skin and

@@ -516,10 +516,12 @@ TEST(RenderLlvmpipe, NoBackgroundShowsThroughTheHead) {
   EXPECT_GT(backgroundHoles(holed.draw(options)), 20);
 }
 
-// The mouth's inside is drawn only within the slit between the lips (render/mouth_interior.h):
-// the same picture as drawing it everywhere, byte for byte, at every extreme pose, from each
-// view, close up and whole, and from cameras anywhere (below the chin, behind the head).
-TEST(RenderLlvmpipe, MouthsInsideDrawnThroughTheSlitChangesNoPixel) {
+// What shows only through an opening of the skin is drawn only within it (render/openings.h):
+// the mouth's inside within the slit between the lips, each eyeball within its lids. The same
+// picture as drawing them everywhere, byte for byte, at every extreme pose (blinks, gaze and head
+// turns among them), from each view, close up and whole, and from cameras anywhere (below the
+// chin, behind the head).
+TEST(RenderLlvmpipe, DrawingThroughTheOpeningsChangesNoPixel) {
   context();
   const auto& model = test::faceModel();
   render::Renderer renderer(model.rest(), &model.rig());
@@ -537,9 +539,9 @@ TEST(RenderLlvmpipe, MouthsInsideDrawnThroughTheSlitChangesNoPixel) {
       options.fill = !options.framed;
       options.frameCentre = model.rig().mouth.p3Centre;
       options.frameRadius = model.rig().mouthWidth * 0.95f;
-      options.onlyThroughTheSlit = true;
+      options.onlyThroughOpenings = true;
       const render::Image culled = renderer.draw(options);
-      options.onlyThroughTheSlit = false;
+      options.onlyThroughOpenings = false;
       const render::Image everywhere = renderer.draw(options);
       ++compared;
       EXPECT_TRUE(culled.rgba == everywhere.rgba) << name << ", camera " << camera;

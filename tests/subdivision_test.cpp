@@ -1,7 +1,7 @@
 // The smooth skin (render/subdivision.h): quads paired back from an exporter's triangles, the
 // stencils' basic properties, the default head's locally refined surface closed and crack-free,
-// symmetric, and closing where the muscle core's mesh closes; the skin inside the mouth found on
-// its faces (render/mouth_interior.h).
+// symmetric, and closing where the muscle core's mesh closes; the skin inside the mouth and round
+// the eyes found on its faces, and what an eye shows through its lids (render/openings.h).
 #include "render/subdivision.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@
 
 #include "muscle/controls.h"
 #include "muscle/mesh.h"
-#include "render/mouth_interior.h"
+#include "render/openings.h"
 #include "test_data.h"
 
 using namespace kouxing;
@@ -215,7 +215,7 @@ TEST(Subdivision, TrianglesKnowTheirCageFace) {
 // The default head's mouth: the faces behind the slit are a pouch of a few hundred (measured: 448,
 // 7.6 cm wide, 8 cm tall, 10 cm deep), none in front of the slit, around the mouth, and mirrored left to right; a rim
 // that does not close (contours that are not the mouth's) finds nothing, so that nothing is culled.
-TEST(MouthInterior, TheCavityBehindTheLips) {
+TEST(Openings, TheCavityBehindTheLips) {
   const auto& model = test::faceModel();
   const muscle::Mesh& cage = model.rest().skin;
   const auto& rig = model.rig();
@@ -246,4 +246,77 @@ TEST(MouthInterior, TheCavityBehindTheLips) {
   broken.lowerInner = {broken.lowerInner.front(), broken.lowerInner.back()};  // the lower rim skipped
   const std::vector<bool> none = render::facesInsideTheMouth(faces, cage.positions, broken);
   EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
+}
+
+// Each eye's socket on the default head: the skin that wraps the eyeball, a few hundred faces a
+// side, mirrored, all within a few radii of the eye; its rim a single loop round the opening,
+// in front of the eye's centre. A sphere far from the head finds none.
+TEST(Openings, EyeSocketsWrapTheEyeballs) {
+  const auto& model = test::faceModel();
+  const muscle::Mesh& cage = model.rest().skin;
+  const render::PolygonMesh faces = render::pairTrianglesIntoQuads(cage);
+  std::array<int, 2> counts{};
+  for (int side = 0; side < 2; ++side) {
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    for (const auto& p : model.rest().eyes.positions)
+      if ((p.x > 0) == (side == 0)) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    const glm::vec3 centre = (lo + hi) / 2.0f;
+    const float radius = (hi.y - lo.y) / 2;
+    const std::vector<bool> socket = render::facesOfTheEyeSocket(faces, cage.positions, centre, radius);
+    for (std::size_t f = 0, at = 0; f < faces.sizes.size(); at += static_cast<std::size_t>(faces.sizes[f]), ++f) {
+      if (!socket[f]) continue;
+      ++counts[static_cast<std::size_t>(side)];
+      for (int k = 0; k < faces.sizes[f]; ++k)
+        EXPECT_LT(
+            glm::distance(cage.positions[static_cast<std::size_t>(faces.corners[at + static_cast<std::size_t>(k)])],
+                          centre),
+            3 * radius);
+    }
+    // the rim on the cage's own triangles (a quad's two triangles share its flag)
+    std::vector<bool> inside(cage.triangleCount(), false);
+    const render::SubdivisionSurface cageSurface(cage, 0);
+    const std::vector<bool> triangleSocket =
+        render::facesOfTheEyeSocket(cageSurface.faces(), cage.positions, centre, radius);
+    for (std::size_t t = 0; t < inside.size(); ++t) inside[t] = triangleSocket[t];
+    const std::vector<std::uint32_t> loop = render::rimLoop(cage.indices, inside);
+    EXPECT_GT(loop.size(), 8u) << side;
+    for (std::uint32_t v : loop) EXPECT_GT(cage.positions[v].z, centre.z - 0.2f * radius) << side;
+  }
+  EXPECT_GT(counts[0], 50);
+  EXPECT_EQ(counts[0], counts[1]);
+  const std::vector<bool> none = render::facesOfTheEyeSocket(faces, cage.positions, glm::vec3(1, 1, 1), 0.01f);
+  EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
+}
+
+// The cornea test: a unit sphere's triangles seen through a square opening in front of its
+// centre. A triangle facing the opening counts, one behind the centre or off to the side does
+// not; a triangle larger than the opening with no corner in its cone counts too.
+TEST(Openings, EyeOpeningTakesWhatReachesIntoTheCone) {
+  const std::vector<glm::vec3> rim = {
+      {-0.3f, -0.3f, 1.2f}, {0.3f, -0.3f, 1.2f}, {0.3f, 0.3f, 1.2f}, {-0.3f, 0.3f, 1.2f}};
+  std::vector<glm::vec3> eyes = {{-1, -1, -1},
+                                 {1, 1, 1},  // the box round the eyeball: centre 0
+                                 {0, 0, 1},
+                                 {0.1f, 0, 0.99f},
+                                 {0, 0.1f, 0.99f},  // in front
+                                 {0, 0, -1},
+                                 {0.1f, 0, -0.99f},
+                                 {0, 0.1f, -0.99f},  // behind
+                                 {1, 0, 0.1f},
+                                 {0.99f, 0.1f, 0.1f},
+                                 {0.99f, 0, 0.2f},  // off to the side
+                                 {-0.9f, -0.1f, 0.5f},
+                                 {0.9f, -0.1f, 0.5f},
+                                 {0, 0.9f, 0.5f}};  // spans the cone
+  const std::vector<std::uint32_t> corners = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13};
+  auto taken = [&](std::vector<std::uint32_t> triangle) {
+    std::vector<glm::vec3> bounds;
+    render::addEyeOpening(rim, eyes, corners, triangle, bounds);
+    EXPECT_EQ(bounds.size() % 3, 2u);  // the rim's 4 and the centre, then whole triangles
+    return bounds.size() > rim.size() + 1;
+  };
+  EXPECT_TRUE(taken({2, 3, 4}));
+  EXPECT_FALSE(taken({5, 6, 7}));
+  EXPECT_FALSE(taken({8, 9, 10}));
+  EXPECT_TRUE(taken({11, 12, 13}));
 }
