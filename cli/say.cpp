@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "cli/common.h"
 #include "cli/frame_workers.h"
@@ -58,9 +59,9 @@ const char* kSayHelp =
     "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
     "  --textgrid-out F  the phones and syllables as spoken (the timing the face follows), as a\n"
     "              Praat TextGrid\n"
-    "  --jobs N    draw the frames in N worker processes (1-64; default 1: in this process),\n"
-    "              each drawing every N-th frame. The same bytes either way; on two cores\n"
-    "              --jobs 2 made say 1.4 times as fast (docs/corpus.md)\n"
+    "  --jobs N    draw the frames in N worker processes (1-64; default one a core, at most 4;\n"
+    "              1: in this process), each drawing every N-th frame. The same bytes either\n"
+    "              way; on two cores --jobs 2 made say 1.3 times as fast (docs/corpus.md)\n"
     "  --timings   where the time went (per stage, per frame)\n";
 
 using Clock = std::chrono::steady_clock;
@@ -182,8 +183,11 @@ int cmdSay(const Args& a) {
   }
   media::Sink& sink = mp4 ? static_cast<media::Sink&>(*mp4) : *pngs;
   auto model = std::make_shared<const muscle::FaceModel>(loadFaceModel(a));
-  const int jobs =
-      std::min<int>(wholeOption(a, "--jobs", 1, 64).value_or(1), static_cast<int>(performance.curves.frames.size()));
+  // One worker a core by default (measured faster than drawing in this process from two cores
+  // up: docs/corpus.md), at most four: past that the encoder, not the drawing, sets the pace.
+  const int cores = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+  const int jobs = std::min<int>(wholeOption(a, "--jobs", 1, 64).value_or(cores),
+                                 static_cast<int>(performance.curves.frames.size()));
   pipeline::PaintTimings paintTimings;
   if (jobs > 1) {
     FrameWorkers workers(performance, std::move(model), picture, jobs);

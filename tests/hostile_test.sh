@@ -90,8 +90,11 @@ expect_exit "an existing folder named x.mp4, found before the work" 2 "x.mp4: is
 
 # -- 4. no leftovers -----------------------------------------------------------------------------
 mkdir -p "$tmp/sig"
+# Long enough (about 20 s of speech) that no run is done before its signal: a finished video
+# is not something left behind, and with the frame workers a short sentence can be done in 2 s.
+long_text="$(printf '你好，我们是中国科大的学生。我们在银行门口等了一会儿，然后一起去长城。%.0s' 1 2 3)"
 for delay in 0 0.05 0.1 0.2 0.3 0.5 1 2; do
-  "$kx" say 你好，我们是中国科大的学生。我们在银行门口等了一会儿，然后一起去长城。 -o "$tmp/sig/v.mp4" 2>/dev/null &
+  "$kx" say "$long_text" -o "$tmp/sig/v.mp4" 2>/dev/null &
   pid=$!
   sleep "$delay"
   kill -TERM "$pid" 2>/dev/null
