@@ -137,10 +137,15 @@ def from_sound(pcm):
 speech, played = from_sound(speech), from_sound(played)
 same = played[:len(speech)] == speech and not any(played[len(speech):])
 frames = [e for e in events if e['event'] == 'frame' and e['playing'] and 'audio_ms' in e]
+# A frame whose clock was read before the device's first request shows the start; the clock
+# starts with that request, by as much as the driver asks for at once (SDL's disk driver: two
+# buffers, about 30 ms), so such a frame is not a frame drawn late. Those are left out.
+before_clock = [e for e in frames if e['time_ms'] - start < 1]
+frames = [e for e in frames if e['time_ms'] - start >= 1]
 late = [e for e in frames if abs(e['audio_ms'] - e['time_ms']) > 1000 / 30]
 worst = max(abs(e['audio_ms'] - e['time_ms']) for e in frames)
 print(f"{len(speech)} bytes of speech from {start:.0f} ms, {len(played)} played{'' if same else ' (not the same)'}; {len(frames)} frames, {len(late)} more than a frame "
-      f"from the clock (worst {worst:.1f} ms)")
+      f"from the clock (worst {worst:.1f} ms; {len(before_clock)} before the clock started)")
 sys.exit(0 if same and frames and not late else 1)
 EOF
 rc=$?
