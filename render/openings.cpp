@@ -1,5 +1,9 @@
 // The skin behind the lips' slit and round the eyes (render/openings.h): floods over the cage's
-// faces, stopped by the slit's rim, and by the socket's turning away from the eye.
+// faces, stopped by the slit's rim (its contour points joined by Dijkstra's shortest paths,
+// Dijkstra 1959), and by the socket's turning away from the eye; the cornea's test in the
+// gnomonic projection (straight lines through the centre onto a plane: great circles map to
+// lines), with the even–odd rule for points in a polygon and the orientation test for crossing
+// segments (O'Rourke, Computational Geometry in C, 1998, ch. 1 and 7).
 #include "render/openings.h"
 
 #include <algorithm>
