@@ -574,14 +574,14 @@ void Renderer::update(const muscle::Head& head) {
   }
   const auto upload = std::chrono::steady_clock::now();
   for (std::size_t opening = kMouth; opening < kOpenings; ++opening) {
+    std::vector<glm::vec3> rim;
+    for (std::uint32_t v : s.rim[opening]) rim.push_back(s.refinedSkin.positions[v]);
     auto& bounds = s.openingBounds[opening];
     bounds.clear();
-    for (std::uint32_t v : s.rim[opening]) bounds.push_back(s.refinedSkin.positions[v]);
-    if (opening != kMouth && !bounds.empty()) {
-      const std::vector<glm::vec3> rim = std::move(bounds);
-      bounds.clear();
+    if (opening == kMouth || rim.empty())
+      bounds = std::move(rim);
+    else
       addEyeOpening(rim, head.eyes.positions, s.eyeballVertices[opening], s.eyeballTriangles[opening], bounds);
-    }
   }
   s.drawnPositions.clear();
   for (std::size_t k = 0; k < std::size(muscle::kHeadParts); ++k) {  // the neck's extension stays
@@ -714,10 +714,9 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
   // (render/openings.h).
   std::array<std::array<int, 4>, kOpenings> scissor;
   scissor[kAnywhere] = {left, bottom, coveredWidth, coveredHeight};
-  for (std::size_t opening = 0; opening < kOpenings; ++opening)
-    scissor[opening] = opening == kAnywhere || !o.onlyThroughOpenings
-                           ? scissor[kAnywhere]
-                           : coveredPixels(s.openingBounds[opening], viewProjection, w, h);
+  for (std::size_t opening = kMouth; opening < kOpenings; ++opening)
+    scissor[opening] =
+        o.onlyThroughOpenings ? coveredPixels(s.openingBounds[opening], viewProjection, w, h) : scissor[kAnywhere];
   const auto view = o.direction ? kEveryTriangle : static_cast<std::size_t>(o.view);
   for (const auto& g : s.meshes) {
     const GLuint program = g.material == 1 ? s.eyeProgram : s.program;
