@@ -2,12 +2,14 @@
 // time, each output written whole (media/output.h); a failing line is reported and the rest go on;
 // a rerun skips the lines whose outputs are all there. Schedulers split it: --shard K/N takes every
 // N-th line from K, read from Slurm's job-array or Kubernetes' indexed-job variables when not
-// given; --jobs N runs N worker processes of this program over the shard's lines. The manifest
-// is read as a stream (memory stays flat in its length but for the ids seen, kept to refuse a
-// duplicate), and the summary is written as it goes.
+// given; --jobs N runs N worker processes of this program, each handed the next line as it comes
+// free. The manifest is read once, by this process, as a stream (a file, a pipe, a FIFO or -:
+// memory stays flat in its length but for the ids seen, kept to refuse a duplicate), and the
+// summary is written as it goes, in the manifest's order.
 #include <fcntl.h>
-#include <sys/mman.h>
+#include <poll.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,28 +54,35 @@ namespace {
 
 const char* kBatchHelp =
     "usage: kouxing batch MANIFEST -o DIR/ [--outputs mp4,wav,textgrid,curves,glb] [--jobs N]\n"
-    "                     [--shard K/N | --shard-count N] [say's options for every line]\n"
+    "                     [--shard K/N | --shard-count N] [--format jsonl|tsv] [--stream-wait S]\n"
+    "                     [say's options for every line]\n"
     "\n"
     "Renders every sentence of MANIFEST into DIR (made if missing): DIR/ID.mp4, ID.wav,\n"
     "ID.TextGrid, ID.csv (the curves, as kouxing curves prints them) and ID.glb (as kouxing export\n"
-    "makes it, its speech beside it as ID.wav), each written whole. MANIFEST is JSON Lines (a\n"
-    "object a line) or TSV (a header line naming the columns); blank lines and lines starting\n"
-    "with # are skipped. Each line has an id (letters, digits and UTF-8, no path separators, not\n"
-    "starting with '.', at most 100 bytes, none twice) and one of text, syllables or textgrid\n"
-    "(files relative to the manifest), and may set audio (a recording, relative to the manifest),\n"
-    "rate, voice, pitch, view, size, fps, frame, background, seed, still (true/false) and outputs\n"
-    "(a list, or comma-separated in TSV). The command line's options apply to every line; a\n"
+    "makes it, its speech beside it as ID.wav), each written whole. MANIFEST is JSON Lines (an\n"
+    "object a line) or, named *.tsv or with --format tsv, TSV (a header line naming the columns);\n"
+    "a file, or a stream read once as it comes (a pipe, a FIFO, <(...), - for standard input); a\n"
+    "line over 1 MiB stops it (exit 2). Blank lines and lines starting with # are skipped. Each\n"
+    "line has an id (letters, digits and UTF-8, no path separators, not starting with '.', at\n"
+    "most 100 bytes, none twice) and one of text, syllables or textgrid (files relative to the\n"
+    "manifest, or to the current folder for a stream), and may set audio (a recording, relative\n"
+    "to the same), rate, voice, pitch, view, size, fps, frame, background, seed, still\n"
+    "(true/false) and outputs (a list, or comma-separated in TSV). The command line's options apply to every line; a\n"
     "line's own fields override them.\n"
     "  --outputs L  the outputs of lines that do not say (default mp4)\n"
     "  --shard K/N  this run's share: the lines K, K+N, K+2N, … (0 <= K < N); unset, from Slurm's\n"
     "               SLURM_ARRAY_TASK_ID (less SLURM_ARRAY_TASK_MIN, over SLURM_ARRAY_TASK_STEP) of\n"
     "               SLURM_ARRAY_TASK_COUNT, or Kubernetes' JOB_COMPLETION_INDEX of --shard-count N\n"
-    "  --jobs N     worker processes on this machine (1-64; default one a core: on two cores, two\n"
-    "               workers made a corpus 1.34x as fast as one, docs/corpus.md)\n"
+    "  --jobs N     worker processes on this machine, each given the next line when it is free\n"
+    "               (1-64; default one a core: on two cores, two workers made a corpus 1.34x as\n"
+    "               fast as one, docs/corpus.md)\n"
+    "  --format F   jsonl or tsv (default: tsv for a name ending in .tsv, else jsonl)\n"
+    "  --stream-wait S  give up on a stream that sends nothing for S seconds (default 300)\n"
     "A line whose outputs are all in DIR is skipped (a killed run resumes). At the end the summary\n"
     "goes to DIR/summary.json (DIR/summary-K-of-N.json for a shard): each line's id, status (done,\n"
     "skipped or failed), seconds, frames and message. Progress goes to a terminal. Exit 1 when a\n"
-    "line failed (each is listed), 2 when the manifest or an option is wrong.\n";
+    "line failed (each is listed), 2 when the manifest or an option is wrong (a manifest that\n"
+    "stops being readable part way still gets its summary of the lines before).\n";
 
 constexpr std::size_t kMaxLineBytes = 1 << 20;
 constexpr std::size_t kFailuresListed = 100;
@@ -94,55 +103,35 @@ const std::map<std::string, std::string> kFileFields = {
 
 using Line = pipeline::ManifestLine;
 
-// Reads the manifest a line at a time, whatever its length (a line over the limit is an error of
-// its own), through the parser (pipeline/manifest.h).
+// The manifest's sentences, read once as a stream (support::InputLines: a file, a pipe, a FIFO or
+// standard input; memory that of one line) through the parser (pipeline/manifest.h). A line over
+// 1 MiB, a stream that stalls or a wrong TSV header stops the read (kouxing::Error, its line).
 class Manifest {
  public:
-  Manifest(const std::string& path, std::vector<std::string> defaultOutputs)
-      : path_(path),
-        in_(path, std::ios::binary),
-        parser_(fs::path(path).extension() == ".tsv" || fs::path(path).extension() == ".TSV",
-                std::move(defaultOutputs)) {
-    if (!in_) throw BadInput(path + ": cannot open (" + std::strerror(errno) + ")");
-  }
+  Manifest(const std::string& path, bool tsv, std::vector<std::string> defaultOutputs, double waitSeconds)
+      : path_(path == "-" ? "<stdin>" : path),
+        lines_(path, kMaxLineBytes, waitSeconds),
+        parser_(tsv, std::move(defaultOutputs)) {}
 
   // The next sentence, or nothing at the end.
   std::optional<Line> next() {
     std::string text;
-    bool tooLong = false;
-    while (readLine(text, tooLong)) {
-      ++number_;
-      if (tooLong) return parser_.unreadable(number_, "the line is longer than 1 MiB");
+    while (lines_.next(text)) {
       try {
-        if (auto line = parser_.line(text, number_)) return line;
+        if (auto line = parser_.line(text, lines_.number())) return line;
       } catch (const Error& e) {
         throw BadInput(e.in(path_));
       }
     }
-    if (in_.bad()) throw BadInput(path_ + ": cannot read (" + std::strerror(errno) + ")");
     return std::nullopt;
   }
+  bool isStream() const { return lines_.isStream(); }
+  const std::string& name() const { return path_; }
 
  private:
-  bool readLine(std::string& text, bool& tooLong) {
-    text.clear();
-    tooLong = false;
-    bool any = false;
-    for (char c; in_.get(c);) {
-      any = true;
-      if (c == '\n') return true;
-      if (text.size() < kMaxLineBytes)
-        text.push_back(c);
-      else
-        tooLong = true;
-    }
-    return any;
-  }
-
   std::string path_;
-  std::ifstream in_;
+  support::InputLines lines_;
   pipeline::ManifestParser parser_;
-  std::size_t number_ = 0;
 };
 
 // What became of a line.
@@ -235,20 +224,20 @@ std::string curvesCsvOf(const pipeline::Performance& performance, const Args& a)
   return curvesCsv(performance.curves, aliveOptions(a).any() ? muscle::kControlCount : muscle::kSpeechControlCount);
 }
 
+// Done before: every output in `outDir` as a file (a folder of an output's name is not one; the
+// line is made, and fails where the folder stands in its way).
+bool outputsDone(const fs::path& outDir, const Line& line) {
+  std::error_code ec;
+  for (const auto& o : line.outputs)
+    if (!fs::is_regular_file(outDir / (line.id + extensionOf(o)), ec)) return false;
+  return true;
+}
+
 // Renders the lines; reuses the head, its painter (while the picture stays) and the morph basis.
 class Renderer {
  public:
   Renderer(const Args& batch, fs::path manifestDir, fs::path outDir)
       : batch_(batch), manifestDir_(std::move(manifestDir)), outDir_(std::move(outDir)) {}
-
-  // Done before: every output there as a file (a folder of an output's name is not one; the line
-  // is made, and fails where the folder stands in its way).
-  bool done(const Line& line) const {
-    std::error_code ec;
-    for (const auto& o : line.outputs)
-      if (!fs::is_regular_file(outDir_ / (line.id + extensionOf(o)), ec)) return false;
-    return true;
-  }
 
   // The line's outputs, all of them or none (an exception, the temporary files removed).
   std::size_t render(const Line& line) {
@@ -338,38 +327,81 @@ class Renderer {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// The lines of `shard` (those of `worker` among `workers` of it), each passed to `record`.
-void runLines(const Args& a, const std::string& manifestPath, const fs::path& outDir, Shard shard, Shard worker,
-              const std::vector<std::string>& defaultOutputs, const std::function<void(const Entry&)>& record) {
-  Manifest manifest(manifestPath, defaultOutputs);
-  Renderer renderer(a, fs::path(manifestPath).parent_path(), outDir);
-  std::size_t mine = 0;
-  while (auto line = manifest.next()) {
-    if (line->index % shard.n != shard.k) continue;
-    if (mine++ % worker.n != worker.k) continue;
-    Entry e;
-    e.number = line->number;
-    e.id = line->id;
-    const auto started = Clock::now();
-    if (!line->error.empty()) {
-      e.status = "failed";
-      e.message = manifestPath + ":" + std::to_string(line->number) + ": " + line->error;
-    } else if (renderer.done(*line)) {
-      e.status = "skipped";
-    } else {
-      try {
-        e.frames = renderer.render(*line);
-        e.status = "done";
-      } catch (const std::bad_alloc&) {
-        e.status = "failed", e.message = "out of memory";
-      } catch (const std::exception& ex) {
-        e.status = "failed";
-        e.message = manifestPath + ":" + std::to_string(line->number) + " (" + line->id + "): " + shown(ex.what());
-      }
-    }
-    e.seconds = secondsSince(started);
-    record(e);
+// A line rendered, as its entry (failed with the reason when it could not be).
+Entry renderEntry(Renderer& renderer, const Line& line, const std::string& manifestName) {
+  Entry e;
+  e.number = line.number;
+  e.id = line.id;
+  const auto started = Clock::now();
+  try {
+    e.frames = renderer.render(line);
+    e.status = "done";
+  } catch (const std::bad_alloc&) {
+    e.status = "failed", e.message = "out of memory";
+  } catch (const std::exception& ex) {
+    e.status = "failed";
+    e.message = manifestName + ":" + std::to_string(line.number) + " (" + line.id + "): " + shown(ex.what());
   }
+  e.seconds = secondsSince(started);
+  return e;
+}
+
+// A line as the parent hands it to a worker (one JSON object a line), and back.
+std::string lineJson(const Line& line) {
+  support::Json j{{"line", line.number}, {"index", line.index}, {"id", line.id}, {"outputs", line.outputs}};
+  j["fields"] = support::Json::object();
+  for (const auto& [key, value] : line.fields) j["fields"][key] = value;
+  return j.dump(-1, ' ', false, support::Json::error_handler_t::replace) + "\n";
+}
+
+Line lineFromJson(const std::string& text) {
+  const support::Json o = support::Json::parse(text, nullptr, false);
+  if (o.is_discarded() || !o.is_object()) throw Error(ErrorKind::Limit, "a worker was handed a broken line");
+  Line line;
+  line.number = o.value("line", std::size_t{0});
+  line.index = o.value("index", std::size_t{0});
+  line.id = o.value("id", "");
+  line.outputs = o.value("outputs", std::vector<std::string>{});
+  const support::Json fields = o.value("fields", support::Json::object());  // kept: items() refers to it
+  for (const auto& [key, value] : fields.items()) line.fields[key] = value.get<std::string>();
+  return line;
+}
+
+void writeWhole(int fd, const std::string& bytes) {
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t wrote = ::send(fd, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL);
+    if (wrote < 0 && errno == EINTR) continue;
+    if (wrote <= 0) throw Error(ErrorKind::Limit, std::string("a worker's socket (") + std::strerror(errno) + ")");
+    done += static_cast<std::size_t>(wrote);
+  }
+}
+
+// Bytes from a socket into `buffer` until it holds a whole line; false at the end (the other side
+// closed). Blocking.
+bool readLineFrom(int fd, std::string& buffer, std::string& line) {
+  for (;;) {
+    if (const auto end = buffer.find('\n'); end != std::string::npos) {
+      line = buffer.substr(0, end);
+      buffer.erase(0, end + 1);
+      return true;
+    }
+    char chunk[65536];
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    buffer.append(chunk, static_cast<std::size_t>(n));
+  }
+}
+
+// A worker of --jobs: lines from the parent over its socket, each rendered and its entry sent
+// back, until the parent closes the socket.
+int workerMain(const Args& a, const std::string& manifestName, const fs::path& manifestDir, const fs::path& outDir,
+               int fd) {
+  Renderer renderer(a, manifestDir, outDir);
+  std::string buffer, text;
+  while (readLineFrom(fd, buffer, text))
+    writeWhole(fd, entryJson(renderEntry(renderer, lineFromJson(text), manifestName)) + "\n");
+  return 0;
 }
 
 // Counts and lists what the lines came to, for the summary and the end.
@@ -418,40 +450,6 @@ void progress(const Tally& t, bool final) {
                t.done + t.skipped + t.failed, t.done, t.skipped, t.failed, final ? "\n" : "");
 }
 
-// A worker's entries as it writes them: an anonymous file (memfd) the worker inherits, so that
-// nothing is left behind however the batch ends; read here a line at a time from `at`.
-class PartFile {
- public:
-  explicit PartFile(int j) : fd_(memfd_create(("kouxing-batch-" + std::to_string(j)).c_str(), 0)) {
-    if (fd_ < 0)
-      throw Error(ErrorKind::Limit, std::string("cannot make a worker's file (") + std::strerror(errno) + ")");
-  }
-  ~PartFile() { ::close(fd_); }
-  PartFile(const PartFile&) = delete;
-  PartFile& operator=(const PartFile&) = delete;
-  int fd() const { return fd_; }
-  // The next whole line after what was read (false: none yet).
-  bool nextLine(std::string& line) {
-    for (;;) {
-      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
-        line = buffer_.substr(0, end);
-        buffer_.erase(0, end + 1);
-        return true;
-      }
-      char chunk[65536];
-      const ssize_t n = ::pread(fd_, chunk, sizeof chunk, at_);
-      if (n <= 0) return false;
-      buffer_.append(chunk, static_cast<std::size_t>(n));
-      at_ += n;
-    }
-  }
-
- private:
-  int fd_;
-  off_t at_ = 0;
-  std::string buffer_;
-};
-
 Entry entryFromJson(const std::string& text) {
   const support::Json o = support::Json::parse(text, nullptr, false);
   Entry e;
@@ -465,85 +463,235 @@ Entry entryFromJson(const std::string& text) {
   return e;
 }
 
-// --jobs N: N workers of this program over the shard's lines, each writing its entries (a JSON
-// object a line) to its part file; merged here in the manifest's order.
-void runWorkers(const Args& a, const std::string& manifestPath, Shard shard, int jobs, Summary& summary,
-                bool showProgress) {
-  std::vector<std::unique_ptr<PartFile>> parts;
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
-  const pid_t parent = getpid();
-  for (int j = 0; j < jobs; ++j) {
-    parts.push_back(std::make_unique<PartFile>(j));
-    std::vector<std::string> args = {self, "batch", manifestPath};
-    for (const auto& [key, value] : a.options) {
-      if (key == "--jobs" || key == "--shard" || key == "--shard-count") continue;
+// Where the lines are drawn: in this process (--jobs 1), or by N worker processes of this program,
+// each handed one line at a time over a socket as it comes free (so the parent reads the manifest
+// once, as a stream, and a slow line holds up no other). A worker that dies fails its line, and
+// another takes its place.
+class Pool {
+ public:
+  // A finished line: its place among the shard's sentences, and its entry.
+  using Finished = std::pair<std::size_t, Entry>;
+
+  Pool(const Args& a, const std::string& manifestName, const fs::path& manifestDir, const fs::path& outDir, int jobs)
+      : args_(a), manifestName_(manifestName), manifestDir_(manifestDir) {
+    if (jobs == 1) {
+      local_.emplace(a, manifestDir, outDir);
+      return;
+    }
+    self_ = fs::read_symlink("/proc/self/exe").string();
+    workers_.resize(static_cast<std::size_t>(jobs));
+    for (auto& w : workers_) spawn(w);
+  }
+  ~Pool() {
+    for (auto& w : workers_)
+      if (w.fd >= 0) ::close(w.fd);  // a worker ends at its socket's end
+    for (auto& w : workers_)
+      if (w.pid > 0) ::waitpid(w.pid, nullptr, 0);
+  }
+  Pool(const Pool&) = delete;
+  Pool& operator=(const Pool&) = delete;
+
+  bool idle() const {
+    if (local_) return !localDone_;
+    return std::any_of(workers_.begin(), workers_.end(), [](const Worker& w) { return w.fd >= 0 && !w.busy; });
+  }
+  bool busy() const {
+    if (local_) return localDone_.has_value();
+    return std::any_of(workers_.begin(), workers_.end(), [](const Worker& w) { return w.busy; });
+  }
+
+  // Gives `line` (the shard's sentence `place`) to a free worker.
+  void start(std::size_t place, const Line& line) {
+    if (local_) {
+      localDone_ = Finished{place, renderEntry(*local_, line, manifestName_)};
+      return;
+    }
+    Worker& w = *std::find_if(workers_.begin(), workers_.end(), [](const Worker& v) { return v.fd >= 0 && !v.busy; });
+    w.busy = true, w.place = place, w.number = line.number, w.id = line.id;
+    w.started = Clock::now();
+    try {
+      writeWhole(w.fd, lineJson(line));
+    } catch (const Error&) {
+      // it died before taking the line: found as it ends, below
+    }
+  }
+
+  // Waits for at least one line to finish (or a worker to die), and returns those that did.
+  std::vector<Finished> wait() {
+    std::vector<Finished> finished;
+    if (local_) {
+      if (localDone_) finished.push_back(std::move(*localDone_));
+      localDone_.reset();
+      return finished;
+    }
+    std::vector<pollfd> polled;
+    for (auto& w : workers_)
+      if (w.fd >= 0) polled.push_back({w.fd, POLLIN, 0});
+    if (polled.empty()) throw Error(ErrorKind::Limit, "every worker stopped (their messages are above)");
+    if (::poll(polled.data(), polled.size(), -1) < 0 && errno != EINTR)
+      throw Error(ErrorKind::Limit, std::string("cannot wait for the workers (") + std::strerror(errno) + ")");
+    for (const pollfd& p : polled) {
+      if (!p.revents) continue;
+      Worker& w = *std::find_if(workers_.begin(), workers_.end(), [&](const Worker& v) { return v.fd == p.fd; });
+      char chunk[65536];
+      const ssize_t n = ::read(w.fd, chunk, sizeof chunk);
+      if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+      if (n > 0) {
+        w.buffer.append(chunk, static_cast<std::size_t>(n));
+        if (const auto end = w.buffer.find('\n'); end != std::string::npos && w.busy) {
+          finished.emplace_back(w.place, entryFromJson(w.buffer.substr(0, end)));
+          w.buffer.erase(0, end + 1);
+          w.busy = false;
+        }
+        continue;
+      }
+      died(w, finished);
+    }
+    return finished;
+  }
+
+ private:
+  struct Worker {
+    pid_t pid = -1;
+    int fd = -1;
+    bool busy = false;
+    std::size_t place = 0, number = 0;
+    std::string id, buffer;
+    Clock::time_point started;
+  };
+
+  void spawn(Worker& w) {
+    int ends[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
+      throw Error(ErrorKind::Limit, std::string("cannot make a worker's socket (") + std::strerror(errno) + ")");
+    std::vector<std::string> args = {self_, "batch", manifestName_};
+    for (const auto& [key, value] : args_.options) {
+      if (key == "--jobs" || key == "--manifest-dir" || key == "--worker-socket") continue;
       args.push_back(key);
       if (!value.empty() || (key != "--still" && !key.starts_with("--no-"))) args.push_back(value);
     }
-    for (const std::string& extra : {std::string("--shard"), std::to_string(shard.k) + "/" + std::to_string(shard.n),
-                                     std::string("--worker"), std::to_string(j) + "/" + std::to_string(jobs),
-                                     std::string("--summary-part"), std::to_string(parts.back()->fd())})
+    for (const std::string& extra : {std::string("--manifest-dir"), manifestDir_.string(),
+                                     std::string("--worker-socket"), std::to_string(ends[1])})
       args.push_back(extra);
-    const pid_t pid = fork();
-    if (pid < 0) throw Error(ErrorKind::Limit, std::string("cannot start a worker (") + std::strerror(errno) + ")");
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(ends[0]), ::close(ends[1]);
+      throw Error(ErrorKind::Limit, std::string("cannot start a worker (") + std::strerror(errno) + ")");
+    }
     if (pid == 0) {
       prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch takes its workers with it
       if (getppid() != parent) _exit(3);
+      ::fcntl(ends[1], F_SETFD, 0);  // the worker's end stays open across exec; the others close
       // llvmpipe drawing on the worker's own thread: the workers keep the cores busy between them
       // (10 lines, two workers: 26.3 s with llvmpipe's threads, 25.0 s without)
       setenv("LP_NUM_THREADS", "0", 0);
       std::vector<char*> argv;
       for (auto& arg : args) argv.push_back(arg.data());
       argv.push_back(nullptr);
-      execv(self.c_str(), argv.data());
+      execv(self_.c_str(), argv.data());
       _exit(3);
     }
+    ::close(ends[1]);
+    w = Worker{};
+    w.pid = pid, w.fd = ends[0];
   }
-  // wait, counting the lines the workers have finished (for a terminal), from where the last count
-  // stopped
-  std::vector<off_t> counted(parts.size(), 0);
-  std::size_t finished = 0, shownCount = 0;
-  bool shownOnce = false;
-  int running = jobs, failedWorkers = 0;
-  while (running > 0) {
+
+  // A worker's socket ended: the worker is gone. Its line (if it had one) fails with the reason,
+  // and a new worker takes its place; one that died idle is not replaced.
+  void died(Worker& w, std::vector<Finished>& finished) {
     int status = 0;
-    if (waitpid(-1, &status, WNOHANG) > 0) {
-      --running;
-      if (!WIFEXITED(status) || WEXITSTATUS(status) > 1) ++failedWorkers;
+    ::close(w.fd);
+    w.fd = -1;
+    ::waitpid(w.pid, &status, 0);
+    w.pid = -1;
+    if (!w.busy) return;
+    Entry e;
+    e.number = w.number, e.id = w.id, e.status = "failed";
+    e.seconds = secondsSince(w.started);
+    e.message = manifestName_ + ":" + std::to_string(w.number) + " (" + w.id + "): the worker drawing it " +
+                (WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                     : "exited with status " + std::to_string(WEXITSTATUS(status)));
+    finished.emplace_back(w.place, e);
+    spawn(w);
+  }
+
+  const Args& args_;
+  std::string manifestName_, self_;
+  fs::path manifestDir_;
+  std::optional<Renderer> local_;
+  std::optional<Finished> localDone_;
+  std::vector<Worker> workers_;
+};
+
+// The shard's entries into the summary in the manifest's order, whatever order they finish in.
+class InOrder {
+ public:
+  explicit InOrder(Summary& summary, bool showProgress) : summary_(summary), showProgress_(showProgress) {}
+  void put(std::size_t place, Entry e) {
+    waiting_.emplace(place, std::move(e));
+    for (auto it = waiting_.begin(); it != waiting_.end() && it->first == next_; it = waiting_.erase(it), ++next_) {
+      summary_.add(it->second);
+      if (showProgress_) progress(summary_.tally, false);
+    }
+  }
+  std::size_t waiting() const { return waiting_.size(); }
+
+ private:
+  Summary& summary_;
+  bool showProgress_;
+  std::size_t next_ = 0;
+  std::map<std::size_t, Entry> waiting_;
+};
+
+// How many finished entries may wait behind a slow line before the manifest's reading pauses.
+constexpr std::size_t kEntriesAhead = 4096;
+
+// Reads the manifest once, handing the shard's lines to the pool as it has room; lines with an
+// error and lines done before are entered here. A manifest that stops being readable (a line
+// over its cap, a stalled stream) stops the reading: the lines under way finish, the summary
+// is written, and then the error is thrown.
+void runManifest(Manifest& manifest, std::optional<Line> first, const fs::path& outDir, Shard shard, Pool& pool,
+                 InOrder& inOrder) {
+  std::optional<Error> stopped;
+  bool ended = false;
+  std::size_t place = 0;
+  auto nextLine = [&]() -> std::optional<Line> {
+    if (first) return std::exchange(first, std::nullopt);
+    try {
+      if (auto line = manifest.next()) return line;
+    } catch (const Error& e) {
+      stopped = e;
+    }
+    ended = true;
+    return std::nullopt;
+  };
+  for (;;) {
+    while (!ended && pool.idle() && inOrder.waiting() < kEntriesAhead) {
+      auto line = nextLine();
+      if (!line) break;
+      if (line->index % shard.n != shard.k) continue;
+      Entry e;
+      e.number = line->number, e.id = line->id;
+      if (!line->error.empty()) {
+        e.status = "failed";
+        e.message = manifest.name() + ":" + std::to_string(line->number) + ": " + line->error;
+      } else if (outputsDone(outDir, *line)) {
+        e.status = "skipped";
+      } else {
+        pool.start(place++, *line);
+        continue;
+      }
+      inOrder.put(place++, e);
+    }
+    if (!pool.busy()) {
+      if (ended) break;
+      if (!pool.idle()) throw Error(ErrorKind::Limit, "every worker stopped (their messages are above)");
       continue;
     }
-    if (showProgress) {
-      for (std::size_t j = 0; j < parts.size(); ++j) {
-        char chunk[65536];
-        for (ssize_t n; (n = ::pread(parts[j]->fd(), chunk, sizeof chunk, counted[j])) > 0; counted[j] += n)
-          finished += static_cast<std::size_t>(std::count(chunk, chunk + n, '\n'));
-      }
-      if (finished != shownCount || !shownOnce)
-        std::fprintf(stderr, "\rkouxing: batch: %zu lines finished by %d workers", finished, jobs);
-      shownCount = finished, shownOnce = true;
-    }
-    usleep(200000);
+    for (auto& [at, entry] : pool.wait()) inOrder.put(at, std::move(entry));
   }
-  if (showProgress) std::fprintf(stderr, "\n");
-  if (failedWorkers)
-    throw Error(ErrorKind::Limit, std::to_string(failedWorkers) + " of " + std::to_string(jobs) +
-                                      " workers did not finish (their messages are above)");
-  // merge: each part is in the manifest's order; take the lowest line number next
-  std::vector<std::optional<Entry>> heads(parts.size());
-  auto advance = [&](std::size_t j) {
-    std::string text;
-    heads[j].reset();
-    if (parts[j]->nextLine(text)) heads[j] = entryFromJson(text);
-  };
-  for (std::size_t j = 0; j < parts.size(); ++j) advance(j);
-  for (;;) {
-    std::optional<std::size_t> next;
-    for (std::size_t j = 0; j < heads.size(); ++j)
-      if (heads[j] && (!next || heads[j]->number < heads[*next]->number)) next = j;
-    if (!next) break;
-    summary.add(*heads[*next]);
-    advance(*next);
-  }
+  if (stopped) throw *stopped;
 }
 
 }  // namespace
@@ -551,7 +699,8 @@ void runWorkers(const Args& a, const std::string& manifestPath, Shard shard, int
 int cmdBatch(const Args& a) {
   if (a.help) return std::cout << kBatchHelp, 0;
   const auto started = Clock::now();
-  if (a.positional.size() != 1) throw UsageError("batch takes one MANIFEST (JSON Lines or TSV)");
+  if (a.positional.size() != 1)
+    throw UsageError("batch takes one MANIFEST (JSON Lines or TSV; - reads standard input)");
   const std::string manifestPath = a.positional[0];
   const auto out = option(a, "-o");
   if (!out) throw UsageError("batch needs -o DIR/");
@@ -564,53 +713,53 @@ int cmdBatch(const Args& a) {
   const int cores = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 64u));
   const int jobs = wholeOption(a, "--jobs", 1, 64).value_or(cores);
   const Shard shard = shardOf(a);
-  {  // before the folder is made: a wrong manifest makes nothing. A file or a stream (a pipe or a
-     // FIFO) is a manifest; a folder, a device (/dev/zero would be read for ever) or a socket is not.
-    struct stat st {};
-    if (::stat(manifestPath.c_str(), &st) != 0)
-      throw BadInput(manifestPath + ": cannot open (" + std::strerror(errno) + ")");
-    if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode))
-      throw BadInput(manifestPath + ": is " + support::kindOfFile(st.st_mode) +
-                     ", not a manifest (a file, a pipe or a FIFO)");
+
+  // A worker of --jobs: lines from the parent's socket (the manifest is the parent's to read).
+  if (option(a, "--worker-socket")) {
+    const int fd = static_cast<int>(*wholeOption(a, "--worker-socket", 0, 1 << 20));
+    return workerMain(a, manifestPath == "-" ? "<stdin>" : manifestPath, option(a, "--manifest-dir").value_or("."),
+                      outDir, fd);
   }
+
+  const auto format = option(a, "--format");
+  if (format && *format != "jsonl" && *format != "tsv") throw UsageError("--format takes jsonl or tsv");
+  const std::string extension = fs::path(manifestPath).extension().string();
+  const bool tsv = format ? *format == "tsv" : extension == ".tsv" || extension == ".TSV";
+  double wait = 300;
+  if (const auto given = option(a, "--stream-wait")) {
+    const auto seconds = decimalNumber(*given);
+    if (!seconds || *seconds < 0.001 || *seconds > 86400)
+      throw UsageError("--stream-wait takes seconds from 0.001 to 86400");
+    wait = *seconds;
+  }
+  // Opened, and its first sentence read (a TSV's header checked), before the folder is made: a
+  // wrong manifest (a folder, a device, a socket, a bad header) makes nothing.
+  Manifest manifest(manifestPath, tsv, defaultOutputs, wait);
+  std::optional<Line> first = manifest.next();
+  // files named by the lines are relative to the manifest's folder; a stream's to the current one
+  const fs::path manifestDir = manifest.isStream() ? fs::path(".") : fs::path(manifestPath).parent_path();
   std::error_code ec;
   fs::create_directories(outDir, ec);
   if (!fs::is_directory(outDir)) throw BadInput(*out + ": cannot make the folder (" + ec.message() + ")");
-
-  // A worker of --jobs: its share of the shard, entries to its part file as they come.
-  if (option(a, "--summary-part")) {
-    const auto fd = wholeOption(a, "--summary-part", 0, 1 << 20);
-    const auto w = option(a, "--worker").value_or("0/1");
-    const auto k = decimalNumber(w.substr(0, w.find('/'))), n = decimalNumber(w.substr(w.find('/') + 1));
-    if (!k || !n || *n < 1 || *k < 0 || *k >= *n) throw UsageError("--worker takes K/N (batch's own, for --jobs)");
-    const Shard worker{static_cast<std::size_t>(*k), static_cast<std::size_t>(*n)};
-    runLines(a, manifestPath, outDir, shard, worker, defaultOutputs, [&](const Entry& e) {
-      const std::string line = entryJson(e) + "\n";
-      for (std::size_t done = 0; done < line.size();) {
-        const ssize_t wrote = ::write(*fd, line.data() + done, line.size() - done);
-        if (wrote < 0 && errno == EINTR) continue;
-        if (n <= 0)
-          throw Error(ErrorKind::Limit,
-                      std::string("a worker cannot write its summary (") + std::strerror(errno) + ")");
-        done += static_cast<std::size_t>(wrote);
-      }
-    });
-    return 0;
-  }
+  // what a run killed by SIGKILL (no handler sees it) left: this host's, of processes now gone
+  media::removeAbandonedTemporaries(outDir.string());
 
   const bool showProgress = isatty(STDERR_FILENO);
   const std::string summaryName =
       shard.n == 1 ? "summary.json" : "summary-" + std::to_string(shard.k) + "-of-" + std::to_string(shard.n) + ".json";
   Summary summary((outDir / summaryName).string());
-  if (jobs == 1) {
-    runLines(a, manifestPath, outDir, shard, {}, defaultOutputs, [&](const Entry& e) {
-      summary.add(e);
-      if (showProgress) progress(summary.tally, false);
-    });
-    if (showProgress) progress(summary.tally, true);
-  } else {
-    runWorkers(a, manifestPath, shard, jobs, summary, showProgress);
+  std::optional<Error> stopped;
+  {
+    Pool pool(a, manifest.name(), manifestDir, outDir, jobs);
+    InOrder inOrder(summary, showProgress);
+    try {
+      runManifest(manifest, std::move(first), outDir, shard, pool, inOrder);
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::Input) throw;
+      stopped = e;  // the lines read before it are kept in the summary
+    }
   }
+  if (showProgress) progress(summary.tally, true);
   summary.finish(shard, secondsSince(started));
   summary.commit();
   const Tally& t = summary.tally;
@@ -619,6 +768,7 @@ int cmdBatch(const Args& a) {
   for (const auto& f : t.failures) std::cerr << "kouxing: batch: failed: " << f << "\n";
   if (t.failed > t.failures.size())
     std::cerr << "kouxing: batch: and " << t.failed - t.failures.size() << " more (the summary lists them)\n";
+  if (stopped) throw BadInput(*stopped);  // the manifest stopped being readable: exit 2, after the summary
   return t.failed ? 1 : 0;
 }
 

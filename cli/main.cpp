@@ -692,15 +692,20 @@ int runCommand(int argc, char** argv) {
                                                 "--shape-table", "--armature", "--lipsync"}))),
                            flagsWithAlive({"--fit-table"})),
                  {"-o"});
+    // the options that make a played sentence's picture, shared by the commands that draw one
+    auto drawn = [](std::vector<std::string> valued) {
+      for (const char* o : {"--coart", "--fps", "--jaw", "--lips", "--head", "--rig", "--size", "--view", "--frame",
+                            "--background", "--subdivision"})
+        valued.emplace_back(o);
+      return valued;
+    };
     if (cmd == "batch")  // -o is a folder: each line's outputs are the batch's own to commit
       return run(
           cmdBatch,
           parseArgs(argc, argv, 2,
-                    withLook(alive({"-o",       "--outputs",      "--jobs",       "--shard",      "--shard-count",
-                                    "--worker", "--summary-part", "--rate",       "--durations",  "--table",
-                                    "--latin",  "--voice",        "--pitch",      "--coart",      "--fps",
-                                    "--jaw",    "--lips",         "--head",       "--rig",        "--size",
-                                    "--view",   "--frame",        "--background", "--subdivision"})),
+                    withLook(alive(drawn({"-o", "--outputs", "--jobs", "--shard", "--shard-count", "--worker-socket",
+                                          "--manifest-dir", "--format", "--stream-wait", "--rate", "--durations",
+                                          "--table", "--latin", "--voice", "--pitch"}))),
                     kAliveFlags),
           {});
     if (cmd == "keyframes")
@@ -721,31 +726,14 @@ int runCommand(int argc, char** argv) {
               flagsWithAlive({"--loop", "--mute", "--no-vsync", "--once", "--timings"})),
           {});
     if (cmd == "serve")
-      return run(cmdServe,
-                 parseArgs(argc, argv, 2,
-                           withLook(alive(with({"--coart",
-                                                "--fps",
-                                                "--jaw",
-                                                "--lips",
-                                                "--head",
-                                                "--rig",
-                                                "--size",
-                                                "--view",
-                                                "--frame",
-                                                "--background",
-                                                "--subdivision",
-                                                "--port",
-                                                "--listen",
-                                                "--token",
-                                                "--allow-origin",
-                                                "--port-file",
-                                                "--workers",
-                                                "--max-text",
-                                                "--max-connections",
-                                                "--max-buffered",
-                                                "--idle-timeout"}))),
-                           kAliveFlags),
-                 {});
+      return run(
+          cmdServe,
+          parseArgs(
+              argc, argv, 2,
+              withLook(alive(with(drawn({"--port", "--listen", "--token", "--allow-origin", "--port-file", "--workers",
+                                         "--max-text", "--max-connections", "--max-buffered", "--idle-timeout"})))),
+              kAliveFlags),
+          {});
     if (cmd == "rig")
       return run(cmdRig,
                  parseArgs(argc, argv, 2, {"-o", "--landmarks", "--rig", "--targets", "--table"}, {"--calibrate"}),

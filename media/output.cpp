@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <csignal>
@@ -152,6 +153,60 @@ pid_t startWriterProcess(const std::function<pid_t(const sigset_t& programMask)>
   return process;
 }
 
+namespace {
+std::string hostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0) return "host";
+  std::string kept;
+  for (const char* c = name; *c && kept.size() < 32; ++c)
+    if (std::isalnum(static_cast<unsigned char>(*c)) || *c == '.' || *c == '_') kept += *c;
+  return kept.empty() ? "host" : kept;
+}
+}  // namespace
+
+std::string temporaryPrefix() {
+  static const std::string host = hostName();  // before any signal: not made in a handler
+  return ".kouxing-" + host + "-" + std::to_string(::getpid()) + "-";
+}
+
+namespace {
+// Whether process `pid` is gone: no such process, or a zombie (dead, not yet waited for: killed
+// processes whose parent died are reaped by init, which in a container may never do it).
+bool processGone(long pid) {
+  if (pid <= 0 || pid > INT_MAX) return false;
+  if (::kill(static_cast<pid_t>(pid), 0) != 0) return errno == ESRCH;
+  std::FILE* stat = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
+  if (!stat) return false;
+  char line[512] = {};
+  const bool read = std::fgets(line, sizeof line, stat) != nullptr;
+  std::fclose(stat);
+  const char* close = read ? std::strrchr(line, ')') : nullptr;  // "PID (NAME) STATE …"
+  return close && close[1] == ' ' && close[2] == 'Z';
+}
+}  // namespace
+
+std::size_t removeAbandonedTemporaries(const std::string& folder) {
+  const std::string mine = ".kouxing-" + hostName() + "-";
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!name.starts_with(mine)) continue;
+    const std::string rest = name.substr(mine.size());
+    const auto dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789") != dash) continue;
+    const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+    if (!processGone(pid)) continue;
+    std::error_code gone;
+    // not followed: a link of that name is removed, never what it points to
+    if (it->is_symlink(gone) || !it->is_directory(gone))
+      removed += std::filesystem::remove(it->path(), gone);
+    else
+      removed += std::filesystem::remove_all(it->path(), gone) > 0;
+  }
+  return removed;
+}
+
 void writeStdout(std::string_view bytes) { writeAll(1, bytes, "standard output"); }
 
 Output::Output(std::string path) : path_(std::move(path)) {
@@ -192,7 +247,7 @@ Output::Output(std::string path) : path_(std::move(path)) {
   struct stat fst {};
   if (::stat(folder.c_str(), &fst) != 0 || !S_ISDIR(fst.st_mode))
     throw Error(ErrorKind::Input, "no such folder '" + folder + "'", path_);
-  std::string temporary = folder + "/.kouxing-XXXXXX";
+  std::string temporary = folder + "/" + temporaryPrefix() + "XXXXXX";
   {
     HeldSignals held;
     fd_ = ::mkostemp(temporary.data(), O_CLOEXEC);
@@ -279,7 +334,7 @@ OutputFolder::OutputFolder(const std::string& folder) : folder_(folder) {
     if (ec) throw Error(ErrorKind::Input, "cannot make the folder (" + ec.message() + ")", folder);
     made_ = true;
   }
-  std::string staging = folder_ + "/.kouxing-XXXXXX";
+  std::string staging = folder_ + "/" + temporaryPrefix() + "XXXXXX";
   HeldSignals held;
   if (!::mkdtemp(staging.data())) {
     const std::string why = reason();

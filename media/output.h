@@ -1,7 +1,8 @@
 // Every file kouxing writes goes through here: the output appears whole at its path, or the
 // path keeps what it had. The rules (docs/formats.md, "Outputs"):
 //  - a regular file (new or existing) is written to a temporary name in its own folder
-//    (".kouxing-XXXXXX", so any name that fits the folder fits), synced, checked by its writer
+//    (".kouxing-HOST-PID-XXXXXX": short, so any name that fits the folder fits; the host and the
+//    process, so that a later run can tell an abandoned one from a running one's), synced, checked by its writer
 //    (a video: media/video_writer.h), and renamed over the target only when the whole command has
 //    succeeded; an existing file keeps its permissions (and, for root, its owner), and one the
 //    user may not write is refused;
@@ -103,6 +104,15 @@ void listWriterProcess(pid_t process);
 // temporary file again): `start` gets the signal mask to give the program (the caller's own) and
 // returns its process id, or -1 when it could not start it.
 pid_t startWriterProcess(const std::function<pid_t(const sigset_t& programMask)>& start);
+
+// The start of this process's temporary names in a folder: ".kouxing-HOST-PID-" (HOST this
+// machine's name cut to 32 of [A-Za-z0-9._], PID this process's).
+std::string temporaryPrefix();
+
+// Removes from `folder` the temporary files and folders (".kouxing-HOST-PID-…") of this host's
+// processes that are gone (killed by SIGKILL, which no handler sees); those of running processes,
+// and of other hosts sharing the folder (a cluster's shared disk), stay. Returns how many went.
+std::size_t removeAbandonedTemporaries(const std::string& folder);
 
 // Writes to standard output, throwing an Error("standard output: …") on a write error.
 void writeStdout(std::string_view bytes);

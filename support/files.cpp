@@ -3,10 +3,13 @@
 
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include "kouxing/error.h"
@@ -86,6 +89,95 @@ std::string readFile(const std::string& path) {
     ::close(fd);
     throw;
   }
+}
+
+InputLines::InputLines(const std::string& path, std::size_t maxLineBytes, double waitSeconds)
+    : name_(path == "-" ? "<stdin>" : path),
+      maxLineBytes_(maxLineBytes),
+      waitMs_(static_cast<int>(std::min(waitSeconds, 86400.0) * 1000)) {
+  if (path == "-") {
+    fd_ = 0;
+  } else {
+    // without blocking: opening a FIFO with no writer would wait for one for ever
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+    if (fd_ < 0) {
+      const int why = errno;
+      struct stat st {};
+      if (why == ENXIO && ::stat(path.c_str(), &st) == 0)  // a socket
+        throw Error(ErrorKind::Input, std::string("is ") + kindOfFile(st.st_mode) + ", not a file, a pipe or a FIFO",
+                    name_);
+      throw Error(ErrorKind::Input, std::string("cannot open (") + std::strerror(why) + ")", name_);
+    }
+    ownFd_ = true;
+  }
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) {
+    const int why = errno;
+    if (ownFd_) ::close(fd_);
+    errno = why;
+    cannotRead(name_);
+  }
+  if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode)) {
+    if (ownFd_) ::close(fd_);
+    throw Error(ErrorKind::Input, std::string("is ") + kindOfFile(st.st_mode) + ", not a file, a pipe or a FIFO",
+                name_);
+  }
+  stream_ = S_ISFIFO(st.st_mode);
+}
+
+InputLines::~InputLines() {
+  if (ownFd_) ::close(fd_);
+}
+
+bool InputLines::fill() {
+  if (ended_) return false;
+  for (;;) {
+    if (stream_) {  // wait for the writer, at most waitMs_ (a FIFO with none yet waits here too)
+      pollfd p{fd_, POLLIN, 0};
+      const int ready = ::poll(&p, 1, waitMs_);
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready < 0) cannotRead(name_);
+      if (ready == 0) {
+        char waited[32];
+        std::snprintf(waited, sizeof waited, "%g", waitMs_ / 1000.0);
+        throw Error(ErrorKind::Input,
+                    std::string("nothing came for ") + waited + " s" +
+                        (number_ ? " after line " + std::to_string(number_) : std::string()) +
+                        " (a FIFO with no writer, or a writer that stalled)",
+                    name_);
+      }
+    }
+    char chunk[65536];
+    const ssize_t n = ::read(fd_, chunk, sizeof chunk);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n < 0) cannotRead(name_);
+    if (n == 0) return !(ended_ = true);
+    buffer_.append(chunk, static_cast<std::size_t>(n));
+    return true;
+  }
+}
+
+bool InputLines::next(std::string& line) {
+  for (;;) {
+    const auto end = buffer_.find('\n', at_);
+    if (end != std::string::npos || (ended_ && at_ < buffer_.size())) {
+      const auto stop = end == std::string::npos ? buffer_.size() : end;
+      ++number_;
+      if (stop - at_ > maxLineBytes_) break;
+      line.assign(buffer_, at_, stop - at_);
+      at_ = end == std::string::npos ? buffer_.size() : end + 1;
+      if (at_ > 65536) buffer_.erase(0, at_), at_ = 0;
+      return true;
+    }
+    if (buffer_.size() - at_ > maxLineBytes_) {
+      ++number_;
+      break;
+    }
+    if (!fill() && at_ >= buffer_.size()) return false;  // at the end, a last line without its end is read above
+  }
+  throw Error(ErrorKind::Input,
+              "the line is longer than " + std::to_string(maxLineBytes_ >> 20) + " MiB (the most a line may hold)",
+              name_, static_cast<int>(number_));
 }
 
 std::filesystem::path codeFolder() {

@@ -27,6 +27,36 @@ const char* kindOfFile(mode_t mode);
 // 16 MiB is a kouxing::Error naming the path.
 std::string readFile(const std::string& path);
 
+// The lines of an input documented as a stream (batch's manifest), read as they come: a regular
+// file, a pipe or a FIFO ("-" is standard input); a folder, a device or a socket is refused when
+// it is opened. Bounded: a line longer than `maxLineBytes` stops the read (an Error naming the
+// line), and so does a stream that sends nothing for `waitSeconds` (a FIFO with no writer, a
+// producer that stalls). Memory stays that of one line, however many there are.
+class InputLines {
+ public:
+  InputLines(const std::string& path, std::size_t maxLineBytes, double waitSeconds);
+  ~InputLines();
+  InputLines(const InputLines&) = delete;
+  InputLines& operator=(const InputLines&) = delete;
+
+  // The next line without its line end (a last line without one counts), or false at the end.
+  bool next(std::string& line);
+  std::size_t number() const { return number_; }  // of the line `next` gave, from 1
+  bool isStream() const { return stream_; }       // a pipe, a FIFO or standard input
+
+ private:
+  bool fill();  // more bytes into buffer_; false at the end
+
+  std::string name_;
+  int fd_ = -1;
+  bool ownFd_ = false, stream_ = false, ended_ = false;
+  std::size_t maxLineBytes_;
+  int waitMs_;
+  std::size_t number_ = 0;
+  std::string buffer_;
+  std::size_t at_ = 0;  // where buffer_'s unread bytes start
+};
+
 // The folder of the program or shared library that holds this code (/proc/self/exe's folder
 // for the kouxing program, that of libkouxing.so for a program linking the library): where its
 // data is found, assets/ beside it in the build tree or ../share/kouxing when installed.

@@ -173,10 +173,104 @@ check "a folder named d.csv is not d's curves: the line fails (exit $rc), not sk
   "$([ "$rc" = 1 ] && grep -q '"status": *"failed"' "$tmp/dir/summary.json"; echo $?)" || cat "$tmp/dir.err"
 python3 -c "import socket, sys; socket.socket(socket.AF_UNIX).bind(sys.argv[1])" "$tmp/sock"
 for special in "$tmp:a folder" "/dev/zero:a device" "/dev/null:a device" "$tmp/sock:a socket"; do
-  expect_exit "a manifest that is ${special#*:}" 2 "is ${special#*:}, not a manifest" -- \
+  expect_exit "a manifest that is ${special#*:}" 2 "is ${special#*:}, not a file, a pipe or a FIFO" -- \
     timeout 20 "$kx" batch "${special%%:*}" -o "$tmp/never/"
   check "and no output folder for ${special#*:}" "$([ ! -e "$tmp/never" ]; echo $?)"
 done
+
+check "a TSV header without an id column made no output folder" "$([ ! -e "$tmp/x" ]; echo $?)"
+
+# 6. issue 38: the manifest is read once, by batch itself, as a stream: through a pipe, <(…), -
+#    and a FIFO every line is made whatever the number of workers (each worker used to reopen the
+#    manifest: 0 or 4 of 8); the reading is bounded (a line over 1 MiB stops it, naming the line;
+#    a stream that sends nothing gives up), and what was read before is kept.
+eight() { for i in 1 2 3 4 5 6 7 8; do printf '{"id": "p%d", "text": "%s"}\n' "$i" "${words[$i]}"; done; }
+all_eight() {  # DIR RC: exit 0, the eight curves, a summary of 8 done in order
+  [ "$2" = 0 ] && [ "$(ls "$1" | grep -c '^p[1-8]\.csv$')" = 8 ] &&
+    python3 -c "import json,sys; s=json.load(open(sys.argv[1])); l=[x['line'] for x in s['lines']]; sys.exit(not (s['done'] == 8 and l == sorted(l)))" "$1/summary.json"
+}
+stream=(--voice none --fps 15 --outputs curves)
+for jobs in 1 2 3; do
+  eight | timeout 120 "$kx" batch /dev/stdin -o "$tmp/pipe$jobs/" "${stream[@]}" --jobs "$jobs" 2>/dev/null
+  rc=$?
+  check "a manifest on a pipe (/dev/stdin), --jobs $jobs: 8 of 8 made (exit $rc)" "$(all_eight "$tmp/pipe$jobs" "$rc"; echo $?)"
+done
+timeout 120 "$kx" batch <(eight) -o "$tmp/procsub/" "${stream[@]}" 2>/dev/null
+rc=$?
+check "batch <(gen), two workers: 8 of 8 (exit $rc)" "$(all_eight "$tmp/procsub" "$rc"; echo $?)"
+eight | timeout 120 "$kx" batch - -o "$tmp/dash/" "${stream[@]}" 2>/dev/null
+rc=$?
+check "batch - (standard input): 8 of 8 (exit $rc)" "$(all_eight "$tmp/dash" "$rc"; echo $?)"
+mkfifo "$tmp/fifo"
+(eight >"$tmp/fifo") &
+timeout 120 "$kx" batch "$tmp/fifo" -o "$tmp/fifoout/" "${stream[@]}" --jobs 2 2>/dev/null
+rc=$?
+check "a FIFO with a writer: 8 of 8 (exit $rc)" "$(all_eight "$tmp/fifoout" "$rc"; echo $?)"
+printf '{"id": "nonl", "text": "八"}' | timeout 60 "$kx" batch - -o "$tmp/nonl/" "${stream[@]}" 2>/dev/null
+check "a last line without its line end is read" "$([ -s "$tmp/nonl/nonl.csv" ]; echo $?)"
+printf 'id\ttext\nt1\t你好\n' | timeout 60 "$kx" batch - --format tsv -o "$tmp/tsvpipe/" "${stream[@]}" 2>/dev/null
+check "a TSV on a pipe with --format tsv" "$([ -s "$tmp/tsvpipe/t1.csv" ]; echo $?)"
+printf 'name\ttext\n' | expect_exit "a bad TSV header on a pipe" 2 "<stdin>:1: the TSV header must name an id column" -- \
+  timeout 20 "$kx" batch - --format tsv -o "$tmp/never/"
+check "and no output folder" "$([ ! -e "$tmp/never" ]; echo $?)"
+{ yes '# a comment' | head -200000; eight; } | timeout 120 "$kx" batch - -o "$tmp/long/" "${stream[@]}" 2>/dev/null
+rc=$?
+check "a manifest of 200008 lines streams (exit $rc)" "$(all_eight "$tmp/long" "$rc"; echo $?)"
+# bounded: a FIFO nobody writes, a writer that stalls, an endless line, /dev/zero through a pipe
+mkfifo "$tmp/nowriter"
+expect_exit "a FIFO with no writer gives up" 2 "nothing came for 1 s (a FIFO with no writer" -- \
+  timeout 20 "$kx" batch "$tmp/nowriter" -o "$tmp/never/" --stream-wait 1
+check "and makes no output folder" "$([ ! -e "$tmp/never" ]; echo $?)"
+{ eight | head -2; sleep 8; } | expect_exit "a writer that stalls after 2 lines" 2 "nothing came for 1 s after line 2" -- \
+  timeout 20 "$kx" batch - -o "$tmp/stall/" "${stream[@]}" --stream-wait 1
+check "and the 2 lines before are made and in the summary" \
+  "$([ -s "$tmp/stall/p2.csv" ] && grep -c '"status":"done"' "$tmp/stall/summary.json" | grep -qx 2; echo $?)"
+head -c 3000000 /dev/zero | expect_exit "3 MB of NUL bytes through a pipe" 2 "<stdin>:1: the line is longer than 1 MiB" -- \
+  timeout 20 "$kx" batch - -o "$tmp/never/"
+# (/dev/zero through a pipe never ends: the read stops at the cap, not at the end)
+expect_exit "cat /dev/zero | batch -" 2 "<stdin>:1: the line is longer than 1 MiB" -- \
+  timeout 20 bash -c "cat /dev/zero | '$kx' batch - -o '$tmp/never/'"
+check "neither made an output folder" "$([ ! -e "$tmp/never" ]; echo $?)"
+{ eight | head -3; head -c 1100000 /dev/zero | tr '\0' x; echo; eight | tail -2; } >"$tmp/longline.jsonl"
+for jobs in 1 2; do
+  expect_exit "a line over 1 MiB after 3 good ones (--jobs $jobs)" 2 "longline.jsonl:4: the line is longer than 1 MiB" -- \
+    timeout 60 "$kx" batch "$tmp/longline.jsonl" -o "$tmp/longline$jobs/" "${stream[@]}" --jobs "$jobs"
+  check "the 3 lines before it kept, in the summary; none after" \
+    "$([ -s "$tmp/longline$jobs/p3.csv" ] && [ ! -e "$tmp/longline$jobs/p7.csv" ] &&
+       grep -c '"status":"done"' "$tmp/longline$jobs/summary.json" | grep -qx 3; echo $?)"
+done
+
+# 7. issue 38: a worker that dies fails its line only (another takes its place); a run killed by
+#    SIGKILL (no handler runs) leaves temporary files, and the rerun clears those of processes that
+#    are gone while a running sibling's (a Slurm task sharing the folder) and another host's stay.
+for i in 1 2 3 4 5 6; do printf '{"id": "k%d", "text": "你好，我们是中国科大的学生。"}\n' "$i"; done >"$tmp/six.jsonl"
+"$kx" batch "$tmp/six.jsonl" -o "$tmp/died/" --voice none --size 160x120 --jobs 2 2>"$tmp/died.err" &
+bp=$!
+for _ in $(seq 200); do worker=$(pgrep -f -- "--worker-socket.*$tmp/died/|$tmp/died/.*--worker-socket" | head -1); [ -n "$worker" ] && break; sleep 0.05; done
+sleep 0.3
+kill -KILL "$worker" 2>/dev/null
+wait "$bp"
+rc=$?
+check "a worker killed: its line fails with the reason, the other 5 are made (exit $rc)" \
+  "$([ "$rc" = 1 ] && grep -q 'the worker drawing it was killed by signal 9' "$tmp/died.err" &&
+     [ "$(ls "$tmp/died" | grep -c '\.mp4$')" = 5 ]; echo $?)" || cat "$tmp/died.err"
+setsid "$kx" batch "$tmp/six.jsonl" -o "$tmp/sigkill/" --voice none --size 160x120 --jobs 2 2>/dev/null &
+for _ in $(seq 400); do ls -A "$tmp/sigkill" 2>/dev/null | grep -q '^\.kouxing-' && break; sleep 0.05; done
+kill -KILL -- "-$!" 2>/dev/null
+wait $! 2>/dev/null
+left=$(ls -A "$tmp/sigkill" | grep -c '^\.kouxing-')
+host=$(hostname | tr -cd 'A-Za-z0-9._' | cut -c1-32)
+sleep 300 &
+sibling=$!
+touch "$tmp/sigkill/.kouxing-$host-$sibling-AbCdEf" "$tmp/sigkill/.kouxing-otherhost-1-AbCdEf"
+ln -s "$tmp/six.jsonl" "$tmp/sigkill/.kouxing-$host-999999999-link"
+"$kx" batch "$tmp/six.jsonl" -o "$tmp/sigkill/" --voice none --size 160x120 --jobs 2 2>/dev/null
+rc=$?
+remaining=$(ls -A "$tmp/sigkill" | grep '^\.kouxing-' | sort | tr '\n' ' ')
+kill "$sibling"
+check "after SIGKILL ($left temporary files left), the rerun clears them but a running sibling's and another host's (exit $rc; left: $remaining)" \
+  "$([ "$left" -ge 1 ] && [ "$rc" = 0 ] && [ "$remaining" = "$(printf '%s\n' ".kouxing-$host-$sibling-AbCdEf" .kouxing-otherhost-1-AbCdEf | sort | tr '\n' ' ')" ] &&
+     [ -s "$tmp/six.jsonl" ]; echo $?)"
 
 echo "batch_test: $pass passed, $fail failed"
 [ "$fail" = 0 ]

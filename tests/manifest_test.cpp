@@ -3,8 +3,15 @@
 #include "pipeline/manifest.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "kouxing/error.h"
+#include "support/files.h"
 
 namespace kouxing::pipeline {
 namespace {
@@ -70,6 +77,43 @@ TEST(Manifest, AByteOrderMarkBeforeTheFirstLineIsSkipped) {
   EXPECT_EQ(json.line("\xEF\xBB\xBF{\"id\": \"a\", \"text\": \"八\"}", 1)->error, "");
   // in a later line of a TSV it is the line's own (the JSON reader skips one wherever it is)
   EXPECT_EQ(tsv.line("\xEF\xBB\xBFt2\t中国", 3)->fields.at("id"), "\xEF\xBB\xBFt2");
+}
+
+// The stream batch reads its manifest through (support::InputLines): every line once, the last
+// without its line end too, a line over the cap an error naming it, a FIFO with no writer given
+// up on after the wait.
+TEST(InputLines, ReadsEachLineOnceAndStopsAtTheCapOrTheWait) {
+  const auto folder = std::filesystem::temp_directory_path() / ("kouxing-lines-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  const auto file = (folder / "m.jsonl").string();
+  std::ofstream(file, std::ios::binary) << "one\r\n\ntwo\n" << std::string(100, 'x') << "\nlast";
+  support::InputLines lines(file, 100, 1);
+  std::string line;
+  std::vector<std::string> got;
+  while (lines.next(line)) got.push_back(line);
+  EXPECT_EQ(got, (std::vector<std::string>{"one\r", "", "two", std::string(100, 'x'), "last"}));
+  EXPECT_EQ(lines.number(), 5u);
+  EXPECT_FALSE(lines.isStream());
+
+  std::ofstream(file, std::ios::binary) << "one\n" << std::string(101, 'x') << "\nthree\n";
+  support::InputLines capped(file, 100, 1);
+  ASSERT_TRUE(capped.next(line));
+  try {
+    capped.next(line);
+    ADD_FAILURE() << "a line over the cap was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("longer than"), std::string::npos) << e.what();
+  }
+
+  const auto fifo = (folder / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  support::InputLines waiting(fifo, 100, 0.2);  // opening does not wait for a writer
+  EXPECT_TRUE(waiting.isStream());
+  EXPECT_THROW(waiting.next(line), Error);
+  EXPECT_THROW(support::InputLines(folder.string(), 100, 1), Error);  // a folder is no stream
+  EXPECT_THROW(support::InputLines("/dev/zero", 100, 1), Error);      // nor is a device
+  std::filesystem::remove_all(folder);
 }
 
 }  // namespace
