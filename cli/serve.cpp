@@ -4,10 +4,13 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -66,19 +69,51 @@ Args argsOf(const Args& served, const serve::SayRequest& r) {
   return a;
 }
 
-// The bytes of a file written by the media code under a temporary name, then removed.
+// The folders the requests are writing in now, removed if the service exits before they end.
+std::mutex gFoldersMutex;
+std::set<std::string> gFolders;
+
+// A request's own folder in the temporary folder: made by mkdtemp (a new name, created
+// exclusively, mode 0700), so that no other user can plant a link or a FIFO where its files go
+// (a predictable name there let one make the service overwrite a file or stall); removed with
+// what is in it.
+class PrivateFolder {
+ public:
+  PrivateFolder() {
+    std::error_code ec;
+    std::string path = (std::filesystem::temp_directory_path(ec) / "kouxing-serve-XXXXXX").string();
+    if (ec) path = "/tmp/kouxing-serve-XXXXXX";
+    if (!::mkdtemp(path.data()))
+      throw Error(ErrorKind::Limit, std::string("cannot make a request's folder (") + std::strerror(errno) + ")");
+    path_ = path;
+    const std::lock_guard lock(gFoldersMutex);
+    gFolders.insert(path_);
+  }
+  ~PrivateFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+    const std::lock_guard lock(gFoldersMutex);
+    gFolders.erase(path_);
+  }
+  PrivateFolder(const PrivateFolder&) = delete;
+  PrivateFolder& operator=(const PrivateFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// The bytes of a file written by the media code (by path: ffmpeg writes the video) into a
+// private folder of its own, then removed.
 std::string throughFile(const std::string& extension, const std::function<void(media::Output&)>& write) {
-  static std::atomic<unsigned> counter{0};
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("kouxing-serve-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + extension);
+  const PrivateFolder folder;
+  const std::string path = folder.path() + "/out" + extension;
   {
-    media::Output output(path.string());
+    media::Output output(path);
     write(output);
     output.commit();
   }
-  std::string bytes = support::readFile(path.string());
-  std::filesystem::remove(path);
-  return bytes;
+  return support::readFile(path);
 }
 
 }  // namespace
@@ -190,6 +225,13 @@ int cmdServe(const Args& a) {
   };
   const auto web = paths.dataDir / "web";
   if (std::filesystem::is_regular_file(web / "index.html")) hooks.webDir = web.string();
+  hooks.abandon = [] {  // the service exits with a request still being made: its files go
+    const std::lock_guard lock(gFoldersMutex);
+    for (const auto& folder : gFolders) {
+      std::error_code ignored;
+      std::filesystem::remove_all(folder, ignored);
+    }
+  };
   hooks.sampleRate = 22050;  // espeak-ng's: what a sentence's audio is at unless a client asks for another
   return serve::run(o, hooks);
 }

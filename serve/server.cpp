@@ -5,13 +5,17 @@
 // with a message.
 #include "serve/server.h"
 
+#include <malloc.h>
+
 #include <atomic>
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +28,7 @@
 
 #include "kouxing/error.h"
 #include "kouxing/version.h"
+#include "serve/http.h"
 #include "serve/sentence.h"
 #include "support/files.h"
 #include "support/json.h"
@@ -59,35 +64,6 @@ std::string lowered(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
-}
-
-bool isLoopback(const std::string& address) {
-  boost::system::error_code ec;
-  const auto a = asio::ip::make_address(address, ec);
-  return !ec && a.is_loopback();
-}
-
-// The names a request's Host may give for a service on `address`.
-std::vector<std::string> hostNames(const std::string& address) {
-  std::vector<std::string> names;
-  if (isLoopback(address))
-    names = {"127.0.0.1", "localhost", "[::1]"};
-  else if (address == "0.0.0.0" || address == "::")
-    names = {};  // any of the machine's: checked by the token
-  else
-    names = {address.find(':') != std::string::npos ? "[" + address + "]" : address};
-  return names;
-}
-
-// Compares in time independent of where the strings differ.
-// Whether the `given` token is the `secret`, in a time that depends only on the given one's
-// length: neither where they first differ nor the secret's length shows in it.
-bool sameSecret(std::string_view given, std::string_view secret) {
-  if (secret.empty()) return false;
-  std::size_t diff = given.size() ^ secret.size();
-  for (std::size_t i = 0; i < given.size(); ++i)
-    diff |= static_cast<unsigned char>(given[i] ^ secret[i % secret.size()]);
-  return diff == 0;
 }
 
 std::string contentType(const std::string& path) {
@@ -135,7 +111,11 @@ struct Shared {
 // One open connection, counted against Limits::connections while it lives.
 struct ConnectionCount {
   explicit ConnectionCount(Shared& s) : shared(s) { ++shared.connections; }
-  ~ConnectionCount() { --shared.connections; }
+  ~ConnectionCount() {
+    // the last one gone: what the connections held goes back to the system (glibc keeps freed
+    // memory in its arenas otherwise: 15 MiB over the soak's 48 hostile clients)
+    if (--shared.connections == 0) ::malloc_trim(0);
+  }
   ConnectionCount(const ConnectionCount&) = delete;
   ConnectionCount& operator=(const ConnectionCount&) = delete;
   Shared& shared;
@@ -152,6 +132,9 @@ struct Job {
   Clock::time_point asked = Clock::now();
   bool firstChunkLogged = false;
 };
+
+// The most answers (pongs, errors, ends) that may wait for a client that does not read.
+constexpr std::size_t kMostWaitingControls = 256;
 
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
@@ -401,8 +384,31 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   void enqueue(Out out) {
     if (closed_) return;
     bytes_ += out.text.size();
+    if (!out.job) ++controls_;
     out_.push_back(std::move(out));
+    if (!out_.back().job && overQueued()) return;
     pump();
+  }
+
+  // Every reply waiting for the client counts against its limit, not only a sentence's chunks: a
+  // client that sends pings or garbage and never reads would have the service queue an answer to
+  // each for ever. Past kMostWaitingControls such replies, or the byte limit, it is closed.
+  bool overQueued() {
+    const std::size_t waiting = releasedBytes();
+    if (controls_ <= kMostWaitingControls && waiting <= shared_.options.limits.bufferedBytes) return false;
+    log(who() + ": the client is not reading its replies (" + std::to_string(controls_) + " answers, " +
+        std::to_string(waiting) + " bytes waiting): connection closed");
+    closed_ = true;  // first: what is cancelled below queues no more answers
+    cancelAll("slow-reader");
+    timer_.cancel();
+    out_.erase(writing_ && !out_.empty() ? std::next(out_.begin()) : out_.begin(),
+               out_.end());  // not one being written
+    bytes_ = out_.empty() ? 0 : out_.front().text.size();
+    controls_ = !out_.empty() && !out_.front().job ? 1 : 0;
+    boost::system::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
+    beast::get_lowest_layer(ws_).socket().close(ignored);
+    return true;
   }
 
   // A control message (an error, a pong, the end of a stopped sentence): ahead of any chunk
@@ -414,7 +420,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     if (writing_ && at != out_.end()) ++at;
     while (at != out_.end() && at->release <= now) ++at;
     bytes_ += text.size();
+    ++controls_;
     out_.insert(at, Out{std::move(text), nullptr, now, 0, false});
+    if (overQueued()) return;
     timer_.cancel();
     pump();
   }
@@ -439,6 +447,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     writing_ = false;
     if (!out_.empty()) {
       bytes_ -= out_.front().text.size();
+      if (!out_.front().job) --controls_;
       out_.pop_front();
     }
     if (ec) {
@@ -458,7 +467,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   unsigned long long number_;
   std::string peer_;
   std::deque<Out> out_;
-  std::size_t bytes_ = 0;
+  std::size_t bytes_ = 0, controls_ = 0;  // controls_: the replies waiting that are not a sentence's
   bool writing_ = false, closed_ = false;
   std::shared_ptr<Job> current_;
   std::deque<SayRequest> queued_;
@@ -481,7 +490,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void run() {
     parser_.emplace();
     parser_->body_limit(shared_.options.limits.messageBytes);
-    parser_->header_limit(16 * 1024);
+    parser_->header_limit(static_cast<std::uint32_t>(kHeaderBytes));
     stream_.expires_after(std::chrono::seconds(15));
     http::async_read(stream_, buffer_, *parser_,
                      [self = shared_from_this()](beast::error_code ec, std::size_t) { self->onRead(ec); });
@@ -501,64 +510,48 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     request_ = parser_->release();
-    const std::string target(request_.target());
-    const std::string path = target.substr(0, target.find('?'));
-    const std::string host(request_[http::field::host]), origin(request_[http::field::origin]);
-    if (!hostAllowed(host, shared_.options.address, shared_.port)) {
-      log(who() + ": refused: Host \"" + host + "\" is not this service");
-      return respond(http::status::forbidden, "this service answers to its own address only\n");
+    HttpRequest asked;
+    asked.method = std::string(request_.method_string());
+    asked.target = std::string(request_.target());
+    asked.host = std::string(request_[http::field::host]);
+    asked.origin = std::string(request_[http::field::origin]);
+    asked.authorization = std::string(request_[http::field::authorization]);
+    asked.upgrade = websocket::is_upgrade(request_);
+    HttpPolicy policy;
+    policy.address = shared_.options.address;
+    policy.port = shared_.port;
+    policy.allowedOrigins = shared_.options.allowedOrigins;
+    policy.token = shared_.options.token;
+    policy.connections = shared_.connections;
+    policy.connectionLimit = shared_.options.limits.connections;
+    policy.hasFile = [this](const std::string& path) { return shared_.files.count(path) > 0; };
+    const HttpDecision d = decide(asked, policy);
+    switch (d.route) {
+      case HttpRoute::Refused:
+        if (!d.logged.empty()) log(who() + ": " + d.logged);
+        return respond(static_cast<http::status>(d.status), d.message);
+      case HttpRoute::WebSocket: {
+        count_.reset();  // the WebSocket session counts itself
+        auto session = std::make_shared<WsSession>(stream_.release_socket(), shared_, number_, peer_);
+        shared_.sockets.remove_if([](const std::weak_ptr<WsSession>& w) { return w.expired(); });
+        shared_.sockets.push_back(session);
+        session->run(std::move(request_));
+        return;
+      }
+      case HttpRoute::Say: return makeFile();
+      case HttpRoute::Health: return respond(http::status::ok, "{\"ok\": true}\n", "application/json");
+      case HttpRoute::Favicon: return respond(http::status::no_content, "");
+      case HttpRoute::Head: return sendHead(false);
+      case HttpRoute::Avatar: return sendHead(true);
+      case HttpRoute::File: break;
     }
-    if (!originAllowed(origin, shared_.options.address, shared_.port, shared_.options.allowedOrigins)) {
-      log(who() + ": refused: Origin \"" + origin + "\"");
-      return respond(http::status::forbidden, "pages from " + origin + " may not use this service\n");
-    }
-    if (shared_.options.token && !tokenGiven(target)) {
-      log(who() + ": refused: no token or a wrong one");
-      return respond(http::status::unauthorized,
-                     "this service needs its token (?token=… or Authorization: Bearer …)\n");
-    }
-    if (shared_.connections > shared_.options.limits.connections) {
-      log(who() + ": refused: " + std::to_string(shared_.connections - 1) + " connections open");
-      return respond(http::status::service_unavailable, "too many connections: try again later\n");
-    }
-    if (websocket::is_upgrade(request_)) {
-      if (path != "/ws") return respond(http::status::not_found, "the WebSocket is at /ws\n");
-      count_.reset();  // the WebSocket session counts itself
-      auto session = std::make_shared<WsSession>(stream_.release_socket(), shared_, number_, peer_);
-      shared_.sockets.remove_if([](const std::weak_ptr<WsSession>& w) { return w.expired(); });
-      shared_.sockets.push_back(session);
-      session->run(std::move(request_));
-      return;
-    }
-    if (path == "/say") {
-      if (request_.method() != http::verb::post) return respond(http::status::method_not_allowed, "POST /say\n");
-      return makeFile();
-    }
-    if (request_.method() != http::verb::get && request_.method() != http::verb::head)
-      return respond(http::status::method_not_allowed, "GET only\n");
-    if (path == "/health") return respond(http::status::ok, "{\"ok\": true}\n", "application/json");
-    if (path == "/favicon.ico") return respond(http::status::no_content, "");
-    if (path == "/head.glb" || path == "/avatar.glb") return sendHead(path == "/avatar.glb");
-    const auto file = shared_.files.find(path == "/" ? "/index.html" : path);
-    if (file == shared_.files.end()) return respond(http::status::not_found, "not found\n");
+    const std::string& file = shared_.files.at(d.path);
     try {
-      respond(http::status::ok, support::readFile(file->second), contentType(file->second));
+      respond(http::status::ok, support::readFile(file), contentType(file));
     } catch (const std::exception& e) {
       log(who() + ": " + e.what());
       respond(http::status::internal_server_error, "the file could not be read\n");
     }
-  }
-
-  bool tokenGiven(const std::string& target) const {
-    const std::string& token = *shared_.options.token;
-    const std::string auth(request_[http::field::authorization]);
-    if (auth.starts_with("Bearer ") && sameSecret(auth.substr(7), token)) return true;
-    const auto q = target.find('?');
-    if (q == std::string::npos) return false;
-    std::stringstream query(target.substr(q + 1));
-    for (std::string pair; std::getline(query, pair, '&');)
-      if (pair.starts_with("token=") && sameSecret(pair.substr(6), token)) return true;
-    return false;
   }
 
   // On a worker, then answered from the io thread.
@@ -658,29 +651,6 @@ std::map<std::string, std::string> webFiles(const std::string& dir) {
 
 }  // namespace
 
-bool hostAllowed(std::string_view host, const std::string& address, int port) {
-  if (host.empty()) return false;
-  const std::string h = lowered(host);
-  const auto names = hostNames(address);
-  if (names.empty()) return true;
-  for (const auto& name : names)
-    if (h == name + ":" + std::to_string(port) || (port == 80 && h == name)) return true;
-  return false;
-}
-
-bool originAllowed(std::string_view origin, const std::string& address, int port,
-                   const std::vector<std::string>& allowedOrigins) {
-  if (origin.empty()) return true;  // not a browser page (a browser always sends one on a WebSocket)
-  const std::string o = lowered(origin);
-  for (const auto& allowed : allowedOrigins)
-    if (o == lowered(allowed)) return true;
-  if (!o.starts_with("http://")) return false;
-  const auto names = hostNames(address);
-  for (const auto& name : names)
-    if (o == "http://" + name + ":" + std::to_string(port)) return true;
-  return false;
-}
-
 int run(const ServeOptions& options, const Hooks& hooks) {
   // First, so that it goes last: sessions still in the io context's queue when it is destroyed
   // count themselves out of it.
@@ -736,7 +706,30 @@ int run(const ServeOptions& options, const Hooks& hooks) {
     shutdownCheck();
   });
   io.run();
-  workers.join();
+  // The workers finish what they hold (a sentence is cut at its next chunk; a file is made
+  // whole), but not for ever: a worker stuck past the deadline (a voice or ffmpeg that hangs)
+  // does not keep the service from exiting.
+  std::mutex joinMutex;
+  std::condition_variable joinedSignal;
+  bool joined = false;
+  std::thread joiner([&] {
+    workers.join();
+    const std::lock_guard lock(joinMutex);
+    joined = true;
+    joinedSignal.notify_all();
+  });
+  {
+    std::unique_lock lock(joinMutex);
+    const auto waitFor = std::chrono::seconds(kShutdownSeconds - 3);
+    if (!joinedSignal.wait_for(lock, waitFor, [&] { return joined; })) {
+      log("a worker did not finish within " + std::to_string(kShutdownSeconds - 3) +
+          " s of the connections closing: exiting without it");
+      if (hooks.abandon) hooks.abandon();
+      std::fflush(nullptr);
+      std::_Exit(0);
+    }
+  }
+  joiner.join();
   log("stopped");
   return 0;
 }

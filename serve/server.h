@@ -19,6 +19,7 @@
 
 #include "export/solve.h"
 #include "pipeline/pipeline.h"
+#include "serve/http.h"  // hostAllowed, originAllowed: the checks every request passes
 #include "serve/protocol.h"
 #include "visemes/assign.h"
 
@@ -26,6 +27,8 @@ namespace kouxing::serve {
 
 // The shortest token the service takes, in bytes (`openssl rand -hex 16` makes one of 32).
 inline constexpr std::size_t kShortestToken = 16;
+// The most seconds from SIGTERM to the service's exit.
+inline constexpr int kShutdownSeconds = 8;
 
 struct Hooks {
   // A sentence's performance, as `say` makes it for the request's text and options. May throw a
@@ -40,6 +43,9 @@ struct Hooks {
   // GET /head.glb: the head with ARKit's shapes as morph targets, for the page; GET /avatar.glb
   // the same in a Ready Player Me armature, for TalkingHead (`armature` true). Runs on a worker.
   std::function<std::string(bool armature)> head;
+  // Called when the service exits with workers still busy past the shutdown deadline (they are
+  // not waited for): remove what they were writing. May be empty.
+  std::function<void()> abandon;
   std::string webDir;      // the page's files (index.html, …); empty: no page
   int sampleRate = 22050;  // the voice's own
   int fps = 30;
@@ -56,14 +62,9 @@ struct ServeOptions {
 };
 
 // Serves until SIGTERM or SIGINT, then closes every connection (WebSocket close "going away") and
-// returns 0. Throws a kouxing::Error when it cannot listen.
+// returns 0: within kShutdownSeconds, whatever a worker waits on (connections still open after 3 s
+// are cut; workers still busy 5 s after that are not waited for: Hooks::abandon, then the
+// process exits 0). Throws a kouxing::Error when it cannot listen.
 int run(const ServeOptions& options, const Hooks& hooks);
-
-// Whether a request's Host and Origin headers are acceptable to a service listening on
-// `address`:`port` (pure; the server's check, exposed for its tests). An empty origin is a client
-// that is not a browser page.
-bool hostAllowed(std::string_view host, const std::string& address, int port);
-bool originAllowed(std::string_view origin, const std::string& address, int port,
-                   const std::vector<std::string>& allowedOrigins);
 
 }  // namespace kouxing::serve

@@ -174,7 +174,7 @@ target_link_libraries(serve-client PRIVATE Boost::headers Threads::Threads kouxi
 kouxing_test_executable(serve_tests serve_test.cpp)
 target_link_libraries(serve_tests PRIVATE kouxing_serve)
 add_test(NAME serve_live COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/serve_test.sh $<TARGET_FILE:kouxing>
-         $<TARGET_FILE:serve-client> ${CMAKE_CURRENT_BINARY_DIR}/serve)
+         $<TARGET_FILE:serve-client> ${CMAKE_CURRENT_BINARY_DIR}/serve $<$<BOOL:${KOUXING_SANITIZE}>:sanitized>)
 set_tests_properties(serve_live PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 # Its page in headless Chromium (tests/serve_page.sh): typed, spoken, open at /a/ and closed at
 # /p/. The release pass only, as the other browser tests.

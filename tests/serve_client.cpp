@@ -4,7 +4,7 @@
 //
 //   serve-client PORT [--clients N] [--repeat R] [--pcm F] [--phones F] [--messages F]
 //                [--stop-after N] [--options JSON] [--origin O] [--host H] [--idle-client]
-//                [--garbage-client] [--expect-refused] [--timeout S] TEXT…
+//                [--garbage-client] [--expect-refused] [--timeout S] [--retry-busy S] TEXT…
 //
 // Each of N clients says every TEXT R times, one after another (waiting for each end). --pcm and
 // --phones take the first client's first sentence: its audio (16-bit little-endian) and phones
@@ -42,6 +42,7 @@ namespace {
 struct Options {
   std::string port;
   int clients = 1, repeat = 1, stopAfter = -1, timeoutSeconds = 120;
+  double retryBusySeconds = 0;  // --retry-busy S: a declined handshake (503: too many connections) tried again
   std::string pcm, phones, messages, origin, host, token;
   bool withToken = false;        // --token given, even empty: it is sent
   std::size_t paddingBytes = 0;  // --header-bytes N: an X-Padding header of N bytes
@@ -115,7 +116,17 @@ void send(Socket& ws, const Json& j) {
 void runClient(int number, const Options& o, std::map<std::size_t, std::vector<std::uint8_t>>& audioByText) {
   try {
     asio::io_context io;
-    auto ws = connect(io, o);
+    std::unique_ptr<Socket> ws;
+    // as a polite client does with "503: try again later", for --retry-busy seconds
+    for (const auto giveUp = Clock::now() + std::chrono::duration<double>(o.retryBusySeconds);;) {
+      try {
+        ws = connect(io, o);
+        break;
+      } catch (const beast::system_error& e) {
+        if (e.code() != websocket::error::upgrade_declined || Clock::now() >= giveUp) throw;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
     const Json hello = readJson(*ws);
     if (hello.value("type", "") != "hello" || hello.value("v", 0) != 1) return fail("no hello: " + hello.dump());
     std::ofstream messages;
@@ -293,6 +304,8 @@ int main(int argc, char** argv) {
       o.clients = std::stoi(value());
     else if (arg == "--repeat")
       o.repeat = std::stoi(value());
+    else if (arg == "--retry-busy")
+      o.retryBusySeconds = std::stod(value());
     else if (arg == "--stop-after")
       o.stopAfter = std::stoi(value());
     else if (arg == "--timeout")

@@ -4,8 +4,10 @@
 # silence) and its phones are `phones --voice espeak`'s; a sentence stopped mid-stream ends early;
 # 8 clients × 3 sentences at once, with one that never reads and one that sends garbage, all
 # answered whole and alike; a foreign Origin, a foreign Host and a missing token refused; POST
-# /say's files; SIGTERM closes it with exit 0. Logs stay in OUT_DIR.
-#   serve_test.sh KOUXING SERVE_CLIENT OUT_DIR
+# /say's files; SIGTERM closes it with exit 0; issue 38's hostile cases (planted links and FIFOs,
+# a shutdown with a worker busy, a ping flood, the soak of 48 hostile and 4 honest clients). Logs
+# stay in OUT_DIR.
+#   serve_test.sh KOUXING SERVE_CLIENT OUT_DIR [sanitized]
 set -u
 kx=$1 client=$2 out=$3
 rm -rf "$out" && mkdir -p "$out"
@@ -151,6 +153,77 @@ check "and answered once that connection has closed" "$answered"
 kill -TERM "$server" && wait "$server"
 server=
 check "the refusal was logged" "$(grep -q 'refused: 1 connections open' "$out/limit.log"; echo $?)"
+# 9. issue 38: each POST /say's files go in a private folder of its own (mkdtemp, 0700) under the
+#    temporary folder: links and FIFOs planted at the names it used to write (kouxing-serve-PID-N)
+#    neither get a file overwritten nor stall it; nothing is left behind.
+mkdir -p "$tmp/t"
+printf 'precious\n' >"$tmp/victim"
+TMPDIR=$tmp/t start_server "$out/private.log"
+for n in 0 1 2 3; do
+  ln -s "$tmp/victim" "$tmp/t/kouxing-serve-$server-$n.mp4"
+  ln -s "$tmp/victim" "$tmp/t/kouxing-serve-$server-$n.wav"
+  mkfifo "$tmp/t/kouxing-serve-$server-$((n + 4)).mp4" "$tmp/t/kouxing-serve-$server-$((n + 4)).wav"
+done
+statuses=
+for format in wav mp4 wav mp4; do
+  statuses="$statuses $(timeout 60 "$client" "$port" --http POST /say --body "{\"text\": \"ni3\", \"format\": \"$format\"}" --out "$tmp/p.$format")"
+done
+check "POST /say beside planted links and FIFOs: answered ($statuses), the link's target untouched" \
+  "$([ "$statuses" = " 200 200 200 200" ] && [ "$(cat "$tmp/victim")" = precious ]; echo $?)"
+check "and no request's folder is left" "$([ -z "$(find "$tmp/t" -name 'kouxing-serve-??????' -type d)" ]; echo $?)"
+# a long video: its folder is private while it is made, and SIGTERM ends the service within its
+# deadline (8 s) even with the worker busy, leaving nothing behind
+long_text=$(printf '我们是中国科学技术大学的学生。%.0s' $(seq 60))
+"$client" "$port" --http POST /say --body "{\"text\": \"$long_text\", \"format\": \"mp4\"}" --out "$tmp/long.mp4" \
+  --timeout 120 >/dev/null 2>&1 &
+poster=$!
+folder=
+for _ in $(seq 100); do folder=$(find "$tmp/t" -maxdepth 1 -name 'kouxing-serve-??????' -type d | head -1); [ -n "$folder" ] && break; sleep 0.1; done
+check "a request's folder is the service's alone (mode $(stat -c %a "$folder" 2>/dev/null))" \
+  "$([ -n "$folder" ] && [ "$(stat -c %a "$folder")" = 700 ]; echo $?)"
+sleep 1
+began=$(date +%s%N)
+kill -TERM "$server"
+wait "$server"
+rc=$?
+took=$((($(date +%s%N) - began) / 1000000))
+server=
+kill "$poster" 2>/dev/null
+check "SIGTERM with a long video being made: exit $rc within the 8 s deadline (${took} ms)" \
+  "$([ "$rc" = 0 ] && [ "$took" -lt 9000 ]; echo $?)" || tail -3 "$out/private.log"
+check "and its folder is removed" "$([ -z "$(find "$tmp/t" -name 'kouxing-serve-??????' -type d)" ]; echo $?)"
+
+# 10. issue 38: a WebSocket client that sends pings and garbage and never reads is closed once its
+#     answers pile up (every reply counts against its limit), and the service goes on.
+start_server "$out/flood.log"
+for _ in 1 2 3; do  # (a flood whose own TCP stalls first, exit 3, is tried again)
+  python3 "$(dirname "$0")/serve_hostile.py" flood "$port" >"$tmp/flood.txt"
+  [ $? != 3 ] && break
+done
+check "a client flooding pings without reading is closed: $(cat "$tmp/flood.txt")" \
+  "$(grep -q '^closed by the service' "$tmp/flood.txt" && grep -q 'not reading its replies' "$out/flood.log"; echo $?)"
+check "and the service still answers" "$("$client" "$port" ni3 | grep -qx ok; echo $?)"
+rss=$(awk '/VmRSS/ {print $2}' "/proc/$server/status")
+for _ in 1 2 3 4 5; do python3 "$(dirname "$0")/serve_hostile.py" flood "$port" >/dev/null; done
+sleep 1
+rss_after=$(awk '/VmRSS/ {print $2}' "/proc/$server/status")
+check "five more floods leave its memory where it was (${rss} → ${rss_after} KiB)" \
+  "$([ $((rss_after - rss)) -lt 10240 ]; echo $?)"
+kill -TERM "$server" && wait "$server"
+server=
+
+# 11. issue 38: the soak, bounded in time: 48 hostile connections (never reading, garbage,
+#     slowloris) while 4 honest clients speak 20 sentences each; every one answered whole, the
+#     memory after within 20 MB of before (the release pass: the sanitizers' memory is another).
+if [ "${4:-}" != sanitized ]; then
+  start_server "$out/soak.log"
+  timeout 400 python3 "$(dirname "$0")/serve_hostile.py" soak "$port" "$server" "$client" 300 >"$out/soak.txt"
+  rc=$?
+  check "the soak: $(tr '\n' ' ' <"$out/soak.txt" | cut -c1-300)" "$rc" || tail -20 "$out/soak.txt"
+  kill -TERM "$server" && wait "$server"
+  server=
+fi
+
 expect_exit "serve --listen on a network needs a token" 2 "needs\|--token" -- "$kx" serve --listen 0.0.0.0 --port 0
 expect_exit "serve --token ''" 2 "--token is 0 bytes: a token needs at least 16" -- timeout 10 "$kx" serve --token '' --port 0
 expect_exit "serve --token of 15 bytes" 2 "--token is 15 bytes" -- timeout 10 "$kx" serve --token 0123456789abcde --port 0
