@@ -179,5 +179,25 @@ for case in "${bad[@]}"; do
     "$([ $rc = 2 ] && grep -qF "bad.script:3: ${case#*:}" "$tmp/err"; echo $?)" || cat "$tmp/err"
 done
 
+# 7. Every command works from frame 0 (issue 38): a `type` at frame 0 was dropped (the window's
+#    first frames lay it out without its text box), and --once then waited for ever. Typed at 0
+#    with its enter at 0, 1 or 6, the sentence is made and played, and --once quits; a script that
+#    asks for no sentence (or one that fails) quits too.
+for enter_at in 0 1 6; do
+  printf '0 type ni3 hao3\n%s enter\n' "$enter_at" >"$tmp/early.script"
+  timeout 60 "$kx" view --script "$tmp/early.script" --once --mute --voice none --log "$tmp/early.log" 2>"$tmp/err"
+  rc=$?
+  check "type at frame 0, enter at $enter_at: the sentence is made and --once quits (exit $rc)" \
+    "$([ $rc = 0 ] && [ "$(ask "$tmp/early.log" "[e.get('text') for e in events if e['event'] == 'sentence']")" = "['ni3 hao3']" ]; echo $?)" ||
+    cat "$tmp/err"
+done
+for script in '0 play' '0 zoom 2\n1 view side' '0 type xq9\n0 enter'; do
+  printf "$script\n" >"$tmp/none.script"
+  timeout 60 "$kx" view --script "$tmp/none.script" --once --mute --voice none 2>"$tmp/err"
+  rc=$?
+  check "a script with no sentence to play ($(printf "$script" | tr '\n' ';')): --once quits (exit $rc)" \
+    "$([ $rc != 124 ]; echo $?)"
+done
+
 echo "viewer_test: $pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -370,6 +370,14 @@ class Viewer {
       if (o_.once && sentence_ && finishedOnce_ && !audio_ && !work_.valid() && nextStep_ >= script_.size() &&
           typing_.empty())
         break;
+      // --once with a script that asked for no sentence (or one that failed): nothing will play, so
+      // it quits a few frames after the script's last step instead of waiting for ever
+      if (o_.once && !script_.empty() && nextStep_ >= script_.size() && typing_.empty() && !releaseEnter_ &&
+          !work_.valid() && !audio_ && (!sentence_ || (finishedOnce_ && !playing_))) {
+        if (++framesAfterScript_ > 5) break;
+      } else {
+        framesAfterScript_ = 0;
+      }
     }
     const double seconds = secondsSince(started);
     if (stage_.on()) {
@@ -611,8 +619,11 @@ class Viewer {
   void runScript() {
     ImGuiIO& io = ImGui::GetIO();
     if (releaseEnter_) io.KeysDown[GLFW_KEY_ENTER] = false, releaseEnter_ = false;
-    if (!typing_.empty() && frame_ >= typeAt_) io.AddInputCharactersUTF8(typing_.c_str()), typing_.clear();
-    while (nextStep_ < script_.size() && script_[nextStep_].frame <= frame_) {
+    // typed once the box has the focus (two frames after the command at the soonest); the commands
+    // after a `type` wait for it, so that an `enter` does not come before the text
+    if (!typing_.empty() && frame_ >= typeAt_ && textFocused_ && !focusText_)
+      io.AddInputCharactersUTF8(typing_.c_str()), typing_.clear();
+    while (typing_.empty() && nextStep_ < script_.size() && script_[nextStep_].frame <= frame_) {
       const ScriptStep& step = script_[nextStep_++];
       const std::string& arg = step.argument;
       if (step.command == "type") {
@@ -807,11 +818,15 @@ class Viewer {
 
   void sentencePanel(float x, float y, float w, float h) {
     fixedWindow("Sentence", x, y, w, h);
-    if (focusText_) ImGui::SetKeyboardFocusHere(), focusText_ = false;
+    // asked again every frame until the box has it: on the window's first frames ImGui lays the
+    // window out without its items, and a request then was lost (a script's `type` at frame 0)
+    if (focusText_) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(-90);
     const bool entered =
         ImGui::InputTextWithHint("##text", "type a sentence (Han or pinyin), then Enter", &input_,
                                  ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+    textFocused_ = ImGui::IsItemActive();
+    if (textFocused_) focusText_ = false;
     if (ImGui::IsItemEdited()) fontsDirty_ |= fonts_.need(input_);
     ImGui::SameLine();
     if ((ImGui::Button("Speak") || entered) && !input_.empty()) submit(input_, o_.frames.has_value());
@@ -980,7 +995,8 @@ class Viewer {
   long frame_ = 0;
   std::string typing_;
   long typeAt_ = 0;
-  bool focusText_ = false, releaseEnter_ = false;
+  bool focusText_ = false, textFocused_ = false, releaseEnter_ = false;
+  int framesAfterScript_ = 0;
   std::optional<std::string> pendingScreenshot_, pendingWindowShot_;
 };
 
