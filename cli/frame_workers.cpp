@@ -19,6 +19,7 @@ namespace {
 
 // What a worker tells the parent, a byte each, on its `ready` pipe.
 constexpr char kFrameDone = 'F';  // its next frame is in its next slot
+constexpr int kOutOfMemory = -2;  // a worker's error kind for std::bad_alloc
 constexpr char kFailed = 'E';     // then the error's kind (an int, -1: not a kouxing::Error) and message, to EOF
 constexpr char kTimings = 'T';    // then its PaintTimings, and it exits
 
@@ -75,6 +76,8 @@ void sendError(int fd, int kind, const std::string& message) {
     _exit(0);
   } catch (const Error& e) {
     sendError(ready, static_cast<int>(e.kind()), e.what());
+  } catch (const std::bad_alloc&) {  // the system's limit, as in the parent (cli/main.cpp)
+    sendError(ready, kOutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     sendError(ready, -1, e.what());
   }
@@ -165,6 +168,7 @@ void FrameWorkers::failed(Worker& w, char first) {
                              (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
                                                   : "exit " + std::to_string(WEXITSTATUS(status))) +
                              ")");
+  if (kind == kOutOfMemory) throw std::bad_alloc();
   if (kind < 0) throw std::runtime_error(message);
   throw Error(static_cast<ErrorKind>(kind), message);
 }

@@ -745,8 +745,11 @@ int runCommand(int argc, char** argv) {
     if (e.kind() == ErrorKind::Argument) std::cerr << "(kouxing --help lists the commands)\n";
     return e.kind() == ErrorKind::Voice ? 4 : 2;
   } catch (const std::bad_alloc&) {
-    std::cerr << "kouxing: out of memory\n";
-    return 3;
+    // the system's limit, not a fault of kouxing's: what was asked for needs more memory than
+    // it gives (a 4096x4096 picture over four views, a limit set with ulimit or a cgroup)
+    std::cerr << "kouxing: out of memory: this run needs more than the system gives it (a large --size, several "
+                 "views or a long input: ask for less, or give it more memory)\n";
+    return 2;
   } catch (const std::exception& e) {
     // a fault of kouxing's, not of the input: 3, so that check's 1 (a case failed) stays apart
     std::cerr << "kouxing: internal error: " << shown(e.what()) << "\n";

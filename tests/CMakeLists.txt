@@ -57,7 +57,7 @@ target_include_directories(craft_glb PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(craft_glb PRIVATE kouxing_warnings)
 
 add_test(NAME cli_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_test.sh $<TARGET_FILE:kouxing>
-         $<TARGET_FILE:craft_glb> ${PROJECT_SOURCE_DIR})
+         $<TARGET_FILE:craft_glb> ${PROJECT_SOURCE_DIR} $<$<BOOL:${KOUXING_SANITIZE}>:sanitized>)
 
 # Hostile helpers, recordings and alignments (issue 20), with the recordings craft-audio writes.
 add_executable(craft-audio craft_audio.cpp)

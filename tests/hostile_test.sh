@@ -4,7 +4,7 @@
 # exit 2 before the work, checks that must not pass what they do not understand, data that must
 # be refused, and messages that must be safe to print. Each case asserts the exit status, the
 # message and the files left behind.
-#   hostile_test.sh KOUXING CRAFT_GLB SOURCE_DIR
+#   hostile_test.sh KOUXING CRAFT_GLB SOURCE_DIR [sanitized]
 kx=$1
 craft=$2
 src=$3
@@ -311,6 +311,23 @@ check "measure CONTROL=VALUE still measures a pose" $?
 # standard input still streams
 printf 'ba1 200\n' | "$kx" phones --syllables - | grep -q "	p	"
 check "--syllables - reads standard input" $?
+
+# -- 11. issue 38: the system's memory runs out (a picture of 4096x4096 over four views, under a
+#    1.5 GB address-space limit): exit 2 with the limit said, not 3 (kouxing's fault), in say's own
+#    process and in its frame workers alike, and nothing left behind. (Not under the sanitizers:
+#    their shadow memory needs terabytes of address space.)
+if [ "${4:-}" != sanitized ]; then
+  mkdir -p "$tmp/oom"
+  for run in "say 八 --voice none --jobs 1 -o $tmp/oom/a.mp4" "say 八 --voice none --jobs 2 -o $tmp/oom/b.mp4" \
+    "pose -o $tmp/oom/c.png" "say 八 --voice none --jobs 1 -o $tmp/oom/frames/"; do
+    # shellcheck disable=SC2086
+    expect_exit "out of memory: ${run%% -o*} --size 4096x4096 --view all" 2 \
+      "out of memory: this run needs more than the system gives it" -- \
+      bash -c "ulimit -v 1500000; exec timeout 300 '$kx' $run --size 4096x4096 --view all"
+  done
+  [ -z "$(ls -A "$tmp/oom")" ]
+  check "and no output or temporary file is left" $? || ls -A "$tmp/oom"
+fi
 
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
