@@ -240,6 +240,18 @@ for jobs in 1 2; do
        grep -c '"status":"done"' "$tmp/longline$jobs/summary.json" | grep -qx 3; echo $?)"
 done
 
+# a manifest line's own files: a FIFO or a device fails that line at once, the others are made
+mkdir -p "$tmp/linefiles"
+mkfifo "$tmp/linefiles/s.fifo"
+printf '{"id": "f", "syllables": "s.fifo"}\n{"id": "d", "textgrid": "/dev/zero"}\n{"id": "ok", "text": "八"}\n' \
+  >"$tmp/linefiles/m.jsonl"
+timeout 60 "$kx" batch "$tmp/linefiles/m.jsonl" -o "$tmp/linefiles/out/" "${stream[@]}" 2>"$tmp/linefiles.err"
+rc=$?
+check "a line's FIFO or device fails that line at once, the rest made (exit $rc)" \
+  "$([ "$rc" = 1 ] && grep -q 's.fifo: is a FIFO, not a file' "$tmp/linefiles.err" &&
+     grep -q '/dev/zero: is a device' "$tmp/linefiles.err" &&
+     [ -s "$tmp/linefiles/out/ok.csv" ]; echo $?)" || cat "$tmp/linefiles.err"
+
 # 7. issue 38: a worker that dies fails its line only (another takes its place); a run killed by
 #    SIGKILL (no handler runs) leaves temporary files, and the rerun clears those of processes that
 #    are gone while a running sibling's (a Slurm task sharing the folder) and another host's stay.
