@@ -258,7 +258,7 @@ check "a line's FIFO or device fails that line at once, the rest made (exit $rc)
 for i in 1 2 3 4 5 6; do printf '{"id": "k%d", "text": "你好，我们是中国科大的学生。"}\n' "$i"; done >"$tmp/six.jsonl"
 "$kx" batch "$tmp/six.jsonl" -o "$tmp/died/" --voice none --size 160x120 --jobs 2 2>"$tmp/died.err" &
 bp=$!
-for _ in $(seq 200); do worker=$(pgrep -f -- "--worker-socket.*$tmp/died/|$tmp/died/.*--worker-socket" | head -1); [ -n "$worker" ] && break; sleep 0.05; done
+for _ in $(seq 600); do worker=$(pgrep -f -- "--worker-socket.*$tmp/died/|$tmp/died/.*--worker-socket" | head -1); [ -n "$worker" ] && break; sleep 0.05; done
 sleep 0.3
 kill -KILL "$worker" 2>/dev/null
 wait "$bp"
@@ -267,7 +267,7 @@ check "a worker killed: its line fails with the reason, the other 5 are made (ex
   "$([ "$rc" = 1 ] && grep -q 'the worker drawing it was killed by signal 9' "$tmp/died.err" &&
      [ "$(ls "$tmp/died" | grep -c '\.mp4$')" = 5 ]; echo $?)" || cat "$tmp/died.err"
 setsid "$kx" batch "$tmp/six.jsonl" -o "$tmp/sigkill/" --voice none --size 160x120 --jobs 2 2>/dev/null &
-for _ in $(seq 400); do ls -A "$tmp/sigkill" 2>/dev/null | grep -q '^\.kouxing-' && break; sleep 0.05; done
+for _ in $(seq 1200); do ls -A "$tmp/sigkill" 2>/dev/null | grep -q '^\.kouxing-' && break; sleep 0.05; done
 kill -KILL -- "-$!" 2>/dev/null
 wait $! 2>/dev/null
 left=$(ls -A "$tmp/sigkill" | grep -c '^\.kouxing-')

@@ -203,12 +203,14 @@ done
 check "a client flooding pings without reading is closed: $(cat "$tmp/flood.txt")" \
   "$(grep -q '^closed by the service' "$tmp/flood.txt" && grep -q 'not reading its replies' "$out/flood.log"; echo $?)"
 check "and the service still answers" "$("$client" "$port" ni3 | grep -qx ok; echo $?)"
-rss=$(awk '/VmRSS/ {print $2}' "/proc/$server/status")
-for _ in 1 2 3 4 5; do python3 "$(dirname "$0")/serve_hostile.py" flood "$port" >/dev/null; done
-sleep 1
-rss_after=$(awk '/VmRSS/ {print $2}' "/proc/$server/status")
-check "five more floods leave its memory where it was (${rss} → ${rss_after} KiB)" \
-  "$([ $((rss_after - rss)) -lt 10240 ]; echo $?)"
+if [ "${4:-}" != sanitized ]; then  # (the sanitizers keep freed memory in quarantine)
+  rss=$(awk '/VmRSS/ {print $2}' "/proc/$server/status")
+  for _ in 1 2 3 4 5; do python3 "$(dirname "$0")/serve_hostile.py" flood "$port" >/dev/null; done
+  sleep 1
+  rss_after=$(awk '/VmRSS/ {print $2}' "/proc/$server/status")
+  check "five more floods leave its memory where it was (${rss} → ${rss_after} KiB)" \
+    "$([ $((rss_after - rss)) -lt 10240 ]; echo $?)"
+fi
 kill -TERM "$server" && wait "$server"
 server=
 
