@@ -23,6 +23,7 @@
 #include <list>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -687,15 +688,17 @@ int run(const ServeOptions& options, const Hooks& hooks) {
   asio::signal_set signals(io, SIGTERM, SIGINT);
   asio::steady_timer deadline(io);
   std::function<void()> shutdownCheck;
+  std::optional<Clock::time_point> stopAsked;
   signals.async_wait([&](beast::error_code error, int signal) {
     if (error) return;
+    stopAsked = Clock::now();
     log(std::string(signal == SIGTERM ? "SIGTERM" : "SIGINT") + ": closing");
     shared.stopping = true;
     acceptor.close();
     for (auto& weak : shared.sockets)
       if (auto s = weak.lock()) s->shutdown();
     // Done when every connection has closed; those that do not close in 3 s are cut.
-    const auto cutAt = Clock::now() + std::chrono::seconds(3);
+    const auto cutAt = *stopAsked + std::chrono::seconds(3);
     shutdownCheck = [&, cutAt] {
       if (shared.connections == 0 || Clock::now() >= cutAt) return io.stop();
       deadline.expires_after(std::chrono::milliseconds(20));
@@ -719,11 +722,12 @@ int run(const ServeOptions& options, const Hooks& hooks) {
     joinedSignal.notify_all();
   });
   {
+    // until a second before the deadline, counted from the signal (the rest for leaving)
     std::unique_lock lock(joinMutex);
-    const auto waitFor = std::chrono::seconds(kShutdownSeconds - 3);
-    if (!joinedSignal.wait_for(lock, waitFor, [&] { return joined; })) {
-      log("a worker did not finish within " + std::to_string(kShutdownSeconds - 3) +
-          " s of the connections closing: exiting without it");
+    const auto giveUpAt = stopAsked.value_or(Clock::now()) + std::chrono::seconds(kShutdownSeconds - 1);
+    if (!joinedSignal.wait_until(lock, giveUpAt, [&] { return joined; })) {
+      log("a worker did not finish within " + std::to_string(kShutdownSeconds - 1) +
+          " s of the signal: exiting without it");
       if (hooks.abandon) hooks.abandon();
       std::fflush(nullptr);
       std::_Exit(0);

@@ -63,7 +63,7 @@ struct ServeOptions {
 
 // Serves until SIGTERM or SIGINT, then closes every connection (WebSocket close "going away") and
 // returns 0: within kShutdownSeconds, whatever a worker waits on (connections still open after 3 s
-// are cut; workers still busy 5 s after that are not waited for: Hooks::abandon, then the
+// are cut; workers still busy 7 s after the signal are not waited for: Hooks::abandon, then the
 // process exits 0). Throws a kouxing::Error when it cannot listen.
 int run(const ServeOptions& options, const Hooks& hooks);
 
