@@ -8,6 +8,7 @@
 kx=$1
 craft=$2
 src=$3
+sanitized=${4:-}  # (kept: a block below sets the positional parameters)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 grep_mode=-F  # the patterns below are fixed strings (escapes, brackets)
@@ -316,7 +317,7 @@ check "--syllables - reads standard input" $?
 #    1.5 GB address-space limit): exit 2 with the limit said, not 3 (kouxing's fault), in say's own
 #    process and in its frame workers alike, and nothing left behind. (Not under the sanitizers:
 #    their shadow memory needs terabytes of address space.)
-if [ "${4:-}" != sanitized ]; then
+if [ "$sanitized" != sanitized ]; then
   mkdir -p "$tmp/oom"
   for run in "say 八 --voice none --jobs 1 -o $tmp/oom/a.mp4" "say 八 --voice none --jobs 2 -o $tmp/oom/b.mp4" \
     "pose -o $tmp/oom/c.png" "say 八 --voice none --jobs 1 -o $tmp/oom/frames/"; do
