@@ -8,6 +8,8 @@
 #include <cctype>
 #include <sstream>
 
+#include "serve/http_beast.h"
+
 namespace kouxing::serve {
 
 namespace beast = boost::beast;
@@ -55,6 +57,18 @@ HttpDecision refused(int status, std::string message, std::string logged = {}) {
 
 }  // namespace
 
+HttpRequest requestOf(const http::request<http::string_body>& m, bool withBody) {
+  HttpRequest r;
+  r.method = std::string(m.method_string());
+  r.target = std::string(m.target());
+  r.host = std::string(m[http::field::host]);
+  r.origin = std::string(m[http::field::origin]);
+  r.authorization = std::string(m[http::field::authorization]);
+  r.upgrade = beast::websocket::is_upgrade(m);
+  if (withBody) r.body = m.body();
+  return r;
+}
+
 ParsedRequest parseHttpRequest(std::string_view raw, std::size_t bodyLimit) {
   http::request_parser<http::string_body> parser;
   parser.header_limit(static_cast<std::uint32_t>(kHeaderBytes));
@@ -77,16 +91,7 @@ ParsedRequest parseHttpRequest(std::string_view raw, std::size_t bodyLimit) {
   if (ec == http::error::header_limit) return parsed.status = 431, parsed;
   if (ec) return parsed.status = 400, parsed;
   if (!parser.is_done()) return parsed;  // the bytes end before the request does
-  const auto& m = parser.get();
-  HttpRequest r;
-  r.method = std::string(m.method_string());
-  r.target = std::string(m.target());
-  r.host = std::string(m[http::field::host]);
-  r.origin = std::string(m[http::field::origin]);
-  r.authorization = std::string(m[http::field::authorization]);
-  r.upgrade = beast::websocket::is_upgrade(m);
-  r.body = m.body();
-  parsed.request = std::move(r);
+  parsed.request = requestOf(parser.get(), true);
   return parsed;
 }
 

@@ -29,7 +29,7 @@
 
 #include "kouxing/error.h"
 #include "kouxing/version.h"
-#include "serve/http.h"
+#include "serve/http_beast.h"
 #include "serve/sentence.h"
 #include "support/files.h"
 #include "support/json.h"
@@ -511,13 +511,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     request_ = parser_->release();
-    HttpRequest asked;
-    asked.method = std::string(request_.method_string());
-    asked.target = std::string(request_.target());
-    asked.host = std::string(request_[http::field::host]);
-    asked.origin = std::string(request_[http::field::origin]);
-    asked.authorization = std::string(request_[http::field::authorization]);
-    asked.upgrade = websocket::is_upgrade(request_);
+    const HttpRequest asked = requestOf(request_, false);  // the body is makeFile's to read
     HttpPolicy policy;
     policy.address = shared_.options.address;
     policy.port = shared_.port;
