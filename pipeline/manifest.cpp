@@ -69,14 +69,6 @@ std::string manifestIdProblem(std::string_view id) {
 ManifestParser::ManifestParser(bool tsv, std::vector<std::string> defaultOutputs)
     : tsv_(tsv), defaultOutputs_(std::move(defaultOutputs)) {}
 
-ManifestLine ManifestParser::unreadable(std::size_t number, const std::string& error) {
-  ManifestLine line;
-  line.number = number;
-  line.index = index_++;
-  line.error = error;
-  return line;
-}
-
 std::optional<ManifestLine> ManifestParser::line(std::string_view text, std::size_t number) {
   if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
   // the byte order mark that spreadsheets and Windows editors write before the first line

@@ -44,8 +44,6 @@ class ManifestParser {
   // wrong), or nothing for a blank line, a comment (#…) and the TSV header. A TSV header that
   // names no id column or an unknown one throws kouxing::Error (the manifest is wrong).
   std::optional<ManifestLine> line(std::string_view text, std::size_t number);
-  // A line too long to read: a sentence with that error (counted, so shards stay aligned).
-  ManifestLine unreadable(std::size_t number, const std::string& error);
 
  private:
   ManifestLine checked(ManifestLine line);
