@@ -63,11 +63,11 @@ glm::vec3 encodedColour(glm::vec3 linear) {
   return out;
 }
 
-// Every shader starts with the version, whether it is the detailed look's, the material colours
-// and lights (render/materials.h) and the lights' functions.
-GLuint link(const char* vertexBody, const char* fragmentBody, bool detailed) {
+// Every shader starts with the version, whether it is the detailed look's, what it is specialised
+// for (`defines`), the material colours and lights (render/materials.h) and the lights' functions.
+GLuint link(const char* vertexBody, const char* fragmentBody, bool detailed, const std::string& defines = {}) {
   const std::string preamble = std::string("#version 330 core\n#define DETAILED ") + (detailed ? "1\n" : "0\n") +
-                               glslMaterialConstants() + shaders::kLighting;
+                               defines + glslMaterialConstants() + shaders::kLighting;
   GLuint vs = compile(GL_VERTEX_SHADER, (preamble + vertexBody).c_str()),
          fs = compile(GL_FRAGMENT_SHADER, (preamble + fragmentBody).c_str());
   GLuint program = glCreateProgram();
@@ -95,6 +95,9 @@ struct GpuMesh {
   int material = 0;
   bool isStatic = false;  // never moves (the body, its shirt): drawn once under every frame
 };
+
+// The largest pixel (metres on the skin) the skin's finer detail is drawn for (drawOffscreen).
+constexpr float kFineDetailPixelM = 0.6f * 0.0013f / 1.25f;
 
 // The index list a camera from anywhere draws (GpuMesh::first, count).
 constexpr std::size_t kEveryTriangle = 3;
@@ -170,11 +173,24 @@ struct Renderer::State {
   std::vector<GpuMesh> meshes;
   // Programs: the surfaces lit per vertex, the eyes per pixel, the strands, the key light's
   // depth and the backdrop (render/shaders.h).
-  GLuint program = 0, eyeProgram = 0, strandProgram = 0, depthProgram = 0, backdropProgram = 0, emptyVao = 0;
+  GLuint eyeProgram = 0, depthProgram = 0, backdropProgram = 0, emptyVao = 0;
+  GLuint lockProgram = 0, lineProgram = 0;  // the strands: locks as ribbons, the fine hairs as lines
+  // The surfaces' program, one a material (llvmpipe runs every side of a branch, so one shader for
+  // all of them would cost every vertex all of them; 1, the eyes, has its own), and the skin's
+  // with its finer scales of detail too, for pictures whose pixels show them (fineDetailPixel).
+  std::array<GLuint, 6> surfaceProgram{};
+  GLuint fineSkinProgram = 0;
+  std::vector<GLuint> surfacePrograms() const {
+    std::vector<GLuint> all{fineSkinProgram};
+    for (GLuint p : surfaceProgram)
+      if (p) all.push_back(p);
+    return all;
+  }
   HeadBounds bounds;  // of the rest skin
   Look look;
   // The key light's shadow map, drawn each frame from the posed head.
   GLuint shadowFbo = 0, shadowDepth = 0;
+  GLuint detailPlane = 0;  // the fine detail's noise lattices (render/skin_paint.h), texture unit 1
   static constexpr int kShadowSize = 512;
   // what casts the shadows: the posed cage (the skin as the muscle core moves it, unrefined: the
   // map's texels are coarser than its faces anyway)
@@ -190,7 +206,14 @@ struct Renderer::State {
   std::vector<glm::vec4> strandLit;                    // two a point: the colour as lit, and 1 for a lock
   glm::vec3 strandsLitFrom{0};                         // the camera they were last lit for
   GLuint strandVao = 0, strandPositions = 0, strandTangents = 0, strandStatic = 0, strandKind = 0, strandIndices = 0;
-  GLsizei strandIndexCount = 0, lineIndexCount = 0;  // the locks' triangles, then the fine hairs' lines
+  // each strand's triangles (a lock) or lines (a brow hair, a lash); what a frame draws of them,
+  // the locks' first (those rooted on the far side of the head left out), and for which camera
+  std::vector<std::vector<std::uint32_t>> strandIndexLists;
+  std::vector<std::size_t> strandRootAt;  // where each strand's points begin in strandPoints
+  std::vector<std::uint32_t> strandsDrawn;
+  std::vector<bool> strandShown;
+  GLsizei lockIndexCount = 0, lineIndexCount = 0;
+  glm::vec3 strandsChosenFrom{0};
   // the hair's layer over the scalp (render/groom.h HairLayer): posed each update
   GLuint layerProgram = 0, layerVao = 0, layerPositions = 0, layerNormals = 0, layerFlow = 0, layerRest = 0,
          layerRestFlow = 0, layerIndices = 0;
@@ -438,9 +461,16 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     s.look.eyes = {kIrisAlbedo, kIrisAlbedo * 0.5f, {}};
   }
   const bool detailed = s.look.detailed;
-  s.program = link(shaders::kSurfaceVertex, shaders::kSurfaceFragment, detailed);
+  for (int material : {0, 2, 3, 4, 5})
+    s.surfaceProgram[static_cast<std::size_t>(material)] =
+        link(shaders::kSurfaceVertex, shaders::kSurfaceFragment, detailed,
+             "#define MATERIAL " + std::to_string(material) + "\n#define FINE_DETAIL 0\n");
+  if (detailed)
+    s.fineSkinProgram = link(shaders::kSurfaceVertex, shaders::kSurfaceFragment, detailed,
+                             "#define MATERIAL 0\n#define FINE_DETAIL 1\n");
   s.eyeProgram = link(shaders::kEyeVertex, shaders::kEyeFragment, detailed);
-  s.strandProgram = link(shaders::kStrandVertex, shaders::kStrandFragment, detailed);
+  s.lockProgram = link(shaders::kStrandVertex, shaders::kStrandFragment, detailed, "#define LINES 0\n");
+  s.lineProgram = link(shaders::kStrandVertex, shaders::kStrandFragment, detailed, "#define LINES 1\n");
   s.depthProgram = link(shaders::kDepthVertex, shaders::kDepthFragment, detailed);
   s.backdropProgram = link(shaders::kBackdropVertex, shaders::kBackdropFragment, detailed);
   s.layerProgram = link(shaders::kHairLayerVertex, shaders::kHairLayerFragment, detailed);
@@ -650,7 +680,6 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
   // The strands: each point drawn twice (either side of the ribbon), its quads' triangles fixed.
   if (!s.groom.strands.empty()) {
     std::vector<glm::vec4> ribbon;  // side, width, along, shade
-    std::vector<std::uint32_t> indices, lines;
     for (const Strand& strand : s.groom.strands) {
       const auto first = static_cast<std::uint32_t>(ribbon.size());
       const std::size_t n = strand.points.size();
@@ -659,17 +688,18 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
         const float width = strand.rootWidth + (strand.tipWidth - strand.rootWidth) * along;
         for (float side : {-1.0f, 1.0f}) ribbon.emplace_back(side, width, along, strand.shade);
       }
+      s.strandRootAt.push_back(first / 2);
+      std::vector<std::uint32_t>& indices = s.strandIndexLists.emplace_back();
       for (std::uint32_t i = 0; i + 1 < n; ++i) {
         const std::uint32_t a = first + 2 * i;
         if (strand.kind == StrandKind::Scalp)  // a lock: a ribbon, two triangles a piece
           indices.insert(indices.end(), {a, a + 1, a + 2, a + 1, a + 3, a + 2});
         else  // a brow hair or a lash, narrower than a pixel: a line a piece (one of each pair)
-          lines.insert(lines.end(), {a, a + 2});
+          indices.insert(indices.end(), {a, a + 2});
       }
     }
-    s.strandIndexCount = static_cast<GLsizei>(indices.size());
-    s.lineIndexCount = static_cast<GLsizei>(lines.size());
-    indices.insert(indices.end(), lines.begin(), lines.end());
+    std::size_t most = 0;
+    for (const auto& indices : s.strandIndexLists) most += indices.size();
     glGenVertexArrays(1, &s.strandVao);
     glBindVertexArray(s.strandVao);
     const std::size_t drawn = ribbon.size();
@@ -679,7 +709,7 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     s.strandKind = arrayBuffer(3, 4, nullptr, drawn * sizeof(glm::vec4), GL_STREAM_DRAW);
     glGenBuffers(1, &s.strandIndices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.strandIndices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * 4), indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(most * 4), nullptr, GL_DYNAMIC_DRAW);
   }
   if (!s.groom.layer.empty()) {
     const HairLayer& layer = s.groom.layer;
@@ -718,6 +748,17 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  {  // (the fast look's hair layer samples it too)
+    const std::vector<std::uint8_t> texels = detailPlaneTexels();
+    glGenTextures(1, &s.detailPlane);
+    glBindTexture(GL_TEXTURE_2D, s.detailPlane);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kDetailPlane, kDetailPlane, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
   glGenFramebuffers(1, &s.shadowFbo);
   glBindFramebuffer(GL_FRAMEBUFFER, s.shadowFbo);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, s.shadowDepth, 0);
@@ -759,6 +800,7 @@ Renderer::~Renderer() {
     if (vao) glDeleteVertexArrays(1, &vao);
   glDeleteFramebuffers(1, &s.shadowFbo);
   glDeleteTextures(1, &s.shadowDepth);
+  glDeleteTextures(1, &s.detailPlane);
   glDeleteFramebuffers(1, &s.backdropFbo);
   glDeleteRenderbuffers(1, &s.backdropColour);
   glDeleteFramebuffers(1, &s.msFbo);
@@ -766,8 +808,9 @@ Renderer::~Renderer() {
   glDeleteRenderbuffers(1, &s.msColour);
   glDeleteRenderbuffers(1, &s.msDepth);
   glDeleteRenderbuffers(1, &s.colour);
-  for (GLuint program : {s.program, s.eyeProgram, s.strandProgram, s.depthProgram, s.backdropProgram, s.layerProgram})
+  for (GLuint program : {s.eyeProgram, s.lockProgram, s.lineProgram, s.depthProgram, s.backdropProgram, s.layerProgram})
     glDeleteProgram(program);
+  for (GLuint program : s.surfacePrograms()) glDeleteProgram(program);
   for (GLuint b : {s.layerPositions, s.layerNormals, s.layerFlow, s.layerRest, s.layerRestFlow, s.layerIndices})
     if (b) glDeleteBuffers(1, &b);
   if (s.layerVao) glDeleteVertexArrays(1, &s.layerVao);
@@ -868,7 +911,8 @@ void Renderer::update(const muscle::Head& head) {
     glBindBuffer(GL_ARRAY_BUFFER, s.strandTangents);
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(drawn * sizeof(glm::vec3)), s.strandTangent.data());
     s.drawnPositions.insert(s.drawnPositions.end(), s.strandPoints.begin(), s.strandPoints.end());
-    s.strandsLitFrom = glm::vec3(std::numeric_limits<float>::quiet_NaN());  // posed anew: to be lit anew
+    // posed anew: to be lit and chosen anew
+    s.strandsLitFrom = s.strandsChosenFrom = glm::vec3(std::numeric_limits<float>::quiet_NaN());
   }
   s.timings.drawMs += millisecondsSince(upload);
 }
@@ -978,12 +1022,17 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glDrawElements(GL_TRIANGLES, s.shadowIndexCount, GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, s.detailPlane);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, s.shadowDepth);
 
   // Every program's lights, shadows and colours.
   const float irisSine = s.irisSine, pupilSine = s.pupilSine;
-  for (GLuint program : {s.program, s.eyeProgram, s.strandProgram, s.layerProgram}) {
+  std::vector<GLuint> shaded = s.surfacePrograms();
+  shaded.insert(shaded.end(), {s.eyeProgram, s.lockProgram, s.lineProgram, s.layerProgram});
+  for (GLuint program : shaded) {
+    if (!program) continue;
     glUseProgram(program);
     glUniformMatrix4fv(glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
     glUniform3fv(glGetUniformLocation(program, "cameraPosition"), 1, glm::value_ptr(camera.eye));
@@ -991,19 +1040,20 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glUniformMatrix4fv(glGetUniformLocation(program, "lightViewProjection"), 1, GL_FALSE,
                        glm::value_ptr(s.lightViewProjection));
     glUniform1i(glGetUniformLocation(program, "shadowMap"), 0);
+    glUniform1i(glGetUniformLocation(program, "detailPlane"), 1);
     glUniform1f(glGetUniformLocation(program, "shadowTexel"), 1.0f / State::kShadowSize);
     glUniform1f(glGetUniformLocation(program, "shadows"), detailed ? 1.0f : 0.0f);
     glUniform3fv(glGetUniformLocation(program, "skinAlbedo"), 1, glm::value_ptr(s.look.skin));
     glUniform3fv(glGetUniformLocation(program, "hairAlbedo"), 1, glm::value_ptr(s.look.hairColour));
     glUniform3fv(glGetUniformLocation(program, "clothAlbedo"), 1, glm::value_ptr(s.look.shirt));
   }
-  glUseProgram(s.program);
-  glUniform1f(glGetUniformLocation(s.program, "detailed"), detailed ? 1.0f : 0.0f);
   {  // the key light's direction in the picture (y down the screen is the picture's up, GL's y)
     const glm::mat4 view = glm::lookAt(camera.eye, camera.target, glm::vec3(0, 1, 0));
     const glm::vec3 key = glm::mat3(view) * glm::normalize(glm::vec3(0.45f, 0.55f, 0.70f));
     const glm::vec2 onScreen = glm::length(glm::vec2(key)) > 1e-4f ? glm::normalize(glm::vec2(key)) : glm::vec2(0, 1);
-    glUniform2fv(glGetUniformLocation(s.program, "keyOnScreen"), 1, glm::value_ptr(onScreen));
+    for (GLuint skin : {s.surfaceProgram[0], s.fineSkinProgram})
+      if (skin)
+        glUseProgram(skin), glUniform2fv(glGetUniformLocation(skin, "keyOnScreen"), 1, glm::value_ptr(onScreen));
   }
   glUseProgram(s.eyeProgram);
   glUniform3fv(glGetUniformLocation(s.eyeProgram, "irisAlbedo"), 1, glm::value_ptr(s.look.eyes.iris));
@@ -1022,6 +1072,11 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glEnable(GL_DEPTH_TEST);
   };
+  // The skin's finer scales of detail (1.3 mm mottling, 0.5 mm relief) only in a picture whose
+  // pixels at the head's nearest are small enough to show them (kFineDetailPixelM: the shader
+  // fades them out from 0.6 of their size, and stretched skin shows its rest a fifth finer).
+  const float nearest = std::max(glm::length(camera.eye - s.bounds.centre) - s.bounds.radius, camera.zNear);
+  const bool fineDetail = detailed && nearest * 2 * std::tan(camera.fovY / 2) / float(h) < kFineDetailPixelM;
   // What shows only through an opening is drawn within the rectangle round its picture
   // (render/openings.h); the parts that never move (the body, its shirt) anywhere.
   const auto view = o.direction ? kEveryTriangle : static_cast<std::size_t>(o.view);
@@ -1031,10 +1086,11 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glEnable(GL_CULL_FACE);  // every part is closed or seen from outside: back faces are hidden
     for (const auto& g : s.meshes) {
       if (onlyStatic && !g.isStatic) continue;
-      if (std::getenv("NOSTATIC") && g.isStatic && !onlyStatic) continue;
-      const GLuint program = g.material == 1 ? s.eyeProgram : s.program;
+      const GLuint program = g.material == 1 ? s.eyeProgram
+                             : g.material == 0 && fineDetail && !g.isStatic
+                                 ? s.fineSkinProgram
+                                 : s.surfaceProgram[static_cast<std::size_t>(g.material)];
       glUseProgram(program);
-      glUniform1i(glGetUniformLocation(program, "material"), g.material);
       glBindVertexArray(g.vao);
       for (std::size_t opening = 0; opening < kOpenings; ++opening) {
         const auto [x, y, width, height] = scissor[opening];
@@ -1093,10 +1149,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
   glEnable(GL_SCISSOR_TEST);
   glScissor(left, bottom, coveredWidth, coveredHeight);
   glClear(GL_DEPTH_BUFFER_BIT);
-  if (!std::getenv("NOBACKDROP"))
-    drawBackdrop();
-  else
-    glClear(GL_COLOR_BUFFER_BIT);
+  drawBackdrop();
   std::array<std::array<int, 4>, kOpenings> scissor;
   scissor[kAnywhere] = {left, bottom, coveredWidth, coveredHeight};
   for (std::size_t opening = kMouth; opening < kOpenings; ++opening)
@@ -1122,6 +1175,28 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (!(s.strandsChosenFrom == camera.eye)) {
+      // The strands rooted more than about 117° from the camera are left out: they lie behind the
+      // head (a lock stands off the scalp by its lift, a centimetre on a head of 9: hidden past 25°).
+      s.strandsDrawn.clear();
+      s.strandShown.resize(s.groom.strands.size());
+      for (bool lines : {false, true}) {
+        for (std::size_t k = 0; k < s.groom.strands.size(); ++k) {
+          if ((s.groom.strands[k].kind != StrandKind::Scalp) != lines) continue;
+          const glm::vec3 root = s.strandPoints[s.strandRootAt[k]];
+          s.strandShown[k] = glm::dot(s.strandNormals[k], glm::normalize(camera.eye - root)) >= -0.45f;
+          if (!s.strandShown[k]) continue;
+          s.strandsDrawn.insert(s.strandsDrawn.end(), s.strandIndexLists[k].begin(), s.strandIndexLists[k].end());
+        }
+        (lines ? s.lineIndexCount : s.lockIndexCount) =
+            static_cast<GLsizei>(s.strandsDrawn.size()) - (lines ? s.lockIndexCount : 0);
+      }
+      glBindVertexArray(s.strandVao);  // (the index buffer is the vertex array's)
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.strandIndices);
+      glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(s.strandsDrawn.size() * 4),
+                      s.strandsDrawn.data());
+      s.strandsChosenFrom = camera.eye;
+    }
     // Lit here, on the CPU, once a point (llvmpipe shades vertices on one thread, and a ribbon
     // has two vertices a point): Kajiya–Kay (render/materials.h lightHair), darker toward the root
     if (!(s.strandsLitFrom == camera.eye)) {
@@ -1132,6 +1207,10 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
       for (const Strand& strand : s.groom.strands) {
         const std::size_t n = strand.points.size();
         const bool lock = strand.kind == StrandKind::Scalp;
+        if (!s.strandShown[k]) {  // (not drawn: not lit)
+          at += n, ++k;
+          continue;
+        }
         const glm::vec3 normal = s.strandNormals[k++];
         // a lock lit at each point (its highlight runs along it); a brow hair or a lash, a few
         // millimetres long, once at its middle, darker toward its root
@@ -1161,15 +1240,19 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
                       s.strandLit.data());
       s.strandsLitFrom = camera.eye;
     }
-    glUseProgram(s.strandProgram);
-    glUniform1f(glGetUniformLocation(s.strandProgram, "pixelAngle"), 2 * std::tan(camera.fovY / 2) / float(h));
+    const float pixelAngle = 2 * std::tan(camera.fovY / 2) / float(h);
     glBindVertexArray(s.strandVao);
-    glUniform1f(glGetUniformLocation(s.strandProgram, "lines"), 0.0f);
-    if (s.strandIndexCount > 0) glDrawElements(GL_TRIANGLES, s.strandIndexCount, GL_UNSIGNED_INT, nullptr);
-    glUniform1f(glGetUniformLocation(s.strandProgram, "lines"), 1.0f);
-    if (s.lineIndexCount > 0)
+    if (s.lockIndexCount > 0) {
+      glUseProgram(s.lockProgram);
+      glUniform1f(glGetUniformLocation(s.lockProgram, "pixelAngle"), pixelAngle);
+      glDrawElements(GL_TRIANGLES, s.lockIndexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    if (s.lineIndexCount > 0) {
+      glUseProgram(s.lineProgram);
+      glUniform1f(glGetUniformLocation(s.lineProgram, "pixelAngle"), pixelAngle);
       glDrawElements(GL_LINES, s.lineIndexCount, GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(s.strandIndexCount) * 4));
+                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(s.lockIndexCount) * 4));
+    }
     glDisable(GL_BLEND);
     glEnable(GL_CULL_FACE);
   }

@@ -22,15 +22,17 @@ namespace kouxing::render::shaders {
 
 // (the lights' directions and colours come before it, from render/materials.h)
 const char* const kLighting = R"(
-// Value noise in 3D (a reproducible hash of the lattice, smoothly mixed): the skin's and the
-// hair's fine detail.
-float hash3(vec3 p) { return fract(sin(dot(p, vec3(127.1, 311.7, 74.7))) * 43758.5453); }
-float noise3(vec3 p) {
-  vec3 i = floor(p), f = fract(p), s = f * f * (3.0 - 2.0 * f);
-  float a = mix(mix(hash3(i), hash3(i + vec3(1, 0, 0)), s.x), mix(hash3(i + vec3(0, 1, 0)), hash3(i + vec3(1, 1, 0)), s.x), s.y);
-  float b = mix(mix(hash3(i + vec3(0, 0, 1)), hash3(i + vec3(1, 0, 1)), s.x),
-                mix(hash3(i + vec3(0, 1, 1)), hash3(i + vec3(1, 1, 1)), s.x), s.y);
-  return mix(a, b, s.z);
+// The skin's and the hair's fine detail: value noise in two fields (render/skin_paint.h
+// detailNoise), whose lattices are a texture: R, G field 0 at a cell of a layer and of the next
+// layer, B, A field 1. One filtered fetch mixes a cell's corners as value noise does: the point is
+// moved within its cell by the smoothstep, and the texture's linear filter weighs the corners by
+// what is left; then the two layers are mixed (a hash per corner cost llvmpipe 1.5 times as much).
+uniform sampler2D detailPlane;
+vec2 detailNoise(vec3 p) {
+  vec3 cell = floor(p), f = p - cell, s = f * f * (3.0 - 2.0 * f);
+  vec2 uv = cell.xy + vec2(37.0, 17.0) * cell.z + s.xy;
+  vec4 layers = textureLod(detailPlane, (uv + 0.5) / 256.0, 0.0);
+  return mix(layers.xz, layers.yw, s.z);
 }
 
 uniform sampler2DShadow shadowMap;
@@ -105,10 +107,10 @@ layout(location = 5) in vec4 paint2;   // skin: lid margin, hair over the scalp,
 layout(location = 6) in vec3 rest;     // skin: the vertex at rest (the skin's fine detail stays on it)
 uniform mat4 viewProjection;
 uniform vec3 cameraPosition;
-uniform int material;        // 0 skin, 2 teeth, 3 gums, 4 tongue, 5 cloth
+const int material = MATERIAL;  // 0 skin, 2 teeth, 3 gums, 4 tongue, 5 cloth: a program each
 uniform float mouthLight;    // how much light gets into the mouth: 1 wide open … less when nearly shut
 uniform vec3 skinAlbedo, hairAlbedo, clothAlbedo;
-uniform float detailed;      // 1: the skin's fine detail per pixel (the full look)
+const float detailed = float(DETAILED);  // 1: the skin's fine detail per pixel (the full look)
 out vec3 encodedShade;
 out vec3 restPosition;
 out float skinDetail;        // how much of the skin's fine detail shows here (0 … 1)
@@ -183,17 +185,20 @@ out vec4 colour;
 void main() {
   vec3 shade = encodedShade;
 #if DETAILED
-  if (skinDetail > 0.01) {
-    // each scale only where a pixel is smaller than it (finer, it would only alias: its mean)
-    float pixel = length(fwidth(restPosition));
-    float fine = 1.0 - smoothstep(0.25, 0.6, pixel / 0.0013), finest = 1.0 - smoothstep(0.25, 0.6, pixel / 0.0005);
-    float mottle = (noise3(restPosition / 0.0013) - 0.5) * 0.08 * fine + (noise3(restPosition / 0.0025 + 7.1) - 0.5) * 0.05 +
-                   (noise3(restPosition / 0.006 + 2.7) - 0.5) * 0.03;
-    float relief = noise3(restPosition / 0.0005 + 3.3);
-    // the slope of the relief across the picture, toward the light: a bump's shading
-    float lit = dot(vec2(dFdx(relief), dFdy(relief)), keyOnScreen);
-    shade *= 1.0 + skinDetail * (mottle + finest * (clamp(0.4 * lit, -0.05, 0.05) - 0.04 * (relief - 0.5)));
-  }
+  // each scale only where a pixel is smaller than it (finer, it would only alias: its mean); the
+  // finer two only in the program for close pictures (FINE_DETAIL)
+  float mottle = (detailNoise(restPosition / 0.0025 + 7.1).x - 0.5) * 0.05 +
+                 (detailNoise(restPosition / 0.006 + 2.7).y - 0.5) * 0.03;
+#if FINE_DETAIL
+  float pixel = length(fwidth(restPosition));
+  float fine = 1.0 - smoothstep(0.25, 0.6, pixel / 0.0013), finest = 1.0 - smoothstep(0.25, 0.6, pixel / 0.0005);
+  mottle += (detailNoise(restPosition / 0.0013).y - 0.5) * 0.08 * fine;
+  float relief = detailNoise(restPosition / 0.0005 + 3.3).x;
+  // the slope of the relief across the picture, toward the light: a bump's shading
+  float lit = dot(vec2(dFdx(relief), dFdy(relief)), keyOnScreen);
+  mottle += finest * (clamp(0.4 * lit, -0.05, 0.05) - 0.04 * (relief - 0.5));
+#endif
+  shade *= 1.0 + skinDetail * mottle;
 #endif
   colour = vec4(shade, 1.0);
 }
@@ -220,12 +225,6 @@ uniform vec3 irisAlbedo, irisRingAlbedo;
 uniform float irisSine, pupilSine;  // the iris's and the pupil's edges: sin of their angle from the eye's axis
 out vec4 colour;
 
-float hash(vec2 p) { return fract(sin(dot(p, vec2(127.1, 311.7))) * 43758.5453); }
-float noise(vec2 p) {
-  vec2 i = floor(p), f = fract(p), s = f * f * (3.0 - 2.0 * f);
-  return mix(mix(hash(i), hash(i + vec2(1, 0)), s.x), mix(hash(i + vec2(0, 1)), hash(i + vec2(1, 1)), s.x), s.y);
-}
-
 void main() {
   vec3 n = normalize(worldNormal);
   vec3 v = normalize(cameraPosition - worldPosition);
@@ -238,7 +237,7 @@ void main() {
     float angle = atan(d.y, d.x);
 #if DETAILED
     // fibres running out from the pupil, a collarette a third of the way out, crypts, the ring
-    float fibres = noise(vec2(angle * 28.0, r * 3.0)) * 0.6 + noise(vec2(angle * 70.0, r * 9.0)) * 0.4;
+    float fibres = detailNoise(vec3(angle * 28.0, r * 3.0, 0.5)).x * 0.6 + detailNoise(vec3(angle * 70.0, r * 9.0, 3.5)).y * 0.4;
     float collarette = exp(-pow((r - p - 0.16) / 0.06, 2.0));
     albedo = irisAlbedo * (0.65 + 0.7 * fibres + 0.35 * collarette);
 #else
@@ -276,11 +275,10 @@ layout(location = 3) in vec4 lit;       // its colour as lit (gamma-encoded, ren
 uniform mat4 viewProjection;
 uniform vec3 cameraPosition;
 uniform float pixelAngle;  // one pixel at a distance of one metre
-uniform float lines;       // 1: drawn as lines (a pixel wide, as the fine hairs are), not ribbons
+const float lines = float(LINES);  // 1: drawn as lines (a pixel wide, as the fine hairs are), not ribbons
 out vec3 encodedShade;
 out float coverage;
 out vec3 ribbon;  // across (−1 … 1), along (0 … 1), the strand's own number (0 … 1)
-flat out float lock;
 
 void main() {
   vec3 t = normalize(tangent);
@@ -295,7 +293,6 @@ void main() {
   coverage = sqrt(clamp(strand.y / drawn, 0.0, 1.0));
   gl_Position = viewProjection * vec4(position + across * ((1.0 - lines) * 0.5 * drawn * strand.x), 1.0);
   ribbon = vec3(strand.x, strand.z, fract(strand.w * 7.31));
-  lock = lit.w;
   encodedShade = lit.rgb;
 }
 )";
@@ -307,13 +304,13 @@ const char* const kStrandFragment = R"(
 in vec3 encodedShade;
 in float coverage;
 in vec3 ribbon;
-flat in float lock;
 out vec4 colour;
 float hash(float x) { return fract(sin(x * 12.9898) * 43758.5453); }
 void main() {
   float alpha = coverage;
   vec3 shade = encodedShade;
-  if (lock > 0.5) {
+#if !LINES
+  {  // (every lock is a ribbon; the lines are brow hairs and lashes)
     const float strands = 5.0;
     float x = (ribbon.x * 0.5 + 0.5) * strands;
     float i = floor(x), f = fract(x);
@@ -325,6 +322,7 @@ void main() {
     alpha *= one * (1.0 - smoothstep(end - 0.1, end, ribbon.y)) * (1.0 - smoothstep(0.75, 1.0, abs(ribbon.x)));
     shade *= 0.8 + 0.4 * h;
   }
+#endif
   colour = vec4(shade, alpha);
 }
 )";
@@ -359,7 +357,7 @@ out vec4 colour;
 // noise drawn out along the hair's way: streaks, `across` metres wide, ten times as long
 float streaks(vec3 p, vec3 way, float across) {
   vec3 q = p - 0.9 * dot(p, way) * way;
-  return noise3(q / across);
+  return detailNoise(q / across).x;
 }
 
 void main() {

@@ -30,16 +30,16 @@ constexpr std::array<Chart, 6> kCharts = {{
 constexpr int kColumns = 3, kRows = 2;
 constexpr int kMarginTexels = 4;  // round each chart, filled by dilation against filtering's bleed
 
-// The renderer's mottling and relief (render/shaders.cpp kSurfaceFragment), on the rest position.
+// The renderer's mottling and relief (render/shaders.cpp kDetailFragment), on the rest position.
 float mottle(glm::vec3 p) {
-  return (valueNoise(p / 0.0013f) - 0.5f) * 0.08f + (valueNoise(p / 0.0025f + 7.1f) - 0.5f) * 0.05f +
-         (valueNoise(p / 0.006f + 2.7f) - 0.5f) * 0.03f;
+  return (detailNoise(p / 0.0013f, 1) - 0.5f) * 0.08f + (detailNoise(p / 0.0025f + 7.1f, 0) - 0.5f) * 0.05f +
+         (detailNoise(p / 0.006f + 2.7f, 1) - 0.5f) * 0.03f;
 }
 // The base colour picture multiplies the vertex colour: 1 / kUnmottled where there is no mottling,
 // so that the brightest mottling (+16 %) stays within 0 … 1.
 constexpr float kUnmottled = 1 / kMottleHeadroom;
 constexpr float kReliefScaleM = 0.0015f, kReliefHeightM = 0.0001f;
-float relief(glm::vec3 p) { return kReliefHeightM * valueNoise(p / kReliefScaleM + 3.3f); }
+float relief(glm::vec3 p) { return kReliefHeightM * detailNoise(p / kReliefScaleM + 3.3f, 0); }
 
 std::uint8_t srgbByte(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);

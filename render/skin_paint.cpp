@@ -115,6 +115,39 @@ float valueNoise(glm::vec3 p) {
   return lerp(lerp(x00, x10, s.y), lerp(x01, x11, s.y), s.z);
 }
 
+namespace {
+constexpr int kLayerShiftU = 37, kLayerShiftV = 17;
+std::uint8_t detailPlaneByte(int u, int v, int field) {
+  const int m = kDetailPlane - 1;  // a power of two: the table wraps
+  return static_cast<std::uint8_t>(std::lround(255 * latticeValue((u & m) + kDetailPlane * field, v & m, 0)));
+}
+}  // namespace
+
+float detailNoise(glm::vec3 p, int field) {
+  const glm::vec3 cell = glm::floor(p), f = p - cell, s = f * f * (3.0f - 2.0f * f);
+  const int x = static_cast<int>(cell.x), y = static_cast<int>(cell.y), z = static_cast<int>(cell.z);
+  auto lerp = [](float a, float b, float t) { return a + (b - a) * t; };
+  auto layer = [&](int k) {  // the lattice's layer z + k, mixed across the cell
+    const int u = x + kLayerShiftU * (z + k), v = y + kLayerShiftV * (z + k);
+    auto at = [&](int i, int j) { return detailPlaneByte(u + i, v + j, field) / 255.0f; };
+    return lerp(lerp(at(0, 0), at(1, 0), s.x), lerp(at(0, 1), at(1, 1), s.x), s.y);
+  };
+  return lerp(layer(0), layer(1), s.z);
+}
+
+std::vector<std::uint8_t> detailPlaneTexels() {
+  constexpr int n = kDetailPlane;
+  std::vector<std::uint8_t> texels(std::size_t{4} * n * n);
+  std::size_t at = 0;
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u)
+      for (int field = 0; field < 2; ++field) {
+        texels[at++] = detailPlaneByte(u, v, field);
+        texels[at++] = detailPlaneByte(u + kLayerShiftU, v + kLayerShiftV, field);
+      }
+  return texels;
+}
+
 std::vector<float> cavityOcclusion(const muscle::Mesh& skin, const MouthRegion& mouth) {
   // A 1.5 mm height field of the front-most surface is enough (no ray casting); surfaces
   // outside the mouth (the nostrils, under the chin) are left alone.

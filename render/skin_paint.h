@@ -5,6 +5,7 @@
 // values ride on their vertices when the face moves, so the paint follows the lips.
 #pragma once
 
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <vector>
@@ -41,5 +42,16 @@ std::vector<float> cavityOcclusion(const muscle::Mesh& skin, const MouthRegion& 
 // Value noise on a unit lattice, 0 … 1, smooth (deterministic: an integer hash, no random state):
 // the skin's painted variation and its baked detail (render/skin_bake.h).
 float valueNoise(glm::vec3 p);
+
+// The skin's and the hair's fine detail, as the renderer samples it and the glb's pictures are
+// baked: value noise, two independent fields. Each field's lattice is a table of bytes that
+// repeats every kDetailPlane cells, the layer z of it shifted by (37, 17) z, so that the renderer
+// keeps both fields with their next layers in one RGBA texture and mixes a cell with one filtered
+// fetch (render/shaders.cpp detailNoise); detailNoise is the same on the CPU.
+constexpr int kDetailPlane = 256;
+float detailNoise(glm::vec3 p, int field);
+// The texture: R and G field 0 at (u, v) and at (u + 37, v + 17), B and A field 1 likewise; rows
+// of u, kDetailPlane² texels.
+std::vector<std::uint8_t> detailPlaneTexels();
 
 }  // namespace kouxing::render

@@ -23,6 +23,7 @@
 #include "render/groom.h"
 #include "render/renderer.h"
 #include "render/skin_bake.h"
+#include "render/skin_paint.h"
 #include "test_data.h"
 
 namespace kouxing {
@@ -451,6 +452,37 @@ TEST(SkinAtlas, LaysOutEveryTriangleAndBakesItsColourAndRelief) {
   EXPECT_LT(mottledBelow / below, 0.006);
   // the same head gives the same pictures
   EXPECT_EQ(render::bakeSkinAtlas(s.rest, detail, kSide).baseColour.rgba, atlas.baseColour.rgba);
+}
+
+// The skin's fine detail is one pattern wherever it is drawn: the renderer's texture holds, at
+// texel (x + 37 z, y + 17 z), each field's lattice value of layer z and of layer z + 1, which is
+// what the CPU's detailNoise (the glb's baked pictures) mixes; between lattice points it is smooth.
+TEST(Skin, TheDetailTextureHoldsTheLatticeTheBakeMixes) {
+  const std::vector<std::uint8_t> texels = render::detailPlaneTexels();
+  constexpr int n = render::kDetailPlane;
+  ASSERT_EQ(texels.size(), std::size_t{4} * n * n);
+  auto texel = [&](int x, int y, int z, int channel) {
+    const int u = (x + 37 * z) & (n - 1), v = (y + 17 * z) & (n - 1);
+    return texels[4 * (static_cast<std::size_t>(v) * n + static_cast<std::size_t>(u)) +
+                  static_cast<std::size_t>(channel)];
+  };
+  int distinct = 0;
+  for (int z : {-3, 0, 5, 300})
+    for (int y : {-1, 0, 7, 255})
+      for (int x : {0, 2, 100, 256}) {
+        const glm::vec3 p(x, y, z);
+        for (int field = 0; field < 2; ++field) {
+          EXPECT_FLOAT_EQ(render::detailNoise(p, field), texel(x, y, z, 2 * field) / 255.0f);
+          EXPECT_FLOAT_EQ(render::detailNoise(p + glm::vec3(0, 0, 1), field), texel(x, y, z, 2 * field + 1) / 255.0f);
+        }
+        distinct += texel(x, y, z, 0) != texel(x, y, z, 2);
+        // halfway to the next point in x: the mean of the two (the smoothstep is ½ there)
+        EXPECT_NEAR(render::detailNoise(p + glm::vec3(0.5f, 0, 0), 0),
+                    (texel(x, y, z, 0) + texel(x + 1, y, z, 0)) / 510.0f, 1e-6f);
+      }
+  EXPECT_GT(distinct, 24);  // the two fields are independent
+  // repeating every 256 cells in x and y
+  EXPECT_NEAR(render::detailNoise({3.25f, 4.5f, 2.25f}, 1), render::detailNoise({259.25f, 260.5f, 2.25f}, 1), 1e-6f);
 }
 
 }  // namespace
