@@ -466,7 +466,7 @@ void growScalp(const muscle::Mesh& surface, const std::vector<EyeFrame>& eyes, c
       const float strandLength = lengthMm * kMm * (0.8f + 0.4f * hashUnit(key, 4));
       const float lift = float(style.liftMm) * kMm * (0.6f + 0.6f * hashUnit(key, 5)) * (1 - 0.5f * sideness);
       // marched along the head, rising off the scalp and lying down at `lift` above it
-      constexpr int kSegments = 4;
+      constexpr int kSegments = 3;
       std::vector<glm::vec3> points{root - 0.0003f * normal};
       glm::vec3 at = root;
       for (int s = 1; s <= kSegments; ++s) {
