@@ -64,7 +64,8 @@ void sendError(int fd, int kind, const std::string& message) {
     std::size_t local = 0;
     for (std::size_t i = first; i < performance.curves.frames.size(); i += step, ++local) {
       const render::Image image = painter.paint(performance.curves.frames[i]);
-      if (image.rgba.size() != frameBytes) throw std::runtime_error("a frame of another size than the picture's");
+      if (image.rgba.size() != frameBytes)
+        throw Error(ErrorKind::Internal, "a frame of another size than the picture's");
       char token = 0;
       if (!readAll(release, &token, 1)) _exit(3);  // the parent stopped
       std::memcpy(slots + (local % slotCount) * frameBytes, image.rgba.data(), frameBytes);
@@ -164,18 +165,18 @@ void FrameWorkers::failed(Worker& w, char first) {
   if (::waitpid(w.pid, &status, 0) == w.pid) w.finished = true;
   stop();
   if (message.empty())  // killed, or out of memory: not the input's fault
-    throw std::runtime_error("a frame worker stopped (" +
-                             (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
-                                                  : "exit " + std::to_string(WEXITSTATUS(status))) +
-                             ")");
+    throw Error(ErrorKind::Limit, "a frame worker stopped (" +
+                                      (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                                           : "exit " + std::to_string(WEXITSTATUS(status))) +
+                                      "): killed, or out of memory?");
   if (kind == kOutOfMemory) throw std::bad_alloc();
-  if (kind < 0) throw std::runtime_error(message);
+  if (kind < 0) throw Error(ErrorKind::Internal, message);
   throw Error(static_cast<ErrorKind>(kind), message);
 }
 
 render::Image FrameWorkers::frame(std::size_t index) {
   const std::size_t n = workers_.size();
-  if (n == 0 || index >= frames_) throw std::logic_error("FrameWorkers::frame: no such frame");
+  if (n == 0 || index >= frames_) throw Error(ErrorKind::Internal, "FrameWorkers::frame: no such frame");
   Worker& w = workers_[index % n];
   char message = 0;
   if (!readAll(w.ready, &message, 1)) message = 0;

@@ -17,6 +17,7 @@
 #include "coart/blend.h"
 #include "coart/plot.h"
 #include "coart/rhythm.h"
+#include "export/formats.h"
 #include "export/solve.h"
 #include "frontend/errors.h"
 #include "frontend/text.h"
@@ -57,6 +58,8 @@ const char* kMainHelp =
     "                  Audio2Face or VRM weights, TalkingHead's speakAudio object\n"
     "  batch MANIFEST -o DIR/  a corpus: every line's video, audio, TextGrid, curves or glb;\n"
     "                  resumable, split by Slurm or Kubernetes (--shard) and over cores (--jobs)\n"
+    "  view [TEXT]     an interactive window: the head speaking, its timeline and curves, scripted\n"
+    "                  or by hand (the built-in viewer; needs a display)\n"
     "  serve           a local service: sentences in over WebSocket, audio and weights streamed\n"
     "                  back as they are made (TalkingHead, ARKit), files over HTTP, a web page\n"
     "  keyframes TEXT -o F.png  one key frame per syllable, front above side (the paper's figure 7)\n"
@@ -303,7 +306,7 @@ int cmdVisemes(const Args& a) {
       auto& w = solved[static_cast<std::size_t>(s.viseme)];
       if (!w) w = solver.solve(table.classes[static_cast<std::size_t>(s.viseme)].target).weights;
       o << s.startMs << ',' << s.endMs;
-      for (float v : *w) o << ',' << shortest(std::round(v * 1e4f) / 1e4f);
+      for (float v : *w) o << ',' << exporting::fourDecimals(v);
       o << '\n';
     }
   }
@@ -740,7 +743,11 @@ int runCommand(int argc, char** argv) {
                  {"-o"});
     throw UsageError("unknown command '" + cmd + "'");
   } catch (const Error& e) {
-    // the input, an argument, kouxing's data or a limit: 2; the voice: 4
+    // the input, an argument, kouxing's data or a limit: 2; the voice: 4; kouxing's own fault: 3
+    if (e.kind() == ErrorKind::Internal) {
+      std::cerr << "kouxing: internal error: " << shown(e.what()) << "\n";
+      return 3;
+    }
     std::cerr << "kouxing: " << shown(e.what()) << "\n";
     if (e.kind() == ErrorKind::Argument) std::cerr << "(kouxing --help lists the commands)\n";
     return e.kind() == ErrorKind::Voice ? 4 : 2;

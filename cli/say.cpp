@@ -58,7 +58,8 @@ const char* kSayHelp =
     "              the recording. Approximate: measured voice against voice (median 3 ms, 95th\n"
     "              percentile 40 ms, bench/recording-align), which overstates its accuracy on a\n"
     "              human speaker; without the helper the duration model is stretched instead\n"
-    "  --wav F     the audio alone, as a 16-bit WAV as long as the video\n"
+    "  --wav F     the audio alone, as a 16-bit WAV as long as the video; without -o only the\n"
+    "              WAV (and --textgrid-out) is written, nothing drawn\n"
     "  --textgrid-out F  the phones and syllables as spoken (the timing the face follows), as a\n"
     "              Praat TextGrid\n"
     "  --jobs N    draw the frames in N worker processes (1-64; default one a core, at most 4;\n"
@@ -155,14 +156,16 @@ int cmdSay(const Args& a) {
   const auto started = Clock::now();
   SayTimings timings;
   const auto out = option(a, "-o");
-  if (!out) throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/");
-  const bool frames = out->ends_with('/'), video = out->ends_with(".mp4") || out->ends_with(".MP4");
-  if (!frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
+  const auto wavPath = option(a, "--wav");
+  // without -o, only the speech and its timing (--wav, --textgrid-out): nothing is drawn
+  if (!out && !wavPath && !option(a, "--textgrid-out"))
+    throw UsageError("say needs -o OUT.mp4 or -o OUT_DIR/ (or only --wav F.wav, --textgrid-out F.TextGrid)");
+  const bool frames = out && out->ends_with('/'), video = out && (out->ends_with(".mp4") || out->ends_with(".MP4"));
+  if (out && !frames && !video) throw UsageError("-o must name an .mp4 file or a folder ending in /");
   const pipeline::Picture picture = pictureOptions(a, "portrait");
   if (video && (picture.width() % 2 || picture.height() % 2))
     throw UsageError("video needs an even width and height (--size)");
   pipeline::Performance performance = performanceOf(a, &timings.speechMs);
-  const auto wavPath = option(a, "--wav");
   if (auto grid = option(a, "--textgrid-out")) {
     std::ostringstream text;
     frontend::writeTextGrid(text, performance.spoken.track);
@@ -174,6 +177,11 @@ int cmdSay(const Args& a) {
   const auto setup = Clock::now();
   if (wavPath)
     media::writeWav(outputs().prepare(*wavPath), performance.spoken.speech->sampleRate, performance.videoAudio());
+  if (!out) {
+    std::cerr << "kouxing: " << shown(wavPath ? *wavPath : *option(a, "--textgrid-out")) << ": "
+              << performance.spoken.track.syllables.size() << " syllables, no picture (no -o)\n";
+    return 0;
+  }
   std::optional<media::Mp4Sink> mp4;
   std::optional<media::OutputFolder> frameFolder;
   std::optional<media::PngFolderSink> pngs;

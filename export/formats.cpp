@@ -54,6 +54,20 @@ support::Json weightsArray(const std::vector<float>& frame) {
 
 }  // namespace
 
+// (formats.h; from integers, so that no locale changes the decimal point)
+std::string fourDecimals(float v) {
+  const long long tenThousandths = std::llround(static_cast<double>(v) * 1e4);
+  if (tenThousandths == 0) return "0";
+  const unsigned long long magnitude =
+      static_cast<unsigned long long>(tenThousandths < 0 ? -tenThousandths : tenThousandths);
+  std::string text = (tenThousandths < 0 ? "-" : "") + std::to_string(magnitude / 10000);
+  std::string fraction = std::to_string(magnitude % 10000);
+  fraction.insert(0, 4 - fraction.size(), '0');
+  while (!fraction.empty() && fraction.back() == '0') fraction.pop_back();
+  if (!fraction.empty()) text += "." + fraction;
+  return text;
+}
+
 // OVRLipSync names its last vowels ih, oh, ou; TalkingHead (and Ready Player Me's morphs,
 // viseme_I …) I, O, U.
 std::string talkingHeadCode(std::string_view oculus) {
@@ -93,9 +107,9 @@ std::string liveLinkFaceCsv(const WeightFrames& arkit, const std::vector<Rotatio
                   second % 60, frame);
     out += timecode;
     out += "," + std::to_string(columns);
-    for (std::size_t k : order) out += "," + support::shortest(rounded(arkit.frames[f][k]));
+    for (std::size_t k : order) out += "," + fourDecimals(arkit.frames[f][k]);
     for (std::size_t r = 0; r < std::size(kRotations); ++r)
-      out += f < rotations.size() ? "," + support::shortest(rounded(rotations[f][r])) : std::string(",0");
+      out += f < rotations.size() ? "," + fourDecimals(rotations[f][r]) : std::string(",0");
     out += "\n";
   }
   return out;

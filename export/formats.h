@@ -23,6 +23,11 @@ struct WeightFrames {
   int fps = 30;
 };
 
+// A weight or an angle in a CSV cell as the docs promise it: at most four decimals in fixed
+// notation, trailing zeros dropped, never an exponent (2e-04) or a negative zero; written from
+// integers, so that no locale changes the decimal point.
+std::string fourDecimals(float value);
+
 // Live Link Face's CSV: `Timecode,BlendShapeCount,` then the 52 ARKit shapes in PascalCase in
 // Epic's order (Apple's, but JawForward,JawRight,JawLeft and MouthPucker,MouthRight,MouthLeft),
 // then the nine head and eye rotations; one row per frame, timecode HH:MM:SS:FF.mmm from 0 (FF

@@ -21,6 +21,11 @@ namespace kouxing::media {
 
 namespace {
 
+// (the system's limit: out of file descriptors, most likely)
+Error noPipe() {
+  return Error(ErrorKind::Limit, std::string("cannot make a pipe for ffmpeg: ") + std::strerror(errno));
+}
+
 std::uint64_t bigEndian(const unsigned char* p, int bytes) {
   std::uint64_t v = 0;
   for (int i = 0; i < bytes; ++i) v = v << 8 | p[i];
@@ -82,7 +87,7 @@ std::string onPath(const std::string& program) {
 
 VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const Audio* audio)
     : output_(output), width_(width), height_(height) {
-  if (width % 2 || height % 2) throw std::invalid_argument("video frames need an even width and height");
+  if (width % 2 || height % 2) throw Error(ErrorKind::Argument, "video frames need an even width and height");
   if (onPath("ffmpeg").empty()) throw Error(ErrorKind::Data, "not found on PATH (scripts/setup installs it)", "ffmpeg");
   const std::string size = std::to_string(width) + "x" + std::to_string(height), rate = std::to_string(fps);
   // Fixed threads and bit-exact flags: the same frames give the same bytes on any machine with
@@ -104,13 +109,12 @@ VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const A
       "-f", "mp4", output.writePath()});
   // clang-format on
   int fds[2], audioFds[2] = {-1, -1}, errFds[2];
-  if (::pipe2(errFds, O_CLOEXEC) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
-  if (::pipe(fds) != 0) throw std::runtime_error("cannot make a pipe for ffmpeg");
+  if (::pipe2(errFds, O_CLOEXEC) != 0 || ::pipe(fds) != 0) throw noPipe();
   ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);
   if (audio) {
     if (::pipe(audioFds) != 0) {
       ::close(fds[0]), ::close(fds[1]);
-      throw std::runtime_error("cannot make a pipe for ffmpeg");
+      throw noPipe();
     }
     ::fcntl(audioFds[1], F_SETFD, FD_CLOEXEC);
   }
@@ -148,7 +152,7 @@ VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const A
     ::close(fds[0]), ::close(fds[1]);
     if (audio) ::close(audioFds[0]), ::close(audioFds[1]);
     child_ = -1;
-    throw std::runtime_error("cannot run ffmpeg (scripts/setup installs it)");
+    throw Error(ErrorKind::Data, "cannot run ffmpeg (scripts/setup installs it)");
   }
   ::close(fds[0]);
   pipe_ = fds[1];
@@ -186,7 +190,7 @@ VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const A
 VideoWriter::~VideoWriter() { abandon(); }
 
 void VideoWriter::write(const render::Image& frame) {
-  if (frame.width != width_ || frame.height != height_) throw std::invalid_argument("a video frame changed size");
+  if (frame.width != width_ || frame.height != height_) throw Error(ErrorKind::Internal, "a video frame changed size");
   {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return !hasPending_; });
@@ -198,7 +202,7 @@ void VideoWriter::write(const render::Image& frame) {
   changed_.notify_all();
   if (failed_) {
     finish();  // reports ffmpeg's own message
-    throw std::runtime_error("ffmpeg stopped reading frames");
+    throw Error(ErrorKind::Internal, "ffmpeg stopped reading frames and yet exited 0", output_.path());
   }
 }
 

@@ -229,7 +229,12 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
     const exporting::NamedShape* follows = nullptr;  // a shape that follows an alive control: its value
   };
   std::vector<WeightSource> sources{{0, 1.0f}};
-  scene.targetNames.push_back("jawOpen");
+  // the jaw's target is jawOpen, unless a named shape is (ARKit's): then kouxing_jaw, so that a
+  // player driving jawOpen by its name finds one target
+  bool namedJawOpen = false;
+  for (exporting::ShapeSet set : options.shapeSets)
+    for (const auto& shape : shapes[set]) namedJawOpen = namedJawOpen || shape.name == "jawOpen";
+  scene.targetNames.push_back(namedJawOpen ? "kouxing_jaw" : "jawOpen");
   for (std::size_t k = 0; k < basis.components.size(); ++k) {
     float highest = std::max(0.0f, basis.trainingHighest[k]), lowest = std::min(0.0f, basis.trainingLowest[k]);
     for (const auto& w : basisWeights) highest = std::max(highest, w[k + 1]), lowest = std::min(lowest, w[k + 1]);

@@ -90,7 +90,7 @@ PYBIND11_MODULE(kouxing, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const kouxing::Error& e) {
-      static const char* kinds[] = {"input", "argument", "data", "voice", "limit"};
+      static const char* kinds[] = {"input", "argument", "data", "voice", "limit", "internal"};
       auto value = py::reinterpret_steal<py::object>(PyObject_CallFunction(error.ptr(), "s", e.what()));
       value.attr("kind") = kinds[static_cast<int>(e.kind())];
       value.attr("input") = e.input();

@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "kouxing/error.h"
+
 namespace kouxing::render {
 
 struct EglHeadlessContext::State {
@@ -45,7 +47,7 @@ EglHeadlessContext::~EglHeadlessContext() {
 
 void EglHeadlessContext::makeCurrent() {
   if (!eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, state_->context))
-    throw std::runtime_error("EglHeadlessContext: eglMakeCurrent failed");
+    throw Error(ErrorKind::Data, "the OpenGL driver cannot make kouxing's context current (eglMakeCurrent)");
 }
 
 std::string EglHeadlessContext::rendererName() const {

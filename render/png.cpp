@@ -18,10 +18,10 @@ std::string encodePng(const Image& image) {
   p.format = PNG_FORMAT_RGBA;
   png_alloc_size_t size = 0;
   if (!png_image_write_to_memory(&p, nullptr, &size, 0, image.rgba.data(), 0, nullptr))
-    throw std::runtime_error(std::string("encodePng: ") + p.message);
+    throw Error(ErrorKind::Internal, std::string("encodePng: ") + p.message);
   std::string out(size, '\0');
   if (!png_image_write_to_memory(&p, out.data(), &size, 0, image.rgba.data(), 0, nullptr))
-    throw std::runtime_error(std::string("encodePng: ") + p.message);
+    throw Error(ErrorKind::Internal, std::string("encodePng: ") + p.message);
   out.resize(size);
   return out;
 }

@@ -38,7 +38,7 @@ GLuint compile(GLenum type, const char* source) {
   if (!ok) {
     char log[2048];
     glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("Renderer: shader compilation failed: ") + log);
+    throw Error(ErrorKind::Data, std::string("the OpenGL driver does not compile kouxing's shader: ") + log);
   }
   return s;
 }
@@ -78,7 +78,7 @@ GLuint link(const char* vertexBody, const char* fragmentBody, bool detailed, con
   glDeleteShader(fs);
   GLint ok = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("Renderer: shader program did not link");
+  if (!ok) throw Error(ErrorKind::Data, "the OpenGL driver does not link kouxing's shader program");
   return program;
 }
 

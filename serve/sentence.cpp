@@ -14,6 +14,7 @@
 #include "export/shapes.h"
 #include "frontend/phones.h"
 #include "frontend/syllable.h"
+#include "kouxing/error.h"
 
 namespace kouxing::serve {
 
@@ -60,7 +61,7 @@ std::vector<std::int16_t> streamAudio(const pipeline::Performance& performance, 
   data.output_frames = static_cast<long>(out.size());
   data.src_ratio = static_cast<double>(rate) / speech->sampleRate;
   if (const int error = src_simple(&data, SRC_SINC_BEST_QUALITY, 1))
-    throw std::runtime_error(std::string("resampling the speech: ") + src_strerror(error));
+    throw Error(ErrorKind::Internal, std::string("resampling the speech: ") + src_strerror(error));
   std::vector<std::int16_t> resampled(static_cast<std::size_t>(data.output_frames_gen));
   src_float_to_short_array(out.data(), resampled.data(), static_cast<int>(resampled.size()));
   return resampled;
@@ -133,7 +134,9 @@ std::vector<float> SentenceStream::weightsAt(std::size_t frame) {
 }
 
 std::string SentenceStream::chunk(std::size_t k) {
-  if (k >= chunks_) throw std::out_of_range("chunk " + std::to_string(k) + " of " + std::to_string(chunks_));
+  if (k >= chunks_)
+    throw Error(ErrorKind::Internal,
+                "SentenceStream::chunk: chunk " + std::to_string(k) + " of " + std::to_string(chunks_));
   const std::size_t firstFrame = k * framesPerChunk_;
   const std::size_t endFrame = std::min(firstFrame + framesPerChunk_, performance_.curves.frames.size());
   const bool last = k + 1 == chunks_;

@@ -85,6 +85,7 @@ std::string errorCodeOf(const Error& e) {
     case ErrorKind::Voice: return "voice-failed";
     case ErrorKind::Limit: return "too-long";
     case ErrorKind::Data: return "server-data";
+    case ErrorKind::Internal: return "internal";
   }
   return "internal";
 }

@@ -88,6 +88,19 @@ check "pose --frame eyes" $?
 
 # Help and version for every subcommand.
 for sub in phones pinyin; do "$kx" "$sub" --help | grep -q "usage: kouxing $sub"; check "$sub --help" $?; done
+# say --wav without -o: the speech alone, no picture drawn (issue 39: it needed a whole video),
+# the same bytes as the WAV beside a video
+"$kx" say 你好世界 --wav "$tmp/alone.wav" 2>"$tmp/alone.err" && "$kx" say 你好世界 -o "$tmp/beside.mp4" --wav "$tmp/beside.wav" 2>/dev/null &&
+  cmp -s "$tmp/alone.wav" "$tmp/beside.wav" && grep -q "no picture" "$tmp/alone.err" && [ ! -e "$tmp/beside.mp4.wav" ]
+check "say --wav without -o writes the WAV alone, the same as beside a video" $?
+# every command the program takes is in the main help (issue 39: view was missing), and has its own
+commands=$(grep -o 'cmd == "[a-z]*"' "$(dirname "$0")/../cli/main.cpp" | sed 's/.*"\(.*\)"/\1/' | sort -u | grep -v '^help$')
+listed=1
+for sub in $commands; do
+  "$kx" --help | grep -Eq "^  $sub( |\$)" || { echo "kouxing --help does not list $sub"; listed=0; }
+done
+[ "$listed" = 1 ] && [ "$(echo "$commands" | wc -w)" -ge 15 ]
+check "kouxing --help lists every command ($(echo $commands | wc -w))" $?
 "$kx" --version | grep -q '^kouxing '; check "--version" $?
 
 # Bad input: exit 2, a message with the place, and no output file left behind.
@@ -392,8 +405,8 @@ check "say leaves no partial files" $?
   diff -r "$tmp/jobs-frames" "$tmp/jobs1-frames" >/dev/null
 check "say --jobs 3, 2 and 1: the same video bytes, the same frames" $?
 expect_exit "say --jobs 0" 2 "--jobs must be a whole number from 1 to 64" -- "$kx" say 中国 -o "$tmp/x.mp4" --jobs 0
-# A frame worker killed half-way: say fails (exit 3) and names it; the other worker goes with it,
-# and no video is left.
+# A frame worker killed half-way: say fails (exit 2: the environment, not kouxing) and names it;
+# the other worker goes with it, and no video is left.
 "$kx" say "$(printf '我们在银行门口等了一会儿，然后一起去长城。%.0s' 1 2 3 4 5 6)" -o "$tmp/workerdied.mp4" --jobs 2 \
   2>"$tmp/workerdied.err" &
 sayPid=$!
@@ -407,9 +420,9 @@ kill -KILL "${workers[0]}" 2>/dev/null
 wait $sayPid
 rc=$?
 sleep 0.2
-[ ${#workers[@]} = 2 ] && [ $rc = 3 ] && grep -q "a frame worker stopped (signal 9)" "$tmp/workerdied.err" &&
+[ ${#workers[@]} = 2 ] && [ $rc = 2 ] && grep -q "a frame worker stopped (killed by signal 9)" "$tmp/workerdied.err" &&
   [ ! -e "$tmp/workerdied.mp4" ] && ! ls -A "$tmp" | grep -q '^\.kouxing-' && ! kill -0 "${workers[1]}" 2>/dev/null
-check "say: a frame worker killed half-way: exit 3, named, no video, no worker left" $?
+check "say: a frame worker killed half-way: exit 2 (not kouxing's fault), named, no video, no worker left" $?
 
 # Stopped half-way (kill, Ctrl-C), say leaves nothing behind.
 "$kx" say "$(printf '我们在银行门口等了一会儿，然后一起去长城。%.0s' 1 2 3 4 5 6)" -o "$tmp/stopped.mp4" 2>/dev/null &

@@ -3,7 +3,11 @@
 // fault it is, with the place as fields where an input is to blame.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <regex>
+#include <sstream>
 
 #include "coart/blend.h"
 #include "frontend/simplify.h"
@@ -94,6 +98,32 @@ TEST(Contracts, LibraryMessagesNameNoCommandLineFlag) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
   }
+}
+
+// The header's promise, kept in the source: no library (every module but the tests, benches,
+// fuzzers and tools) throws anything but a kouxing::Error (issue 39: ffmpeg that could not start
+// was reported as "internal error", exit 3). std::bad_alloc, rethrown as the system's, is allowed.
+TEST(Contracts, LibrariesThrowOnlyKouxingErrors) {
+  namespace fs = std::filesystem;
+  const fs::path root = KOUXING_SOURCE_DIR;
+  const std::regex bare(R"(throw\s+std::(?!bad_alloc)\w+)");
+  int files = 0;
+  for (const char* module : {"alive", "cli", "coart", "export", "frontend", "gltf", "media", "muscle", "pipeline",
+                             "include", "render", "serve", "speech", "support", "viewer", "visemes", "python"}) {
+    if (!fs::is_directory(root / module)) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root / module)) {
+      const auto ext = entry.path().extension();
+      if (ext != ".cpp" && ext != ".h") continue;
+      std::ifstream in(entry.path());
+      std::ostringstream text;
+      text << in.rdbuf();
+      const std::string source = text.str();
+      ++files;
+      for (std::sregex_iterator m(source.begin(), source.end(), bare), end; m != end; ++m)
+        ADD_FAILURE() << fs::relative(entry.path(), root).string() << ": " << m->str();
+    }
+  }
+  EXPECT_GT(files, 100);
 }
 
 }  // namespace

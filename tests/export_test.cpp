@@ -254,6 +254,26 @@ TEST(Formats, LiveLinkFaceHasEpicsHeaderAndARowPerFrame) {
   EXPECT_EQ(last.find("0,0,0.25,0,"), std::string("00:00:01:00.000,61,").size() + 28) << last;
 }
 
+// Four decimals as the docs say: no exponent for a small weight, no negative zero, nothing past
+// the fourth decimal (Epic's importer and spreadsheets read such cells as text or as -0).
+TEST(Formats, LiveLinkCellsHaveFourDecimalsAndNoExponent) {
+  exporting::WeightFrames w{exporting::shapeNames(ShapeSet::Arkit),
+                            std::vector<std::vector<float>>(1, std::vector<float>(52)), 30};
+  w.frames[0][0] = 0.0002f;    // eyeBlinkLeft: Epic's first column
+  w.frames[0][1] = -0.00001f;  // rounds to nothing: 0, not -0
+  w.frames[0][2] = 0.123456f;  // four decimals
+  w.frames[0][3] = 1.0f;
+  w.frames[0][4] = -0.25f;
+  exporting::Rotations turn{};
+  turn[0] = -0.00004f;
+  const std::string csv = exporting::liveLinkFaceCsv(w, {turn});
+  const std::string row = csv.substr(csv.find('\n') + 1);
+  EXPECT_EQ(row.rfind("00:00:00:00.000,61,0.0002,0,0.1235,1,-0.25,", 0), 0u) << row;
+  EXPECT_EQ(row.find('e'), std::string::npos) << row;
+  EXPECT_EQ(row.find("-0,"), std::string::npos) << row;
+  EXPECT_EQ(row.find("-0\n"), std::string::npos) << row;
+}
+
 TEST(Formats, Base64AsRfc4648) {
   EXPECT_EQ(exporting::base64(""), "");
   EXPECT_EQ(exporting::base64("f"), "Zg==");

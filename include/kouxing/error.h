@@ -15,7 +15,10 @@ enum class ErrorKind {
   Argument,  // an option or argument out of its range (a frame rate of 0, an unknown voice)
   Data,      // kouxing's own data is missing or broken (an asset, OpenCC's dictionary): install it
   Voice,     // the voice was asked for and could not speak (the helper failed or was killed)
-  Limit,     // more than one run takes (an image too large, hours of speech): split the work
+  Limit,     // more than one run takes (an image too large, hours of speech), or more than the
+             // system gives (memory, file descriptors, processes): split the work, or give it more
+  Internal,  // a fault of kouxing's own (an invariant broken, a library refusing what kouxing asked):
+             // report it; exit status 3
 };
 
 class Error : public std::runtime_error {
