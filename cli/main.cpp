@@ -498,8 +498,8 @@ int cmdMeasure(const Args& a) {
     for (const auto& p : peaks)
       if (!p.own && p.syllable >= 0 && static_cast<std::size_t>(p.syllable) < phones.syllables.size())
         without += (without.empty() ? "; without: " : ", ") +
-                   frontend::toNumbered(phones.syllables[static_cast<std::size_t>(p.syllable)].spoken.syllable) +
-                   " at " + std::to_string(p.startMs) + " ms";
+                   frontend::spokenPinyin(phones.syllables[static_cast<std::size_t>(p.syllable)].spoken) + " at " +
+                   std::to_string(p.startMs) + " ms";
     std::cerr << "kouxing: " << share << " (at least 0.5 mm above the aperture toward each neighbour)" << without
               << "\n";
     // one lane per measure (mm), each between its own extremes rounded out to whole mm

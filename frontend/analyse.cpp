@@ -652,6 +652,12 @@ std::string formatPinyin(const std::vector<Spoken>& syllables, ToneKind kind) {
   return out;
 }
 
+std::string spokenPinyin(const Spoken& spoken) {
+  Syllable s = spoken.syllable;
+  s.tone = spoken.surfaceTone;
+  return toNumbered(s, true);
+}
+
 std::string_view pausePunctuation(Pause pause) {
   switch (pause) {
     case Pause::Short:

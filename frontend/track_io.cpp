@@ -14,12 +14,6 @@
 namespace kouxing::frontend {
 namespace {
 
-std::string pinyinOf(const Spoken& s) {
-  Syllable syl = s.syllable;
-  syl.tone = s.surfaceTone;
-  return toNumbered(syl, true);
-}
-
 std::string dashIfEmpty(std::string_view s) { return s.empty() ? "-" : std::string(s); }
 
 }  // namespace
@@ -47,7 +41,7 @@ void writeTsv(std::ostream& out, const PhoneTrack& t) {
     }
     const Spoken& s = t.syllables[static_cast<std::size_t>(p.syllable)].spoken;
     out << dashIfEmpty(initialName(s.syllable.initial)) << '\t' << finalName(s.syllable.final)
-        << (s.syllable.erhua ? "r" : "") << '\t' << pinyinOf(s) << '\t' << int(s.surfaceTone) << '\n';
+        << (s.syllable.erhua ? "r" : "") << '\t' << spokenPinyin(s) << '\t' << int(s.surfaceTone) << '\n';
   }
 }
 
@@ -58,7 +52,7 @@ void writeJson(std::ostream& out, const PhoneTrack& t) {
   for (const auto& s : t.syllables)
     doc["syllables"].push_back({{"start_ms", s.startMs},
                                 {"end_ms", s.endMs},
-                                {"pinyin", pinyinOf(s.spoken)},
+                                {"pinyin", spokenPinyin(s.spoken)},
                                 {"text", s.spoken.text},
                                 {"initial", initialName(s.spoken.syllable.initial)},
                                 {"final", finalName(s.spoken.syllable.final)},
@@ -91,7 +85,7 @@ void writeTextGrid(std::ostream& out, const PhoneTrack& t) {
   int clock = 0;
   for (const auto& s : t.syllables) {
     if (s.startMs > clock) syl.emplace_back(clock, s.startMs, "");
-    syl.emplace_back(s.startMs, s.endMs, pinyinOf(s.spoken));
+    syl.emplace_back(s.startMs, s.endMs, spokenPinyin(s.spoken));
     clock = s.endMs;
   }
   if (t.durationMs() > clock) syl.emplace_back(clock, t.durationMs(), "");
@@ -117,7 +111,7 @@ void writeTextGrid(std::ostream& out, const PhoneTrack& t) {
 void writeSyllableTable(std::ostream& out, const PhoneTrack& t) {
   out << "# kouxing syllable table: pinyin, duration_ms, pause_after_ms\n";
   for (const auto& s : t.syllables)
-    out << pinyinOf(s.spoken) << '\t' << (s.endMs - s.startMs) << '\t' << s.pauseAfterMs << '\n';
+    out << spokenPinyin(s.spoken) << '\t' << (s.endMs - s.startMs) << '\t' << s.pauseAfterMs << '\n';
 }
 
 // ---- syllable tables ---------------------------------------------------------------------

@@ -99,6 +99,10 @@ std::string formatPinyin(const std::vector<Spoken>& syllables, ToneKind kind);
 // lines, go into `warnings`; an InputError carries its line too.
 std::string pinyinDocument(const Frontend& frontend, std::string_view text, ToneKind kind,
                            std::vector<Warning>& warnings);
+// A syllable as it is spoken, tone-numbered (ü as v): its surface tone, the one the voice is
+// given (你好 ni2 hao3, 一起 yi4 qi3). Every timed output shows this one (phones, the viewer's
+// timeline, the library, the service), so that they agree.
+std::string spokenPinyin(const Spoken& syllable);
 // The punctuation formatPinyin writes after a syllable with this pause ("" for none).
 std::string_view pausePunctuation(Pause pause);
 

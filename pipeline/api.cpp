@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "frontend/syllable.h"
+#include "frontend/utterance.h"
 #include "kouxing/kouxing.h"
 #include "media/output.h"
 #include "media/sink.h"
@@ -144,7 +145,7 @@ std::vector<Phone> phones(const Assets& assets, std::string_view text, const Opt
     Phone phone{std::string(frontend::ipa(ph.phone)), ph.startMs, ph.endMs, ph.syllable, ""};
     if (ph.syllable < 0) phone.ipa.clear();
     if (ph.syllable >= 0 && static_cast<std::size_t>(ph.syllable) < track.syllables.size())
-      phone.pinyin = frontend::toNumbered(track.syllables[static_cast<std::size_t>(ph.syllable)].spoken.syllable);
+      phone.pinyin = frontend::spokenPinyin(track.syllables[static_cast<std::size_t>(ph.syllable)].spoken);
     out.push_back(std::move(phone));
   }
   return out;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "frontend/utterance.h"
 #include "kouxing/error.h"
 #include "muscle/measure.h"
 #include "render/gl_context.h"
@@ -41,8 +42,7 @@ std::vector<KeyFrame> keyFrames(const frontend::PhoneTrack& phones, const viseme
                           std::fabs(m.protrusionUpperMm - rest.protrusionUpperMm);
       if (score > bestScore) bestScore = score, best.timeMs = times[i], best.controls = poses[i];
     }
-    frontend::Syllable written = syl.spoken.syllable;
-    best.syllable = frontend::toNumbered(written);
+    best.syllable = frontend::spokenPinyin(syl.spoken);
     for (const auto& p : phones.phones)
       if (p.syllable == static_cast<int>(s) && p.startMs <= best.timeMs && best.timeMs < p.endMs)
         best.phone = std::string(frontend::ipa(p.phone));

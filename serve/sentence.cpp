@@ -14,6 +14,7 @@
 #include "export/shapes.h"
 #include "frontend/phones.h"
 #include "frontend/syllable.h"
+#include "frontend/utterance.h"
 #include "kouxing/error.h"
 
 namespace kouxing::serve {
@@ -118,7 +119,7 @@ std::string SentenceStream::start() const {
   Json syllables = Json::array();
   for (const auto& s : track.syllables)
     syllables.push_back({{"text", s.spoken.text},
-                         {"pinyin", frontend::toNumbered(s.spoken.syllable)},
+                         {"pinyin", frontend::spokenPinyin(s.spoken)},
                          {"startMs", s.startMs},
                          {"endMs", s.endMs}});
   fields["syllables"] = syllables;

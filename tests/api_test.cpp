@@ -35,6 +35,11 @@ TEST(Api, PhonesAndCurvesOfASentence) {
   ASSERT_GE(phones.size(), 5u);  // a pause, zh o ng, g u o, a pause
   EXPECT_EQ(phones[1].ipa, "ʈʂ");
   EXPECT_EQ(phones[1].pinyin, "zhong1");
+  // the tones as spoken, as the CLI's phones prints them (issue 39: the library gave ni3 hao3)
+  std::vector<std::string> spoken;
+  for (const auto& p : kouxing::phones(assets(), "你好"))
+    if (!p.pinyin.empty() && (spoken.empty() || spoken.back() != p.pinyin)) spoken.push_back(p.pinyin);
+  EXPECT_EQ(spoken, (std::vector<std::string>{"ni2", "hao3"}));
   EXPECT_EQ(phones.front().syllable, -1);
   const auto c = kouxing::curves(assets(), "中国科大");
   EXPECT_EQ(c.controls, kouxing::Assets::controlNames());

@@ -58,7 +58,8 @@ if [ -n "$python" ]; then
   "$prefix/bin/kouxing" curves 中国科大 -o "$tmp/curves.csv"
   "$prefix/bin/kouxing" curves 中国科大 --still -o "$tmp/still.csv"
   "$prefix/bin/kouxing" curves 中国科大 --seed 7 -o "$tmp/seed7.csv"
-  (cd "$tmp" && PYTHONPATH=$site "$python" - "$tmp/curves.csv" "$tmp/still.csv" "$tmp/seed7.csv") <<'PY' || fail "Python's curves differ from kouxing curves"
+  "$prefix/bin/kouxing" phones 一起你好 -o "$tmp/phones.tsv"
+  (cd "$tmp" && PYTHONPATH=$site "$python" - "$tmp/curves.csv" "$tmp/still.csv" "$tmp/seed7.csv" "$tmp/phones.tsv") <<'PY' || fail "Python's curves or phones differ from kouxing's"
 import sys, numpy as np, kouxing
 def printed(path):
     rows = [line.strip().split(",") for line in open(path, encoding="utf-8")]
@@ -80,6 +81,11 @@ assert np.array_equal(np.asarray(still)[:, : printed(sys.argv[2]).shape[1]], pri
 assert not np.asarray(still)[:, printed(sys.argv[2]).shape[1]:].any()
 assert np.array_equal(np.asarray(kouxing.curves("中国科大", seed=7)), printed(sys.argv[3]))
 assert not np.array_equal(printed(sys.argv[3]), cli)
+# the phones with their times and the tones as spoken, as kouxing phones prints them (ni2, not ni3)
+rows = [line.rstrip("\n").split("\t") for line in open(sys.argv[4], encoding="utf-8")][1:]
+own = [(int(r[0]), int(r[1]), r[5]) for r in rows if r[5] != "-"]
+ours = [(p[1], p[2], p[4]) for p in kouxing.phones("一起你好") if p[0]]
+assert ours == own, (ours, own)
 m = kouxing.measure("中国科大")
 assert m.shape == (cli.shape[0], 5) and m.names[0] == "aperture_mm"
 img = kouxing.render("中国科大", width=64, height=48)

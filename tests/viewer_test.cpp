@@ -33,6 +33,16 @@ TEST(ViewerTimeline, NamesEachPhoneItsVisemeAndSyllable) {
   for (std::size_t i = 1; i < items.size(); ++i) EXPECT_EQ(items[i].startMs, items[i - 1].endMs);
 }
 
+// The timeline names each syllable with the tone it is spoken in, as phones does (issue 39: 一起's
+// 一 was labelled yi1, its dictionary tone, where phones and the voice have yi4; 你好's 你 ni3).
+TEST(ViewerTimeline, SyllablesInTheTonesTheyAreSpokenIn) {
+  std::vector<std::string> syllables;
+  for (const auto& item : viewer::timelineOf(track("一起你好"), test::visemeTable()))
+    if (!item.phone.empty() && (syllables.empty() || syllables.back() != item.syllable))
+      syllables.push_back(item.syllable);
+  EXPECT_EQ(syllables, (std::vector<std::string>{"yi4", "qi3", "ni2", "hao3"}));
+}
+
 TEST(ViewerTimeline, FindsTheItemUnderATime) {
   const auto items = viewer::timelineOf(track("ba1"), test::visemeTable());
   ASSERT_GE(items.size(), 2u);

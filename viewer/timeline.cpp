@@ -6,6 +6,7 @@
 #include "frontend/phones.h"
 #include "frontend/syllable.h"
 #include "frontend/text.h"
+#include "frontend/utterance.h"
 #include "support/numbers.h"
 #include "visemes/assign.h"
 #include "visemes/viseme_class.h"
@@ -22,7 +23,7 @@ std::vector<TimelineItem> timelineOf(const frontend::PhoneTrack& track, const vi
     item.viseme = std::string(visemes::visemeClassName(segment.viseme));
     if (segment.syllable >= 0 && static_cast<std::size_t>(segment.syllable) < track.syllables.size()) {
       const auto& spoken = track.syllables[static_cast<std::size_t>(segment.syllable)].spoken;
-      item.syllable = frontend::toNumbered(spoken.syllable);
+      item.syllable = frontend::spokenPinyin(spoken);
       item.written = spoken.text;
       item.syllableIndex = segment.syllable;
     }
