@@ -177,7 +177,7 @@ struct Renderer::State {
   GLuint lockProgram = 0, lineProgram = 0;  // the strands: locks as ribbons, the fine hairs as lines
   // The surfaces' program, one a material (llvmpipe runs every side of a branch, so one shader for
   // all of them would cost every vertex all of them; 1, the eyes, has its own), and the skin's
-  // with its finer scales of detail too, for pictures whose pixels show them (fineDetailPixel).
+  // with its finer scales of detail too, for pictures whose pixels show them (kFineDetailPixelM).
   std::array<GLuint, 6> surfaceProgram{};
   GLuint fineSkinProgram = 0;
   std::vector<GLuint> surfacePrograms() const {
