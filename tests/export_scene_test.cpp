@@ -69,7 +69,12 @@ TEST(ExportedScene, TinygltfReadsTheSentenceBack) {
   const auto& mesh = m.meshes[0];
   const auto& names = mesh.extras.Get("targetNames");
   ASSERT_EQ(names.ArrayLen(), scene.targetNames.size());
-  EXPECT_EQ(names.Get(0).Get<std::string>(), "jawOpen");
+  // with ARKit's shapes, which bring their own jawOpen, the basis's jaw is kouxing_jaw: one target a name
+  EXPECT_EQ(names.Get(0).Get<std::string>(), "kouxing_jaw");
+  std::set<std::string> distinct;
+  for (int k = 0; k < static_cast<int>(names.ArrayLen()); ++k) distinct.insert(names.Get(k).Get<std::string>());
+  EXPECT_EQ(distinct.size(), names.ArrayLen());
+  EXPECT_EQ(distinct.count("jawOpen"), 1u);
   EXPECT_EQ(names.Get(static_cast<int>(names.ArrayLen()) - 1).Get<std::string>(), "tongueOut");
   // skin, eyes, teeth, gums, tongue, and the point where the feet would be (TalkingHead stands an
   // avatar on its lowest point): at the toes, as low as the lowest bone, and drawing nothing
