@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <regex>
 #include <sstream>
 
 #include "coart/blend.h"
@@ -106,7 +105,6 @@ TEST(Contracts, LibraryMessagesNameNoCommandLineFlag) {
 TEST(Contracts, LibrariesThrowOnlyKouxingErrors) {
   namespace fs = std::filesystem;
   const fs::path root = KOUXING_SOURCE_DIR;
-  const std::regex bare(R"(throw\s+std::(?!bad_alloc)\w+)");
   int files = 0;
   for (const char* module : {"alive", "cli", "coart", "export", "frontend", "gltf", "media", "muscle", "pipeline",
                              "include", "render", "serve", "speech", "support", "viewer", "visemes", "python"}) {
@@ -119,8 +117,15 @@ TEST(Contracts, LibrariesThrowOnlyKouxingErrors) {
       text << in.rdbuf();
       const std::string source = text.str();
       ++files;
-      for (std::sregex_iterator m(source.begin(), source.end(), bare), end; m != end; ++m)
-        ADD_FAILURE() << fs::relative(entry.path(), root).string() << ": " << m->str();
+      // (clang-format leaves one space: "throw std::NAME")
+      for (std::size_t at = source.find("throw std::"); at != std::string::npos;
+           at = source.find("throw std::", at + 1)) {
+        const std::size_t name = at + std::string_view("throw std::").size();
+        const std::size_t end = source.find_first_not_of("abcdefghijklmnopqrstuvwxyz_", name);
+        const std::string thrown = source.substr(name, end - name);
+        if (thrown != "bad_alloc")
+          ADD_FAILURE() << fs::relative(entry.path(), root).string() << ": throw std::" << thrown;
+      }
     }
   }
   EXPECT_GT(files, 100);
