@@ -180,13 +180,8 @@ struct Renderer::State {
   // with its finer scales of detail too, for pictures whose pixels show them (kFineDetailPixelM).
   std::array<GLuint, 6> surfaceProgram{};
   GLuint fineSkinProgram = 0;
-  std::vector<GLuint> surfacePrograms() const {
-    std::vector<GLuint> all{fineSkinProgram};
-    for (GLuint p : surfaceProgram)
-      if (p) all.push_back(p);
-    return all;
-  }
-  HeadBounds bounds;  // of the rest skin
+  std::vector<GLuint> litPrograms;  // every program above that the lights' uniforms go to
+  HeadBounds bounds;                // of the rest skin
   Look look;
   // The key light's shadow map, drawn each frame from the posed head.
   GLuint shadowFbo = 0, shadowDepth = 0;
@@ -204,7 +199,7 @@ struct Renderer::State {
   std::vector<glm::vec3> strandPoints, strandNormals;  // posed points, and each strand's root normal
   std::vector<glm::vec3> strandDrawn, strandTangent;   // two a point: positions and tangents drawn
   std::vector<glm::vec4> strandLit;                    // two a point: the colour as lit, and 1 for a lock
-  glm::vec3 strandsLitFrom{0};                         // the camera they were last lit for
+  glm::vec3 strandsLitFrom{0};                         // the camera they were last chosen and lit for
   GLuint strandVao = 0, strandPositions = 0, strandTangents = 0, strandStatic = 0, strandKind = 0, strandIndices = 0;
   // each strand's triangles (a lock) or lines (a brow hair, a lash); what a frame draws of them,
   // the locks' first (those rooted on the far side of the head left out), and for which camera
@@ -213,7 +208,6 @@ struct Renderer::State {
   std::vector<std::uint32_t> strandsDrawn;
   std::vector<bool> strandShown;
   GLsizei lockIndexCount = 0, lineIndexCount = 0;
-  glm::vec3 strandsChosenFrom{0};
   // the hair's layer over the scalp (render/groom.h HairLayer): posed each update
   GLuint layerProgram = 0, layerVao = 0, layerPositions = 0, layerNormals = 0, layerFlow = 0, layerRest = 0,
          layerRestFlow = 0, layerIndices = 0;
@@ -474,6 +468,10 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
   s.depthProgram = link(shaders::kDepthVertex, shaders::kDepthFragment, detailed);
   s.backdropProgram = link(shaders::kBackdropVertex, shaders::kBackdropFragment, detailed);
   s.layerProgram = link(shaders::kHairLayerVertex, shaders::kHairLayerFragment, detailed);
+  for (GLuint program : s.surfaceProgram)
+    if (program) s.litPrograms.push_back(program);
+  if (s.fineSkinProgram) s.litPrograms.push_back(s.fineSkinProgram);
+  s.litPrograms.insert(s.litPrograms.end(), {s.eyeProgram, s.lockProgram, s.lineProgram, s.layerProgram});
   glGenVertexArrays(1, &s.emptyVao);
 
   s.bounds = boundsOf(head.skin);
@@ -808,9 +806,9 @@ Renderer::~Renderer() {
   glDeleteRenderbuffers(1, &s.msColour);
   glDeleteRenderbuffers(1, &s.msDepth);
   glDeleteRenderbuffers(1, &s.colour);
-  for (GLuint program : {s.eyeProgram, s.lockProgram, s.lineProgram, s.depthProgram, s.backdropProgram, s.layerProgram})
-    glDeleteProgram(program);
-  for (GLuint program : s.surfacePrograms()) glDeleteProgram(program);
+  for (GLuint program : s.litPrograms) glDeleteProgram(program);
+  glDeleteProgram(s.depthProgram);
+  glDeleteProgram(s.backdropProgram);
   for (GLuint b : {s.layerPositions, s.layerNormals, s.layerFlow, s.layerRest, s.layerRestFlow, s.layerIndices})
     if (b) glDeleteBuffers(1, &b);
   if (s.layerVao) glDeleteVertexArrays(1, &s.layerVao);
@@ -911,8 +909,7 @@ void Renderer::update(const muscle::Head& head) {
     glBindBuffer(GL_ARRAY_BUFFER, s.strandTangents);
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(drawn * sizeof(glm::vec3)), s.strandTangent.data());
     s.drawnPositions.insert(s.drawnPositions.end(), s.strandPoints.begin(), s.strandPoints.end());
-    // posed anew: to be lit and chosen anew
-    s.strandsLitFrom = s.strandsChosenFrom = glm::vec3(std::numeric_limits<float>::quiet_NaN());
+    s.strandsLitFrom = glm::vec3(std::numeric_limits<float>::quiet_NaN());  // posed anew: to be chosen and lit anew
   }
   s.timings.drawMs += millisecondsSince(upload);
 }
@@ -1029,10 +1026,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
 
   // Every program's lights, shadows and colours.
   const float irisSine = s.irisSine, pupilSine = s.pupilSine;
-  std::vector<GLuint> shaded = s.surfacePrograms();
-  shaded.insert(shaded.end(), {s.eyeProgram, s.lockProgram, s.lineProgram, s.layerProgram});
-  for (GLuint program : shaded) {
-    if (!program) continue;
+  for (GLuint program : s.litPrograms) {
     glUseProgram(program);
     glUniformMatrix4fv(glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
     glUniform3fv(glGetUniformLocation(program, "cameraPosition"), 1, glm::value_ptr(camera.eye));
@@ -1175,7 +1169,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    if (!(s.strandsChosenFrom == camera.eye)) {
+    if (!(s.strandsLitFrom == camera.eye)) {
       // The strands rooted more than about 117° from the camera are left out: they lie behind the
       // head (a lock stands off the scalp by its lift, a centimetre on a head of 9: hidden past 25°).
       s.strandsDrawn.clear();
@@ -1195,11 +1189,8 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
       glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.strandIndices);
       glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(s.strandsDrawn.size() * 4),
                       s.strandsDrawn.data());
-      s.strandsChosenFrom = camera.eye;
-    }
-    // Lit here, on the CPU, once a point (llvmpipe shades vertices on one thread, and a ribbon
-    // has two vertices a point): Kajiya–Kay (render/materials.h lightHair), darker toward the root
-    if (!(s.strandsLitFrom == camera.eye)) {
+      // Lit here, on the CPU, once a point (llvmpipe shades vertices on one thread, and a ribbon
+      // has two vertices a point): Kajiya–Kay (render/materials.h lightHair), darker toward the root
       const glm::vec3 albedo[] = {s.look.hairColour, s.look.hairColour * 0.9f,
                                   glm::min(s.look.hairColour, glm::vec3(0.02f, 0.016f, 0.014f))};
       s.strandLit.resize(s.strandDrawn.size());
