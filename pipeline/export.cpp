@@ -35,16 +35,6 @@ constexpr float kBakedMouthLight = 0.5f;
 // The skin's atlas, texels a side: about 0.5 mm a texel on the default head (render/skin_bake.h).
 constexpr int kSkinAtlasSide = 1024;
 
-// How much of the skin's fine detail shows at each vertex: as the renderer has it (none on the
-// lips, the lids' margins, under the hair or in the mouth).
-std::vector<float> detailShown(const render::SkinPaint& paint) {
-  std::vector<float> shown(paint.marks.size());
-  for (std::size_t v = 0; v < shown.size(); ++v)
-    shown[v] = (1 - paint.marks[v].x) * (1 - paint.marks2[v].x) * (1 - paint.marks2[v].y) *
-               (paint.cavity[v] > 0.01f ? 0.0f : 1.0f);
-  return shown;
-}
-
 // Every syllable of the inventory in tone 1, in the order given (indices into the inventory).
 std::string inventoryText(const std::vector<std::size_t>& order) {
   const auto inventory = frontend::syllableInventory();
@@ -272,7 +262,7 @@ gltf::AnimatedScene animatedScene(const muscle::FaceModel& model, const exportin
       prim.roughness = 0.55f;
       // the detailed look's skin: its colour and fine detail as textures on an atlas of its own
       if (options.picture.look && options.picture.look->detailed)
-        atlas = render::bakeSkinAtlas(skin, detailShown(paint), kSkinAtlasSide);
+        atlas = render::bakeSkinAtlas(skin, render::fineDetailShown(paint), kSkinAtlasSide);
     } else {
       prim.mesh = part;
       if (prim.mesh.normals.size() != prim.mesh.positions.size()) muscle::computeNormals(prim.mesh);

@@ -20,6 +20,7 @@
 #include "kouxing/error.h"
 #include "render/clothes.h"
 #include "render/groom.h"
+#include "render/level_of_detail.h"
 #include "render/materials.h"
 #include "render/openings.h"
 #include "render/shaders.h"
@@ -88,16 +89,25 @@ enum Opening : std::size_t { kAnywhere, kMouth, kLeftEye, kRightEye, kOpenings }
 
 struct GpuMesh {
   GLuint vao = 0, positions = 0, normals = 0, occlusion = 0, marks = 0, tint = 0, marks2 = 0, rest = 0, indices = 0;
-  // The index buffer holds one list of triangles per view (front, side, three-quarter), then
-  // every triangle, for a camera anywhere (RenderOptions::direction); each list in turn holds
-  // the triangles shown through each opening (`first`, `count`: [view][opening]).
-  std::array<std::array<GLsizei, kOpenings>, 4> first{}, count{};
+  // The index buffer holds, for each level of detail (all the triangles, then the coarser list
+  // for pictures of large pixels), one list of triangles per view (front, side, three-quarter),
+  // then every triangle, for a camera anywhere (RenderOptions::direction); each list in turn
+  // holds the triangles shown through each opening (`first`, `count`: [level][view][opening]).
+  std::array<std::array<std::array<GLsizei, kOpenings>, 4>, 2> first{}, count{};
   int material = 0;
   bool isStatic = false;  // never moves (the body, its shirt): drawn once under every frame
 };
 
-// The largest pixel (metres on the skin) the skin's finer detail is drawn for (drawOffscreen).
+// The largest pixel (metres on the skin) the skin's finer detail and every triangle are drawn for
+// (drawOffscreen); a picture of larger pixels draws the coarser triangles (level_of_detail.h),
+// within kCoarseErrorM of the surface (a third of such a pixel) for the skin, and within
+// kCoarseInsideErrorM (0.4 mm) for what shows only through the mouth and between the lids (the
+// teeth, gums, tongue and eyeballs) and for the key light's shadow caster in such pictures
+// (under one of the shadow map's 0.7 mm texels).
 constexpr float kFineDetailPixelM = 0.6f * 0.0013f / 1.25f;
+constexpr float kCoarseErrorM = kFineDetailPixelM / 3, kCoarseInsideErrorM = 0.0004f;
+// ... and one brow hair or lash in kLineThinning, each as dark as that many in one pixel.
+constexpr std::size_t kLineThinning = 2;
 
 // The index list a camera from anywhere draws (GpuMesh::first, count).
 constexpr std::size_t kEveryTriangle = 3;
@@ -190,7 +200,8 @@ struct Renderer::State {
   // what casts the shadows: the posed cage (the skin as the muscle core moves it, unrefined: the
   // map's texels are coarser than its faces anyway)
   GLuint shadowVao = 0, shadowPositions = 0, shadowIndices = 0;
-  GLsizei shadowIndexCount = 0;
+  // the caster's triangles: all of the cage's, then the coarser list (level_of_detail.h)
+  std::array<GLsizei, 2> shadowIndexCount{};
   glm::mat4 lightViewProjection{1};
   // The eyes: where each eyeball's iris and pupil end (sin of their angle from its axis).
   float irisSine = 0.38f, pupilSine = 0.12f;
@@ -200,6 +211,7 @@ struct Renderer::State {
   std::vector<glm::vec3> strandDrawn, strandTangent;   // two a point: positions and tangents drawn
   std::vector<glm::vec4> strandLit;                    // two a point: the colour as lit, and 1 for a lock
   glm::vec3 strandsLitFrom{0};                         // the camera they were last chosen and lit for
+  std::size_t strandsLevel = 0;                        // and the level of detail
   GLuint strandVao = 0, strandPositions = 0, strandTangents = 0, strandStatic = 0, strandKind = 0, strandIndices = 0;
   // each strand's triangles (a lock) or lines (a brow hair, a lash); what a frame draws of them,
   // the locks' first (those rooted on the far side of the head left out), and for which camera
@@ -341,7 +353,7 @@ GpuMesh staticMesh(const muscle::Mesh& mesh, int material, const std::vector<glm
   g.occlusion = arrayBuffer(2, 1, occlusion.data(), n * sizeof(float), GL_STATIC_DRAW);
   g.tint = arrayBuffer(4, 3, tint.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
   glVertexAttrib4f(3, 0, 0, 0, 0);
-  glVertexAttrib4f(5, 0, 0, 0.4f, 0);
+  glVertexAttrib4f(5, 0, 0, 0.4f, 1);          // (all of the skin's fine detail on the body's)
   glBindBuffer(GL_ARRAY_BUFFER, g.positions);  // never moving: its rest is where it is
   glVertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
   glEnableVertexAttribArray(6);
@@ -349,7 +361,8 @@ GpuMesh staticMesh(const muscle::Mesh& mesh, int material, const std::vector<glm
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * 4), mesh.indices.data(),
                GL_STATIC_DRAW);
-  for (std::size_t k = 0; k < 4; ++k) g.count[k][kAnywhere] = static_cast<GLsizei>(mesh.indices.size());
+  for (auto& level : g.count)
+    for (auto& view : level) view[kAnywhere] = static_cast<GLsizei>(mesh.indices.size());
   g.isStatic = true;
   return g;
 }
@@ -458,10 +471,11 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
   for (int material : {0, 2, 3, 4, 5})
     s.surfaceProgram[static_cast<std::size_t>(material)] =
         link(shaders::kSurfaceVertex, shaders::kSurfaceFragment, detailed,
-             "#define MATERIAL " + std::to_string(material) + "\n#define FINE_DETAIL 0\n");
+             "#define MATERIAL " + std::to_string(material) + "\n#define FINE_DETAIL 0\n#define SKIN_DETAIL " +
+                 (material == 0 ? "1\n" : "0\n"));
   if (detailed)
     s.fineSkinProgram = link(shaders::kSurfaceVertex, shaders::kSurfaceFragment, detailed,
-                             "#define MATERIAL 0\n#define FINE_DETAIL 1\n");
+                             "#define MATERIAL 0\n#define FINE_DETAIL 1\n#define SKIN_DETAIL 1\n");
   s.eyeProgram = link(shaders::kEyeVertex, shaders::kEyeFragment, detailed);
   s.lockProgram = link(shaders::kStrandVertex, shaders::kStrandFragment, detailed, "#define LINES 0\n");
   s.lineProgram = link(shaders::kStrandVertex, shaders::kStrandFragment, detailed, "#define LINES 1\n");
@@ -503,6 +517,8 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
       paint.marks[v].w *= 0.5f;
       if (v < s.groom.scalpCover.size()) paint.marks2[v].y = s.groom.scalpCover[v];
     }
+    const std::vector<float> shown = fineDetailShown(paint);  // (none under the hair)
+    for (std::size_t v = 0; v < shown.size(); ++v) paint.marks2[v].w = shown[v];
   }
 
   // The openings: the skin inside the mouth and each eye's socket (their triangles), and the
@@ -616,16 +632,31 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
       through[opening].insert(through[opening].end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
                               indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
     }
+    // The coarser lists: the skin's round the lips, the lids, the brows and the mouth's inside
+    // (and what shows only through an opening) as they are, the rest simplified.
+    std::vector<bool> keep;
+    if (k == 0) {
+      keep.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        keep[i] = paint.cavity[i] > 0 || paint.marks[i].y > 0 || paint.marks2[i].x > 0;
+      keep = grownBy(indices, std::move(keep), 1);
+    }
+    std::array<std::vector<std::uint32_t>, kOpenings> coarser;
+    for (std::size_t opening = 0; opening < kOpenings; ++opening)
+      coarser[opening] =
+          coarserTriangles(mesh.positions, through[opening], keep, k == 0 ? kCoarseErrorM : kCoarseInsideErrorM);
     std::vector<std::uint32_t> perView;
-    for (std::size_t view = 0; view <= kEveryTriangle; ++view)
-      for (std::size_t opening = 0; opening < kOpenings; ++opening) {
-        const auto drawn = view == kEveryTriangle ? through[opening]
-                                                  : visibleTriangles(through[opening], normals,
-                                                                     viewDirection(static_cast<View>(view)), always);
-        g.first[view][opening] = static_cast<GLsizei>(perView.size());
-        g.count[view][opening] = static_cast<GLsizei>(drawn.size());
-        perView.insert(perView.end(), drawn.begin(), drawn.end());
-      }
+    for (std::size_t level = 0; level < 2; ++level)
+      for (std::size_t view = 0; view <= kEveryTriangle; ++view)
+        for (std::size_t opening = 0; opening < kOpenings; ++opening) {
+          const auto& triangles = level == 0 ? through[opening] : coarser[opening];
+          const auto drawn = view == kEveryTriangle
+                                 ? triangles
+                                 : visibleTriangles(triangles, normals, viewDirection(static_cast<View>(view)), always);
+          g.first[level][view][opening] = static_cast<GLsizei>(perView.size());
+          g.count[level][view][opening] = static_cast<GLsizei>(drawn.size());
+          perView.insert(perView.end(), drawn.begin(), drawn.end());
+        }
     glGenBuffers(1, &g.indices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(perView.size() * 4), perView.data(), GL_STATIC_DRAW);
@@ -656,12 +687,13 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     g.normals = arrayBuffer(1, 3, normals.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
     g.occlusion = arrayBuffer(2, 1, occlusion.data(), n * sizeof(float), GL_STATIC_DRAW);
     glVertexAttrib4f(3, 0, 0, 0, 0);
-    glVertexAttrib4f(5, 0, 0, 0.4f, 0);  // (constant attributes are the context's: all alike)
+    glVertexAttrib4f(5, 0, 0, 0.4f, 1);  // (constant attributes are the context's: all alike)
     glVertexAttrib3f(6, 0, 0, 0);
     std::vector<glm::vec3> tint(n);
     for (std::size_t i = 0; i < n; ++i) tint[i] = paint.tint[rimVertex[i]] * shadow[i];
     g.tint = arrayBuffer(4, 3, tint.data(), n * sizeof(glm::vec3), GL_STATIC_DRAW);
-    for (std::size_t k = 0; k < 4; ++k) g.count[k][kAnywhere] = static_cast<GLsizei>(neck.indices.size());
+    for (auto& level : g.count)
+      for (auto& view : level) view[kAnywhere] = static_cast<GLsizei>(neck.indices.size());
     s.neckRest = neck.positions;
     s.neckRim = rimVertex;
     s.neckFollow.resize(n);
@@ -767,11 +799,14 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
     glGenVertexArrays(1, &s.shadowVao);
     glBindVertexArray(s.shadowVao);
     s.shadowPositions = arrayBuffer(0, 3, nullptr, head.skin.positions.size() * sizeof(glm::vec3), GL_STREAM_DRAW);
+    const std::vector<std::uint32_t> caster =
+        coarserTriangles(head.skin.positions, head.skin.indices, {}, kCoarseInsideErrorM);
     glGenBuffers(1, &s.shadowIndices);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.shadowIndices);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(head.skin.indices.size() * 4),
-                 head.skin.indices.data(), GL_STATIC_DRAW);
-    s.shadowIndexCount = static_cast<GLsizei>(head.skin.indices.size());
+    std::vector<std::uint32_t> both = head.skin.indices;
+    both.insert(both.end(), caster.begin(), caster.end());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(both.size() * 4), both.data(), GL_STATIC_DRAW);
+    s.shadowIndexCount = {static_cast<GLsizei>(head.skin.indices.size()), static_cast<GLsizei>(caster.size())};
     glBindVertexArray(0);
   }
   {  // the light looks at the head along the key's direction, its box round the head and its hair
@@ -1001,8 +1036,16 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
   const glm::mat4 viewProjection = glm::perspective(camera.fovY, camera.aspect, camera.zNear, camera.zFar) *
                                    glm::lookAt(camera.eye, camera.target, glm::vec3(0, 1, 0));
 
-  // The key light's shadows: the posed skin's depth as the light sees it.
   const bool detailed = s.look.detailed;
+  // The skin's finer scales of detail (1.3 mm mottling, 0.5 mm relief) only in a picture whose
+  // pixels at the head's nearest are small enough to show them (kFineDetailPixelM: the shader
+  // fades them out from 0.6 of their size, and stretched skin shows its rest a fifth finer).
+  const float nearest = std::max(glm::length(camera.eye - s.bounds.centre) - s.bounds.radius, camera.zNear);
+  const bool smallPixels = nearest * 2 * std::tan(camera.fovY / 2) / float(h) < kFineDetailPixelM;
+  const bool fineDetail = detailed && smallPixels;
+  const std::size_t level = smallPixels ? 0 : 1;
+
+  // The key light's shadows: the posed skin's depth as the light sees it.
   if (detailed) {
     glBindFramebuffer(GL_FRAMEBUFFER, s.shadowFbo);
     glViewport(0, 0, State::kShadowSize, State::kShadowSize);
@@ -1016,7 +1059,9 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glUniformMatrix4fv(glGetUniformLocation(s.depthProgram, "viewProjection"), 1, GL_FALSE,
                        glm::value_ptr(s.lightViewProjection));
     glBindVertexArray(s.shadowVao);
-    glDrawElements(GL_TRIANGLES, s.shadowIndexCount, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(
+        GL_TRIANGLES, s.shadowIndexCount[level], GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(static_cast<std::uintptr_t>(level == 0 ? 0 : s.shadowIndexCount[0]) * 4));
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
   glActiveTexture(GL_TEXTURE1);
@@ -1066,11 +1111,6 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glEnable(GL_DEPTH_TEST);
   };
-  // The skin's finer scales of detail (1.3 mm mottling, 0.5 mm relief) only in a picture whose
-  // pixels at the head's nearest are small enough to show them (kFineDetailPixelM: the shader
-  // fades them out from 0.6 of their size, and stretched skin shows its rest a fifth finer).
-  const float nearest = std::max(glm::length(camera.eye - s.bounds.centre) - s.bounds.radius, camera.zNear);
-  const bool fineDetail = detailed && nearest * 2 * std::tan(camera.fovY / 2) / float(h) < kFineDetailPixelM;
   // What shows only through an opening is drawn within the rectangle round its picture
   // (render/openings.h); the parts that never move (the body, its shirt) anywhere.
   const auto view = o.direction ? kEveryTriangle : static_cast<std::size_t>(o.view);
@@ -1088,10 +1128,10 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
       glBindVertexArray(g.vao);
       for (std::size_t opening = 0; opening < kOpenings; ++opening) {
         const auto [x, y, width, height] = scissor[opening];
-        if (g.count[view][opening] == 0 || width == 0 || height == 0) continue;
+        if (g.count[level][view][opening] == 0 || width == 0 || height == 0) continue;
         glScissor(x, y, width, height);
-        glDrawElements(GL_TRIANGLES, g.count[view][opening], GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(static_cast<std::uintptr_t>(g.first[view][opening]) * 4));
+        glDrawElements(GL_TRIANGLES, g.count[level][view][opening], GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(static_cast<std::uintptr_t>(g.first[level][view][opening]) * 4));
       }
     }
   };
@@ -1169,16 +1209,20 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    if (!(s.strandsLitFrom == camera.eye)) {
+    if (!(s.strandsLitFrom == camera.eye) || s.strandsLevel != level) {
       // The strands rooted more than about 117° from the camera are left out: they lie behind the
       // head (a lock stands off the scalp by its lift, a centimetre on a head of 9: hidden past 25°).
+      // In a picture of large pixels every second brow hair and lash is left out too, and the
+      // rest stand for two (kLineThinning).
       s.strandsDrawn.clear();
       s.strandShown.resize(s.groom.strands.size());
       for (bool lines : {false, true}) {
+        std::size_t ordinal = 0;
         for (std::size_t k = 0; k < s.groom.strands.size(); ++k) {
           if ((s.groom.strands[k].kind != StrandKind::Scalp) != lines) continue;
           const glm::vec3 root = s.strandPoints[s.strandRootAt[k]];
-          s.strandShown[k] = glm::dot(s.strandNormals[k], glm::normalize(camera.eye - root)) >= -0.45f;
+          s.strandShown[k] = glm::dot(s.strandNormals[k], glm::normalize(camera.eye - root)) >= -0.45f &&
+                             (!lines || level == 0 || ordinal++ % kLineThinning == 0);
           if (!s.strandShown[k]) continue;
           s.strandsDrawn.insert(s.strandsDrawn.end(), s.strandIndexLists[k].begin(), s.strandIndexLists[k].end());
         }
@@ -1230,6 +1274,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
       glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(s.strandLit.size() * sizeof(glm::vec4)),
                       s.strandLit.data());
       s.strandsLitFrom = camera.eye;
+      s.strandsLevel = level;
     }
     const float pixelAngle = 2 * std::tan(camera.fovY / 2) / float(h);
     glBindVertexArray(s.strandVao);
@@ -1241,6 +1286,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     if (s.lineIndexCount > 0) {
       glUseProgram(s.lineProgram);
       glUniform1f(glGetUniformLocation(s.lineProgram, "pixelAngle"), pixelAngle);
+      glUniform1f(glGetUniformLocation(s.lineProgram, "standsFor"), level == 0 ? 1.0f : float(kLineThinning));
       glDrawElements(GL_LINES, s.lineIndexCount, GL_UNSIGNED_INT,
                      reinterpret_cast<const void*>(static_cast<std::uintptr_t>(s.lockIndexCount) * 4));
     }

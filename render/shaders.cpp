@@ -103,7 +103,7 @@ layout(location = 1) in vec3 normal;
 layout(location = 2) in float occlusion;
 layout(location = 3) in vec4 paint;    // skin: vermilion, lip line, painted brow, lash line
 layout(location = 4) in vec3 tint;
-layout(location = 5) in vec4 paint2;   // skin: lid margin, hair over the scalp, the sheen's share
+layout(location = 5) in vec4 paint2;   // skin: lid margin, hair over the scalp, the sheen's share, the fine detail's
 layout(location = 6) in vec3 rest;     // skin: the vertex at rest (the skin's fine detail stays on it)
 uniform mat4 viewProjection;
 uniform vec3 cameraPosition;
@@ -163,8 +163,8 @@ void main() {
   if (material >= 2 && material <= 4) inside = 1.0 - (1.0 - inside) * mouthLight;  // teeth, gums, tongue: all inside
   else if (material == 0) inside = 1.0 - (1.0 - inside) * mix(1.0, mouthLight, step(0.01, inside));
   float key = material >= 2 && material <= 4 ? 1.0 : keyLightOnce(position, n);
-  // fine detail on the skin (not the lips, the lid margins, under hair or in the mouth)
-  skinDetail = material == 0 ? detailed * (1.0 - paint.x) * (1.0 - paint2.x) * (1.0 - paint2.y) * step(occlusion, 0.01) : 0.0;
+  // fine detail on the skin (none on the lips, the lid margins, under hair or in the mouth: render/skin_paint.h fineDetailShown)
+  skinDetail = material == 0 ? detailed * paint2.w : 0.0;
   vec3 highlight;
   vec3 shade = lightSurface(albedo, n, v, wrap, shininess, specularStrength, scatter, key, highlight);
   shade *= mix(1.0, kDeepestMouth, inside);  // the mouth darkens with depth
@@ -184,9 +184,10 @@ uniform vec2 keyOnScreen;  // the key light's direction in the picture
 out vec4 colour;
 void main() {
   vec3 shade = encodedShade;
-#if DETAILED
+#if DETAILED && SKIN_DETAIL
   // each scale only where a pixel is smaller than it (finer, it would only alias: its mean); the
-  // finer two only in the program for close pictures (FINE_DETAIL)
+  // finer two only in the program for close pictures (FINE_DETAIL); none in the programs of the
+  // other materials (SKIN_DETAIL 0), which show none
   float mottle = (detailNoise(restPosition / 0.0025 + 7.1).x - 0.5) * 0.05 +
                  (detailNoise(restPosition / 0.006 + 2.7).y - 0.5) * 0.03;
 #if FINE_DETAIL
@@ -275,6 +276,7 @@ layout(location = 3) in vec4 lit;       // its colour as lit (gamma-encoded, ren
 uniform mat4 viewProjection;
 uniform vec3 cameraPosition;
 uniform float pixelAngle;  // one pixel at a distance of one metre
+uniform float standsFor;   // how many hairs each drawn one stands for (lines: level_of_detail.h)
 const float lines = float(LINES);  // 1: drawn as lines (a pixel wide, as the fine hairs are), not ribbons
 out vec3 encodedShade;
 out float coverage;
@@ -291,6 +293,8 @@ void main() {
   // a hair thinner than a pixel is never alone in it (lashes and brow hairs grow in clumps that
   // cross within a pixel): its share of the pixel raised to the root
   coverage = sqrt(clamp(strand.y / drawn, 0.0, 1.0));
+  // standing for n hairs in one place: what n of them cover of a pixel together
+  if (lines > 0.5) coverage = 1.0 - pow(1.0 - coverage, standsFor);
   gl_Position = viewProjection * vec4(position + across * ((1.0 - lines) * 0.5 * drawn * strand.x), 1.0);
   ribbon = vec3(strand.x, strand.z, fract(strand.w * 7.31));
   encodedShade = lit.rgb;

@@ -262,7 +262,17 @@ SkinPaint paintSkin(const muscle::Mesh& rest, const muscle::Mesh& restCage, cons
     tint *= glm::mix(glm::vec3(1), glm::vec3(0.94f, 0.95f, 0.98f), beard);
     paint.tint[v] = tint;
   }
+  const std::vector<float> shown = fineDetailShown(paint);
+  for (std::size_t v = 0; v < n; ++v) paint.marks2[v].w = shown[v];
   return paint;
+}
+
+std::vector<float> fineDetailShown(const SkinPaint& paint) {
+  std::vector<float> shown(paint.marks.size());
+  for (std::size_t v = 0; v < shown.size(); ++v)
+    shown[v] = (1 - paint.marks[v].x) * (1 - paint.marks2[v].x) * (1 - paint.marks2[v].y) *
+               (v < paint.cavity.size() && paint.cavity[v] > 0.01f ? 0.0f : 1.0f);
+  return shown;
 }
 
 }  // namespace kouxing::render

@@ -21,9 +21,16 @@ struct SkinPaint {
   std::vector<glm::vec3> tint;  // multiplies the skin's albedo (≈1)
   std::vector<float> cavity;    // 0 at the face's front … 1 deep in the mouth
   // x the lids' margins (moist, pinker), y hair over the scalp (render/groom.h), z how much the
-  // skin shines there (more on the forehead and nose), w unused; each 0…1
+  // skin shines there (more on the forehead and nose), w how much of its fine detail shows
+  // (fineDetailShown: set by paintSkin, and again by whoever changes the lips, margins, hair or
+  // cavity); each 0…1
   std::vector<glm::vec4> marks2;
 };
+
+// How much of the skin's fine detail (its mottling and relief) shows at each vertex, 0 … 1:
+// none on the lips, the lids' margins, under the hair or in the mouth. What the renderer draws
+// and the glb's atlas bakes.
+std::vector<float> fineDetailShown(const SkinPaint& paint);
 
 // The lip and mouth marks need the rig (nullptr: none; the tint and the cavity remain); the
 // brows and lashes need eyes (an empty mesh: none). `rest` is the refined rest skin with normals,

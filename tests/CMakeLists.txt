@@ -34,7 +34,7 @@ kouxing_test_executable(stage_tests coart_test.cpp rig_test.cpp muscle_test.cpp 
 target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_alive kouxing_speech kouxing_voice kouxing_recording kouxing_gltf
   kouxing_export TinyGLTF::TinyGLTF yaml-cpp)
 kouxing_test_executable(render_tests render_test.cpp subdivision_test.cpp modules_test.cpp export_scene_test.cpp
-  look_test.cpp)
+  look_test.cpp level_of_detail_test.cpp)
 target_link_libraries(render_tests PRIVATE kouxing_coart kouxing_gltf kouxing_render kouxing_pipeline TinyGLTF::TinyGLTF)
 kouxing_test_executable(viewer_tests viewer_test.cpp manifest_test.cpp)
 target_link_libraries(viewer_tests PRIVATE kouxing_viewer_core kouxing_assets)
