@@ -106,8 +106,9 @@ struct GpuMesh {
 // (under one of the shadow map's 0.7 mm texels).
 constexpr float kFineDetailPixelM = 0.6f * 0.0013f / 1.25f;
 constexpr float kCoarseErrorM = kFineDetailPixelM / 3, kCoarseInsideErrorM = 0.0004f;
-// ... and one brow hair or lash in kLineThinning, each as dark as that many in one pixel.
-constexpr std::size_t kLineThinning = 2;
+// ... and one brow hair or lash in kLineThinning, each as dark as that many in one pixel, and one
+// lock of the scalp's in kLockThinning (the hair's layer under them carries its colour and flow).
+constexpr std::size_t kLineThinning = 2, kLockThinning = 2;
 
 // The index list a camera from anywhere draws (GpuMesh::first, count).
 constexpr std::size_t kEveryTriangle = 3;
@@ -182,8 +183,10 @@ View viewFromName(const std::string& name) {
 struct Renderer::State {
   std::vector<GpuMesh> meshes;
   // Programs: the surfaces lit per vertex, the eyes per pixel, the strands, the key light's
-  // depth and the backdrop (render/shaders.h).
-  GLuint eyeProgram = 0, depthProgram = 0, backdropProgram = 0, emptyVao = 0;
+  // depth and the backdrop (render/shaders.h); the eyes' and the hair layer's a level of detail
+  // each (the coarse level's without what is finer than its pixels).
+  std::array<GLuint, 2> eyePrograms{}, layerPrograms{};
+  GLuint depthProgram = 0, backdropProgram = 0, emptyVao = 0;
   GLuint lockProgram = 0, lineProgram = 0;  // the strands: locks as ribbons, the fine hairs as lines
   // The surfaces' program, one a material (llvmpipe runs every side of a branch, so one shader for
   // all of them would cost every vertex all of them; 1, the eyes, has its own), and the skin's
@@ -221,8 +224,8 @@ struct Renderer::State {
   std::vector<bool> strandShown;
   GLsizei lockIndexCount = 0, lineIndexCount = 0;
   // the hair's layer over the scalp (render/groom.h HairLayer): posed each update
-  GLuint layerProgram = 0, layerVao = 0, layerPositions = 0, layerNormals = 0, layerFlow = 0, layerRest = 0,
-         layerRestFlow = 0, layerIndices = 0;
+  GLuint layerVao = 0, layerPositions = 0, layerNormals = 0, layerFlow = 0, layerRest = 0, layerRestFlow = 0,
+         layerIndices = 0;
   std::vector<glm::vec3> layerPosed, layerPosedNormals, layerPosedFlow;
   // framebuffers: multisampled colour + depth, resolved into a plain colour target
   GLuint msFbo = 0, msColour = 0, msDepth = 0, fbo = 0, colour = 0;
@@ -476,16 +479,20 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
   if (detailed)
     s.fineSkinProgram = link(shaders::kSurfaceVertex, shaders::kSurfaceFragment, detailed,
                              "#define MATERIAL 0\n#define FINE_DETAIL 1\n#define SKIN_DETAIL 1\n");
-  s.eyeProgram = link(shaders::kEyeVertex, shaders::kEyeFragment, detailed);
+  for (std::size_t level = 0; level < 2; ++level) {  // (the coarse level's: level_of_detail.h)
+    const std::string coarse = level == 0 ? "#define COARSE 0\n" : "#define COARSE 1\n";
+    s.eyePrograms[level] = link(shaders::kEyeVertex, shaders::kEyeFragment, detailed, coarse);
+    s.layerPrograms[level] = link(shaders::kHairLayerVertex, shaders::kHairLayerFragment, detailed, coarse);
+  }
   s.lockProgram = link(shaders::kStrandVertex, shaders::kStrandFragment, detailed, "#define LINES 0\n");
   s.lineProgram = link(shaders::kStrandVertex, shaders::kStrandFragment, detailed, "#define LINES 1\n");
   s.depthProgram = link(shaders::kDepthVertex, shaders::kDepthFragment, detailed);
   s.backdropProgram = link(shaders::kBackdropVertex, shaders::kBackdropFragment, detailed);
-  s.layerProgram = link(shaders::kHairLayerVertex, shaders::kHairLayerFragment, detailed);
   for (GLuint program : s.surfaceProgram)
     if (program) s.litPrograms.push_back(program);
   if (s.fineSkinProgram) s.litPrograms.push_back(s.fineSkinProgram);
-  s.litPrograms.insert(s.litPrograms.end(), {s.eyeProgram, s.lockProgram, s.lineProgram, s.layerProgram});
+  s.litPrograms.insert(s.litPrograms.end(), {s.eyePrograms[0], s.eyePrograms[1], s.lockProgram, s.lineProgram,
+                                             s.layerPrograms[0], s.layerPrograms[1]});
   glGenVertexArrays(1, &s.emptyVao);
 
   s.bounds = boundsOf(head.skin);
@@ -1094,11 +1101,13 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
       if (skin)
         glUseProgram(skin), glUniform2fv(glGetUniformLocation(skin, "keyOnScreen"), 1, glm::value_ptr(onScreen));
   }
-  glUseProgram(s.eyeProgram);
-  glUniform3fv(glGetUniformLocation(s.eyeProgram, "irisAlbedo"), 1, glm::value_ptr(s.look.eyes.iris));
-  glUniform3fv(glGetUniformLocation(s.eyeProgram, "irisRingAlbedo"), 1, glm::value_ptr(s.look.eyes.ring));
-  glUniform1f(glGetUniformLocation(s.eyeProgram, "irisSine"), irisSine);
-  glUniform1f(glGetUniformLocation(s.eyeProgram, "pupilSine"), pupilSine);
+  for (GLuint eye : s.eyePrograms) {
+    glUseProgram(eye);
+    glUniform3fv(glGetUniformLocation(eye, "irisAlbedo"), 1, glm::value_ptr(s.look.eyes.iris));
+    glUniform3fv(glGetUniformLocation(eye, "irisRingAlbedo"), 1, glm::value_ptr(s.look.eyes.ring));
+    glUniform1f(glGetUniformLocation(eye, "irisSine"), irisSine);
+    glUniform1f(glGetUniformLocation(eye, "pupilSine"), pupilSine);
+  }
 
   const glm::vec3 edge = o.background, centre = o.backdrop ? glm::min(o.background * 1.9f + 0.03f, glm::vec3(1)) : edge;
   auto drawBackdrop = [&]() {
@@ -1120,7 +1129,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glEnable(GL_CULL_FACE);  // every part is closed or seen from outside: back faces are hidden
     for (const auto& g : s.meshes) {
       if (onlyStatic && !g.isStatic) continue;
-      const GLuint program = g.material == 1 ? s.eyeProgram
+      const GLuint program = g.material == 1 ? s.eyePrograms[level]
                              : g.material == 0 && fineDetail && !g.isStatic
                                  ? s.fineSkinProgram
                                  : s.surfaceProgram[static_cast<std::size_t>(g.material)];
@@ -1195,7 +1204,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     glScissor(left, bottom, coveredWidth, coveredHeight);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    glUseProgram(s.layerProgram);
+    glUseProgram(s.layerPrograms[level]);
     glBindVertexArray(s.layerVao);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(s.groom.layer.indices.size()), GL_UNSIGNED_INT, nullptr);
     glDisable(GL_BLEND);
@@ -1212,8 +1221,8 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
     if (!(s.strandsLitFrom == camera.eye) || s.strandsLevel != level) {
       // The strands rooted more than about 117° from the camera are left out: they lie behind the
       // head (a lock stands off the scalp by its lift, a centimetre on a head of 9: hidden past 25°).
-      // In a picture of large pixels every second brow hair and lash is left out too, and the
-      // rest stand for two (kLineThinning).
+      // In a picture of large pixels every second brow hair, lash and lock is left out too, and
+      // the brow hairs and lashes left stand for two (kLineThinning, kLockThinning).
       s.strandsDrawn.clear();
       s.strandShown.resize(s.groom.strands.size());
       for (bool lines : {false, true}) {
@@ -1222,7 +1231,7 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
           if ((s.groom.strands[k].kind != StrandKind::Scalp) != lines) continue;
           const glm::vec3 root = s.strandPoints[s.strandRootAt[k]];
           s.strandShown[k] = glm::dot(s.strandNormals[k], glm::normalize(camera.eye - root)) >= -0.45f &&
-                             (!lines || level == 0 || ordinal++ % kLineThinning == 0);
+                             (level == 0 || ordinal++ % (lines ? kLineThinning : kLockThinning) == 0);
           if (!s.strandShown[k]) continue;
           s.strandsDrawn.insert(s.strandsDrawn.end(), s.strandIndexLists[k].begin(), s.strandIndexLists[k].end());
         }

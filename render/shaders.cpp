@@ -238,7 +238,11 @@ void main() {
     float angle = atan(d.y, d.x);
 #if DETAILED
     // fibres running out from the pupil, a collarette a third of the way out, crypts, the ring
+#if COARSE  // (the finer fibres, 70 round the iris, are under a pixel: their mean)
+    float fibres = detailNoise(vec3(angle * 28.0, r * 3.0, 0.5)).x * 0.6 + 0.2;
+#else
     float fibres = detailNoise(vec3(angle * 28.0, r * 3.0, 0.5)).x * 0.6 + detailNoise(vec3(angle * 70.0, r * 9.0, 3.5)).y * 0.4;
+#endif
     float collarette = exp(-pow((r - p - 0.16) / 0.06, 2.0));
     albedo = irisAlbedo * (0.65 + 0.7 * fibres + 0.35 * collarette);
 #else
@@ -372,12 +376,18 @@ void main() {
   vec3 way = normalize(restWay);
   // locks of a few millimetres and the strands in them (their mean where finer than a pixel)
   float lock = streaks(restPosition, way, 0.0022);
+#if COARSE  // pictures of large pixels (level_of_detail.h): the strands' mean, one shadow comparison
+  float body = 0.55 + 0.45 * lock;
+  float key = keyLightOnce(worldPosition, n);
+#else
   float strand = streaks(restPosition + 0.37, way, 0.00045);
   float fine = clamp(1.6 - 1.0e3 * length(fwidth(restPosition)), 0.0, 1.0);
   float body = 0.55 + 0.45 * lock + (strand - 0.5) * 0.5 * fine;
+  float key = keyLight(worldPosition, n, 1.5);
+#endif
   vec3 albedo = hairAlbedo * (0.55 + 0.9 * body);
   // Kajiya–Kay, per pixel
-  vec3 shade = lightHair(albedo, t, n, v, keyLight(worldPosition, n, 1.5), 0.05 * (0.5 + lock));
+  vec3 shade = lightHair(albedo, t, n, v, key, 0.05 * (0.5 + lock));
   // at the hairline the layer breaks into wisps along the strands
   float alpha = smoothstep(0.0, 1.0, (cover - 0.15 * (1.0 - lock)) * 1.6);
   colour = vec4(pow(shade, vec3(1.0 / 2.2)), alpha);
