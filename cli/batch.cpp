@@ -768,7 +768,7 @@ int cmdBatch(const Args& a) {
   if (t.failed > t.failures.size())
     std::cerr << "kouxing: batch: and " << t.failed - t.failures.size() << " more (the summary lists them)\n";
   if (stopped) throw BadInput(*stopped);  // the manifest stopped being readable: exit 2, after the summary
-  return t.failed ? 1 : 0;
+  return t.failed ? kExitSomeFailed : 0;
 }
 
 }  // namespace kouxing::cli

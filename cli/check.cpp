@@ -58,7 +58,7 @@ int cmdCheck(const Args& a) {
             << (skipped ? ", " + std::to_string(skipped) + " skipped" : "") << "\n";
   if (auto json = option(a, "--json")) emit(json, pipeline::checkReportJson(report));
   if (auto junit = option(a, "--junit")) emit(junit, pipeline::checkReportJunit(report, casesPath));
-  return report.failed() ? 1 : 0;
+  return report.failed() ? kExitSomeFailed : 0;
 }
 
 }  // namespace kouxing::cli

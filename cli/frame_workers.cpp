@@ -64,8 +64,7 @@ void sendError(int fd, int kind, const std::string& message) {
     std::size_t local = 0;
     for (std::size_t i = first; i < performance.curves.frames.size(); i += step, ++local) {
       const render::Image image = painter.paint(performance.curves.frames[i]);
-      if (image.rgba.size() != frameBytes)
-        throw Error(ErrorKind::Internal, "a frame of another size than the picture's");
+      KOUXING_ASSERT(image.rgba.size() == frameBytes, "every frame has the picture's size");
       char token = 0;
       if (!readAll(release, &token, 1)) _exit(3);  // the parent stopped
       std::memcpy(slots + (local % slotCount) * frameBytes, image.rgba.data(), frameBytes);
@@ -176,7 +175,7 @@ void FrameWorkers::failed(Worker& w, char first) {
 
 render::Image FrameWorkers::frame(std::size_t index) {
   const std::size_t n = workers_.size();
-  if (n == 0 || index >= frames_) throw Error(ErrorKind::Internal, "FrameWorkers::frame: no such frame");
+  KOUXING_ASSERT(n > 0 && index < frames_, "a frame the workers draw");
   Worker& w = workers_[index % n];
   char message = 0;
   if (!readAll(w.ready, &message, 1)) message = 0;

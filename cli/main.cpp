@@ -746,11 +746,11 @@ int runCommand(int argc, char** argv) {
     // the input, an argument, kouxing's data or a limit: 2; the voice: 4; kouxing's own fault: 3
     if (e.kind() == ErrorKind::Internal) {
       std::cerr << "kouxing: internal error: " << shown(e.what()) << "\n";
-      return 3;
+      return exitStatusOf(e.kind());
     }
     std::cerr << "kouxing: " << shown(e.what()) << "\n";
     if (e.kind() == ErrorKind::Argument) std::cerr << "(kouxing --help lists the commands)\n";
-    return e.kind() == ErrorKind::Voice ? 4 : 2;
+    return exitStatusOf(e.kind());
   } catch (const std::bad_alloc&) {
     // the system's limit, not a fault of kouxing's: what was asked for needs more memory than
     // it gives (a 4096x4096 picture over four views, a limit set with ulimit or a cgroup)
@@ -760,7 +760,7 @@ int runCommand(int argc, char** argv) {
   } catch (const std::exception& e) {
     // a fault of kouxing's, not of the input: 3, so that check's 1 (a case failed) stays apart
     std::cerr << "kouxing: internal error: " << shown(e.what()) << "\n";
-    return 3;
+    return exitStatusOf(ErrorKind::Internal);
   }
 }
 

@@ -190,7 +190,7 @@ VideoWriter::VideoWriter(Output& output, int width, int height, int fps, const A
 VideoWriter::~VideoWriter() { abandon(); }
 
 void VideoWriter::write(const render::Image& frame) {
-  if (frame.width != width_ || frame.height != height_) throw Error(ErrorKind::Internal, "a video frame changed size");
+  KOUXING_ASSERT(frame.width == width_ && frame.height == height_, "every frame has the video's size");
   {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return !hasPending_; });

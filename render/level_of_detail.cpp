@@ -5,6 +5,8 @@
 
 #include <meshoptimizer.h>
 
+#include "kouxing/error.h"
+
 namespace kouxing::render {
 
 std::vector<std::uint32_t> coarserTriangles(const std::vector<glm::vec3>& positions,
@@ -25,6 +27,7 @@ std::vector<std::uint32_t> coarserTriangles(const std::vector<glm::vec3>& positi
   // the border with the kept triangles is this part's own border: locked, so no crack opens
   const std::size_t n = meshopt_simplify(simplified.data(), free.data(), free.size(), xyz, positions.size(),
                                          sizeof(glm::vec3), 0, maxErrorM / scale, meshopt_SimplifyLockBorder, nullptr);
+  KOUXING_ASSERT(n % 3 == 0 && n <= free.size(), "the simplifier gives whole triangles, no more than it was given");
   simplified.resize(n);
   kept.insert(kept.end(), simplified.begin(), simplified.end());
   return kept;

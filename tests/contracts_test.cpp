@@ -3,9 +3,11 @@
 // fault it is, with the place as fields where an input is to blame.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 
 #include "coart/blend.h"
@@ -129,6 +131,52 @@ TEST(Contracts, LibrariesThrowOnlyKouxingErrors) {
     }
   }
   EXPECT_GT(files, 100);
+}
+
+// One table of exit statuses: docs/formats.md's rows (status | when | kind) are exitStatusOf's.
+TEST(Contracts, TheExitStatusesAreTheDocsTable) {
+  std::ifstream in(std::filesystem::path(KOUXING_SOURCE_DIR) / "docs" / "formats.md");
+  std::string line;
+  std::map<std::string, int> documented;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("| ", 0) != 0 || line.size() < 5 || !std::isdigit(static_cast<unsigned char>(line[2]))) continue;
+    ++rows;
+    const int status = line[2] - '0';
+    const std::size_t last = line.rfind('|', line.size() - 2);
+    std::string kind = line.substr(last + 1, line.size() - last - 2);
+    kind.erase(0, kind.find_first_not_of(' '));
+    kind.erase(kind.find_last_not_of(' ') + 1);
+    if (!kind.empty()) documented[kind] = status;
+  }
+  EXPECT_EQ(rows, 8);
+  const std::pair<const char*, ErrorKind> kinds[] = {
+      {"input", ErrorKind::Input}, {"argument", ErrorKind::Argument}, {"data", ErrorKind::Data},
+      {"limit", ErrorKind::Limit}, {"internal", ErrorKind::Internal}, {"voice", ErrorKind::Voice}};
+  EXPECT_EQ(documented.size(), std::size(kinds));
+  for (const auto& [name, kind] : kinds) {
+    ASSERT_TRUE(documented.count(name)) << name << " is not in docs/formats.md's table";
+    EXPECT_EQ(documented[name], exitStatusOf(kind)) << name;
+  }
+}
+
+// A broken invariant is an Internal error naming the function and the condition.
+int checkedHalf(int even) {
+  KOUXING_ASSERT(even % 2 == 0, "an even number was promised");
+  return even / 2;
+}
+
+TEST(Contracts, AnAssertionNamesTheFunctionAndTheCondition) {
+  EXPECT_EQ(checkedHalf(4), 2);
+  try {
+    checkedHalf(3);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Internal);
+    EXPECT_NE(e.message().find("checkedHalf"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("an even number was promised"), std::string::npos);
+    EXPECT_NE(e.message().find("even % 2 == 0"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -54,4 +54,34 @@ class Error : public std::runtime_error {
   int line_, column_;
 };
 
+// The exit status of a kouxing program that stops on an error of this kind (docs/formats.md's
+// table, checked against this by tests/contracts_test.cpp): 2 the input, an argument, kouxing's
+// data or a limit; 3 a fault of kouxing's own; 4 the voice. 0 is success, 1 kExitSomeFailed.
+constexpr int exitStatusOf(ErrorKind kind) noexcept {
+  switch (kind) {
+    case ErrorKind::Internal: return 3;
+    case ErrorKind::Voice: return 4;
+    case ErrorKind::Input:
+    case ErrorKind::Argument:
+    case ErrorKind::Data:
+    case ErrorKind::Limit: return 2;
+  }
+  return 3;
+}
+inline constexpr int kExitSomeFailed = 1;  // `check` ran and a case failed; `batch` ran and a line failed
+
+// An invariant broken: an Internal error naming the function, the condition and what it means.
+[[noreturn]] inline void assertionFailed(const char* function, const char* condition, const std::string& message) {
+  throw Error(ErrorKind::Internal, std::string(function) + ": " + message + " (" + condition + " is false)");
+}
+
 }  // namespace kouxing
+
+// Checks an invariant of kouxing's own code, in every build (the checks are cheap, and a broken
+// invariant must not become a wrong picture or file): when `condition` is false, throws
+// kouxing::Error of kind Internal saying the function, the message and the condition, as Magnum's
+// CORRADE_ASSERT does (exit status 3: a fault to report).
+#define KOUXING_ASSERT(condition, message)                                         \
+  do {                                                                             \
+    if (!(condition)) ::kouxing::assertionFailed(__func__, #condition, (message)); \
+  } while (false)
