@@ -30,7 +30,7 @@ kouxing_test_executable(frontend_tests frontend_syllable_test.cpp frontend_pinyi
   frontend_timing_test.cpp frontend_io_test.cpp support_test.cpp)
 target_link_libraries(frontend_tests PRIVATE kouxing_support)
 kouxing_test_executable(stage_tests coart_test.cpp rig_test.cpp muscle_test.cpp alive_test.cpp lips_test.cpp speech_test.cpp sync_test.cpp
-  gltf_hostile_test.cpp recording_test.cpp contracts_test.cpp export_test.cpp)
+  gltf_hostile_test.cpp recording_test.cpp contracts_test.cpp export_test.cpp architecture_test.cpp)
 target_link_libraries(stage_tests PRIVATE kouxing_coart kouxing_alive kouxing_speech kouxing_voice kouxing_recording kouxing_gltf
   kouxing_export TinyGLTF::TinyGLTF yaml-cpp)
 kouxing_test_executable(render_tests render_test.cpp subdivision_test.cpp modules_test.cpp export_scene_test.cpp
