@@ -133,7 +133,7 @@ TEST(Architecture, IncludesGoUpTheTable) {
         if (used == folder || !rank.count(used)) continue;
         ++checked;
         EXPECT_LE(rank[used], place) << fs::relative(entry.path(), root).string() << " includes " << used
-                                  << "/, which docs/architecture.md's table puts below " << folder << "/";
+                                     << "/, which docs/architecture.md's table puts below " << folder << "/";
       }
     }
   }
