@@ -28,17 +28,13 @@ using media::outputs;
 using media::writeStdout;
 
 // The CLI's own kouxing::Errors. A usage error (exit 2 and a pointer to --help); bad input (exit
-// 2 with "kouxing: PLACE: message"); the voice was asked for and could not speak (exit 4: neither
-// the user's input nor a fault of kouxing's own, and no output is written).
+// 2 with "kouxing: PLACE: message"). (The voice's failures are the speech library's, exit 4.)
 struct UsageError : Error {
   explicit UsageError(const std::string& message) : Error(ErrorKind::Argument, message) {}
 };
 struct BadInput : Error {
   explicit BadInput(const std::string& message) : Error(ErrorKind::Input, message) {}
   explicit BadInput(const Error& e) : Error(e) {}
-};
-struct VoiceFailed : Error {
-  explicit VoiceFailed(const std::string& message) : Error(ErrorKind::Voice, message) {}
 };
 
 struct Args {
@@ -100,7 +96,7 @@ std::string inputName(const Args& a);
 // The voice from --voice espeak[+VARIANT]|none (`fallback` when not given), --pitch 0-100 and
 // --rate (the voice's pace, when given); nothing for none.
 std::optional<speech::VoiceOptions> voiceOptions(const Args& a, const std::string& fallback);
-// speech::speakTrack with the voice's failures as VoiceFailed naming the place in the input, and
+// speech::speakTrack with the voice's failures (kind Voice) naming the place in the input, and
 // an unknown variant as a UsageError. Nothing, with `notInstalled`, as speakTrack.
 std::optional<speech::Speech> speakInput(const Args& a, frontend::PhoneTrack& track,
                                          const speech::VoiceOptions& options, std::string& notInstalled);
