@@ -639,8 +639,8 @@ Renderer::Renderer(const muscle::Head& head, const muscle::FaceRig* rig, int sub
       through[opening].insert(through[opening].end(), indices.begin() + static_cast<std::ptrdiff_t>(t),
                               indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
     }
-    // The coarser lists: the skin's round the lips, the lids, the brows and the mouth's inside
-    // (and what shows only through an opening) as they are, the rest simplified.
+    // The coarser lists: the skin round the lips' meeting line, the lids' margins and the mouth's
+    // inside (and a ring round them) as they are, the rest of it and the other parts simplified.
     std::vector<bool> keep;
     if (k == 0) {
       keep.resize(n);
@@ -1044,9 +1044,10 @@ void Renderer::drawOffscreen(const RenderOptions& o) {
                                    glm::lookAt(camera.eye, camera.target, glm::vec3(0, 1, 0));
 
   const bool detailed = s.look.detailed;
-  // The skin's finer scales of detail (1.3 mm mottling, 0.5 mm relief) only in a picture whose
-  // pixels at the head's nearest are small enough to show them (kFineDetailPixelM: the shader
-  // fades them out from 0.6 of their size, and stretched skin shows its rest a fifth finer).
+  // The skin's finer scales of detail (1.3 mm mottling, 0.5 mm relief) and every triangle (level
+  // 0) only in a picture whose pixels at the head's nearest are small enough to show them
+  // (kFineDetailPixelM: the shader fades them out from 0.6 of their size, and stretched skin
+  // shows its rest a fifth finer); larger pixels draw the coarser lists (level 1).
   const float nearest = std::max(glm::length(camera.eye - s.bounds.centre) - s.bounds.radius, camera.zNear);
   const bool smallPixels = nearest * 2 * std::tan(camera.fovY / 2) / float(h) < kFineDetailPixelM;
   const bool fineDetail = detailed && smallPixels;
